@@ -1,0 +1,6 @@
+# Test suite: cmocka for C, unittest for derive/.  One fragment per area.
+find_package(cmocka REQUIRED)
+include(${CMAKE_CURRENT_SOURCE_DIR}/python.cmake OPTIONAL)     # derive/ unit tests, freshness
+include(${CMAKE_CURRENT_SOURCE_DIR}/c/models.cmake OPTIONAL)   # generated models vs oracles
+include(${CMAKE_CURRENT_SOURCE_DIR}/c/rk.cmake OPTIONAL)       # stepper order tests
+include(${CMAKE_CURRENT_SOURCE_DIR}/c/runtime.cmake OPTIONAL)  # solver, scenes, CLI

@@ -47,13 +47,13 @@ typedef struct hb_elastic {
 typedef struct hb_model {
   int abi_version; /* == HB_MODEL_ABI_VERSION of the generator */
 
-  const char *name;        /* identical in spec file, header and CLI */
-  const char *description; /* one line */
-  const char *reference;   /* literature reference */
-  const char *law;    /* "none", "strain_energy", "stretch_energy", "stress_difference" */
-  const char *method; /* how E is evaluated: "closed_form" or "quadrature:..." */
-  const char *spec_path;   /* spec file, relative to the source tree */
-  const char *spec_sha256; /* hash of the spec file's bytes */
+  const char *name;          /* identical in spec file, header and CLI */
+  const char *description;   /* one line */
+  const char *reference;     /* literature reference */
+  const char *law;           /* "none", "strain_energy", "stretch_energy", "stress_difference" */
+  const char *method;        /* how E is evaluated: "closed_form" or "quadrature:..." */
+  const char *spec_path;     /* spec file, relative to the source tree */
+  const char *spec_sha256;   /* hash of the spec file's bytes */
   double verified_rel_error; /* worst measured error of E, dE/dL vs mpmath,
                                 relative to max(|E|, η|L−1|) over the
                                 verification grid */

@@ -1,0 +1,109 @@
+/*
+ * hb_equations.c — the bubble-wall equation in dimensionless form.
+ *
+ * State y = (x, v) with x = R/R0, v = Rdot/U, time tau = t U/R0,
+ * U = sqrt(p0/rho); pressures are scaled by p0 = rho U^2.  Dimensionless
+ * groups: mu_h = mu/(rho U R0), S_h = S/(p0 R0), inv_c = U/c (0 if c = inf).
+ */
+#include <math.h>
+
+#include "hb_internal.h"
+
+void hb_rhs_setup(hb_rhs_ctx *c, const hb_config *cfg, hb_forcing *f) {
+  c->model = cfg->model;
+  c->params = cfg->params;
+  c->L_min = 0.0;
+  c->L_max = INFINITY;
+  cfg->model->domain(cfg->params, &c->L_min, &c->L_max);
+  c->forcing = f;
+  c->equation = cfg->equation;
+  c->p0 = cfg->ambient_pressure;
+  c->R0 = cfg->radius;
+  c->U = sqrt(cfg->ambient_pressure / cfg->density);
+  c->tscale = c->R0 / c->U;
+  c->inv_c = (cfg->equation == HB_EQ_KELLER_MIKSIS && isfinite(cfg->sound_speed))
+                 ? c->U / cfg->sound_speed
+                 : 0.0;
+  c->mu_h = cfg->viscosity / (cfg->density * c->U * c->R0);
+  c->S_h = cfg->surface_tension / (c->p0 * c->R0);
+  c->pv_h = cfg->vapour_pressure / c->p0;
+  c->pG_h = cfg->gas_pressure / c->p0;
+  c->k3 = 3.0 * cfg->polytropic_exponent;
+  c->nrhs = 0;
+  c->last_fail = HB_RHS_OK;
+}
+
+static int reject(hb_rhs_ctx *c, int why) {
+  c->last_fail = why;
+  return why;
+}
+
+/*
+ * Rayleigh–Plesset (2.17) and Keller–Miksis (2.19)–(2.20), Gaudron et al.
+ * (2015), with the erratum fixes (docs/errata.md): E/rho in the bracket of
+ * (2.19), and 4 mu Rdot/R (mu = rho nu, in Pa) in p_a of (2.20):
+ *
+ *   p_a = p_B - 2S/R - 4 mu Rdot/R - E,      p_B = p_v + p_G0 (R0/R)^(3k)   (2.13)
+ *   (1 - Rdot/c) R Rddot + 3/2 (1 - Rdot/(3c)) Rdot^2
+ *       = (1 + Rdot/c)(p_a - p_inf)/rho + R/(rho c) d(p_a - p_inf)/dt.       (2.19)
+ *
+ * d p_a/dt = dp_B/dt + 2S Rdot/R^2 - 4 mu (Rddot/R - Rdot^2/R^2) - dE/dL Rdot/R0
+ * contains Rddot through the viscous term; it is moved to the left, so Rddot
+ * is solved exactly (not lagged):
+ *
+ *   Rddot [(1 - Rdot/c) R + 4 mu/(rho c)] = (1 + Rdot/c)(p_a - p_inf)/rho
+ *       - 3/2 (1 - Rdot/(3c)) Rdot^2
+ *       + R/(rho c) [dp_B/dt + 2S Rdot/R^2 + 4 mu Rdot^2/R^2 - dE/dL Rdot/R0 - dp_inf/dt].
+ *
+ * With c = inf (inv_c = 0) this is exactly (2.17), Rayleigh–Plesset.
+ * Returns HB_RHS_OK, or a positive code (step to be rejected and retried
+ * smaller): R <= 0, R/R0 outside the model's domain, non-finite values.
+ */
+int hb_rhs(double tau, const double y[], double dydt[], void *vctx) {
+  hb_rhs_ctx *c = vctx;
+  c->nrhs++;
+  const double x = y[0], v = y[1];
+  if (!isfinite(x) || !isfinite(v)) {
+    return reject(c, HB_RHS_NONFINITE);
+  }
+  if (!(x > 0.0)) {
+    return reject(c, HB_RHS_NONPOSITIVE);
+  }
+  if (!(x > c->L_min && x < c->L_max)) {
+    return reject(c, HB_RHS_DOMAIN);
+  }
+  hb_elastic el;
+  c->model->elastic(x, c->params, &el);
+  double pinf, dpinf;
+  hb_forcing_eval(c->forcing, tau * c->tscale, &pinf, &dpinf);
+  const double E = el.E / c->p0, dE = el.dE_dL / c->p0; /* dE/dL, scaled */
+  const double pinf_h = pinf / c->p0, dpinf_h = dpinf * c->tscale / c->p0;
+  const double gas = c->pG_h * pow(x, -c->k3); /* (2.13) */
+  const double pB = c->pv_h + gas, dpB = -c->k3 * gas * v / x;
+  const double pa = pB - 2.0 * c->S_h / x - 4.0 * c->mu_h * v / x - E; /* (2.20), fixed */
+  const double ic = c->inv_c;
+  const double lhs = (1.0 - v * ic) * x + 4.0 * c->mu_h * ic;
+  const double rhs =
+      (1.0 + v * ic) * (pa - pinf_h) - 1.5 * (1.0 - v * ic / 3.0) * v * v +
+      x * ic *
+          (dpB + 2.0 * c->S_h * v / (x * x) + 4.0 * c->mu_h * v * v / (x * x) - dE * v - dpinf_h);
+  dydt[0] = v;
+  dydt[1] = rhs / lhs;
+  (void)tau;
+  if (!isfinite(dydt[1]) || !(lhs > 0.0)) {
+    return reject(c, HB_RHS_NONFINITE);
+  }
+  return HB_RHS_OK;
+}
+
+void hb_rhs_pressures(const hb_rhs_ctx *c, double tau, const double y[], double *pB, double *pinf,
+                      double *E) {
+  hb_elastic el = {0.0, 0.0, 0.0};
+  double dp;
+  if (y[0] > c->L_min && y[0] < c->L_max) {
+    c->model->elastic(y[0], c->params, &el);
+  }
+  hb_forcing_eval(c->forcing, tau * c->tscale, pinf, &dp);
+  *pB = c->p0 * (c->pv_h + c->pG_h * pow(y[0], -c->k3)); /* (2.13) */
+  *E = el.E;
+}

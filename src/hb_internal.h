@@ -1,0 +1,65 @@
+/* hb_internal.h — runtime internals shared by the library's C files (not installed). */
+#ifndef HB_INTERNAL_H
+#define HB_INTERNAL_H
+
+#include <gsl/gsl_interp.h>
+#include <gsl/gsl_math.h> /* M_PI in strict C11 */
+
+#include "hb_toml.h"
+#include "hyperbubble.h"
+
+struct hb_scene {
+  char *name;      /* file path or label */
+  char *dir;       /* directory of the scene file, for relative paths */
+  char sha256[65]; /* of the file's bytes */
+  hb_tv *vals;     /* raw leaf values, file order, then overrides */
+  size_t n_vals;
+  char **overrides; /* "key=value" as given to hb_scene_set */
+  size_t n_overrides;
+  hb_config cfg; /* resolved from vals */
+  char method[32];
+  double *out_times, *prof_times, *tab_t, *tab_p;
+  int tab_interp; /* 0 steffen, 1 akima, 2 cspline */
+};
+
+/* hb_scene.c */
+int hb_scene_resolve(hb_scene *s, char *err, size_t errlen);
+
+/* hb_forcing.c: p_inf(t), dp_inf/dt for the table type needs an interpolant. */
+typedef struct hb_forcing {
+  const hb_config *cfg;
+  gsl_interp *interp;
+  gsl_interp_accel *acc;
+} hb_forcing;
+int hb_forcing_init(hb_forcing *f, const hb_config *cfg, int interp_kind);
+void hb_forcing_free(hb_forcing *f);
+void hb_forcing_eval(hb_forcing *f, double t, double *p, double *dpdt);
+/* Read a two-column CSV (t s, p Pa).  Returns 0 or -1 with a message. */
+int hb_table_read_csv(const char *path, size_t min_rows, double **t, double **p, size_t *n,
+                      char *err, size_t errlen);
+
+/* hb_equations.c: dimensionless right-hand side. */
+enum { HB_RHS_OK = 0, HB_RHS_NONPOSITIVE = 1, HB_RHS_DOMAIN = 2, HB_RHS_NONFINITE = 3 };
+typedef struct hb_rhs_ctx {
+  const hb_model *model;
+  const double *params;
+  double L_min, L_max; /* model domain */
+  hb_forcing *forcing;
+  hb_equation equation;
+  /* scales */
+  double R0, U, tscale, p0; /* m, m/s, s, Pa */
+  /* dimensionless constants: pressures / p0, mu_h = mu/(rho U R0), inv_c = U/c */
+  double inv_c, mu_h, S_h, pv_h, pG_h, k3;
+  long nrhs;
+  int last_fail; /* HB_RHS_* of the last failed evaluation */
+} hb_rhs_ctx;
+void hb_rhs_setup(hb_rhs_ctx *c, const hb_config *cfg, hb_forcing *f);
+int hb_rhs(double tau, const double y[], double dydt[], void *ctx);
+/* Dimensional quantities at a dimensionless state. */
+void hb_rhs_pressures(const hb_rhs_ctx *c, double tau, const double y[], double *pB, double *pinf,
+                      double *E);
+
+/* hb_sha256.c */
+void hb_sha256_hex(const unsigned char *data, size_t len, char out[65]);
+
+#endif

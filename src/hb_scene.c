@@ -1,0 +1,993 @@
+/*
+ * hb_scene.c — scene loading, validation and overrides (docs/scene-format.md).
+ *
+ * The TOML is flattened by hb_toml.cpp into leaf values with positions; this
+ * file checks every one of them against the key table below: unknown keys,
+ * wrong types and values out of range are errors naming file, line, column
+ * and key, and nothing is resolved.  p_G0 follows the rules of issue 3 built
+ * on Gaudron et al. (2015) eq. (2.13) and §4.2.
+ */
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "hb_internal.h"
+#include "hb_registry.h"
+
+#define HB_SCENE_MAX_BYTES (1u << 20) /* a scene is a few hundred bytes */
+#define HB_MAX_OUTPUT_TIMES 10000000u
+
+typedef enum { K_NUM, K_INT, K_STR, K_NUMS, K_NUM_OR_WORD } key_kind;
+
+typedef struct key_spec {
+  const char *key;
+  key_kind kind;
+  const char *word; /* K_NUM_OR_WORD: the accepted word */
+} key_spec;
+
+enum {
+  SCHEMA,
+  M_MODEL,
+  M_DENSITY,
+  M_SOUND,
+  M_VISC,
+  M_SURF,
+  B_RADIUS,
+  B_RINIT,
+  B_VINIT,
+  B_REQ,
+  B_K,
+  B_PV,
+  B_PG,
+  F_TYPE,
+  F_P0,
+  F_A,
+  F_FREQ,
+  F_PHASE,
+  F_SIGN,
+  F_DELAY,
+  F_WIDTH,
+  F_POWER,
+  F_FILE,
+  F_INTERP,
+  S_EQ,
+  S_TEND,
+  S_CYCLES,
+  S_RTOL,
+  S_ATOL,
+  S_METHOD,
+  S_MAXSTEPS,
+  S_HINIT,
+  S_HMIN,
+  O_TIMES,
+  O_INTERVAL,
+  O_EMIT,
+  P_TIMES,
+  P_RMAX,
+  P_POINTS,
+  NKEYS
+};
+
+static const key_spec KEYS[NKEYS] = {
+    [SCHEMA] = {"schema", K_INT, NULL},
+    [M_MODEL] = {"medium.model", K_STR, NULL},
+    [M_DENSITY] = {"medium.density", K_NUM, NULL},
+    [M_SOUND] = {"medium.sound_speed", K_NUM_OR_WORD, "inf"},
+    [M_VISC] = {"medium.viscosity", K_NUM, NULL},
+    [M_SURF] = {"medium.surface_tension", K_NUM, NULL},
+    [B_RADIUS] = {"bubble.radius", K_NUM, NULL},
+    [B_RINIT] = {"bubble.initial_radius", K_NUM, NULL},
+    [B_VINIT] = {"bubble.initial_velocity", K_NUM_OR_WORD, "paper"},
+    [B_REQ] = {"bubble.equilibrium_radius", K_NUM, NULL},
+    [B_K] = {"bubble.polytropic_exponent", K_NUM, NULL},
+    [B_PV] = {"bubble.vapour_pressure", K_NUM, NULL},
+    [B_PG] = {"bubble.gas_pressure", K_NUM, NULL},
+    [F_TYPE] = {"forcing.type", K_STR, NULL},
+    [F_P0] = {"forcing.ambient_pressure", K_NUM, NULL},
+    [F_A] = {"forcing.amplitude", K_NUM, NULL},
+    [F_FREQ] = {"forcing.frequency", K_NUM, NULL},
+    [F_PHASE] = {"forcing.phase", K_NUM, NULL},
+    [F_SIGN] = {"forcing.sign", K_NUM, NULL},
+    [F_DELAY] = {"forcing.delay", K_NUM, NULL},
+    [F_WIDTH] = {"forcing.width", K_NUM, NULL},
+    [F_POWER] = {"forcing.power", K_NUM, NULL},
+    [F_FILE] = {"forcing.file", K_STR, NULL},
+    [F_INTERP] = {"forcing.interpolation", K_STR, NULL},
+    [S_EQ] = {"solve.equation", K_STR, NULL},
+    [S_TEND] = {"solve.t_end", K_NUM, NULL},
+    [S_CYCLES] = {"solve.cycles", K_NUM, NULL},
+    [S_RTOL] = {"solve.rtol", K_NUM, NULL},
+    [S_ATOL] = {"solve.atol", K_NUM, NULL},
+    [S_METHOD] = {"solve.method", K_STR, NULL},
+    [S_MAXSTEPS] = {"solve.max_steps", K_INT, NULL},
+    [S_HINIT] = {"solve.h_init", K_NUM, NULL},
+    [S_HMIN] = {"solve.h_min", K_NUM, NULL},
+    [O_TIMES] = {"output.times", K_NUMS, NULL},
+    [O_INTERVAL] = {"output.interval", K_NUM, NULL},
+    [O_EMIT] = {"output.emitted_pressure_distance", K_NUM, NULL},
+    [P_TIMES] = {"profiles.times", K_NUMS, NULL},
+    [P_RMAX] = {"profiles.r_max", K_NUM, NULL},
+    [P_POINTS] = {"profiles.points", K_INT, NULL},
+};
+
+/* Solver methods: GSL odeiv2 steppers, then the hand-written RK pairs (src/rk). */
+static const char *const METHODS[] = {"rk2",    "rk4",    "rkf45",  "rkck",   "rk8pd",
+                                      "rk1imp", "rk2imp", "rk4imp", "bsimp",  "msbdf",
+#ifdef HB_HAVE_RK
+                                      "dopri5", "tsit5",  "vern65", "dop853",
+#endif
+                                      NULL};
+
+/* Defaults when the scene gives none (issue 3, test 7: they reproduce R_min
+ * of the §4.1 reference to 1e-8 relative). */
+#define HB_DEFAULT_METHOD "rk8pd"
+#define HB_DEFAULT_RTOL 1e-10
+#define HB_DEFAULT_ATOL 1e-12
+#define HB_DEFAULT_MAX_STEPS 1000000L
+
+/* Forcing keys each type uses (1) or requires (2). */
+static const struct {
+  const char *name;
+  hb_forcing_type type;
+  signed char use[NKEYS];
+} FORCINGS[] = {
+    {"constant", HB_FORCING_CONSTANT, {[F_P0] = 2}},
+    {"step", HB_FORCING_STEP, {[F_P0] = 2, [F_A] = 2}},
+    {"harmonic",
+     HB_FORCING_HARMONIC,
+     {[F_P0] = 2, [F_A] = 2, [F_FREQ] = 2, [F_PHASE] = 1, [F_SIGN] = 1}},
+    {"gaussian", HB_FORCING_GAUSSIAN, {[F_P0] = 2, [F_A] = 2, [F_DELAY] = 2, [F_WIDTH] = 2}},
+    {"histotripsy",
+     HB_FORCING_HISTOTRIPSY,
+     {[F_P0] = 2, [F_A] = 2, [F_FREQ] = 2, [F_DELAY] = 2, [F_POWER] = 2}},
+    {"table", HB_FORCING_TABLE, {[F_P0] = 2, [F_FILE] = 2, [F_INTERP] = 1}},
+};
+
+const char *hb_version(void) {
+  return HB_VERSION_STRING;
+}
+
+/* ------------------------------------------------------------- messages */
+
+typedef struct ctx {
+  hb_scene *s;
+  const hb_tv *slot[NKEYS];
+  char *err;
+  size_t errlen;
+} ctx;
+
+static int fail_at(ctx *c, const hb_tv *v, const char *fmt, ...) {
+  char msg[512];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(msg, sizeof msg, fmt, ap);
+  va_end(ap);
+  if (c->err != NULL && c->errlen > 0) {
+    if (v == NULL) {
+      snprintf(c->err, c->errlen, "%s: %s", c->s->name, msg);
+    } else if (v->line > 0) {
+      snprintf(c->err, c->errlen, "%s:%d:%d: key '%s': %s", c->s->name, v->line, v->column, v->key,
+               msg);
+    } else {
+      snprintf(c->err, c->errlen, "%s: --set %s: %s", c->s->name, v->key, msg);
+    }
+  }
+  return HB_E_SCENE;
+}
+
+static const char *type_name(hb_tv_type t) {
+  switch (t) {
+  case HB_TV_INT:
+    return "an integer";
+  case HB_TV_FLOAT:
+    return "a number";
+  case HB_TV_STRING:
+    return "a string";
+  case HB_TV_BOOL:
+    return "a boolean";
+  case HB_TV_ARRAY:
+    return "an array";
+  default:
+    return "a date, time or table array";
+  }
+}
+
+/* ------------------------------------------------------------- getters */
+
+static int has(const ctx *c, int k) {
+  return c->slot[k] != NULL;
+}
+
+/* Number at key k (already type-checked); *out untouched when absent. */
+static void num(const ctx *c, int k, double *out) {
+  if (c->slot[k] != NULL && (c->slot[k]->type == HB_TV_INT || c->slot[k]->type == HB_TV_FLOAT)) {
+    *out = c->slot[k]->num;
+  }
+}
+
+typedef enum { R_POS, R_NONNEG, R_FINITE, R_POS_OR_INF } range_kind;
+
+static int check_range(ctx *c, int k, range_kind r) {
+  const hb_tv *v = c->slot[k];
+  if (v == NULL || !(v->type == HB_TV_INT || v->type == HB_TV_FLOAT)) {
+    return 0;
+  }
+  double x = v->num;
+  if (isnan(x)) {
+    return fail_at(c, v, "must be a number, got nan");
+  }
+  switch (r) {
+  case R_POS:
+    if (!(x > 0.0) || isinf(x)) {
+      return fail_at(c, v, "must be finite and > 0, got %g", x);
+    }
+    break;
+  case R_NONNEG:
+    if (!(x >= 0.0) || isinf(x)) {
+      return fail_at(c, v, "must be finite and >= 0, got %g", x);
+    }
+    break;
+  case R_FINITE:
+    if (isinf(x)) {
+      return fail_at(c, v, "must be finite, got %g", x);
+    }
+    break;
+  case R_POS_OR_INF:
+    if (!(x > 0.0)) {
+      return fail_at(c, v, "must be > 0 (or \"inf\"), got %g", x);
+    }
+    break;
+  }
+  return 0;
+}
+
+static int check_times(ctx *c, int k, double t_end) {
+  const hb_tv *v = c->slot[k];
+  if (v == NULL) {
+    return 0;
+  }
+  for (size_t i = 0; i < v->n_arr; i++) {
+    double t = v->arr[i];
+    if (!isfinite(t) || t < 0.0 || t > t_end * (1.0 + 1e-12)) {
+      return fail_at(c, v, "element %zu = %g is outside [0, t_end = %g]", i, t, t_end);
+    }
+    if (i > 0 && !(t >= v->arr[i - 1])) {
+      return fail_at(c, v, "times must be in increasing order (element %zu)", i);
+    }
+  }
+  return 0;
+}
+
+/* ------------------------------------------------------------- resolve */
+
+static int interp_min_rows(int kind) {
+  return kind == 1 ? 5 : 3;
+}
+
+static char *join_path(const char *dir, const char *file) {
+  size_t n = strlen(dir) + strlen(file) + 2;
+  char *p = malloc(n);
+  if (p == NULL) {
+    return NULL;
+  }
+  if (file[0] == '/' || dir[0] == '\0') {
+    snprintf(p, n, "%s", file);
+  } else {
+    snprintf(p, n, "%s/%s", dir, file);
+  }
+  return p;
+}
+
+static int resolve(ctx *c) {
+  hb_scene *s = c->s;
+  hb_config *cfg = &s->cfg;
+  const hb_tv *params_tv[HB_MODEL_MAX_PARAMS] = {NULL};
+  int rc;
+
+  /* 1. every key known, every type right */
+  for (size_t i = 0; i < s->n_vals; i++) {
+    const hb_tv *v = &s->vals[i];
+    if (strncmp(v->key, "medium.parameters.", 18) == 0) {
+      continue; /* after the model is known */
+    }
+    int k = -1;
+    for (int j = 0; j < NKEYS; j++) {
+      if (strcmp(KEYS[j].key, v->key) == 0) {
+        k = j;
+        break;
+      }
+    }
+    if (k < 0) {
+      return fail_at(c, v, "unknown key (see docs/scene-format.md)");
+    }
+    const key_spec *ks = &KEYS[k];
+    int isnum = v->type == HB_TV_INT || v->type == HB_TV_FLOAT;
+    switch (ks->kind) {
+    case K_NUM:
+      if (!isnum) {
+        return fail_at(c, v, "must be a number, got %s", type_name(v->type));
+      }
+      break;
+    case K_INT:
+      if (v->type != HB_TV_INT) {
+        return fail_at(c, v, "must be an integer, got %s", type_name(v->type));
+      }
+      break;
+    case K_STR:
+      if (v->type != HB_TV_STRING) {
+        return fail_at(c, v, "must be a string, got %s", type_name(v->type));
+      }
+      break;
+    case K_NUMS:
+      if (v->type != HB_TV_ARRAY || !v->arr_ok) {
+        return fail_at(c, v, "must be an array of numbers");
+      }
+      break;
+    case K_NUM_OR_WORD:
+      if (!isnum && !(v->type == HB_TV_STRING && strcmp(v->str, ks->word) == 0)) {
+        return fail_at(c, v, "must be a number or \"%s\"", ks->word);
+      }
+      break;
+    }
+    c->slot[k] = v;
+  }
+
+  /* 2. required keys */
+  static const int required[] = {SCHEMA, M_MODEL, M_DENSITY, B_RADIUS, B_K, F_TYPE};
+  for (size_t i = 0; i < sizeof required / sizeof required[0]; i++) {
+    if (!has(c, required[i])) {
+      return fail_at(c, NULL, "missing required key '%s'", KEYS[required[i]].key);
+    }
+  }
+  if (c->slot[SCHEMA]->ival != 1) {
+    return fail_at(c, c->slot[SCHEMA], "unsupported scene schema %lld (this build reads 1)",
+                   c->slot[SCHEMA]->ival);
+  }
+
+  /* 3. medium */
+  memset(cfg, 0, sizeof *cfg);
+  cfg->model = hb_model_find(c->slot[M_MODEL]->str);
+  if (cfg->model == NULL) {
+    char names[512] = "";
+    for (size_t i = 0; i < hb_model_count(); i++) {
+      size_t len = strlen(names);
+      snprintf(names + len, sizeof names - len, "%s%s", i ? ", " : "", hb_model_at(i)->name);
+    }
+    return fail_at(c, c->slot[M_MODEL], "unknown model \"%s\" (registered: %s)",
+                   c->slot[M_MODEL]->str, names);
+  }
+  if (cfg->model->abi_version != HB_MODEL_ABI_VERSION) {
+    return fail_at(c, c->slot[M_MODEL], "model built for ABI %d, runtime expects %d",
+                   cfg->model->abi_version, HB_MODEL_ABI_VERSION);
+  }
+  if ((rc = check_range(c, M_DENSITY, R_POS)) || (rc = check_range(c, M_SOUND, R_POS_OR_INF)) ||
+      (rc = check_range(c, M_VISC, R_NONNEG)) || (rc = check_range(c, M_SURF, R_NONNEG))) {
+    return rc;
+  }
+  num(c, M_DENSITY, &cfg->density);
+  cfg->sound_speed = INFINITY;
+  num(c, M_SOUND, &cfg->sound_speed);
+  num(c, M_VISC, &cfg->viscosity);
+  num(c, M_SURF, &cfg->surface_tension);
+
+  hb_model_default_params(cfg->model, cfg->params);
+  for (size_t i = 0; i < s->n_vals; i++) {
+    const hb_tv *v = &s->vals[i];
+    if (strncmp(v->key, "medium.parameters.", 18) != 0) {
+      continue;
+    }
+    int j = hb_model_param_index(cfg->model, v->key + 18);
+    if (j < 0) {
+      char names[256] = "";
+      for (int q = 0; q < cfg->model->n_params; q++) {
+        size_t len = strlen(names);
+        snprintf(names + len, sizeof names - len, "%s%s", q ? ", " : "",
+                 cfg->model->params[q].name);
+      }
+      return fail_at(c, v, "model \"%s\" has no parameter \"%s\" (parameters: %s)",
+                     cfg->model->name, v->key + 18, cfg->model->n_params ? names : "none");
+    }
+    if (!(v->type == HB_TV_INT || v->type == HB_TV_FLOAT)) {
+      return fail_at(c, v, "must be a number, got %s", type_name(v->type));
+    }
+    const hb_param_info *pi = &cfg->model->params[j];
+    if (!(v->num >= pi->min_value && v->num <= pi->max_value) || !isfinite(v->num)) {
+      return fail_at(c, v, "%g %s is outside the allowed range [%g, %g] of %s", v->num, pi->unit,
+                     pi->min_value, pi->max_value, pi->name);
+    }
+    cfg->params[j] = v->num;
+    params_tv[j] = v;
+  }
+  (void)params_tv;
+
+  /* 4. forcing */
+  const char *ft = c->slot[F_TYPE]->str;
+  int fi = -1;
+  for (size_t i = 0; i < sizeof FORCINGS / sizeof FORCINGS[0]; i++) {
+    if (strcmp(FORCINGS[i].name, ft) == 0) {
+      fi = (int)i;
+    }
+  }
+  if (fi < 0) {
+    return fail_at(c, c->slot[F_TYPE],
+                   "unknown forcing type \"%s\" (constant, step, harmonic, gaussian, "
+                   "histotripsy, table)",
+                   ft);
+  }
+  cfg->forcing = FORCINGS[fi].type;
+  for (int k = F_P0; k <= F_INTERP; k++) {
+    if (has(c, k) && FORCINGS[fi].use[k] == 0) {
+      return fail_at(c, c->slot[k], "not used by forcing type \"%s\"", ft);
+    }
+    if (!has(c, k) && FORCINGS[fi].use[k] == 2) {
+      return fail_at(c, NULL, "missing required key '%s' for forcing type \"%s\"", KEYS[k].key, ft);
+    }
+  }
+  if ((rc = check_range(c, F_P0, R_POS)) || (rc = check_range(c, F_A, R_FINITE)) ||
+      (rc = check_range(c, F_FREQ, R_POS)) || (rc = check_range(c, F_PHASE, R_FINITE)) ||
+      (rc = check_range(c, F_DELAY, R_FINITE)) || (rc = check_range(c, F_WIDTH, R_POS)) ||
+      (rc = check_range(c, F_POWER, R_POS))) {
+    return rc;
+  }
+  num(c, F_P0, &cfg->ambient_pressure);
+  num(c, F_A, &cfg->amplitude);
+  num(c, F_FREQ, &cfg->frequency);
+  num(c, F_PHASE, &cfg->phase);
+  cfg->sign = 1.0;
+  num(c, F_SIGN, &cfg->sign);
+  if (cfg->sign != 1.0 && cfg->sign != -1.0) {
+    return fail_at(c, c->slot[F_SIGN], "must be 1 or -1, got %g", cfg->sign);
+  }
+  num(c, F_DELAY, &cfg->delay);
+  num(c, F_WIDTH, &cfg->width);
+  num(c, F_POWER, &cfg->power);
+  if (has(c, F_POWER) && cfg->power < 1.0) {
+    return fail_at(c, c->slot[F_POWER], "must be >= 1 so that dp/dt is continuous, got %g",
+                   cfg->power);
+  }
+
+  /* 5. solve (t_end is needed to check the table and output times) */
+  cfg->equation = HB_EQ_KELLER_MIKSIS;
+  if (has(c, S_EQ)) {
+    const char *e = c->slot[S_EQ]->str;
+    if (strcmp(e, "keller_miksis") == 0) {
+      cfg->equation = HB_EQ_KELLER_MIKSIS;
+    } else if (strcmp(e, "rayleigh_plesset") == 0) {
+      cfg->equation = HB_EQ_RAYLEIGH_PLESSET;
+    } else {
+      return fail_at(c, c->slot[S_EQ], "unknown equation \"%s\" (keller_miksis, rayleigh_plesset)",
+                     e);
+    }
+  }
+  if (cfg->equation == HB_EQ_KELLER_MIKSIS && !has(c, M_SOUND)) {
+    return fail_at(c, NULL,
+                   "missing required key 'medium.sound_speed' (Keller–Miksis needs it; "
+                   "\"inf\" for an incompressible medium)");
+  }
+  if (has(c, S_TEND) == has(c, S_CYCLES)) {
+    return fail_at(c, has(c, S_TEND) ? c->slot[S_CYCLES] : NULL,
+                   "give exactly one of 'solve.t_end' and 'solve.cycles'");
+  }
+  if ((rc = check_range(c, S_TEND, R_POS)) || (rc = check_range(c, S_CYCLES, R_POS)) ||
+      (rc = check_range(c, S_RTOL, R_POS)) || (rc = check_range(c, S_ATOL, R_NONNEG)) ||
+      (rc = check_range(c, S_HINIT, R_POS)) || (rc = check_range(c, S_HMIN, R_NONNEG))) {
+    return rc;
+  }
+  if (has(c, S_TEND)) {
+    num(c, S_TEND, &cfg->t_end);
+  } else {
+    if (!has(c, F_FREQ)) {
+      return fail_at(c, c->slot[S_CYCLES], "needs a forcing with a frequency");
+    }
+    cfg->t_end = c->slot[S_CYCLES]->num / cfg->frequency;
+  }
+  cfg->rtol = HB_DEFAULT_RTOL;
+  cfg->atol = HB_DEFAULT_ATOL;
+  num(c, S_RTOL, &cfg->rtol);
+  num(c, S_ATOL, &cfg->atol);
+  if (cfg->rtol < 1e-15 || cfg->rtol > 0.1) {
+    return fail_at(c, c->slot[S_RTOL], "must be in [1e-15, 0.1], got %g", cfg->rtol);
+  }
+  num(c, S_HINIT, &cfg->h_init);
+  num(c, S_HMIN, &cfg->h_min);
+  cfg->max_steps = HB_DEFAULT_MAX_STEPS;
+  if (has(c, S_MAXSTEPS)) {
+    if (c->slot[S_MAXSTEPS]->ival < 1) {
+      return fail_at(c, c->slot[S_MAXSTEPS], "must be >= 1");
+    }
+    cfg->max_steps = (long)c->slot[S_MAXSTEPS]->ival;
+  }
+  snprintf(s->method, sizeof s->method, "%s", HB_DEFAULT_METHOD);
+  if (has(c, S_METHOD)) {
+    const char *m = c->slot[S_METHOD]->str;
+    int ok = 0;
+    char list[256] = "";
+    for (int i = 0; METHODS[i] != NULL; i++) {
+      size_t len = strlen(list);
+      snprintf(list + len, sizeof list - len, "%s%s", i ? ", " : "", METHODS[i]);
+      ok |= strcmp(METHODS[i], m) == 0;
+    }
+    if (!ok) {
+      return fail_at(c, c->slot[S_METHOD], "unknown method \"%s\" (%s)", m, list);
+    }
+    snprintf(s->method, sizeof s->method, "%s", m);
+  }
+  cfg->method = s->method;
+
+  /* table forcing: read and validate the CSV now, so that nothing runs on a bad file */
+  if (cfg->forcing == HB_FORCING_TABLE) {
+    s->tab_interp = 0;
+    if (has(c, F_INTERP)) {
+      const char *in = c->slot[F_INTERP]->str;
+      if (strcmp(in, "steffen") == 0) {
+        s->tab_interp = 0;
+      } else if (strcmp(in, "akima") == 0) {
+        s->tab_interp = 1;
+      } else if (strcmp(in, "cspline") == 0) {
+        s->tab_interp = 2;
+      } else {
+        return fail_at(c, c->slot[F_INTERP],
+                       "unknown interpolation \"%s\" (steffen, akima, cspline: all C1)", in);
+      }
+    }
+    char *path = join_path(s->dir, c->slot[F_FILE]->str);
+    if (path == NULL) {
+      return HB_E_NOMEM;
+    }
+    char msg[400];
+    size_t n = 0;
+    if (hb_table_read_csv(path, (size_t)interp_min_rows(s->tab_interp), &s->tab_t, &s->tab_p, &n,
+                          msg, sizeof msg) != 0) {
+      free(path);
+      return fail_at(c, c->slot[F_FILE], "%s", msg);
+    }
+    free(path);
+    if (s->tab_t[0] > 0.0 || s->tab_t[n - 1] < cfg->t_end) {
+      return fail_at(c, c->slot[F_FILE], "the table covers [%g, %g] s but the run needs [0, %g] s",
+                     s->tab_t[0], s->tab_t[n - 1], cfg->t_end);
+    }
+    cfg->table_length = n;
+    cfg->table_t = s->tab_t;
+    cfg->table_p = s->tab_p;
+  }
+
+  /* 6. bubble */
+  if ((rc = check_range(c, B_RADIUS, R_POS)) || (rc = check_range(c, B_RINIT, R_POS)) ||
+      (rc = check_range(c, B_VINIT, R_FINITE)) || (rc = check_range(c, B_REQ, R_POS)) ||
+      (rc = check_range(c, B_K, R_POS)) || (rc = check_range(c, B_PV, R_NONNEG)) ||
+      (rc = check_range(c, B_PG, R_NONNEG))) {
+    return rc;
+  }
+  num(c, B_RADIUS, &cfg->radius);
+  cfg->initial_radius = cfg->radius;
+  num(c, B_RINIT, &cfg->initial_radius);
+  num(c, B_K, &cfg->polytropic_exponent);
+  if (cfg->polytropic_exponent < 1.0) {
+    return fail_at(c, c->slot[B_K], "must be >= 1 (1: isothermal, 1.4: adiabatic air), got %g",
+                   cfg->polytropic_exponent);
+  }
+  num(c, B_PV, &cfg->vapour_pressure);
+  double p0 = cfg->ambient_pressure, pv = cfg->vapour_pressure, S = cfg->surface_tension;
+  double R0 = cfg->radius, k = cfg->polytropic_exponent;
+  if (has(c, B_REQ) && has(c, B_PG)) {
+    return fail_at(c, c->slot[B_PG],
+                   "give at most one of 'bubble.gas_pressure' and "
+                   "'bubble.equilibrium_radius'");
+  }
+  if (has(c, B_PG)) {
+    num(c, B_PG, &cfg->gas_pressure);
+  } else if (has(c, B_REQ)) {
+    /* R_eq^N: equilibrium radius without elasticity (§4.2):
+     * p_G0 = (p0 - p_v + 2S/R_eq)(R_eq/R0)^(3k) */
+    double Req = c->slot[B_REQ]->num;
+    cfg->gas_pressure = (p0 - pv + 2.0 * S / Req) * pow(Req / R0, 3.0 * k);
+    if (!(cfg->gas_pressure >= 0.0)) {
+      return fail_at(c, c->slot[B_REQ], "gives a negative gas pressure %g Pa", cfg->gas_pressure);
+    }
+  } else {
+    /* equilibrium at R0 under p0 (2.13)-(2.14): p_G0 = p0 - p_v + 2S/R0 */
+    cfg->gas_pressure = p0 - pv + 2.0 * S / R0;
+    if (!(cfg->gas_pressure >= 0.0)) {
+      return fail_at(c, c->slot[B_PV],
+                     "equilibrium at R0 needs p_G0 = p0 - p_v + 2S/R0 >= 0, got %g Pa; give "
+                     "'bubble.gas_pressure'",
+                     cfg->gas_pressure);
+    }
+  }
+  if (has(c, B_VINIT) && c->slot[B_VINIT]->type == HB_TV_STRING) {
+    /* §4.1, after Plesset & Prosperetti (1977): Rdot(0) = (p_v - p0)/(rho c) */
+    cfg->initial_velocity = (pv - p0) / (cfg->density * cfg->sound_speed);
+  } else {
+    num(c, B_VINIT, &cfg->initial_velocity);
+  }
+  {
+    double Lmin = 0.0, Lmax = INFINITY, L = cfg->initial_radius / R0;
+    cfg->model->domain(cfg->params, &Lmin, &Lmax);
+    if (!(L > Lmin && L < Lmax)) {
+      return fail_at(c, has(c, B_RINIT) ? c->slot[B_RINIT] : c->slot[B_RADIUS],
+                     "R(0)/R0 = %g is outside the domain (%g, %g) of model \"%s\" with these "
+                     "parameters",
+                     L, Lmin, Lmax, cfg->model->name);
+    }
+  }
+
+  /* 7. output and profiles */
+  if (has(c, O_TIMES) && has(c, O_INTERVAL)) {
+    return fail_at(c, c->slot[O_INTERVAL],
+                   "give at most one of 'output.times' and "
+                   "'output.interval'");
+  }
+  if ((rc = check_times(c, O_TIMES, cfg->t_end)) || (rc = check_times(c, P_TIMES, cfg->t_end)) ||
+      (rc = check_range(c, O_INTERVAL, R_POS)) || (rc = check_range(c, O_EMIT, R_POS)) ||
+      (rc = check_range(c, P_RMAX, R_POS))) {
+    return rc;
+  }
+  if (has(c, O_TIMES)) {
+    size_t n = c->slot[O_TIMES]->n_arr;
+    s->out_times = malloc((n + 1) * sizeof(double));
+    if (s->out_times == NULL) {
+      return HB_E_NOMEM;
+    }
+    memcpy(s->out_times, c->slot[O_TIMES]->arr, n * sizeof(double));
+    cfg->n_output_times = n;
+  } else if (has(c, O_INTERVAL)) {
+    double dt = c->slot[O_INTERVAL]->num;
+    double nn = floor(cfg->t_end / dt * (1.0 + 1e-12)) + 1.0;
+    if (nn > HB_MAX_OUTPUT_TIMES) {
+      return fail_at(c, c->slot[O_INTERVAL], "gives %.0f output times (at most %u)", nn,
+                     HB_MAX_OUTPUT_TIMES);
+    }
+    size_t n = (size_t)nn;
+    s->out_times = malloc(n * sizeof(double));
+    if (s->out_times == NULL) {
+      return HB_E_NOMEM;
+    }
+    for (size_t i = 0; i < n; i++) {
+      s->out_times[i] = fmin((double)i * dt, cfg->t_end);
+    }
+    cfg->n_output_times = n;
+  }
+  cfg->output_times = s->out_times;
+  num(c, O_EMIT, &cfg->emitted_pressure_distance);
+  cfg->profile_r_max = 10.0;
+  num(c, P_RMAX, &cfg->profile_r_max);
+  if (cfg->profile_r_max <= 1.0) {
+    return fail_at(c, c->slot[P_RMAX], "must be > 1 (units of R(t)), got %g", cfg->profile_r_max);
+  }
+  cfg->profile_points = 200;
+  if (has(c, P_POINTS)) {
+    long long np = c->slot[P_POINTS]->ival;
+    if (np < 2 || np > 1000000) {
+      return fail_at(c, c->slot[P_POINTS], "must be in [2, 1000000], got %lld", np);
+    }
+    cfg->profile_points = (int)np;
+  }
+  if (has(c, P_TIMES)) {
+    size_t n = c->slot[P_TIMES]->n_arr;
+    s->prof_times = malloc((n + 1) * sizeof(double));
+    if (s->prof_times == NULL) {
+      return HB_E_NOMEM;
+    }
+    memcpy(s->prof_times, c->slot[P_TIMES]->arr, n * sizeof(double));
+    cfg->n_profile_times = n;
+    cfg->profile_times = s->prof_times;
+  }
+  return 0;
+}
+
+static void free_resolved(hb_scene *s) {
+  free(s->out_times);
+  free(s->prof_times);
+  free(s->tab_t);
+  free(s->tab_p);
+  s->out_times = s->prof_times = s->tab_t = s->tab_p = NULL;
+}
+
+int hb_scene_resolve(hb_scene *s, char *err, size_t errlen) {
+  ctx c;
+  memset(&c, 0, sizeof c);
+  c.s = s;
+  c.err = err;
+  c.errlen = errlen;
+  free_resolved(s);
+  int rc = resolve(&c);
+  if (rc != 0) {
+    free_resolved(s);
+    if (rc == HB_E_NOMEM && err != NULL && errlen > 0) {
+      snprintf(err, errlen, "%s: out of memory", s->name);
+    }
+  }
+  return rc;
+}
+
+/* ------------------------------------------------------------- public */
+
+static hb_scene *scene_new(const char *name) {
+  hb_scene *s = calloc(1, sizeof *s);
+  if (s == NULL) {
+    return NULL;
+  }
+  s->name = malloc(strlen(name) + 1);
+  s->dir = malloc(strlen(name) + 1);
+  if (s->name == NULL || s->dir == NULL) {
+    free(s->name);
+    free(s->dir);
+    free(s);
+    return NULL;
+  }
+  strcpy(s->name, name);
+  strcpy(s->dir, name);
+  char *slash = strrchr(s->dir, '/');
+  if (slash != NULL) {
+    *slash = '\0';
+  } else {
+    s->dir[0] = '\0';
+  }
+  return s;
+}
+
+static int load_text(hb_scene *s, const char *text, size_t len, char *err, size_t errlen) {
+  if (memchr(text, '\0', len) != NULL) {
+    if (err != NULL && errlen > 0) {
+      snprintf(err, errlen, "%s: not a text file (contains NUL bytes)", s->name);
+    }
+    return HB_E_SCENE;
+  }
+  hb_sha256_hex((const unsigned char *)text, len, s->sha256);
+  if (hb_toml_flatten(text, len, s->name, &s->vals, &s->n_vals, err, errlen) != 0) {
+    return HB_E_SCENE;
+  }
+  return hb_scene_resolve(s, err, errlen);
+}
+
+int hb_scene_load_string(const char *text, const char *name, hb_scene **out, char *err,
+                         size_t errlen) {
+  *out = NULL;
+  if (text == NULL || name == NULL) {
+    return HB_E_ARG;
+  }
+  hb_scene *s = scene_new(name);
+  if (s == NULL) {
+    return HB_E_NOMEM;
+  }
+  s->dir[0] = '\0';
+  int rc = load_text(s, text, strlen(text), err, errlen);
+  if (rc != 0) {
+    hb_scene_free(s);
+    return rc;
+  }
+  *out = s;
+  return 0;
+}
+
+int hb_scene_load(const char *path, hb_scene **out, char *err, size_t errlen) {
+  *out = NULL;
+  if (path == NULL) {
+    return HB_E_ARG;
+  }
+  FILE *fp = fopen(path, "rb");
+  if (fp == NULL) {
+    if (err != NULL && errlen > 0) {
+      snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+    }
+    return HB_E_IO;
+  }
+  char *buf = malloc(HB_SCENE_MAX_BYTES + 1);
+  if (buf == NULL) {
+    fclose(fp);
+    return HB_E_NOMEM;
+  }
+  size_t len = fread(buf, 1, HB_SCENE_MAX_BYTES + 1, fp);
+  int rerr = ferror(fp);
+  fclose(fp);
+  if (rerr) {
+    free(buf);
+    if (err != NULL && errlen > 0) {
+      snprintf(err, errlen, "%s: read error", path);
+    }
+    return HB_E_IO;
+  }
+  if (len > HB_SCENE_MAX_BYTES) {
+    free(buf);
+    if (err != NULL && errlen > 0) {
+      snprintf(err, errlen, "%s: larger than %u bytes: not a scene file", path, HB_SCENE_MAX_BYTES);
+    }
+    return HB_E_SCENE;
+  }
+  if (len == 0) {
+    free(buf);
+    if (err != NULL && errlen > 0) {
+      snprintf(err, errlen, "%s: empty file", path);
+    }
+    return HB_E_SCENE;
+  }
+  buf[len] = '\0';
+  hb_scene *s = scene_new(path);
+  if (s == NULL) {
+    free(buf);
+    return HB_E_NOMEM;
+  }
+  int rc = load_text(s, buf, len, err, errlen);
+  free(buf);
+  if (rc != 0) {
+    hb_scene_free(s);
+    return rc;
+  }
+  *out = s;
+  return 0;
+}
+
+static void trim(char *p) {
+  size_t n = strlen(p);
+  while (n > 0 && isspace((unsigned char)p[n - 1])) {
+    p[--n] = '\0';
+  }
+  size_t i = 0;
+  while (isspace((unsigned char)p[i])) {
+    i++;
+  }
+  memmove(p, p + i, n - i + 1);
+}
+
+int hb_scene_set(hb_scene *s, const char *assignment, char *err, size_t errlen) {
+  if (s == NULL || assignment == NULL) {
+    return HB_E_ARG;
+  }
+  const char *eq = strchr(assignment, '=');
+  if (eq == NULL || eq == assignment) {
+    if (err != NULL && errlen > 0) {
+      snprintf(err, errlen, "--set %s: expected section.key=value", assignment);
+    }
+    return HB_E_ARG;
+  }
+  size_t kl = (size_t)(eq - assignment);
+  char *key = malloc(kl + 1);
+  char *val = malloc(strlen(eq + 1) + 1);
+  char **ov = realloc(s->overrides, (s->n_overrides + 1) * sizeof *ov);
+  if (key == NULL || val == NULL || ov == NULL) {
+    free(key);
+    free(val);
+    if (ov != NULL) {
+      s->overrides = ov;
+    }
+    return HB_E_NOMEM;
+  }
+  s->overrides = ov;
+  memcpy(key, assignment, kl);
+  key[kl] = '\0';
+  strcpy(val, eq + 1);
+  trim(key);
+  trim(val);
+
+  hb_tv nv;
+  char perr[256];
+  if (hb_toml_parse_value(val, &nv, perr, sizeof perr) != 0) {
+    /* a bare word is a string: --set medium.model=gent */
+    int word = val[0] != '\0';
+    for (const char *q = val; *q; q++) {
+      word &= isalnum((unsigned char)*q) || *q == '_' || *q == '-' || *q == '.' || *q == '/';
+    }
+    if (!word) {
+      if (err != NULL && errlen > 0) {
+        snprintf(err, errlen, "--set %s: %s", key, perr);
+      }
+      free(key);
+      free(val);
+      return HB_E_SCENE;
+    }
+    memset(&nv, 0, sizeof nv);
+    nv.type = HB_TV_STRING;
+    nv.str = malloc(strlen(val) + 1);
+    if (nv.str == NULL) {
+      free(key);
+      free(val);
+      return HB_E_NOMEM;
+    }
+    strcpy(nv.str, val);
+  }
+  nv.key = key;
+  free(val);
+
+  /* replace the existing value or append, keeping the old one to restore */
+  size_t idx = s->n_vals;
+  for (size_t i = 0; i < s->n_vals; i++) {
+    if (strcmp(s->vals[i].key, key) == 0) {
+      idx = i;
+    }
+  }
+  hb_tv old;
+  memset(&old, 0, sizeof old);
+  if (idx == s->n_vals) {
+    hb_tv *grown = realloc(s->vals, (s->n_vals + 1) * sizeof *grown);
+    if (grown == NULL) {
+      hb_tv_clear(&nv);
+      return HB_E_NOMEM;
+    }
+    s->vals = grown;
+    s->vals[s->n_vals++] = nv;
+  } else {
+    old = s->vals[idx];
+    s->vals[idx] = nv;
+  }
+  int rc = hb_scene_resolve(s, err, errlen);
+  if (rc != 0) {
+    hb_tv_clear(&s->vals[idx]);
+    if (idx == s->n_vals - 1 && old.key == NULL) {
+      s->n_vals--;
+    } else {
+      s->vals[idx] = old;
+    }
+    (void)hb_scene_resolve(s, NULL, 0); /* it was valid before */
+    return rc;
+  }
+  hb_tv_clear(&old);
+  s->overrides[s->n_overrides] = malloc(strlen(assignment) + 1);
+  if (s->overrides[s->n_overrides] != NULL) {
+    strcpy(s->overrides[s->n_overrides], assignment);
+    s->n_overrides++;
+  }
+  return 0;
+}
+
+void hb_scene_free(hb_scene *s) {
+  if (s == NULL) {
+    return;
+  }
+  free_resolved(s);
+  hb_toml_free(s->vals, s->n_vals);
+  for (size_t i = 0; i < s->n_overrides; i++) {
+    free(s->overrides[i]);
+  }
+  free(s->overrides);
+  free(s->name);
+  free(s->dir);
+  free(s);
+}
+
+const hb_config *hb_scene_config(const hb_scene *s) {
+  return &s->cfg;
+}
+const char *hb_scene_name(const hb_scene *s) {
+  return s->name;
+}
+const char *hb_scene_sha256(const hb_scene *s) {
+  return s->sha256;
+}
+size_t hb_scene_override_count(const hb_scene *s) {
+  return s->n_overrides;
+}
+const char *hb_scene_override(const hb_scene *s, size_t i) {
+  return i < s->n_overrides ? s->overrides[i] : NULL;
+}
+
+double hb_scene_velocity_scale(const hb_scene *s) {
+  return sqrt(s->cfg.ambient_pressure / s->cfg.density);
+}
+
+double hb_scene_time_scale(const hb_scene *s) {
+  return s->cfg.radius / hb_scene_velocity_scale(s);
+}
+
+const char *hb_status_name(hb_status st) {
+  switch (st) {
+  case HB_STATUS_OK:
+    return "ok";
+  case HB_STATUS_STEP_SIZE_UNDERFLOW:
+    return "step_size_underflow";
+  case HB_STATUS_MAX_STEPS:
+    return "max_steps";
+  case HB_STATUS_LEFT_MODEL_DOMAIN:
+    return "left_model_domain";
+  case HB_STATUS_NONFINITE:
+    return "nonfinite";
+  case HB_STATUS_STEPPER_FAILURE:
+    return "stepper_failure";
+  case HB_STATUS_NOT_RUN:
+    return "not_run";
+  }
+  return "unknown";
+}

@@ -1,0 +1,822 @@
+/*
+ * hb_solver.c — time integration, guarded steps, located events, series.
+ *
+ * Steppers: GSL odeiv2 (rk2 ... rk8pd, implicit rk*imp/bsimp with a
+ * finite-difference Jacobian, msbdf through gsl_odeiv2_evolve_apply) and,
+ * when src/rk is built, the hand-written embedded RK pairs (hb_rk.h).
+ *
+ * Guarded stepping: for the GSL steppers this file runs its own
+ * step/control loop rather than gsl_odeiv2_evolve_apply, because GSL's
+ * standard control accepts a step whose error estimate is NaN.  A trial step
+ * is rejected and retried with half the step when the RHS reports a problem
+ * (R <= 0, outside the model's domain, non-finite) or when the new state or
+ * its error estimate is not finite.  A step below the minimum or too many
+ * steps end the run with a named status; nothing is accepted silently.
+ *
+ * Events: every sign change of Rdot within an accepted step is located as a
+ * root of Rdot(t) on the continuous solution (re-stepping from the step's
+ * start with a partial step for GSL; dense output for hb_rk), by an
+ * Anderson–Björck bracketing iteration.  Extrema of Rdot (roots of Rddot)
+ * are located the same way for max |Rdot|.
+ */
+#include <float.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_odeiv2.h>
+
+#include "hb_internal.h"
+#ifdef HB_HAVE_RK
+#include "hb_rk.h"
+#endif
+
+typedef enum { PATH_GSL, PATH_GSL_EVOLVE, PATH_RK } step_path;
+
+struct hb_solver {
+  const hb_scene *scene;
+  const hb_config *cfg;
+  unsigned record;
+  hb_forcing forcing;
+  hb_rhs_ctx rhs;
+  gsl_odeiv2_system sys;
+  step_path path;
+  const gsl_odeiv2_step_type *gsl_type;
+  gsl_odeiv2_driver *drv;  /* owns step, control, evolve */
+  gsl_odeiv2_step *restep; /* separate explicit stepper for partial steps */
+#ifdef HB_HAVE_RK
+  const hb_rk_method *rk_method;
+  hb_rk *rk;
+#endif
+  /* current accepted step [ta, tb] (dimensionless) */
+  double ta, ya[2], fa[2];
+  double tb, yb[2], fb[2];
+  long steps, rejected;
+  hb_summary sum;
+  /* records */
+  hb_sample *series;
+  size_t n_series, cap_series;
+  hb_event *events;
+  size_t n_events, cap_events;
+  hb_profile *profiles;
+  size_t n_profiles;
+  size_t next_out, next_prof;
+};
+
+/* ------------------------------------------------------------- helpers */
+
+static void warn(hb_summary *s, const char *msg) {
+  if (s->n_warnings < HB_MAX_WARNINGS) {
+    snprintf(s->warnings[s->n_warnings++], sizeof s->warnings[0], "%s", msg);
+  }
+}
+
+static int grow(void **p, size_t *cap, size_t n, size_t size) {
+  if (n < *cap) {
+    return 0;
+  }
+  size_t nc = *cap ? 2 * *cap : 256;
+  void *q = realloc(*p, nc * size);
+  if (q == NULL) {
+    return -1;
+  }
+  *p = q;
+  *cap = nc;
+  return 0;
+}
+
+/* Finite-difference Jacobian for the implicit GSL steppers (2x2: cheap). */
+static int jacobian(double tau, const double y[], double *dfdy, double dfdt[], void *vctx) {
+  double f0[2], f1[2], yy[2] = {y[0], y[1]};
+  int st = hb_rhs(tau, y, f0, vctx);
+  if (st != 0) {
+    return st;
+  }
+  for (int j = 0; j < 2; j++) {
+    double h = sqrt(DBL_EPSILON) * fmax(fabs(y[j]), 1e-3);
+    yy[j] = y[j] + h;
+    st = hb_rhs(tau, yy, f1, vctx);
+    yy[j] = y[j];
+    if (st != 0) {
+      return st;
+    }
+    dfdy[0 * 2 + j] = (f1[0] - f0[0]) / h;
+    dfdy[1 * 2 + j] = (f1[1] - f0[1]) / h;
+  }
+  double ht = sqrt(DBL_EPSILON) * fmax(fabs(tau), 1e-3);
+  st = hb_rhs(tau + ht, y, f1, vctx);
+  if (st != 0) {
+    return st;
+  }
+  dfdt[0] = (f1[0] - f0[0]) / ht;
+  dfdt[1] = (f1[1] - f0[1]) / ht;
+  return 0;
+}
+
+static const gsl_odeiv2_step_type *gsl_type_find(const char *name, int *implicit) {
+  static const struct {
+    const char *name;
+    int implicit;
+  } names[] = {{"rk2", 0},    {"rk4", 0},    {"rkf45", 0},  {"rkck", 0},  {"rk8pd", 0},
+               {"rk1imp", 1}, {"rk2imp", 1}, {"rk4imp", 1}, {"bsimp", 1}, {"msbdf", 2}};
+  const gsl_odeiv2_step_type *types[] = {
+      gsl_odeiv2_step_rk2,   gsl_odeiv2_step_rk4,    gsl_odeiv2_step_rkf45,  gsl_odeiv2_step_rkck,
+      gsl_odeiv2_step_rk8pd, gsl_odeiv2_step_rk1imp, gsl_odeiv2_step_rk2imp, gsl_odeiv2_step_rk4imp,
+      gsl_odeiv2_step_bsimp, gsl_odeiv2_step_msbdf};
+  for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
+    if (strcmp(names[i].name, name) == 0) {
+      *implicit = names[i].implicit;
+      return types[i];
+    }
+  }
+  return NULL;
+}
+
+/* ------------------------------------------------------------- alloc */
+
+int hb_solver_alloc(const hb_scene *scene, unsigned record, hb_solver **out, char *err,
+                    size_t errlen) {
+  *out = NULL;
+  if (scene == NULL) {
+    return HB_E_ARG;
+  }
+  hb_solver *s = calloc(1, sizeof *s);
+  if (s == NULL) {
+    return HB_E_NOMEM;
+  }
+  s->scene = scene;
+  s->cfg = hb_scene_config(scene);
+  s->record = record;
+  if (hb_forcing_init(&s->forcing, s->cfg, scene->tab_interp) != 0) {
+    free(s);
+    return HB_E_NOMEM;
+  }
+  hb_rhs_setup(&s->rhs, s->cfg, &s->forcing);
+  s->sys.function = hb_rhs;
+  s->sys.jacobian = jacobian;
+  s->sys.dimension = 2;
+  s->sys.params = &s->rhs;
+
+  int implicit = 0;
+  s->gsl_type = gsl_type_find(s->cfg->method, &implicit);
+  if (s->gsl_type != NULL) {
+    s->path = implicit == 2 ? PATH_GSL_EVOLVE : PATH_GSL;
+    s->drv = gsl_odeiv2_driver_alloc_standard_new(&s->sys, s->gsl_type, 1e-6, s->cfg->atol,
+                                                  s->cfg->rtol, 1.0, 0.0);
+    s->restep = gsl_odeiv2_step_alloc(implicit ? gsl_odeiv2_step_rk8pd : s->gsl_type, 2);
+    if (s->drv == NULL || s->restep == NULL) {
+      hb_solver_free(s);
+      return HB_E_NOMEM;
+    }
+  } else {
+#ifdef HB_HAVE_RK
+    s->path = PATH_RK;
+    s->rk_method = hb_rk_method_find(s->cfg->method);
+    if (s->rk_method != NULL) {
+      s->rk = hb_rk_alloc(s->rk_method, 2);
+    }
+    if (s->rk == NULL) {
+      if (err != NULL && errlen > 0) {
+        snprintf(err, errlen, "cannot set up method \"%s\"", s->cfg->method);
+      }
+      hb_solver_free(s);
+      return HB_E_ARG;
+    }
+#else
+    if (err != NULL && errlen > 0) {
+      snprintf(err, errlen, "method \"%s\" is not available in this build", s->cfg->method);
+    }
+    hb_solver_free(s);
+    return HB_E_ARG;
+#endif
+  }
+  if (record & HB_RECORD_PROFILES) {
+    size_t n = s->cfg->n_profile_times;
+    int np = s->cfg->profile_points;
+    s->profiles = calloc(n + 1, sizeof *s->profiles);
+    if (s->profiles == NULL) {
+      hb_solver_free(s);
+      return HB_E_NOMEM;
+    }
+    for (size_t i = 0; i < n; i++) {
+      hb_profile *p = &s->profiles[i];
+      p->r = calloc((size_t)np * 7, sizeof(double));
+      if (p->r == NULL) {
+        hb_solver_free(s);
+        return HB_E_NOMEM;
+      }
+      p->stretch = p->r + np;
+      p->tau_rr = p->r + 2 * np;
+      p->tau_tt = p->r + 3 * np;
+      p->visc_rr = p->r + 4 * np;
+      p->visc_tt = p->r + 5 * np;
+      p->p = p->r + 6 * np;
+    }
+  }
+  s->sum.status = HB_STATUS_NOT_RUN;
+  *out = s;
+  return 0;
+}
+
+void hb_solver_free(hb_solver *s) {
+  if (s == NULL) {
+    return;
+  }
+  if (s->drv != NULL) {
+    gsl_odeiv2_driver_free(s->drv);
+  }
+  if (s->restep != NULL) {
+    gsl_odeiv2_step_free(s->restep);
+  }
+#ifdef HB_HAVE_RK
+  if (s->rk != NULL) {
+    hb_rk_free(s->rk);
+  }
+#endif
+  hb_forcing_free(&s->forcing);
+  if (s->profiles != NULL) {
+    for (size_t i = 0; i < s->cfg->n_profile_times; i++) {
+      free(s->profiles[i].r);
+    }
+  }
+  free(s->profiles);
+  free(s->series);
+  free(s->events);
+  free(s);
+}
+
+/* ------------------------------------------------------------- continuous solution */
+
+/* State (and, if f != NULL, its derivative) at tq in [ta, tb] of the last
+ * accepted step.  Returns 0 or an HB_RHS_* code. */
+static int state_at(hb_solver *s, double tq, double y[2], double f[2]) {
+  if (tq <= s->ta) {
+    memcpy(y, s->ya, sizeof s->ya);
+    if (f != NULL) {
+      memcpy(f, s->fa, sizeof s->fa);
+    }
+    return 0;
+  }
+  if (tq >= s->tb) {
+    memcpy(y, s->yb, sizeof s->yb);
+    if (f != NULL) {
+      memcpy(f, s->fb, sizeof s->fb);
+    }
+    return 0;
+  }
+  int st;
+#ifdef HB_HAVE_RK
+  if (s->path == PATH_RK) {
+    st = hb_rk_dense(s->rk, tq, y);
+    if (st != HB_RK_OK) {
+      return HB_RHS_NONFINITE;
+    }
+    return f != NULL ? hb_rhs(tq, y, f, &s->rhs) : 0;
+  }
+#endif
+  double yerr[2], fin[2] = {s->fa[0], s->fa[1]};
+  memcpy(y, s->ya, sizeof s->ya);
+  gsl_odeiv2_step_reset(s->restep);
+  double fo[2];
+  st = gsl_odeiv2_step_apply(s->restep, s->ta, tq - s->ta, y, yerr, fin, f != NULL ? fo : NULL,
+                             &s->sys);
+  if (st != GSL_SUCCESS) {
+    return st > 0 ? st : HB_RHS_NONFINITE;
+  }
+  if (f != NULL) {
+    f[0] = fo[0];
+    f[1] = fo[1];
+  }
+  return 0;
+}
+
+/* g(t) = component `comp` of y (0, 1) or of f (2 + j) on the continuous solution. */
+static double g_eval(hb_solver *s, int comp, double t, int *ok) {
+  double y[2], f[2];
+  if (state_at(s, t, y, comp >= 2 ? f : NULL) != 0) {
+    *ok = 0;
+    return 0.0;
+  }
+  return comp >= 2 ? f[comp - 2] : y[comp];
+}
+
+/* Anderson–Björck bracketing root of g on [a, b] with g(a) g(b) < 0. */
+static double locate(hb_solver *s, int comp, double a, double ga, double b, double gb) {
+  int side = 0;
+  double c = b;
+  for (int it = 0; it < 80; it++) {
+    double tol = 2.0 * DBL_EPSILON * fmax(fabs(a), fabs(b));
+    if (fabs(b - a) <= tol) {
+      break;
+    }
+    c = (a * gb - b * ga) / (gb - ga);
+    if (!(c > fmin(a, b) && c < fmax(a, b)) || side == 2) {
+      c = 0.5 * (a + b);
+    }
+    int ok = 1;
+    double gc = g_eval(s, comp, c, &ok);
+    if (!ok) {
+      break;
+    }
+    if (gc == 0.0) {
+      return c;
+    }
+    if ((gc > 0) == (gb > 0)) {
+      double m = 1.0 - gc / gb;
+      b = c;
+      gb = gc;
+      if (side == -1) {
+        ga *= m > 0 ? m : 0.5;
+      }
+      side = -1;
+    } else {
+      double m = 1.0 - gc / ga;
+      a = c;
+      ga = gc;
+      if (side == 1) {
+        gb *= m > 0 ? m : 0.5;
+      }
+      side = 1;
+    }
+  }
+  return fabs(ga) < fabs(gb) ? a : b;
+}
+
+/* ------------------------------------------------------------- records */
+
+static void track(hb_solver *s, const double y[2]) {
+  hb_summary *u = &s->sum;
+  double R = y[0] * s->rhs.R0, V = fabs(y[1]) * s->rhs.U;
+  if (R < u->R_min) {
+    u->R_min = R;
+  }
+  if (R > u->R_max) {
+    u->R_max = R;
+  }
+  if (V > u->Rdot_max_abs) {
+    u->Rdot_max_abs = V;
+  }
+}
+
+static int add_sample(hb_solver *s, double tau, const double y[2], const double f[2]) {
+  if (grow((void **)&s->series, &s->cap_series, s->n_series, sizeof *s->series) != 0) {
+    return -1;
+  }
+  hb_sample *p = &s->series[s->n_series++];
+  const hb_rhs_ctx *c = &s->rhs;
+  p->t = tau * c->tscale;
+  p->R = y[0] * c->R0;
+  p->Rdot = y[1] * c->U;
+  p->Rddot = f[1] * c->U * c->U / c->R0;
+  hb_rhs_pressures(c, tau, y, &p->pB, &p->pinf, &p->E);
+  p->p_emit = 0.0;
+  double r = s->cfg->emitted_pressure_distance;
+  if (r > 0.0) {
+    /* incompressible far field: p - p_inf = rho (R^2 Rddot + 2 R Rdot^2)/r */
+    p->p_emit = s->cfg->density * (p->R * p->R * p->Rddot + 2.0 * p->R * p->Rdot * p->Rdot) / r;
+  }
+  return 0;
+}
+
+/*
+ * Radial profile at one instant (incompressible near field, §2):
+ *   hoop stretch lam = r/r_o with r_o = (r^3 - R^3 + R0^3)^(1/3)     (2.15)
+ *   elastic deviatoric stress tau_rr, tau_tt from model->stress(lam)
+ *   viscous stress 2 mu du/dr = -4 mu R^2 Rdot/r^3, 2 mu u/r = 2 mu R^2 Rdot/r^3
+ *   pressure from integrating (2.6) from r to infinity:
+ *   p = p_inf + rho[(R^2 Rddot + 2 R Rdot^2)/r - R^4 Rdot^2/(2 r^4)] + tau_rr + E(lam),
+ *   using 2 int_r^inf (tau_tt - tau_rr)/r' dr' = E(lam) (hb_model.h definition of E).
+ */
+static void fill_profile(hb_solver *s, hb_profile *p, double tau, const double y[2],
+                         const double f[2]) {
+  const hb_rhs_ctx *c = &s->rhs;
+  const hb_config *cfg = s->cfg;
+  double R = y[0] * c->R0, V = y[1] * c->U, A = f[1] * c->U * c->U / c->R0;
+  double pinf, dp;
+  hb_forcing_eval(c->forcing, tau * c->tscale, &pinf, &dp);
+  p->t = tau * c->tscale;
+  p->R = R;
+  p->Rdot = V;
+  p->Rddot = A;
+  p->n = cfg->profile_points;
+  double q = pow(cfg->profile_r_max, 1.0 / (p->n - 1));
+  for (int i = 0; i < p->n; i++) {
+    double r = R * pow(q, i);
+    double ro3 = r * r * r - R * R * R + c->R0 * c->R0 * c->R0;
+    double lam = r / cbrt(ro3);
+    double tau2[2] = {0.0, 0.0};
+    hb_elastic el = {0.0, 0.0, 0.0};
+    if (lam > c->L_min && lam < c->L_max) {
+      c->model->stress(lam, c->params, tau2);
+      c->model->elastic(lam, c->params, &el);
+    }
+    double r3 = r * r * r;
+    p->r[i] = r;
+    p->stretch[i] = lam;
+    p->tau_rr[i] = tau2[0];
+    p->tau_tt[i] = tau2[1];
+    p->visc_rr[i] = -4.0 * cfg->viscosity * R * R * V / r3;
+    p->visc_tt[i] = 2.0 * cfg->viscosity * R * R * V / r3;
+    p->p[i] = pinf +
+              cfg->density *
+                  ((R * R * A + 2.0 * R * V * V) / r - R * R * R * R * V * V / (2.0 * r3 * r)) +
+              tau2[0] + el.E;
+  }
+}
+
+/* Outputs requested at times in (ta, tb]; the first call (ta = tb = 0) takes t = 0. */
+static int outputs_in_step(hb_solver *s) {
+  const hb_config *cfg = s->cfg;
+  double ts = s->rhs.tscale;
+  double y[2], f[2];
+  if (s->record & HB_RECORD_SERIES) {
+    if (cfg->n_output_times == 0) {
+      if (add_sample(s, s->tb, s->yb, s->fb) != 0) {
+        return -1;
+      }
+    } else {
+      while (s->next_out < cfg->n_output_times && cfg->output_times[s->next_out] / ts <= s->tb) {
+        double tq = cfg->output_times[s->next_out] / ts;
+        if (state_at(s, tq, y, f) != 0 || add_sample(s, tq, y, f) != 0) {
+          return -1;
+        }
+        s->next_out++;
+      }
+    }
+  }
+  if ((s->record & HB_RECORD_PROFILES) && s->profiles != NULL) {
+    while (s->next_prof < cfg->n_profile_times && cfg->profile_times[s->next_prof] / ts <= s->tb) {
+      double tq = cfg->profile_times[s->next_prof] / ts;
+      if (state_at(s, tq, y, f) != 0) {
+        return -1;
+      }
+      fill_profile(s, &s->profiles[s->next_prof], tq, y, f);
+      s->next_prof++;
+      s->n_profiles = s->next_prof;
+    }
+  }
+  return 0;
+}
+
+static int add_event(hb_solver *s, hb_event_kind kind, double tau, double x) {
+  hb_summary *u = &s->sum;
+  double R = x * s->rhs.R0, t = tau * s->rhs.tscale;
+  if (kind == HB_EVENT_MIN) {
+    u->n_minima++;
+    if (!u->has_min_first) {
+      u->has_min_first = 1;
+      u->R_min_first = R;
+      u->t_min_first = t;
+    }
+  } else {
+    u->n_maxima++;
+  }
+  if (R < u->R_min) {
+    u->R_min = R;
+  }
+  if (R > u->R_max) {
+    u->R_max = R;
+  }
+  if (s->record & HB_RECORD_EVENTS) {
+    if (grow((void **)&s->events, &s->cap_events, s->n_events, sizeof *s->events) != 0) {
+      return -1;
+    }
+    s->events[s->n_events++] = (hb_event){kind, t, R};
+  }
+  return 0;
+}
+
+/* Events within the accepted step [ta, tb]. */
+static int events_in_step(hb_solver *s) {
+  double va = s->ya[1], vb = s->yb[1];
+  /* extremum of R: Rdot changes sign (t = 0 itself excluded: va == 0 there is the start) */
+  if ((va < 0.0 && vb >= 0.0) || (va > 0.0 && vb <= 0.0)) {
+    double tr = vb == 0.0 ? s->tb : locate(s, 1, s->ta, va, s->tb, vb);
+    double y[2];
+    if (state_at(s, tr, y, NULL) == 0 &&
+        add_event(s, va < 0.0 ? HB_EVENT_MIN : HB_EVENT_MAX, tr, y[0]) != 0) {
+      return -1;
+    }
+  }
+  /* extremum of Rdot: Rddot changes sign */
+  double aa = s->fa[1], ab = s->fb[1];
+  if ((aa < 0.0 && ab > 0.0) || (aa > 0.0 && ab < 0.0)) {
+    double tr = locate(s, 3, s->ta, aa, s->tb, ab);
+    double y[2];
+    if (state_at(s, tr, y, NULL) == 0) {
+      track(s, y);
+    }
+  }
+  return 0;
+}
+
+/* ------------------------------------------------------------- stepping */
+
+static hb_status fail_status(int why) {
+  switch (why) {
+  case HB_RHS_DOMAIN:
+    return HB_STATUS_LEFT_MODEL_DOMAIN;
+  case HB_RHS_NONFINITE:
+    return HB_STATUS_NONFINITE;
+  default:
+    return HB_STATUS_STEP_SIZE_UNDERFLOW;
+  }
+}
+
+static const char *fail_reason(int why) {
+  switch (why) {
+  case HB_RHS_DOMAIN:
+    return "the stretch R/R0 left the model's domain";
+  case HB_RHS_NONFINITE:
+    return "the state or its derivative became non-finite";
+  case HB_RHS_NONPOSITIVE:
+    return "trial steps kept reaching R <= 0";
+  default:
+    return "the error test kept failing";
+  }
+}
+
+static int finite2(const double *a) {
+  return isfinite(a[0]) && isfinite(a[1]);
+}
+
+/* One accepted step with a GSL stepper and our own guarded control loop.
+ * Returns 0 (accepted), or sets the summary's status and returns 1. */
+static int step_gsl(hb_solver *s, double tau_end, double *h, double hmin_user) {
+  gsl_odeiv2_step *st = s->drv->s;
+  gsl_odeiv2_control *ctl = s->drv->c;
+  int why = -1;
+  for (;;) {
+    double hmin = fmax(hmin_user, 4.0 * DBL_EPSILON * fmax(fabs(s->ta), 1e-6 * tau_end));
+    double hh = *h, tnew;
+    int clipped = 0;
+    if (s->ta + hh >= tau_end) {
+      hh = tau_end - s->ta;
+      clipped = 1;
+    }
+    if (hh < hmin && !clipped) {
+      s->sum.status = fail_status(why);
+      snprintf(s->sum.message, sizeof s->sum.message,
+               "step size %.3g s fell below the minimum %.3g s at t = %.9g s: %s",
+               hh * s->rhs.tscale, hmin * s->rhs.tscale, s->ta * s->rhs.tscale, fail_reason(why));
+      return 1;
+    }
+    if (s->steps + s->rejected >= 20 * s->cfg->max_steps) {
+      s->sum.status = HB_STATUS_MAX_STEPS;
+      snprintf(s->sum.message, sizeof s->sum.message,
+               "%ld trial steps (%ld rejected) without reaching t_end", s->steps + s->rejected,
+               s->rejected);
+      return 1;
+    }
+    double y[2] = {s->ya[0], s->ya[1]}, yerr[2], fin[2] = {s->fa[0], s->fa[1]}, fout[2];
+    int rc = gsl_odeiv2_step_apply(st, s->ta, hh, y, yerr, fin, fout, &s->sys);
+    if (rc != GSL_SUCCESS || !finite2(y) || !finite2(yerr) || !finite2(fout) || !(y[0] > 0.0)) {
+      why = rc > 0 ? s->rhs.last_fail : (!(y[0] > 0.0) ? HB_RHS_NONPOSITIVE : HB_RHS_NONFINITE);
+      s->rejected++;
+      *h = 0.5 * hh;
+      gsl_odeiv2_step_reset(st);
+      continue;
+    }
+    double hnew = hh;
+    int adj = gsl_odeiv2_control_hadjust(ctl, st, y, yerr, fout, &hnew);
+    if (adj == GSL_ODEIV_HADJ_DEC) {
+      why = -1;
+      s->rejected++;
+      *h = hnew;
+      continue;
+    }
+    tnew = clipped ? tau_end : s->ta + hh;
+    s->tb = tnew;
+    memcpy(s->yb, y, sizeof y);
+    memcpy(s->fb, fout, sizeof fout);
+    /* a clipped last step must not shrink the proposal for the next run */
+    *h = clipped ? fmax(*h, hnew) : hnew;
+    return 0;
+  }
+}
+
+/* msbdf: GSL's own evolve loop, with the result checked afterwards. */
+static int step_gsl_evolve(hb_solver *s, double tau_end, double *h, double hmin_user) {
+  for (;;) {
+    double hmin = fmax(hmin_user, 4.0 * DBL_EPSILON * fmax(fabs(s->ta), 1e-6 * tau_end));
+    if (*h < hmin) {
+      s->sum.status = fail_status(s->rhs.last_fail);
+      snprintf(s->sum.message, sizeof s->sum.message,
+               "step size fell below the minimum at t = %.9g s: %s", s->ta * s->rhs.tscale,
+               fail_reason(s->rhs.last_fail));
+      return 1;
+    }
+    if (s->steps + s->rejected >= 20 * s->cfg->max_steps) {
+      s->sum.status = HB_STATUS_MAX_STEPS;
+      snprintf(s->sum.message, sizeof s->sum.message, "too many trial steps");
+      return 1;
+    }
+    double t = s->ta, y[2] = {s->ya[0], s->ya[1]};
+    size_t failed0 = s->drv->e->failed_steps;
+    int rc = gsl_odeiv2_evolve_apply(s->drv->e, s->drv->c, s->drv->s, &s->sys, &t, tau_end, h, y);
+    s->rejected += (long)(s->drv->e->failed_steps - failed0);
+    double f[2];
+    if (rc == GSL_SUCCESS && finite2(y) && y[0] > 0.0 && hb_rhs(t, y, f, &s->rhs) == 0 &&
+        t > s->ta) {
+      s->tb = t;
+      memcpy(s->yb, y, sizeof y);
+      memcpy(s->fb, f, sizeof f);
+      return 0;
+    }
+    s->rejected++;
+    *h *= 0.5;
+    gsl_odeiv2_evolve_reset(s->drv->e);
+    gsl_odeiv2_step_reset(s->drv->s);
+  }
+}
+
+#ifdef HB_HAVE_RK
+static int rk_rhs(double t, const double y[], double dydt[], void *p) {
+  return hb_rhs(t, y, dydt, p);
+}
+
+static int step_rk(hb_solver *s, double tau_end) {
+  int rc = hb_rk_step(s->rk, tau_end);
+  if (rc != HB_RK_OK) {
+    hb_status st = HB_STATUS_STEPPER_FAILURE;
+    if (rc == HB_RK_E_MAX_STEPS) {
+      st = HB_STATUS_MAX_STEPS;
+    } else if (rc == HB_RK_E_STEP_UNDERFLOW || rc == HB_RK_E_NONFINITE ||
+               rc == HB_RK_E_REJECTIONS) {
+      st = s->rhs.last_fail == HB_RHS_DOMAIN      ? HB_STATUS_LEFT_MODEL_DOMAIN
+           : s->rhs.last_fail == HB_RHS_NONFINITE ? HB_STATUS_NONFINITE
+                                                  : HB_STATUS_STEP_SIZE_UNDERFLOW;
+      if (rc == HB_RK_E_NONFINITE && s->rhs.last_fail == HB_RHS_OK) {
+        st = HB_STATUS_NONFINITE;
+      }
+    }
+    s->sum.status = st;
+    snprintf(s->sum.message, sizeof s->sum.message, "%s at t = %.9g s (%s)", hb_rk_strerror(rc),
+             hb_rk_t(s->rk) * s->rhs.tscale, fail_reason(s->rhs.last_fail));
+    return 1;
+  }
+  s->tb = hb_rk_t(s->rk);
+  memcpy(s->yb, hb_rk_y(s->rk), sizeof s->yb);
+  memcpy(s->fb, hb_rk_dydt(s->rk), sizeof s->fb);
+  return 0;
+}
+#endif
+
+hb_status hb_solver_run(hb_solver *s) {
+  const hb_config *cfg = s->cfg;
+  hb_rhs_ctx *c = &s->rhs;
+  hb_summary *u = &s->sum;
+  memset(u, 0, sizeof *u);
+  u->status = HB_STATUS_OK;
+  s->n_series = s->n_events = s->n_profiles = 0;
+  s->next_out = s->next_prof = 0;
+  s->steps = s->rejected = 0;
+  c->nrhs = 0;
+  c->last_fail = HB_RHS_OK;
+  gsl_error_handler_t *old_handler = NULL;
+  int handler_saved = 0;
+  if (s->path == PATH_GSL_EVOLVE ||
+      (s->path == PATH_GSL && s->gsl_type != gsl_odeiv2_step_rk8pd &&
+       s->gsl_type != gsl_odeiv2_step_rkf45 && s->gsl_type != gsl_odeiv2_step_rkck)) {
+    /* implicit GSL steppers may call the (process-wide) GSL error handler:
+     * off while we run, restored afterwards */
+    old_handler = gsl_set_error_handler_off();
+    handler_saved = 1;
+  }
+
+  const double tau_end = cfg->t_end / c->tscale;
+  const double hmin_user = cfg->h_min / c->tscale;
+  double h = cfg->h_init > 0.0 ? cfg->h_init / c->tscale : 1e-4 * fmin(tau_end, 1.0);
+  s->ta = 0.0;
+  s->ya[0] = cfg->initial_radius / c->R0;
+  s->ya[1] = cfg->initial_velocity / c->U;
+  u->R_min = u->R_max = cfg->initial_radius;
+  u->Rdot_max_abs = fabs(cfg->initial_velocity);
+  if (hb_rhs(0.0, s->ya, s->fa, c) != 0) {
+    u->status = fail_status(c->last_fail);
+    snprintf(u->message, sizeof u->message, "the initial state is invalid: %s",
+             fail_reason(c->last_fail));
+    goto finish;
+  }
+  s->tb = s->ta;
+  memcpy(s->yb, s->ya, sizeof s->ya);
+  memcpy(s->fb, s->fa, sizeof s->fa);
+  if (s->path == PATH_GSL || s->path == PATH_GSL_EVOLVE) {
+    gsl_odeiv2_driver_reset(s->drv);
+  }
+#ifdef HB_HAVE_RK
+  if (s->path == PATH_RK) {
+    hb_rk_control rc = {cfg->rtol, cfg->atol, cfg->h_init / c->tscale,
+                        hmin_user, 0.0,       cfg->max_steps};
+    int st = hb_rk_init(s->rk, rk_rhs, c, 0.0, s->ya, &rc);
+    if (st != HB_RK_OK) {
+      u->status = HB_STATUS_STEPPER_FAILURE;
+      snprintf(u->message, sizeof u->message, "%s", hb_rk_strerror(st));
+      goto finish;
+    }
+  }
+#endif
+  if (outputs_in_step(s) != 0) {
+    goto nomem;
+  }
+  while (s->ta < tau_end) {
+    if (s->steps >= cfg->max_steps) {
+      u->status = HB_STATUS_MAX_STEPS;
+      snprintf(u->message, sizeof u->message,
+               "solve.max_steps = %ld accepted steps reached at t = %.9g s", cfg->max_steps,
+               s->ta * c->tscale);
+      break;
+    }
+    int stop;
+    switch (s->path) {
+    case PATH_GSL:
+      stop = step_gsl(s, tau_end, &h, hmin_user);
+      break;
+    case PATH_GSL_EVOLVE:
+      stop = step_gsl_evolve(s, tau_end, &h, hmin_user);
+      break;
+    default:
+#ifdef HB_HAVE_RK
+      stop = step_rk(s, tau_end);
+#else
+      stop = 1;
+#endif
+      break;
+    }
+    if (stop) {
+      break;
+    }
+    s->steps++;
+    track(s, s->yb);
+    if (events_in_step(s) != 0 || outputs_in_step(s) != 0) {
+      goto nomem;
+    }
+    s->ta = s->tb;
+    memcpy(s->ya, s->yb, sizeof s->ya);
+    memcpy(s->fa, s->fb, sizeof s->fa);
+  }
+  goto finish;
+nomem:
+  u->status = HB_STATUS_STEPPER_FAILURE;
+  snprintf(u->message, sizeof u->message, "out of memory while recording");
+finish:
+#ifdef HB_HAVE_RK
+  if (s->path == PATH_RK) {
+    s->steps = hb_rk_nsteps(s->rk);
+    s->rejected = hb_rk_nrejected(s->rk);
+  }
+#endif
+  u->steps = s->steps;
+  u->rejected_steps = s->rejected;
+  u->rhs_evals = c->nrhs;
+  u->R_final = s->ya[0] * c->R0;
+  u->t_final = s->ta * c->tscale;
+  u->mach_max = isfinite(cfg->sound_speed) ? u->Rdot_max_abs / cfg->sound_speed : 0.0;
+  if (cfg->equation == HB_EQ_KELLER_MIKSIS && u->mach_max > 1.0) {
+    warn(u, "max |Rdot|/c exceeds 1: Keller-Miksis is outside its validity");
+  } else if (cfg->equation == HB_EQ_RAYLEIGH_PLESSET && isfinite(cfg->sound_speed) &&
+             u->mach_max > 0.3) {
+    warn(u, "max |Rdot|/c exceeds 0.3: compressibility matters; consider keller_miksis");
+  }
+  if (u->status == HB_STATUS_OK && u->n_minima == 0 && u->n_maxima == 0 && s->steps > 0 &&
+      fabs(u->R_max - u->R_min) > 1e-6 * cfg->radius) {
+    warn(u, "no extremum of R for t > 0 within t_end");
+  }
+  if (handler_saved) {
+    gsl_set_error_handler(old_handler);
+  }
+  return u->status;
+}
+
+const hb_summary *hb_solver_summary(const hb_solver *s) {
+  return &s->sum;
+}
+size_t hb_solver_series_length(const hb_solver *s) {
+  return s->n_series;
+}
+const hb_sample *hb_solver_series(const hb_solver *s) {
+  return s->series;
+}
+size_t hb_solver_event_count(const hb_solver *s) {
+  return s->n_events;
+}
+const hb_event *hb_solver_events(const hb_solver *s) {
+  return s->events;
+}
+size_t hb_solver_profile_count(const hb_solver *s) {
+  return s->n_profiles;
+}
+const hb_profile *hb_solver_profiles(const hb_solver *s) {
+  return s->profiles;
+}
+
+/* the context's scene config pointer is needed by hb_output.c */
+const hb_config *hb_solver_config_(const hb_solver *s);
+const hb_config *hb_solver_config_(const hb_solver *s) {
+  return s->cfg;
+}
+const hb_scene *hb_solver_scene_(const hb_solver *s);
+const hb_scene *hb_solver_scene_(const hb_solver *s) {
+  return s->scene;
+}

@@ -1,0 +1,55 @@
+# Runtime (issue 3): scene, forcing, equations, solver, outputs, analysis -> library
+# `hyperbubble_lib` (libhyperbubble.a); the CLI `hyperbubble` is built on it.
+# The TOML parser is Debian's toml++ behind one C-callable C++ file (hb_toml.cpp).
+find_package(tomlplusplus REQUIRED)
+
+set(_hb_rt_dir ${CMAKE_CURRENT_LIST_DIR})
+set(HB_RUNTIME_SOURCES
+  ${_hb_rt_dir}/hb_scene.c ${_hb_rt_dir}/hb_forcing.c ${_hb_rt_dir}/hb_equations.c
+  ${_hb_rt_dir}/hb_solver.c ${_hb_rt_dir}/hb_output.c ${_hb_rt_dir}/hb_analyze.c
+  ${_hb_rt_dir}/hb_sha256.c ${_hb_rt_dir}/hb_toml.cpp)
+
+# Everything but the model tables, as objects: the library adds the generated models
+# (hb_models); unit tests may add their own small registry instead.
+add_library(hb_runtime_obj OBJECT ${HB_RUNTIME_SOURCES})
+target_include_directories(hb_runtime_obj PUBLIC $<BUILD_INTERFACE:${_hb_rt_dir}>)
+target_link_libraries(hb_runtime_obj PUBLIC GSL::gsl tomlplusplus::tomlplusplus)
+target_compile_options(hb_runtime_obj PRIVATE ${HB_WARNINGS})
+target_compile_definitions(hb_runtime_obj PRIVATE HB_VERSION_STRING="${PROJECT_VERSION}")
+set_target_properties(hb_runtime_obj PROPERTIES POSITION_INDEPENDENT_CODE ON)
+if(TARGET hb_rk)
+  target_link_libraries(hb_runtime_obj PUBLIC hb_rk)
+  target_compile_definitions(hb_runtime_obj PRIVATE HB_HAVE_RK=1)
+endif()
+
+if(TARGET hb_models)
+  add_library(hyperbubble_lib STATIC $<TARGET_OBJECTS:hb_runtime_obj>)
+  set_target_properties(hyperbubble_lib PROPERTIES OUTPUT_NAME hyperbubble
+    PUBLIC_HEADER "${_hb_rt_dir}/hyperbubble.h;${_hb_rt_dir}/hb_model.h;${_hb_rt_dir}/hb_registry.h")
+  target_include_directories(hyperbubble_lib PUBLIC
+    $<BUILD_INTERFACE:${_hb_rt_dir}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/hyperbubble>)
+  target_link_libraries(hyperbubble_lib PUBLIC hb_models GSL::gsl
+    $<BUILD_INTERFACE:tomlplusplus::tomlplusplus> $<INSTALL_INTERFACE:tomlplusplus::tomlplusplus>)
+  if(TARGET hb_rk)
+    target_link_libraries(hyperbubble_lib PUBLIC hb_rk)
+  endif()
+  set_target_properties(hyperbubble_lib PROPERTIES LINKER_LANGUAGE CXX)
+
+  set(HB_CLI_SOURCES ${_hb_rt_dir}/cli_main.c ${_hb_rt_dir}/cli_run.c ${_hb_rt_dir}/cli_analyze.c)
+  if(EXISTS ${_hb_rt_dir}/cli_models.c)
+    list(APPEND HB_CLI_SOURCES ${_hb_rt_dir}/cli_models.c)
+  endif()
+  add_executable(hyperbubble ${HB_CLI_SOURCES})
+  target_link_libraries(hyperbubble PRIVATE hyperbubble_lib)
+  target_compile_options(hyperbubble PRIVATE ${HB_WARNINGS})
+  if(EXISTS ${_hb_rt_dir}/cli_models.c)
+    target_compile_definitions(hyperbubble PRIVATE HB_CLI_HAVE_MODELS=1)
+  endif()
+  target_compile_definitions(hyperbubble PRIVATE
+    HB_PLOT_SCRIPT_BUILD="${_hb_rt_dir}/hb_plot.py"
+    HB_PLOT_SCRIPT_INSTALL="${CMAKE_INSTALL_FULL_DATADIR}/hyperbubble/hb_plot.py"
+    HB_PLOT_PYTHON="${HB_PLOT_PYTHON}")
+  set_target_properties(hyperbubble PROPERTIES LINKER_LANGUAGE CXX)
+
+  include(${_hb_rt_dir}/install.cmake OPTIONAL)
+endif()

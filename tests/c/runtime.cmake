@@ -1,0 +1,41 @@
+# Runtime tests (issue 3): scenes, physics oracles, references, bundled examples, CLI.
+# Every test asserts a number fixed by physics or by the scene format.
+set(_hb_rt_tests ${CMAKE_CURRENT_LIST_DIR})
+set(_hb_rt_root ${CMAKE_CURRENT_LIST_DIR}/../..)
+
+# Registry: the generated models when they exist, else four closed-form scaffold models.
+if(TARGET hb_models)
+  set(_hb_rt_models hb_models)
+  set(_hb_rt_model_src "")
+else()
+  set(_hb_rt_models "")
+  set(_hb_rt_model_src ${_hb_rt_tests}/test_support_models.c ${_hb_rt_root}/src/hb_registry.c)
+endif()
+
+function(hb_runtime_test name)
+  add_executable(${name} ${_hb_rt_tests}/${name}.c ${_hb_rt_model_src})
+  target_link_libraries(${name} PRIVATE hb_runtime_obj ${_hb_rt_models} ${CMOCKA_LIBRARIES} m)
+  target_include_directories(${name} PRIVATE ${CMOCKA_INCLUDE_DIR} ${_hb_rt_root}/src)
+  target_compile_options(${name} PRIVATE ${HB_WARNINGS})
+  target_compile_definitions(${name} PRIVATE HB_SOURCE_DIR="${_hb_rt_root}")
+  set_target_properties(${name} PROPERTIES LINKER_LANGUAGE CXX)
+  add_test(NAME runtime.${name} COMMAND ${name})
+  set_tests_properties(runtime.${name} PROPERTIES TIMEOUT 600 LABELS runtime)
+endfunction()
+
+foreach(_t test_scene test_forcing test_physics test_reference)
+  if(EXISTS ${_hb_rt_tests}/${_t}.c)
+    hb_runtime_test(${_t})
+  endif()
+endforeach()
+
+if(TARGET hyperbubble AND EXISTS ${_hb_rt_tests}/test_cli.c)
+  add_executable(test_cli ${_hb_rt_tests}/test_cli.c)
+  target_link_libraries(test_cli PRIVATE ${CMOCKA_LIBRARIES} m)
+  target_include_directories(test_cli PRIVATE ${CMOCKA_INCLUDE_DIR})
+  target_compile_options(test_cli PRIVATE ${HB_WARNINGS})
+  target_compile_definitions(test_cli PRIVATE HB_SOURCE_DIR="${_hb_rt_root}"
+                                              HB_CLI="$<TARGET_FILE:hyperbubble>")
+  add_test(NAME runtime.test_cli COMMAND test_cli)
+  set_tests_properties(runtime.test_cli PROPERTIES TIMEOUT 900 LABELS runtime)
+endif()

@@ -1,0 +1,304 @@
+/*
+ * test_physics.c — the solver against numbers physics fixes (issue 3, tests 1–6).
+ * Gaudron, Warnez & Johnsen (2015) equation numbers in brackets.
+ */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include <cmocka.h>
+#include <gsl/gsl_sf_gamma.h>
+
+#include "hb_internal.h"
+#include "hb_registry.h"
+#include "test_runtime_util.h"
+
+/* 1. Rayleigh (1917): an empty cavity (no gas, vapour, viscosity, surface
+ * tension, elasticity; incompressible) collapses to R = 0 at
+ * t_c = R0 sqrt(3 rho/(2 dp)) B(5/6, 1/2)/3 = 0.914681... R0 sqrt(rho/dp).
+ * The run cannot pass the singularity: it must stop with a named status at
+ * t_c, not hang and not accept R <= 0. */
+static void test_rayleigh_collapse_time(void **state) {
+  (void)state;
+  const char *sets[] = {"medium.viscosity=0",
+                        "medium.surface_tension=0",
+                        "medium.sound_speed=\"inf\"",
+                        "bubble.vapour_pressure=0",
+                        "bubble.gas_pressure=0",
+                        "forcing.amplitude=9.9e6",
+                        "solve.equation=rayleigh_plesset",
+                        "solve.t_end=2e-7",
+                        NULL};
+  hb_scene *s = tu_scene("newtonian", -1.0, sets);
+  assert_non_null(s);
+  hb_solver *v = tu_run(s, 0);
+  assert_non_null(v);
+  const hb_summary *u = hb_solver_summary(v);
+  double dp = 1.0e7, R0 = 10.0e-6, rho = 1000.0;
+  double factor = sqrt(1.5) * gsl_sf_beta(5.0 / 6.0, 0.5) / 3.0;
+  assert_true(fabs(factor - 0.914681) < 5e-7);
+  double tc = factor * R0 * sqrt(rho / dp);
+  print_message("Rayleigh: status %s, t_final/t_c - 1 = %.3e, R_final/R0 = %.3e\n",
+                hb_status_name(u->status), u->t_final / tc - 1.0, u->R_final / R0);
+  assert_int_not_equal(u->status, HB_STATUS_OK);
+  assert_true(u->status == HB_STATUS_STEP_SIZE_UNDERFLOW || u->status == HB_STATUS_NONFINITE);
+  assert_true(strlen(u->message) > 0);
+  assert_true(u->R_final > 0.0 && u->R_final < 1e-3 * R0);
+  assert_true(fabs(u->t_final / tc - 1.0) < 1e-9);
+  hb_solver_free(v);
+  hb_scene_free(s);
+}
+
+/* 2. Energy integral (3.8): inviscid, incompressible, isothermal neo-Hookean
+ * Rayleigh–Plesset flow from rest at R0 after a step dp.  (3.8) was re-derived
+ * (multiply (2.17) by 2 R^2 Rdot and integrate) and holds as printed. */
+static void test_energy_integral(void **state) {
+  (void)state;
+  const char *sets[] = {"medium.viscosity=0",
+                        "medium.sound_speed=\"inf\"",
+                        "bubble.polytropic_exponent=1",
+                        "solve.equation=rayleigh_plesset",
+                        "solve.rtol=1e-12",
+                        "solve.atol=1e-14",
+                        NULL};
+  const double eta = 1.0e5;
+  hb_scene *s = tu_scene("neo_hookean", eta, sets);
+  assert_non_null(s);
+  hb_solver *v = tu_run(s, HB_RECORD_SERIES);
+  assert_non_null(v);
+  assert_int_equal(hb_solver_summary(v)->status, HB_STATUS_OK);
+  const hb_config *c = hb_scene_config(s);
+  const double rho = c->density, R0 = c->radius, S = c->surface_tension, pv = c->vapour_pressure;
+  const double p0 = c->ambient_pressure, dp = c->amplitude, pG = c->gas_pressure;
+  const hb_sample *p = hb_solver_series(v);
+  size_t n = hb_solver_series_length(v);
+  assert_true(n > 100);
+  double vmax2 = 0.0, worst = 0.0;
+  for (size_t i = 0; i < n; i++) {
+    vmax2 = fmax(vmax2, p[i].Rdot * p[i].Rdot);
+  }
+  for (size_t i = 0; i < n; i++) {
+    double q = R0 / p[i].R, q3 = q * q * q;
+    double rhs = 2.0 * (pv - p0 - dp) / (3.0 * rho) * (1.0 - q3) +
+                 2.0 * pG / rho * q3 * log(p[i].R / R0) - 2.0 * S / (rho * p[i].R) * (1.0 - q * q) +
+                 eta / (3.0 * rho) * (-5.0 + 6.0 * q + 2.0 * q3 - 3.0 * q3 * q); /* (3.8) */
+    worst = fmax(worst, fabs(p[i].Rdot * p[i].Rdot - rhs) / vmax2);
+  }
+  print_message("energy (3.8): max |Rdot^2 - (3.8)| / max Rdot^2 = %.3e over %zu samples\n", worst,
+                n);
+  assert_true(worst < 1e-8);
+  hb_solver_free(v);
+  hb_scene_free(s);
+}
+
+/* 3. Small-amplitude ring-down (Rayleigh–Plesset, incompressible, k = 1): the
+ * period between located maxima gives the damped frequency of (3.4),
+ * omega_d = sqrt(omega_n^2 - (2 nu/R0^2)^2), which differs from the natural
+ * frequency of (3.5) (nu = 0) by 6e-5 here and from the peak frequency by
+ * 1.3e-4.  The paper quotes f_n = 282 kHz (eta = 0) and 425 kHz (100 kPa). */
+static void ringdown(const char *model, double eta, double f_paper) {
+  const char *sets[] = {"medium.sound_speed=\"inf\"",
+                        "bubble.polytropic_exponent=1",
+                        "bubble.initial_radius=10.001e-6",
+                        "solve.equation=rayleigh_plesset",
+                        "solve.t_end=4e-5",
+                        "solve.rtol=1e-12",
+                        "solve.atol=1e-16",
+                        NULL};
+  char text[1024], err[512], params[96] = "";
+  if (eta >= 0) {
+    snprintf(params, sizeof params, "[medium.parameters]\nshear_modulus = %.17g\n", eta);
+  }
+  snprintf(text, sizeof text,
+           "schema = 1\n[medium]\nmodel = \"%s\"\ndensity = 1000.0\nsound_speed = 1500.0\n"
+           "viscosity = 1.0e-3\nsurface_tension = 0.05\n%s[bubble]\nradius = 10.0e-6\n"
+           "polytropic_exponent = 1.4\nvapour_pressure = 2300.0\n[forcing]\ntype = \"constant\"\n"
+           "ambient_pressure = 1.0e5\n[solve]\nt_end = 1e-6\n",
+           model, params);
+  hb_scene *s = NULL;
+  assert_int_equal(hb_scene_load_string(text, "ringdown", &s, err, sizeof err), 0);
+  for (int i = 0; sets[i] != NULL; i++) {
+    assert_int_equal(hb_scene_set(s, sets[i], err, sizeof err), 0);
+  }
+  hb_solver *v = tu_run(s, HB_RECORD_EVENTS);
+  assert_non_null(v);
+  assert_int_equal(hb_solver_summary(v)->status, HB_STATUS_OK);
+  const hb_event *e = hb_solver_events(v);
+  size_t n = hb_solver_event_count(v), nmax = 0;
+  double t_first = 0, t_last = 0;
+  for (size_t i = 0; i < n; i++) {
+    if (e[i].kind == HB_EVENT_MAX) {
+      if (nmax == 0) {
+        t_first = e[i].t;
+      }
+      t_last = e[i].t;
+      nmax++;
+    }
+  }
+  assert_true(nmax > 8);
+  double f = (double)(nmax - 1) / (t_last - t_first);
+  hb_analysis a;
+  assert_int_equal(hb_analyze(s, &a, err, sizeof err), 0);
+  print_message("ring-down %s: f = %.6f kHz; (3.4) damped %.6f, (3.5) natural %.6f, peak %.6f kHz "
+                "(paper %.1f)\n",
+                model, f / 1e3, a.f_damped / 1e3, a.f_natural / 1e3, a.f_peak / 1e3, f_paper / 1e3);
+  assert_true(tu_rel(f, a.f_damped) < 1e-6); /* natural and peak are 4e-5 away */
+  assert_true(tu_rel(f, f_paper) < 5e-3);
+  hb_solver_free(v);
+  hb_scene_free(s);
+}
+
+static void test_ringdown_newtonian(void **state) {
+  (void)state;
+  ringdown("newtonian", -1.0, 281.6e3);
+}
+
+static void test_ringdown_neo_hookean(void **state) {
+  (void)state;
+  ringdown("neo_hookean", 1.0e5, 425.0e3);
+}
+
+/* 4. A bubble at equilibrium stays there: every registered model (default
+ * parameters) x both equations, p_G0 = p0 - p_v + 2S/R0, constant p0.  The
+ * right-hand side vanishes at R0 to rounding (|Rddot| t*^2/R0 < 1e-13), and the
+ * run stays at R0 within the error tolerance (an explicit stepper lets rounding
+ * grow up to the tolerance once its steps are long: rtol = 1e-10 here). */
+static void test_equilibrium_every_model(void **state) {
+  (void)state;
+  for (size_t i = 0; i < hb_model_count(); i++) {
+    const hb_model *m = hb_model_at(i);
+    for (int eq = 0; eq < 2; eq++) {
+      char text[1024], err[512];
+      snprintf(text, sizeof text,
+               "schema = 1\n[medium]\nmodel = \"%s\"\ndensity = 1000.0\nsound_speed = 1500.0\n"
+               "viscosity = 1.0e-3\nsurface_tension = 0.05\n[bubble]\nradius = 10.0e-6\n"
+               "polytropic_exponent = 1.4\nvapour_pressure = 2300.0\n[forcing]\n"
+               "type = \"constant\"\nambient_pressure = 1.0e5\n[solve]\nequation = \"%s\"\n"
+               "t_end = 2e-5\n",
+               m->name, eq ? "keller_miksis" : "rayleigh_plesset");
+      hb_scene *s = NULL;
+      int rc = hb_scene_load_string(text, "equilibrium", &s, err, sizeof err);
+      if (rc != 0) {
+        print_error("%s\n", err);
+      }
+      assert_int_equal(rc, 0);
+      hb_forcing f;
+      hb_rhs_ctx c;
+      assert_int_equal(hb_forcing_init(&f, hb_scene_config(s), 0), 0);
+      hb_rhs_setup(&c, hb_scene_config(s), &f);
+      double y0[2] = {1.0, 0.0}, dy[2];
+      assert_int_equal(hb_rhs(0.0, y0, dy, &c), 0);
+      assert_true(fabs(dy[1]) < 1e-13);
+      hb_forcing_free(&f);
+      hb_solver *v = tu_run(s, 0);
+      const hb_summary *u = hb_solver_summary(v);
+      double dev = fmax(fabs(u->R_max - 10e-6), fabs(u->R_min - 10e-6)) / 10e-6;
+      if (u->status != HB_STATUS_OK || dev > 1e-10) {
+        print_error("%s/%d: status %s, max |R/R0 - 1| = %.3e\n", m->name, eq,
+                    hb_status_name(u->status), dev);
+      }
+      assert_int_equal(u->status, HB_STATUS_OK);
+      assert_true(dev <= 1e-10);
+      assert_true(u->Rdot_max_abs < 1e-8);
+      hb_solver_free(v);
+      hb_scene_free(s);
+    }
+  }
+}
+
+/* 5. Long after a step the bubble rests at the static equilibrium (4.1),
+ * generalised to any model: p_G0 (R0/R)^(3k) + p_v - (p0 + dp) - 2S/R - E = 0.
+ * A large viscosity makes the ring-down short. */
+static void test_equilibrium_after_step(void **state) {
+  (void)state;
+  const char *names[] = {"neo_hookean", "newtonian", "linear_elastic", "yang_church"};
+  for (size_t i = 0; i < 4; i++) {
+    for (int eq = 0; eq < 2; eq++) {
+      const char *sets[] = {"medium.viscosity=0.05", "forcing.amplitude=1e6", "solve.t_end=4e-5",
+                            eq ? "solve.equation=keller_miksis" : "solve.equation=rayleigh_plesset",
+                            NULL};
+      hb_scene *s = tu_scene(names[i], strcmp(names[i], "newtonian") ? 1e5 : -1.0, sets);
+      assert_non_null(s);
+      hb_solver *v = tu_run(s, 0);
+      const hb_summary *u = hb_solver_summary(v);
+      hb_analysis a;
+      char err[256];
+      assert_int_equal(hb_analyze(s, &a, err, sizeof err), 0);
+      assert_true(a.has_equilibrium_after);
+      print_message("(4.1) %s/%s: R_final = %.12e, R_eq = %.12e\n", names[i], eq ? "KM" : "RP",
+                    u->R_final, a.R_eq_after);
+      assert_int_equal(u->status, HB_STATUS_OK);
+      assert_true(tu_rel(u->R_final, a.R_eq_after) < 1e-8);
+      hb_solver_free(v);
+      hb_scene_free(s);
+    }
+  }
+}
+
+/* KM with c = inf is Rayleigh–Plesset (2.19) -> (2.17). */
+static void test_km_incompressible_is_rp(void **state) {
+  (void)state;
+  const char *km[] = {"medium.sound_speed=\"inf\"", "solve.equation=keller_miksis", NULL};
+  const char *rp[] = {"medium.sound_speed=\"inf\"", "solve.equation=rayleigh_plesset", NULL};
+  hb_scene *a = tu_scene("neo_hookean", 1e5, km), *b = tu_scene("neo_hookean", 1e5, rp);
+  hb_solver *va = tu_run(a, 0), *vb = tu_run(b, 0);
+  const hb_summary *ua = hb_solver_summary(va), *ub = hb_solver_summary(vb);
+  assert_int_equal(ua->status, HB_STATUS_OK);
+  assert_true(tu_rel(ua->R_min_first, ub->R_min_first) < 1e-14);
+  assert_true(tu_rel(ua->R_final, ub->R_final) < 1e-14);
+  assert_int_equal(ua->steps, ub->steps);
+  hb_solver_free(va);
+  hb_solver_free(vb);
+  hb_scene_free(a);
+  hb_scene_free(b);
+}
+
+/* 6. Convergence: the error against a tight reference falls by >= 10x per two
+ * decades of rtol from 1e-4 to 1e-11 and never grows (errors below 1e-13 count
+ * as converged).  Error = max relative error of R_min_first, t_min_first, R(t_end). */
+static void test_convergence(void **state) {
+  (void)state;
+  const char *ref_sets[] = {"solve.rtol=1e-13", "solve.atol=1e-15", NULL};
+  hb_scene *rs = tu_scene("neo_hookean", 1e5, ref_sets);
+  hb_solver *rv = tu_run(rs, 0);
+  const hb_summary ref = *hb_solver_summary(rv);
+  assert_int_equal(ref.status, HB_STATUS_OK);
+  double err[8];
+  for (int i = 0; i < 8; i++) {
+    double tol = pow(10.0, -4 - i);
+    char r[64], a[64];
+    snprintf(r, sizeof r, "solve.rtol=%g", tol);
+    snprintf(a, sizeof a, "solve.atol=%g", tol * 1e-2);
+    const char *sets[] = {r, a, NULL};
+    hb_scene *s = tu_scene("neo_hookean", 1e5, sets);
+    hb_solver *v = tu_run(s, 0);
+    const hb_summary *u = hb_solver_summary(v);
+    assert_int_equal(u->status, HB_STATUS_OK);
+    err[i] =
+        fmax(fmax(tu_rel(u->R_min_first, ref.R_min_first), tu_rel(u->t_min_first, ref.t_min_first)),
+             tu_rel(u->R_final, ref.R_final));
+    err[i] = fmax(err[i], 1e-13);
+    print_message("rtol %.0e: error %.3e (%ld rhs)\n", tol, err[i], u->rhs_evals);
+    hb_solver_free(v);
+    hb_scene_free(s);
+  }
+  for (int i = 0; i + 1 < 8; i++) {
+    assert_true(err[i + 1] <= err[i]);
+  }
+  for (int i = 0; i + 2 < 8; i++) {
+    assert_true(err[i + 2] <= fmax(err[i] / 10.0, 1e-13));
+  }
+  hb_solver_free(rv);
+  hb_scene_free(rs);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_rayleigh_collapse_time),  cmocka_unit_test(test_energy_integral),
+      cmocka_unit_test(test_ringdown_newtonian),      cmocka_unit_test(test_ringdown_neo_hookean),
+      cmocka_unit_test(test_equilibrium_every_model), cmocka_unit_test(test_equilibrium_after_step),
+      cmocka_unit_test(test_km_incompressible_is_rp), cmocka_unit_test(test_convergence),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}

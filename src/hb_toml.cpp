@@ -78,6 +78,10 @@ void flatten(const toml::table &t, const std::string &prefix, std::vector<hb_tv>
       hb_tv_clear(&v);
       throw std::bad_alloc();
     }
+    if (k.source().begin.line > 0) { // point at the key, where a person looks first
+      v.line = static_cast<int>(k.source().begin.line);
+      v.column = static_cast<int>(k.source().begin.column);
+    }
     out.push_back(v);
   }
 }

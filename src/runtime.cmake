@@ -23,17 +23,21 @@ if(TARGET hb_rk)
 endif()
 
 if(TARGET hb_models)
-  add_library(hyperbubble_lib STATIC $<TARGET_OBJECTS:hb_runtime_obj>)
-  set_target_properties(hyperbubble_lib PROPERTIES OUTPUT_NAME hyperbubble
-    PUBLIC_HEADER "${_hb_rt_dir}/hyperbubble.h;${_hb_rt_dir}/hb_model.h;${_hb_rt_dir}/hb_registry.h")
-  target_include_directories(hyperbubble_lib PUBLIC
-    $<BUILD_INTERFACE:${_hb_rt_dir}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/hyperbubble>)
-  target_link_libraries(hyperbubble_lib PUBLIC hb_models GSL::gsl
-    $<BUILD_INTERFACE:tomlplusplus::tomlplusplus> $<INSTALL_INTERFACE:tomlplusplus::tomlplusplus>)
+  # The installable library carries the generated models' (and steppers') objects, so that
+  # an embedding project links one archive: find_package(hyperbubble) -> hyperbubble::hyperbubble.
+  set(_hb_lib_objects $<TARGET_OBJECTS:hb_runtime_obj> $<TARGET_OBJECTS:hb_models>)
   if(TARGET hb_rk)
-    target_link_libraries(hyperbubble_lib PUBLIC hb_rk)
+    list(APPEND _hb_lib_objects $<TARGET_OBJECTS:hb_rk>)
   endif()
-  set_target_properties(hyperbubble_lib PROPERTIES LINKER_LANGUAGE CXX)
+  add_library(hyperbubble_lib STATIC ${_hb_lib_objects})
+  add_library(hyperbubble::hyperbubble ALIAS hyperbubble_lib)
+  set_target_properties(hyperbubble_lib PROPERTIES OUTPUT_NAME hyperbubble EXPORT_NAME hyperbubble
+    LINKER_LANGUAGE CXX)
+  target_include_directories(hyperbubble_lib PUBLIC
+    $<BUILD_INTERFACE:${_hb_rt_dir}>
+    $<BUILD_INTERFACE:$<TARGET_PROPERTY:hb_models,INTERFACE_INCLUDE_DIRECTORIES>>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/hyperbubble>)
+  target_link_libraries(hyperbubble_lib PUBLIC GSL::gsl tomlplusplus::tomlplusplus m)
 
   set(HB_CLI_SOURCES ${_hb_rt_dir}/cli_main.c ${_hb_rt_dir}/cli_run.c ${_hb_rt_dir}/cli_analyze.c)
   if(EXISTS ${_hb_rt_dir}/cli_models.c)
@@ -51,5 +55,23 @@ if(TARGET hb_models)
     HB_PLOT_PYTHON="${HB_PLOT_PYTHON}")
   set_target_properties(hyperbubble PROPERTIES LINKER_LANGUAGE CXX)
 
-  include(${_hb_rt_dir}/install.cmake OPTIONAL)
+  # Install: library, headers, CLI, plot script, CMake package (find_package(hyperbubble)).
+  include(CMakePackageConfigHelpers)
+  set(HB_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/hyperbubble)
+  install(TARGETS hyperbubble_lib EXPORT hyperbubbleTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hyperbubble)
+  install(TARGETS hyperbubble RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(FILES ${_hb_rt_dir}/hyperbubble.h ${_hb_rt_dir}/hb_model.h ${_hb_rt_dir}/hb_registry.h
+          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hyperbubble)
+  install(PROGRAMS ${_hb_rt_dir}/hb_plot.py DESTINATION ${CMAKE_INSTALL_DATADIR}/hyperbubble)
+  install(EXPORT hyperbubbleTargets NAMESPACE hyperbubble:: DESTINATION ${HB_INSTALL_CMAKEDIR})
+  configure_package_config_file(${_hb_rt_dir}/../cmake/hyperbubbleConfig.cmake.in
+    ${CMAKE_CURRENT_BINARY_DIR}/hyperbubbleConfig.cmake INSTALL_DESTINATION ${HB_INSTALL_CMAKEDIR}
+    PATH_VARS CMAKE_INSTALL_BINDIR)
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/hyperbubbleConfigVersion.cmake
+    VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hyperbubbleConfig.cmake
+                ${CMAKE_CURRENT_BINARY_DIR}/hyperbubbleConfigVersion.cmake
+          DESTINATION ${HB_INSTALL_CMAKEDIR})
 endif()

@@ -1,0 +1,480 @@
+/* hb_rk_inline.h — the one implementation of the embedded Runge–Kutta steppers, as a template.
+ *
+ * Include it after defining any of:
+ *   HB_RK_PREFIX  name prefix of the generated type and functions        (default hb_rki_)
+ *   HB_RK_DIM     fixed dimension: arrays live inside the state, no heap (default: runtime n)
+ *   HB_RK_RHS(t, y, dydt, params)   an expression (e.g. a static inline function call) that
+ *                 evaluates the RHS; no function pointer is stored   (default: s->f, hb_rk_rhs)
+ *   HB_RK_METHOD  pointer to a tableau of hb_rk_tableaux.h, e.g. (&hb_rk_method_dopri5), fixed at
+ *                 compile time so that its coefficients fold         (default: s->m at run time)
+ * It defines (all static inline, PFX = HB_RK_PREFIX):
+ *   PFX##state, PFX##init, PFX##step, PFX##dense, PFX##y, PFX##dydt, PFX##y_prev
+ * and, without HB_RK_DIM, PFX##work_size / PFX##attach to hand it caller-owned buffers.
+ * The macros are #undef'd at the end, so the header can be instantiated several times in one
+ * translation unit with different prefixes.
+ *
+ * Example (a generated specialised solver):
+ *   static inline int my_rhs(double t, const double *y, double *dy, void *p) { ... }
+ *   #define HB_RK_PREFIX my_
+ *   #define HB_RK_DIM 2
+ *   #define HB_RK_METHOD (&hb_rk_method_dopri5)
+ *   #define HB_RK_RHS(t, y, dy, p) my_rhs(t, y, dy, p)
+ *   #include "hb_rk_inline.h"
+ *   ... my_state s; my_init(&s, params, t0, y0, &ctl); while (my_step(&s, t_end) == 0) ...
+ *
+ * The library (hb_rk.c) is this template instantiated with a function pointer and a run-time
+ * dimension, so both give bit-identical results for the same problem (tested).  No heap
+ * allocation happens here at all.
+ *
+ * Algorithm (Hairer, Nørsett & Wanner, Solving ODEs I, §II.4–II.6, as in DOPRI5/DOP853):
+ * error norm err = sqrt(1/n sum_i (h sum_j e_j k_ji / sc_i)^2), sc_i = atol + rtol
+ * max(|y_i|, |ynew_i|) (DOP853: Hairer's combination of its 5th- and 3rd-order estimates);
+ * PI control h_new = h err^(-alpha) err_prev^beta with alpha = 1/(q+1) - 0.75 beta, safety 0.9,
+ * ratio clamped to [facmin, facmax] and no growth right after a rejection; FSAL; Hairer's
+ * automatic initial step.  A trial whose RHS returns > 0, or whose new state, FSAL derivative
+ * or error estimate is not finite, is rejected and retried with h/4; after
+ * HB_RK_MAX_CONSECUTIVE_REJECTIONS the step fails instead of being accepted.
+ */
+#ifndef HB_RK_INLINE_COMMON_H
+#define HB_RK_INLINE_COMMON_H
+
+#include <math.h>
+#include <string.h>
+
+#include "hb_rk.h"
+#include "hb_rk_tableaux.h"
+
+#define HB_RK__CAT2(a, b) a##b
+#define HB_RK__CAT(a, b) HB_RK__CAT2(a, b)
+
+#define HB_RK_SAFETY 0.9
+#define HB_RK_NONFINITE_SHRINK 0.25
+
+/* sc-scaled value, robust to sc == 0 (pure relative control of a zero component). */
+static inline double hb_rk__scaled(double v, double sc) {
+  if (sc > 0.0)
+    return v / sc;
+  return v == 0.0 ? 0.0 : HUGE_VAL;
+}
+
+#endif /* HB_RK_INLINE_COMMON_H */
+
+/* ------------------------------------------------------------------ template instantiation */
+#ifndef HB_RK_PREFIX
+#define HB_RK_PREFIX hb_rki_
+#endif
+#define HB_RK__F(name) HB_RK__CAT(HB_RK_PREFIX, name)
+#define HB_RK__S HB_RK__F(state)
+
+#ifdef HB_RK_DIM
+#define HB_RK__N(s) ((size_t)(HB_RK_DIM))
+#define HB_RK__K(s, set, j) ((s)->kbuf[(set)][(j)])
+#define HB_RK__Y(s, idx) ((s)->ybuf[(idx)])
+#else
+#define HB_RK__N(s) ((s)->n)
+#define HB_RK__K(s, set, j)                                                                        \
+  ((s)->kbuf + ((size_t)(set) * (size_t)HB_RK__M(s)->stages_dense + (size_t)(j)) * (s)->n)
+#define HB_RK__Y(s, idx) ((s)->ybuf + (size_t)(idx) * (s)->n)
+#endif
+
+#ifdef HB_RK_METHOD
+#define HB_RK__M(s) (HB_RK_METHOD)
+#else
+#define HB_RK__M(s) ((s)->m)
+#endif
+
+#ifdef HB_RK_RHS
+#define HB_RK__CALL(s, t, y, dy) (HB_RK_RHS((t), (y), (dy), (s)->params))
+#else
+#define HB_RK__CALL(s, t, y, dy) ((s)->f((t), (y), (dy), (s)->params))
+#endif
+
+typedef struct {
+#ifndef HB_RK_METHOD
+  const hb_rk_method *m;
+#endif
+#ifndef HB_RK_RHS
+  hb_rk_rhs f;
+#endif
+  void *params;
+#ifdef HB_RK_DIM
+  double kbuf[2][HB_RK_MAX_STAGES][HB_RK_DIM]; /* committed and trial stage sets */
+  double ybuf[3][HB_RK_DIM];                   /* y, y_prev, trial y (roles rotate) */
+  double tmp[HB_RK_DIM];                       /* stage argument */
+#else
+  size_t n;
+  double *kbuf, *ybuf, *tmp; /* caller-owned, see work_size */
+#endif
+  hb_rk_control ctl;
+  double t, t_prev; /* current time and start of the last accepted step */
+  double h;         /* proposed next step (> 0) */
+  double facold;    /* previous accepted error, for the PI controller */
+  int kc;           /* committed stage set (0/1); its last stage is f(t, y) */
+  int yc, yp, yn;   /* roles of ybuf: current, previous, trial */
+  int dense_ready;  /* extra dense stages of the committed step evaluated */
+  int ready;        /* init succeeded */
+  long nsteps, nrejected, nrhs;
+} HB_RK__S;
+
+#ifndef HB_RK_DIM
+/* Doubles of workspace needed for dimension n (stage sets, 3 states, one stage argument). */
+static inline size_t HB_RK__F(work_size)(const hb_rk_method *m, size_t n) {
+  return (2 * (size_t)m->stages_dense + 4) * n;
+}
+
+static inline void HB_RK__F(attach)(HB_RK__S *s,
+#ifndef HB_RK_METHOD
+                                    const hb_rk_method *m,
+#endif
+                                    size_t n, double *work) {
+  memset(s, 0, sizeof *s);
+#ifndef HB_RK_METHOD
+  s->m = m;
+#endif
+  s->n = n;
+  s->kbuf = work;
+  s->ybuf = work + 2 * (size_t)HB_RK__M(s)->stages_dense * n;
+  s->tmp = s->ybuf + 3 * n;
+}
+#endif
+
+static inline const double *HB_RK__F(y)(const HB_RK__S *s) {
+  return HB_RK__Y(s, s->yc);
+}
+
+static inline const double *HB_RK__F(y_prev)(const HB_RK__S *s) {
+  return HB_RK__Y(s, s->yp);
+}
+
+static inline const double *HB_RK__F(dydt)(const HB_RK__S *s) {
+  return HB_RK__K(s, s->kc, HB_RK__M(s)->stages - 1);
+}
+
+/* Sum of (x - x) over the vector: 0 if all finite, NaN otherwise (never overflows). */
+static inline double HB_RK__F(nonfinite_probe)(const double *v, size_t n) {
+  double acc = 0.0;
+  for (size_t i = 0; i < n; ++i)
+    acc += v[i] - v[i];
+  return acc;
+}
+
+/* Hairer's starting step (Solving ODEs I, §II.4, algorithm of DOPRI5's HINIT). */
+static inline int HB_RK__F(hinit)(HB_RK__S *s, double *h_out) {
+  const hb_rk_method *m = HB_RK__M(s);
+  const size_t n = HB_RK__N(s);
+  const double *y0 = HB_RK__Y(s, s->yc);
+  const double *f0 = HB_RK__F(dydt)(s);
+  double *y1 = s->tmp;
+  double *f1 = HB_RK__K(s, 1 - s->kc, 0);
+  const double hmax = s->ctl.h_max;
+  double dnf = 0.0, dny = 0.0;
+  for (size_t i = 0; i < n; ++i) {
+    const double sk = s->ctl.atol + s->ctl.rtol * fabs(y0[i]);
+    const double a = hb_rk__scaled(f0[i], sk), b = hb_rk__scaled(y0[i], sk);
+    dnf += a * a;
+    dny += b * b;
+  }
+  dnf /= (double)n;
+  dny /= (double)n;
+  double h = (dnf <= 1e-10 || dny <= 1e-10 || !isfinite(dnf) || !isfinite(dny))
+                 ? 1e-6
+                 : sqrt(dny / dnf) * 0.01;
+  if (hmax > 0.0 && h > hmax)
+    h = hmax;
+  int ok = 0;
+  for (int tries = 0; tries < 20 && !ok; ++tries) {
+    for (size_t i = 0; i < n; ++i)
+      y1[i] = y0[i] + h * f0[i];
+    const int rc = HB_RK__CALL(s, s->t + h, y1, f1);
+    s->nrhs++;
+    if (rc < 0)
+      return HB_RK_E_RHS_FATAL;
+    if (rc == 0 && isfinite(HB_RK__F(nonfinite_probe)(f1, n)))
+      ok = 1;
+    else
+      h *= 0.1;
+  }
+  if (!ok) {
+    *h_out = h; /* the step loop will keep shrinking it if the RHS keeps failing */
+    return HB_RK_OK;
+  }
+  double der2 = 0.0;
+  for (size_t i = 0; i < n; ++i) {
+    const double sk = s->ctl.atol + s->ctl.rtol * fabs(y0[i]);
+    const double d = hb_rk__scaled(f1[i] - f0[i], sk);
+    der2 += d * d;
+  }
+  der2 = sqrt(der2 / (double)n) / h;
+  const double der12 = fmax(fabs(der2), sqrt(dnf));
+  const double h1 = (der12 <= 1e-15 || !isfinite(der12)) ? fmax(1e-6, h * 1e-3)
+                                                         : pow(0.01 / der12, 1.0 / m->order);
+  h = fmin(100.0 * h, h1);
+  if (hmax > 0.0 && h > hmax)
+    h = hmax;
+  *h_out = h;
+  return HB_RK_OK;
+}
+
+static inline int HB_RK__F(init)(HB_RK__S *s,
+#ifndef HB_RK_RHS
+                                 hb_rk_rhs f,
+#endif
+                                 void *params, double t0, const double *y0,
+                                 const hb_rk_control *ctl) {
+  const size_t n = HB_RK__N(s);
+  s->ready = 0;
+  if (!ctl || !y0 || !isfinite(t0) || !(ctl->rtol >= 0.0) || !(ctl->atol >= 0.0) ||
+      !(ctl->rtol + ctl->atol > 0.0) || !isfinite(ctl->rtol + ctl->atol) || !(ctl->h_init >= 0.0) ||
+      !(ctl->h_min >= 0.0) || !(ctl->h_max >= 0.0) ||
+      !isfinite(ctl->h_init + ctl->h_min + ctl->h_max) ||
+      (ctl->h_max > 0.0 && ctl->h_min > ctl->h_max))
+    return HB_RK_E_INVALID;
+#ifndef HB_RK_RHS
+  if (!f)
+    return HB_RK_E_INVALID;
+  s->f = f;
+#endif
+  if (!isfinite(HB_RK__F(nonfinite_probe)(y0, n)))
+    return HB_RK_E_INVALID;
+  s->params = params;
+  s->ctl = *ctl;
+  s->t = s->t_prev = t0;
+  s->kc = 0;
+  s->yc = 0;
+  s->yp = 1;
+  s->yn = 2;
+  s->nsteps = s->nrejected = 0;
+  s->nrhs = 0;
+  s->dense_ready = 0;
+  s->facold = 1e-4;
+  memcpy(HB_RK__Y(s, s->yc), y0, n * sizeof(double));
+  memcpy(HB_RK__Y(s, s->yp), y0, n * sizeof(double));
+  double *f0 = HB_RK__K(s, s->kc, HB_RK__M(s)->stages - 1);
+  const int rc = HB_RK__CALL(s, t0, HB_RK__Y(s, s->yc), f0);
+  s->nrhs++;
+  if (rc < 0)
+    return HB_RK_E_RHS_FATAL;
+  if (rc > 0 || !isfinite(HB_RK__F(nonfinite_probe)(f0, n)))
+    return HB_RK_E_NONFINITE;
+  double h = ctl->h_init;
+  if (!(h > 0.0)) {
+    const int rc2 = HB_RK__F(hinit)(s, &h);
+    if (rc2 != HB_RK_OK)
+      return rc2;
+  }
+  if (ctl->h_max > 0.0 && h > ctl->h_max)
+    h = ctl->h_max;
+  s->h = h;
+  s->ready = 1;
+  return HB_RK_OK;
+}
+
+/* Stage sums are formed in differences from the first stage, D_j = k_j - k_1, using the row-sum
+ * and consistency conditions:  sum_j a_ij k_j = c_i k_1 + sum_{j>1} a_ij D_j,  sum_j b_j k_j =
+ * k_1 + sum_{j>1} b_j D_j,  sum_j e_j k_j = sum_{j>1} e_j D_j,  sum_i b_i(theta) k_i = theta k_1 +
+ * sum_{i>1} b_i(theta) D_i.  D_j = O(h), so the round-off of the large coefficients (|a_ij| up to
+ * ~200 in vern65) is multiplied by O(h) instead of O(1): without this, vern65's fixed-step
+ * error on Kepler stalls near 1e-11 and decays only like h (measured); with it, it reaches the
+ * usual ~1e-13 floor.  Stored: k_1 and the FSAL stage k_s raw, every other stage as D_j. */
+static inline double HB_RK__F(dsum)(const HB_RK__S *s, int set, const double *w, int from, int to,
+                                    int fsal, size_t d) {
+  double acc = 0.0;
+  for (int j = from; j < to; ++j)
+    if (w[j] != 0.0)
+      acc += w[j] *
+             (j == fsal ? HB_RK__K(s, set, j)[d] - HB_RK__K(s, set, 0)[d] : HB_RK__K(s, set, j)[d]);
+  return acc;
+}
+
+/* One trial step of size h from (t, y) into the trial stage set and the trial state.
+ * Returns 0 (error estimate in *err, possibly > 1 or +inf), > 0 if the RHS asked for a smaller
+ * step or a value is not finite, < 0 if the RHS failed fatally. */
+static inline int HB_RK__F(attempt)(HB_RK__S *s, double h, double t_new, double *err) {
+  const hb_rk_method *m = HB_RK__M(s);
+  const size_t n = HB_RK__N(s);
+  const int S = m->stages, Sd = m->stages_dense;
+  const int tr = 1 - s->kc;
+  const double *y = HB_RK__Y(s, s->yc);
+  double *yn = HB_RK__Y(s, s->yn);
+  double *tmp = s->tmp;
+  double *k1 = HB_RK__K(s, tr, 0);
+  memcpy(k1, HB_RK__K(s, s->kc, S - 1), n * sizeof(double)); /* FSAL */
+  for (int i = 1; i < S - 1; ++i) {
+    const double *ai = m->a + (size_t)i * (size_t)Sd;
+    for (size_t d = 0; d < n; ++d)
+      tmp[d] = y[d] + h * (m->c[i] * k1[d] + HB_RK__F(dsum)(s, tr, ai, 1, i, -1, d));
+    double *ki = HB_RK__K(s, tr, i);
+    const int rc = HB_RK__CALL(s, s->t + m->c[i] * h, tmp, ki);
+    s->nrhs++;
+    if (rc != 0)
+      return rc;
+    for (size_t d = 0; d < n; ++d)
+      ki[d] -= k1[d];
+  }
+  for (size_t d = 0; d < n; ++d)
+    yn[d] = y[d] + h * (k1[d] + HB_RK__F(dsum)(s, tr, m->b, 1, S - 1, -1, d));
+  double *fs = HB_RK__K(s, tr, S - 1);
+  const int rc = HB_RK__CALL(s, t_new, yn, fs);
+  s->nrhs++;
+  if (rc != 0)
+    return rc;
+  double sum = 0.0, sum3 = 0.0, probe = 0.0;
+  for (size_t d = 0; d < n; ++d) {
+    const double e = HB_RK__F(dsum)(s, tr, m->e, 1, S, S - 1, d);
+    const double sc = s->ctl.atol + s->ctl.rtol * fmax(fabs(y[d]), fabs(yn[d]));
+    const double q = hb_rk__scaled(h * e, sc);
+    sum += q * q;
+    if (m->e3) {
+      const double e3 = HB_RK__F(dsum)(s, tr, m->e3, 1, S, S - 1, d);
+      const double q3 = hb_rk__scaled(h * e3, sc);
+      sum3 += q3 * q3;
+    }
+    probe += (yn[d] - yn[d]) + (fs[d] - fs[d]);
+  }
+  if (!isfinite(probe))
+    return 1;
+  if (m->e3) {
+    /* DOP853 (Hairer): err = err5^2 / sqrt(n (err5^2 + 0.01 err3^2)), behaves like h^8 */
+    double deno = sum + 0.01 * sum3;
+    if (!(deno > 0.0))
+      deno = 1.0;
+    *err = sum / sqrt((double)n * deno);
+  } else {
+    *err = sqrt(sum / (double)n);
+  }
+  if (isnan(*err))
+    return 1;
+  return 0;
+}
+
+/* Takes one accepted step towards t_end (see hb_rk_step in hb_rk.h). */
+static inline int HB_RK__F(step)(HB_RK__S *s, double t_end) {
+  if (!s->ready)
+    return HB_RK_E_NOT_READY;
+  if (!(t_end > s->t))
+    return HB_RK_E_INVALID;
+  if (s->ctl.max_steps > 0 && s->nsteps >= s->ctl.max_steps)
+    return HB_RK_E_MAX_STEPS;
+  const hb_rk_method *m = HB_RK__M(s);
+  const double expo = 1.0 / (m->err_order + 1) - 0.75 * m->beta;
+  double h = s->h;
+  int nrej = 0, nonfinite = 0;
+  for (;;) {
+    if (s->ctl.h_max > 0.0 && h > s->ctl.h_max)
+      h = s->ctl.h_max;
+    double hs = h, t_new;
+    int clipped = 0;
+    if (s->t + 1.01 * h >= t_end) { /* land exactly on t_end (stretch at most 1%) */
+      hs = t_end - s->t;
+      t_new = t_end;
+      clipped = 1;
+    } else {
+      t_new = s->t + hs;
+      if (hs < s->ctl.h_min || t_new == s->t)
+        return nonfinite ? HB_RK_E_NONFINITE : HB_RK_E_STEP_UNDERFLOW;
+    }
+    double err = 0.0;
+    const int rc = HB_RK__F(attempt)(s, hs, t_new, &err);
+    if (rc < 0)
+      return HB_RK_E_RHS_FATAL;
+    if (rc == 0 && err <= 1.0) {
+      const double fac11 = pow(err, expo);
+      double fac = fac11 / pow(s->facold, m->beta);
+      fac = fmax(1.0 / m->facmax, fmin(1.0 / m->facmin, fac / HB_RK_SAFETY));
+      double hnew = hs / fac;
+      if (nrej > 0)
+        hnew = fmin(hnew, hs);
+      if (clipped && hnew < h && nrej == 0)
+        hnew = h; /* the clip, not the error, made this step short */
+      s->facold = fmax(err, 1e-4);
+      const int old_prev = s->yp;
+      s->yp = s->yc;
+      s->yc = s->yn;
+      s->yn = old_prev;
+      s->kc = 1 - s->kc;
+      s->t_prev = s->t;
+      s->t = t_new;
+      s->h = hnew;
+      s->nsteps++;
+      s->dense_ready = 0;
+      return HB_RK_OK;
+    }
+    s->nrejected++;
+    nrej++;
+    if (rc > 0) { /* RHS refused the state, or a value is not finite */
+      nonfinite = 1;
+      h = hs * HB_RK_NONFINITE_SHRINK;
+    } else if (!(err < HUGE_VAL)) { /* error estimate overflowed: largest decrease */
+      nonfinite = 0;
+      h = hs * m->facmin;
+    } else {
+      nonfinite = 0;
+      h = hs / fmin(1.0 / m->facmin, pow(err, expo) / HB_RK_SAFETY);
+    }
+    if (nrej >= HB_RK_MAX_CONSECUTIVE_REJECTIONS)
+      return nonfinite ? HB_RK_E_NONFINITE : HB_RK_E_REJECTIONS;
+  }
+}
+
+/* Continuous extension on [t_prev, t] (see hb_rk_dense in hb_rk.h). */
+static inline int HB_RK__F(dense)(HB_RK__S *s, double t, double *y_out) {
+  if (!s->ready)
+    return HB_RK_E_NOT_READY;
+  const hb_rk_method *m = HB_RK__M(s);
+  const size_t n = HB_RK__N(s);
+  if (t == s->t) {
+    memcpy(y_out, HB_RK__Y(s, s->yc), n * sizeof(double));
+    return HB_RK_OK;
+  }
+  if (s->nsteps == 0 || !(t >= s->t_prev && t <= s->t))
+    return HB_RK_E_INVALID;
+  const double *y0 = HB_RK__Y(s, s->yp);
+  if (t == s->t_prev) {
+    memcpy(y_out, y0, n * sizeof(double));
+    return HB_RK_OK;
+  }
+  const int S = m->stages, Sd = m->stages_dense, deg = m->dense_degree;
+  const double h = s->t - s->t_prev;
+  const double *k1 = HB_RK__K(s, s->kc, 0);
+  if (Sd > S && !s->dense_ready) {
+    for (int i = S; i < Sd; ++i) {
+      const double *ai = m->a + (size_t)i * (size_t)Sd;
+      for (size_t d = 0; d < n; ++d)
+        s->tmp[d] = y0[d] + h * (m->c[i] * k1[d] + HB_RK__F(dsum)(s, s->kc, ai, 1, i, S - 1, d));
+      double *ki = HB_RK__K(s, s->kc, i);
+      const int rc = HB_RK__CALL(s, s->t_prev + m->c[i] * h, s->tmp, ki);
+      s->nrhs++;
+      if (rc < 0)
+        return HB_RK_E_RHS_FATAL;
+      if (rc > 0 || !isfinite(HB_RK__F(nonfinite_probe)(ki, n)))
+        return HB_RK_E_DENSE_RHS;
+      for (size_t d = 0; d < n; ++d)
+        ki[d] -= k1[d];
+    }
+    s->dense_ready = 1;
+  }
+  const double theta = (t - s->t_prev) / h;
+  double bt[HB_RK_MAX_STAGES];
+  for (int i = 0; i < Sd; ++i) {
+    const double *di = m->dense + (size_t)i * (size_t)deg;
+    double p = 0.0;
+    for (int k = deg - 1; k >= 0; --k)
+      p = p * theta + di[k];
+    bt[i] = p * theta;
+  }
+  for (size_t d = 0; d < n; ++d)
+    y_out[d] = y0[d] + h * (theta * k1[d] + HB_RK__F(dsum)(s, s->kc, bt, 1, Sd, S - 1, d));
+  return HB_RK_OK;
+}
+
+#undef HB_RK__F
+#undef HB_RK__S
+#undef HB_RK__N
+#undef HB_RK__K
+#undef HB_RK__Y
+#undef HB_RK__M
+#undef HB_RK__CALL
+#undef HB_RK_PREFIX
+#undef HB_RK_DIM
+#undef HB_RK_RHS
+#undef HB_RK_METHOD

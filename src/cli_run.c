@@ -95,16 +95,6 @@ static int plot(const hb_scene *scene, const hb_solver *s, const char *series_pa
   snprintf(r0, sizeof r0, "%.17g", hb_scene_config(scene)->radius);
   snprintf(u, sizeof u, "%.17g", hb_scene_velocity_scale(scene));
   const char *script = plot_script();
-  char *args[] = {(char *)py,
-                  (char *)script,
-                  (char *)series_path,
-                  events,
-                  (char *)png,
-                  ts,
-                  r0,
-                  u,
-                  (char *)hb_scene_name(scene),
-                  NULL};
   fflush(NULL);
   pid_t pid = fork();
   if (pid < 0) {
@@ -112,6 +102,16 @@ static int plot(const hb_scene *scene, const hb_solver *s, const char *series_pa
     return 2;
   }
   if (pid == 0) {
+    char *args[] = {(char *)py,
+                    (char *)script,
+                    (char *)series_path,
+                    events,
+                    (char *)png,
+                    ts,
+                    r0,
+                    u,
+                    (char *)hb_scene_name(scene),
+                    NULL};
     execv(py, args);
     _exit(127);
   }

@@ -88,16 +88,16 @@ static int grow(void **p, size_t *cap, size_t n, size_t size) {
 
 /* Finite-difference Jacobian for the implicit GSL steppers (2x2: cheap). */
 static int jacobian(double tau, const double y[], double *dfdy, double dfdt[], void *vctx) {
-  double f0[2], f1[2], yy[2] = {y[0], y[1]};
+  double f0[2], f1[2];
   int st = hb_rhs(tau, y, f0, vctx);
   if (st != 0) {
     return st;
   }
   for (int j = 0; j < 2; j++) {
     double h = sqrt(DBL_EPSILON) * fmax(fabs(y[j]), 1e-3);
-    yy[j] = y[j] + h;
+    double yy[2] = {y[0], y[1]};
+    yy[j] += h;
     st = hb_rhs(tau, yy, f1, vctx);
-    yy[j] = y[j];
     if (st != 0) {
       return st;
     }
@@ -293,7 +293,7 @@ static int state_at(hb_solver *s, double tq, double y[2], double f[2]) {
 
 /* g(t) = component `comp` of y (0, 1) or of f (2 + j) on the continuous solution. */
 static double g_eval(hb_solver *s, int comp, double t, int *ok) {
-  double y[2], f[2];
+  double y[2] = {0.0, 0.0}, f[2] = {0.0, 0.0};
   if (state_at(s, t, y, comp >= 2 ? f : NULL) != 0) {
     *ok = 0;
     return 0.0;
@@ -304,13 +304,12 @@ static double g_eval(hb_solver *s, int comp, double t, int *ok) {
 /* Anderson–Björck bracketing root of g on [a, b] with g(a) g(b) < 0. */
 static double locate(hb_solver *s, int comp, double a, double ga, double b, double gb) {
   int side = 0;
-  double c = b;
   for (int it = 0; it < 80; it++) {
     double tol = 2.0 * DBL_EPSILON * fmax(fabs(a), fabs(b));
     if (fabs(b - a) <= tol) {
       break;
     }
-    c = (a * gb - b * ga) / (gb - ga);
+    double c = (a * gb - b * ga) / (gb - ga);
     if (!(c > fmin(a, b) && c < fmax(a, b)) || side == 2) {
       c = 0.5 * (a + b);
     }

@@ -45,6 +45,7 @@ struct hb_solver {
   const gsl_odeiv2_step_type *gsl_type;
   gsl_odeiv2_driver *drv;  /* owns step, control, evolve */
   gsl_odeiv2_step *restep; /* separate explicit stepper for partial steps */
+  int restep_sub;          /* sub-steps per re-step */
 #ifdef HB_HAVE_RK
   const hb_rk_method *rk_method;
   hb_rk *rk;
@@ -165,6 +166,7 @@ int hb_solver_alloc(const hb_scene *scene, unsigned record, hb_solver **out, cha
     s->drv = gsl_odeiv2_driver_alloc_standard_new(&s->sys, s->gsl_type, 1e-6, s->cfg->atol,
                                                   s->cfg->rtol, 1.0, 0.0);
     s->restep = gsl_odeiv2_step_alloc(implicit ? gsl_odeiv2_step_rk8pd : s->gsl_type, 2);
+    s->restep_sub = implicit ? 16 : 1;
     if (s->drv == NULL || s->restep == NULL) {
       hb_solver_free(s);
       return HB_E_NOMEM;
@@ -275,14 +277,24 @@ static int state_at(hb_solver *s, double tq, double y[2], double f[2]) {
     return f != NULL ? hb_rhs(tq, y, f, &s->rhs) : 0;
   }
 #endif
-  double yerr[2], fin[2] = {s->fa[0], s->fa[1]};
+  /* GSL: re-step from the step's start.  Explicit methods re-step with their own
+   * type (one partial step is at least as accurate as the accepted one); the
+   * implicit ones take long steps, so rk8pd re-steps them in 16 sub-steps. */
+  double yerr[2], fin[2] = {s->fa[0], s->fa[1]}, fo[2];
   memcpy(y, s->ya, sizeof s->ya);
   gsl_odeiv2_step_reset(s->restep);
-  double fo[2];
-  st = gsl_odeiv2_step_apply(s->restep, s->ta, tq - s->ta, y, yerr, fin, f != NULL ? fo : NULL,
-                             &s->sys);
-  if (st != GSL_SUCCESS) {
-    return st > 0 ? st : HB_RHS_NONFINITE;
+  int nsub = s->restep_sub;
+  double h = (tq - s->ta) / nsub, t = s->ta;
+  for (int k = 0; k < nsub; k++) {
+    int last = k == nsub - 1;
+    st = gsl_odeiv2_step_apply(s->restep, t, last ? tq - t : h, y, yerr, fin,
+                               (f != NULL || !last) ? fo : NULL, &s->sys);
+    if (st != GSL_SUCCESS) {
+      return st > 0 ? st : HB_RHS_NONFINITE;
+    }
+    t += h;
+    fin[0] = fo[0];
+    fin[1] = fo[1];
   }
   if (f != NULL) {
     f[0] = fo[0];

@@ -102,10 +102,46 @@ static void test_defaults_reproduce_reference(void **state) {
   }
 }
 
+/* Every stepper (GSL and, when built, src/rk) solves the §4.1 scene at the
+ * default tolerances to 1e-6 of the reference, with its minimum located. */
+static void test_every_method(void **state) {
+  (void)state;
+  const char *methods[] = {"rk2",    "rk4",   "rkf45", "rkck",   "rk8pd", "rk1imp", "rk2imp",
+                           "rk4imp", "bsimp", "msbdf", "dopri5", "tsit5", "vern65", "dop853"};
+  for (size_t m = 0; m < sizeof methods / sizeof methods[0]; m++) {
+    char set[64], err[512];
+    snprintf(set, sizeof set, "solve.method=%s", methods[m]);
+    hb_scene *s = load_example(REFS[0].scene, NULL);
+    assert_non_null(s);
+    if (hb_scene_set(s, set, err, sizeof err) != 0) {
+      print_message("%s: not in this build (%s)\n", methods[m], err);
+      assert_true(m >= 10); /* only the src/rk methods are optional */
+      hb_scene_free(s);
+      continue;
+    }
+    double limit = 1e-6;
+    if (strcmp(methods[m], "rk1imp") == 0) {
+      /* implicit Euler (order 1): 3e6 RHS at rtol 1e-10; looser and cheaper here */
+      assert_int_equal(hb_scene_set(s, "solve.rtol=1e-7", err, sizeof err), 0);
+      limit = 1e-3;
+    }
+    hb_solver *v = tu_run(s, 0);
+    const hb_summary *u = hb_solver_summary(v);
+    double e = tu_rel(u->R_min_first, REFS[0].R_min_first);
+    print_message("%-7s status %s, R_min_first rel. error %.2e, %ld steps, %ld rhs\n", methods[m],
+                  hb_status_name(u->status), e, u->steps, u->rhs_evals);
+    assert_int_equal(u->status, HB_STATUS_OK);
+    assert_true(u->has_min_first && e < limit);
+    hb_solver_free(v);
+    hb_scene_free(s);
+  }
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_reference_digits),
       cmocka_unit_test(test_defaults_reproduce_reference),
+      cmocka_unit_test(test_every_method),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -293,12 +293,103 @@ static void test_convergence(void **state) {
   hb_scene_free(rs);
 }
 
+/* Radial profiles (§2): at the wall the total radial stress balances the gas,
+ * T_rr(R) = -p + tau_rr + visc_rr = -p_B + 2S/R (boundary condition below
+ * (2.13)); the hoop stretch is R/R0 at the wall (2.15) and tends to 1 far away;
+ * the elastic stress is trace-free. */
+static void test_profiles_boundary_condition(void **state) {
+  (void)state;
+  const char *sets[] = {"profiles.times=[0.0, 5e-8, 9.7e-8, 2e-7]", "profiles.r_max=50",
+                        "solve.equation=rayleigh_plesset", NULL};
+  hb_scene *s = tu_scene("neo_hookean", 1e5, sets);
+  assert_non_null(s);
+  hb_solver *v = tu_run(s, HB_RECORD_PROFILES | HB_RECORD_SERIES);
+  assert_int_equal(hb_solver_summary(v)->status, HB_STATUS_OK);
+  assert_int_equal(hb_solver_profile_count(v), 4);
+  const hb_config *c = hb_scene_config(s);
+  for (size_t k = 0; k < 4; k++) {
+    const hb_profile *p = &hb_solver_profiles(v)[k];
+    double pB = c->vapour_pressure + c->gas_pressure * pow(c->radius / p->R, 3.0 * 1.4);
+    double Trr = -p->p[0] + p->tau_rr[0] + p->visc_rr[0];
+    double scale = fmax(fabs(pB), fabs(p->p[0]));
+    assert_true(fabs(Trr - (-pB + 2.0 * c->surface_tension / p->R)) < 1e-9 * scale);
+    assert_true(tu_rel(p->stretch[0], p->R / c->radius) < 1e-12);
+    assert_true(fabs(p->stretch[p->n - 1] - 1.0) < 1e-3);
+    for (int i = 0; i < p->n; i++) {
+      assert_true(fabs(p->tau_rr[i] + 2.0 * p->tau_tt[i]) <= 1e-9 * fabs(p->tau_rr[i]) + 1e-9);
+    }
+  }
+  hb_solver_free(v);
+  hb_scene_free(s);
+}
+
+/* A trajectory that leaves the model's domain ends with left_model_domain,
+ * never with an accepted state outside it.  Test scaffolding: a model with no
+ * elasticity whose domain is (0.5, 2), put into a valid scene. */
+static void bounded_domain(const double *p, double *lo, double *hi) {
+  (void)p;
+  *lo = 0.5;
+  *hi = 2.0;
+}
+static void no_elastic(double L, const double *p, hb_elastic *o) {
+  (void)L;
+  (void)p;
+  o->E = o->dE_dL = o->d2E_dL2 = 0.0;
+}
+static void no_stress(double lam, const double *p, double out[2]) {
+  (void)lam;
+  (void)p;
+  out[0] = out[1] = 0.0;
+}
+static double no_eta(const double *p) {
+  (void)p;
+  return 0.0;
+}
+
+static void test_left_model_domain(void **state) {
+  (void)state;
+  static const hb_model bounded = {HB_MODEL_ABI_VERSION,
+                                   "bounded",
+                                   "test",
+                                   "",
+                                   "none",
+                                   "closed_form",
+                                   "",
+                                   "",
+                                   0.0,
+                                   0,
+                                   NULL,
+                                   no_eta,
+                                   bounded_domain,
+                                   no_elastic,
+                                   no_elastic,
+                                   no_stress};
+  hb_scene *s = tu_scene("newtonian", -1.0, NULL); /* a 100 bar collapse reaches R < R0/2 */
+  assert_non_null(s);
+  s->cfg.model = &bounded;
+  hb_solver *v = tu_run(s, 0);
+  const hb_summary *u = hb_solver_summary(v);
+  print_message("bounded model: status %s (%s), R_min/R0 = %.6f\n", hb_status_name(u->status),
+                u->message, u->R_min / 10e-6);
+  assert_int_equal(u->status, HB_STATUS_LEFT_MODEL_DOMAIN);
+  assert_true(u->R_min / 10e-6 > 0.5 && u->R_min / 10e-6 < 0.5 + 1e-6);
+  assert_true(strlen(u->message) > 0);
+  hb_solver_free(v);
+  hb_scene_free(s);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_rayleigh_collapse_time),  cmocka_unit_test(test_energy_integral),
-      cmocka_unit_test(test_ringdown_newtonian),      cmocka_unit_test(test_ringdown_neo_hookean),
-      cmocka_unit_test(test_equilibrium_every_model), cmocka_unit_test(test_equilibrium_after_step),
-      cmocka_unit_test(test_km_incompressible_is_rp), cmocka_unit_test(test_convergence),
+      cmocka_unit_test(test_rayleigh_collapse_time),
+      cmocka_unit_test(test_energy_integral),
+      cmocka_unit_test(test_ringdown_newtonian),
+      cmocka_unit_test(test_ringdown_neo_hookean),
+      cmocka_unit_test(test_equilibrium_every_model),
+      cmocka_unit_test(test_equilibrium_after_step),
+      cmocka_unit_test(test_km_incompressible_is_rp),
+      cmocka_unit_test(test_convergence),
+      cmocka_unit_test(test_profiles_boundary_condition),
+      cmocka_unit_test(test_left_model_domain),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

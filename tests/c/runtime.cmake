@@ -39,3 +39,12 @@ if(TARGET hyperbubble AND EXISTS ${_hb_rt_tests}/test_cli.c)
   add_test(NAME runtime.test_cli COMMAND test_cli)
   set_tests_properties(runtime.test_cli PROPERTIES TIMEOUT 900 LABELS runtime)
 endif()
+
+# The installed package works for an embedding project (examples/embed).
+if(TARGET hyperbubble_lib)
+  add_test(NAME runtime.embed_installed
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${_hb_rt_root}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/embed_test -DCONFIG=$<CONFIG>
+                   -P ${_hb_rt_tests}/runtime_embed.cmake)
+  set_tests_properties(runtime.embed_installed PROPERTIES TIMEOUT 600 LABELS runtime)
+endif()

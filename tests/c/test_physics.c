@@ -378,6 +378,39 @@ static void test_left_model_domain(void **state) {
   hb_scene_free(s);
 }
 
+/* (3.10): the neo-Hookean isothermal collapse radius through the Wright omega
+ * function W(e^z) agrees with the computed minimum of inviscid, incompressible
+ * RP flow, the better the deeper the collapse (it is an R << R0 asymptote).
+ * For eta = 0 it is R0 exp(-C/A); the printed exp(A/C) would exceed R0. */
+static void test_collapse_radius_3_10(void **state) {
+  (void)state;
+  const double amp[2] = {1e8, 1e9}, tol[2] = {1e-7, 1e-9};
+  for (int i = 0; i < 2; i++) {
+    char a[64];
+    snprintf(a, sizeof a, "forcing.amplitude=%g", amp[i]);
+    const char *sets[] = {"bubble.polytropic_exponent=1",
+                          "solve.equation=rayleigh_plesset",
+                          "medium.viscosity=0",
+                          "medium.sound_speed=inf",
+                          a,
+                          NULL};
+    hb_scene *s = tu_scene("neo_hookean", 1e5, sets);
+    assert_non_null(s);
+    hb_solver *v = tu_run(s, 0);
+    const hb_summary *u = hb_solver_summary(v);
+    hb_analysis an;
+    char err[256];
+    assert_int_equal(hb_analyze(s, &an, err, sizeof err), 0);
+    assert_int_equal(u->status, HB_STATUS_OK);
+    assert_true(an.has_collapse_estimate);
+    print_message("(3.10) dp = %g Pa: R_min = %.12e, estimate %.12e (rel %.2e)\n", amp[i],
+                  u->R_min_first, an.R_min_estimate, tu_rel(an.R_min_estimate, u->R_min_first));
+    assert_true(tu_rel(an.R_min_estimate, u->R_min_first) < tol[i]);
+    hb_solver_free(v);
+    hb_scene_free(s);
+  }
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_rayleigh_collapse_time),
@@ -390,6 +423,7 @@ int main(void) {
       cmocka_unit_test(test_convergence),
       cmocka_unit_test(test_profiles_boundary_condition),
       cmocka_unit_test(test_left_model_domain),
+      cmocka_unit_test(test_collapse_radius_3_10),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

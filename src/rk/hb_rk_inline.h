@@ -39,6 +39,7 @@
 #define HB_RK_INLINE_COMMON_H
 
 #include <math.h>
+#include <stdint.h>
 #include <string.h>
 
 #include "hb_rk.h"
@@ -49,12 +50,57 @@
 
 #define HB_RK_SAFETY 0.9
 #define HB_RK_NONFINITE_SHRINK 0.25
+#define HB_RK_LOG2_1EM4 (-13.287712379549449) /* log2(1e-4): Hairer's floor on err_prev */
 
 /* sc-scaled value, robust to sc == 0 (pure relative control of a zero component). */
 static inline double hb_rk__scaled(double v, double sc) {
   if (sc > 0.0)
     return v / sc;
   return v == 0.0 ? 0.0 : HUGE_VAL;
+}
+
+/* log2 and exp2 for the step-size controller, where 3 digits would do: relative error below
+ * 1e-7 and no libm call; the PI factor err^alpha / err_prev^beta then costs one of each per
+ * step (log2 of err_prev is kept).  log2 returns -HUGE_VAL for x <= 0 and falls back to libm
+ * for subnormal or non-finite x; exp2 saturates outside [-1000, 1000]. */
+static inline double hb_rk__log2(double x) {
+  uint64_t u;
+  memcpy(&u, &x, sizeof u);
+  const int bexp = (int)((u >> 52) & 0x7ff);
+  if (!(x > 0.0))
+    return -HUGE_VAL;
+  if (bexp == 0 || bexp == 0x7ff)
+    return log2(x);
+  int e = bexp - 1023;
+  u = (u & 0x000fffffffffffffULL) | 0x3ff0000000000000ULL;
+  double m;
+  memcpy(&m, &u, sizeof m); /* x = m 2^e, m in [1, 2) */
+  if (m > 1.4142135623730951) {
+    m *= 0.5;
+    e += 1;
+  }
+  /* log2(m) = (2/ln 2) atanh(t), t = (m-1)/(m+1), |t| < 0.172: odd series to t^7 */
+  const double t = (m - 1.0) / (m + 1.0), t2 = t * t;
+  return e + t * (2.8853900817779268 +
+                  t2 * (0.9617966939259756 + t2 * (0.5770780163555854 + t2 * 0.4121985831111324)));
+}
+
+static inline double hb_rk__exp2(double y) {
+  if (!(y > -1000.0))
+    return 0.0;
+  if (!(y < 1000.0))
+    return HUGE_VAL;
+  const double n = (double)(long)(y + (y >= 0.0 ? 0.5 : -0.5)); /* nearest integer */
+  const double f = (y - n) * 0.6931471805599453;                /* |f| <= ln2/2 */
+  /* e^f, Taylor to f^7: error < 4e-9 */
+  const double ef =
+      1.0 +
+      f * (1.0 + f * (0.5 + f * (1.0 / 6 +
+                                 f * (1.0 / 24 + f * (1.0 / 120 + f * (1.0 / 720 + f / 5040))))));
+  const uint64_t pb = (uint64_t)((long)n + 1023) << 52;
+  double p2;
+  memcpy(&p2, &pb, sizeof p2);
+  return ef * p2;
 }
 
 #endif /* HB_RK_INLINE_COMMON_H */
@@ -83,6 +129,24 @@ static inline double hb_rk__scaled(double v, double sc) {
 #define HB_RK__M(s) ((s)->m)
 #endif
 
+/* With the tableau and the dimension fixed at compile time, unroll the stage and component
+ * loops completely so that the coefficients fold into the code and zero ones vanish (the
+ * operations and their order are unchanged, so results stay bit-identical to the library). */
+#if defined(HB_RK_METHOD) && defined(__clang__)
+#define HB_RK__UNROLL_S _Pragma("clang loop unroll(full)")
+#elif defined(HB_RK_METHOD) && defined(__GNUC__)
+#define HB_RK__UNROLL_S _Pragma("GCC unroll 16")
+#else
+#define HB_RK__UNROLL_S
+#endif
+#if defined(HB_RK_DIM) && defined(__clang__)
+#define HB_RK__UNROLL_N _Pragma("clang loop unroll(full)")
+#elif defined(HB_RK_DIM) && defined(__GNUC__)
+#define HB_RK__UNROLL_N _Pragma("GCC unroll 8")
+#else
+#define HB_RK__UNROLL_N
+#endif
+
 #ifdef HB_RK_RHS
 #define HB_RK__CALL(s, t, y, dy) (HB_RK_RHS((t), (y), (dy), (s)->params))
 #else
@@ -108,7 +172,7 @@ typedef struct {
   hb_rk_control ctl;
   double t, t_prev; /* current time and start of the last accepted step */
   double h;         /* proposed next step (> 0) */
-  double facold;    /* previous accepted error, for the PI controller */
+  double lfacold;   /* log2 of the previous accepted error (>= 1e-4), for the PI controller */
   int kc;           /* committed stage set (0/1); its last stage is f(t, y) */
   int yc, yp, yn;   /* roles of ybuf: current, previous, trial */
   int dense_ready;  /* extra dense stages of the committed step evaluated */
@@ -222,7 +286,17 @@ static inline int HB_RK__F(init)(HB_RK__S *s,
                                  void *params, double t0, const double *y0,
                                  const hb_rk_control *ctl) {
   const size_t n = HB_RK__N(s);
+  /* roles and counters first, so that the state is well defined even if we fail below */
   s->ready = 0;
+  s->kc = 0;
+  s->yc = 0;
+  s->yp = 1;
+  s->yn = 2;
+  s->t = s->t_prev = t0;
+  s->h = 0.0;
+  s->nsteps = s->nrejected = s->nrhs = 0;
+  s->dense_ready = 0;
+  s->lfacold = HB_RK_LOG2_1EM4;
   if (!ctl || !y0 || !isfinite(t0) || !(ctl->rtol >= 0.0) || !(ctl->atol >= 0.0) ||
       !(ctl->rtol + ctl->atol > 0.0) || !isfinite(ctl->rtol + ctl->atol) || !(ctl->h_init >= 0.0) ||
       !(ctl->h_min >= 0.0) || !(ctl->h_max >= 0.0) ||
@@ -238,15 +312,6 @@ static inline int HB_RK__F(init)(HB_RK__S *s,
     return HB_RK_E_INVALID;
   s->params = params;
   s->ctl = *ctl;
-  s->t = s->t_prev = t0;
-  s->kc = 0;
-  s->yc = 0;
-  s->yp = 1;
-  s->yn = 2;
-  s->nsteps = s->nrejected = 0;
-  s->nrhs = 0;
-  s->dense_ready = 0;
-  s->facold = 1e-4;
   memcpy(HB_RK__Y(s, s->yc), y0, n * sizeof(double));
   memcpy(HB_RK__Y(s, s->yp), y0, n * sizeof(double));
   double *f0 = HB_RK__K(s, s->kc, HB_RK__M(s)->stages - 1);
@@ -279,6 +344,7 @@ static inline int HB_RK__F(init)(HB_RK__S *s,
 static inline double HB_RK__F(dsum)(const HB_RK__S *s, int set, const double *w, int from, int to,
                                     int fsal, size_t d) {
   double acc = 0.0;
+  HB_RK__UNROLL_S
   for (int j = from; j < to; ++j)
     if (w[j] != 0.0)
       acc += w[j] *
@@ -299,8 +365,10 @@ static inline int HB_RK__F(attempt)(HB_RK__S *s, double h, double t_new, double 
   double *tmp = s->tmp;
   double *k1 = HB_RK__K(s, tr, 0);
   memcpy(k1, HB_RK__K(s, s->kc, S - 1), n * sizeof(double)); /* FSAL */
+  HB_RK__UNROLL_S
   for (int i = 1; i < S - 1; ++i) {
     const double *ai = m->a + (size_t)i * (size_t)Sd;
+    HB_RK__UNROLL_N
     for (size_t d = 0; d < n; ++d)
       tmp[d] = y[d] + h * (m->c[i] * k1[d] + HB_RK__F(dsum)(s, tr, ai, 1, i, -1, d));
     double *ki = HB_RK__K(s, tr, i);
@@ -308,9 +376,11 @@ static inline int HB_RK__F(attempt)(HB_RK__S *s, double h, double t_new, double 
     s->nrhs++;
     if (rc != 0)
       return rc;
+    HB_RK__UNROLL_N
     for (size_t d = 0; d < n; ++d)
       ki[d] -= k1[d];
   }
+  HB_RK__UNROLL_N
   for (size_t d = 0; d < n; ++d)
     yn[d] = y[d] + h * (k1[d] + HB_RK__F(dsum)(s, tr, m->b, 1, S - 1, -1, d));
   double *fs = HB_RK__K(s, tr, S - 1);
@@ -319,6 +389,7 @@ static inline int HB_RK__F(attempt)(HB_RK__S *s, double h, double t_new, double 
   if (rc != 0)
     return rc;
   double sum = 0.0, sum3 = 0.0, probe = 0.0;
+  HB_RK__UNROLL_N
   for (size_t d = 0; d < n; ++d) {
     const double e = HB_RK__F(dsum)(s, tr, m->e, 1, S, S - 1, d);
     const double sc = s->ctl.atol + s->ctl.rtol * fmax(fabs(y[d]), fabs(yn[d]));
@@ -378,15 +449,17 @@ static inline int HB_RK__F(step)(HB_RK__S *s, double t_end) {
     if (rc < 0)
       return HB_RK_E_RHS_FATAL;
     if (rc == 0 && err <= 1.0) {
-      const double fac11 = pow(err, expo);
-      double fac = fac11 / pow(s->facold, m->beta);
-      fac = fmax(1.0 / m->facmax, fmin(1.0 / m->facmin, fac / HB_RK_SAFETY));
+      /* PI control: h_new = h / fac, fac = err^alpha / err_prev^beta / safety, clamped */
+      const double lerr = hb_rk__log2(err);
+      double fac = hb_rk__exp2(expo * lerr - m->beta * s->lfacold) / HB_RK_SAFETY;
+      fac =
+          fac < 1.0 / m->facmax ? 1.0 / m->facmax : (fac > 1.0 / m->facmin ? 1.0 / m->facmin : fac);
       double hnew = hs / fac;
-      if (nrej > 0)
-        hnew = fmin(hnew, hs);
+      if (nrej > 0 && hnew > hs)
+        hnew = hs; /* no growth right after a rejection */
       if (clipped && hnew < h && nrej == 0)
         hnew = h; /* the clip, not the error, made this step short */
-      s->facold = fmax(err, 1e-4);
+      s->lfacold = err > 1e-4 ? lerr : HB_RK_LOG2_1EM4;
       const int old_prev = s->yp;
       s->yp = s->yc;
       s->yc = s->yn;
@@ -409,7 +482,8 @@ static inline int HB_RK__F(step)(HB_RK__S *s, double t_end) {
       h = hs * m->facmin;
     } else {
       nonfinite = 0;
-      h = hs / fmin(1.0 / m->facmin, pow(err, expo) / HB_RK_SAFETY);
+      const double fac = hb_rk__exp2(expo * hb_rk__log2(err)) / HB_RK_SAFETY;
+      h = hs / (fac < 1.0 / m->facmin ? fac : 1.0 / m->facmin);
     }
     if (nrej >= HB_RK_MAX_CONSECUTIVE_REJECTIONS)
       return nonfinite ? HB_RK_E_NONFINITE : HB_RK_E_REJECTIONS;
@@ -437,8 +511,10 @@ static inline int HB_RK__F(dense)(HB_RK__S *s, double t, double *y_out) {
   const double h = s->t - s->t_prev;
   const double *k1 = HB_RK__K(s, s->kc, 0);
   if (Sd > S && !s->dense_ready) {
+    HB_RK__UNROLL_S
     for (int i = S; i < Sd; ++i) {
       const double *ai = m->a + (size_t)i * (size_t)Sd;
+      HB_RK__UNROLL_N
       for (size_t d = 0; d < n; ++d)
         s->tmp[d] = y0[d] + h * (m->c[i] * k1[d] + HB_RK__F(dsum)(s, s->kc, ai, 1, i, S - 1, d));
       double *ki = HB_RK__K(s, s->kc, i);
@@ -448,6 +524,7 @@ static inline int HB_RK__F(dense)(HB_RK__S *s, double t, double *y_out) {
         return HB_RK_E_RHS_FATAL;
       if (rc > 0 || !isfinite(HB_RK__F(nonfinite_probe)(ki, n)))
         return HB_RK_E_DENSE_RHS;
+      HB_RK__UNROLL_N
       for (size_t d = 0; d < n; ++d)
         ki[d] -= k1[d];
     }
@@ -455,13 +532,16 @@ static inline int HB_RK__F(dense)(HB_RK__S *s, double t, double *y_out) {
   }
   const double theta = (t - s->t_prev) / h;
   double bt[HB_RK_MAX_STAGES];
+  HB_RK__UNROLL_S
   for (int i = 0; i < Sd; ++i) {
     const double *di = m->dense + (size_t)i * (size_t)deg;
     double p = 0.0;
+    HB_RK__UNROLL_S
     for (int k = deg - 1; k >= 0; --k)
       p = p * theta + di[k];
     bt[i] = p * theta;
   }
+  HB_RK__UNROLL_N
   for (size_t d = 0; d < n; ++d)
     y_out[d] = y0[d] + h * (theta * k1[d] + HB_RK__F(dsum)(s, s->kc, bt, 1, Sd, S - 1, d));
   return HB_RK_OK;
@@ -474,6 +554,8 @@ static inline int HB_RK__F(dense)(HB_RK__S *s, double t, double *y_out) {
 #undef HB_RK__Y
 #undef HB_RK__M
 #undef HB_RK__CALL
+#undef HB_RK__UNROLL_S
+#undef HB_RK__UNROLL_N
 #undef HB_RK_PREFIX
 #undef HB_RK_DIM
 #undef HB_RK_RHS

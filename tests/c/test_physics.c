@@ -411,6 +411,56 @@ static void test_collapse_radius_3_10(void **state) {
   }
 }
 
+/* The dimensionless RHS satisfies (2.19)–(2.20) (with the erratum fixes) in SI
+ * units at random states: with Rddot from hb_rhs, the residual
+ *   (1 - Rdot/c) R Rddot + 3/2 (1 - Rdot/3c) Rdot^2
+ *   - (1 + Rdot/c)(p_a - p_inf)/rho - R/(rho c) d(p_a - p_inf)/dt
+ * vanishes, where d p_a/dt contains Rddot itself through -4 mu Rddot/R. */
+static void test_rhs_satisfies_km(void **state) {
+  (void)state;
+  char text[1024], err[256];
+  snprintf(text, sizeof text,
+           "schema = 1\n[medium]\nmodel = \"neo_hookean\"\ndensity = 998.0\nsound_speed = 1480.0\n"
+           "viscosity = 1.0e-3\nsurface_tension = 0.07\n[medium.parameters]\nshear_modulus = 3e5\n"
+           "[bubble]\nradius = 7.0e-6\npolytropic_exponent = 1.3\nvapour_pressure = 2300.0\n"
+           "[forcing]\ntype = \"harmonic\"\nambient_pressure = 1.0e5\namplitude = 5e5\n"
+           "frequency = 1e5\nphase = 0.4\n[solve]\nt_end = 1e-5\n");
+  hb_scene *s = NULL;
+  assert_int_equal(hb_scene_load_string(text, "km", &s, err, sizeof err), 0);
+  const hb_config *c = hb_scene_config(s);
+  hb_forcing f;
+  hb_rhs_ctx x;
+  assert_int_equal(hb_forcing_init(&f, c, 0), 0);
+  hb_rhs_setup(&x, c, &f);
+  const double rho = c->density, cs = c->sound_speed, mu = c->viscosity, S = c->surface_tension;
+  const double R0 = c->radius, k = c->polytropic_exponent, eta = c->params[0];
+  unsigned seed = 12345u;
+  for (int i = 0; i < 1000; i++) {
+    seed = seed * 1103515245u + 12345u;
+    double L = 0.2 + 2.8 * (double)(seed >> 8) / 16777216.0;
+    seed = seed * 1103515245u + 12345u;
+    double V = -300.0 + 600.0 * (double)(seed >> 8) / 16777216.0;
+    seed = seed * 1103515245u + 12345u;
+    double t = 1e-5 * (double)(seed >> 8) / 16777216.0;
+    double y[2] = {L, V / x.U}, dy[2];
+    assert_int_equal(hb_rhs(t / x.tscale, y, dy, &x), 0);
+    double R = L * R0, A = dy[1] * x.U * x.U / R0;
+    double pinf, dpinf;
+    hb_scene_forcing(s, t, &pinf, &dpinf);
+    double E = 0.5 * eta * (5 - 4 / L - pow(L, -4)), dE = 2 * eta * (pow(L, -2) + pow(L, -5));
+    double pB = c->vapour_pressure + c->gas_pressure * pow(R0 / R, 3 * k); /* (2.13) */
+    double dpB = -3 * k * c->gas_pressure * pow(R0 / R, 3 * k) * V / R;
+    double pa = pB - 2 * S / R - 4 * mu * V / R - E; /* (2.20) */
+    double dpa = dpB + 2 * S * V / (R * R) - 4 * mu * (A / R - V * V / (R * R)) - dE * V / R0;
+    double lhs = (1 - V / cs) * R * A + 1.5 * (1 - V / (3 * cs)) * V * V;
+    double rhs = (1 + V / cs) * (pa - pinf) / rho + R / (rho * cs) * (dpa - dpinf); /* (2.19) */
+    double scale = fabs(R * A) + V * V + fabs(pa - pinf) / rho + fabs(R * dpa / (rho * cs));
+    assert_true(fabs(lhs - rhs) <= 1e-12 * scale);
+  }
+  hb_forcing_free(&f);
+  hb_scene_free(s);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_rayleigh_collapse_time),
@@ -424,6 +474,7 @@ int main(void) {
       cmocka_unit_test(test_profiles_boundary_condition),
       cmocka_unit_test(test_left_model_domain),
       cmocka_unit_test(test_collapse_radius_3_10),
+      cmocka_unit_test(test_rhs_satisfies_km),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,17 +1,24 @@
 /* hb_rk.h — explicit embedded Runge–Kutta pairs with FSAL, PI step control and dense output.
  *
- * Methods (names for hb_rk_method_find):
- *   "dopri5"  Dormand–Prince 5(4), 4th-order dense output (Shampine)    6 RHS/step
- *   "tsit5"   Tsitouras 5(4), 4th-order dense output                    6 RHS/step
- *   "vern65"  Verner 6(5) "most efficient", 6th-order dense output      8 RHS/step (+3 lazily)
- *   "dop853"  Dormand–Prince 8(5,3), 7th-order dense output (Hairer)   12 RHS/step (+3 lazily)
- *
- * Why hand-written rather than GSL's ode-initval2: GSL offers rkf45, rkck, rk8pd (not FSAL, no
- * continuous extension) and its driver gives no dense output, so an event such as the minimum
- * radius could only be located at step points.  These pairs reuse the last stage (FSAL), carry
- * a continuous extension for event location, and come as an inlinable fixed-dimension template
- * (hb_rk_inline.h) for the specialised solvers.  Measured gain over GSL on the bubble scenes:
- * [TO FILL from bench/: time ratio at equal error, see docs/performance.md].
+ * Methods (names for hb_rk_method_find), RHS evaluations per accepted step (FSAL reuses the
+ * last stage), and why each is hand-written rather than taken from GSL's ode-initval2 (which
+ * has rkf45, rkck, rk8pd, msbdf: none FSAL, none with a continuous extension, and a driver
+ * that gives no dense output, so an event such as R_min could only be found at step points):
+ *   "dopri5"  Dormand–Prince 5(4), 4th-order dense output (Shampine)      6 RHS/step
+ *             GSL has no DP5; rkf45/rkck spend 6 fresh stages per step and cannot interpolate.
+ *             Measured: [TO FILL from bench/ — time vs GSL's best at equal error].
+ *   "tsit5"   Tsitouras 5(4), 4th-order dense output                      6 RHS/step
+ *             Not in GSL; DP5's cost with smaller principal error coefficients.
+ *             Measured: [TO FILL from bench/ — time vs GSL's best at equal error].
+ *   "vern65"  Verner 6(5) "most efficient", 6th-order dense output        8 RHS/step (+3 lazily)
+ *             No 6(5) pair in GSL; the paper used Verner's 1978 RK5/6 family.
+ *             Measured: [TO FILL from bench/ — time vs GSL's best at equal error].
+ *   "dop853"  Dormand–Prince 8(5,3), 7th-order dense output (Hairer)    12 RHS/step (+3 lazily)
+ *             GSL's rk8pd (8(7)13M) takes 13 RHS/step, is not FSAL and has no dense output.
+ *             Measured: [TO FILL from bench/ — time vs GSL's best at equal error].
+ * The hot loop is hb_rk_inline.h, also usable directly as a fixed-dimension template with the
+ * RHS inlined (specialised solvers); this library is an instantiation of it.  Coefficients:
+ * hb_rk_tableaux.h, generated and order-checked by tableaux.py.  Design notes: docs/design.md.
  *
  * Conventions (GSL/CVODE style): objects with _alloc/_free; a system is a function pointer plus
  * `void *params`; every function returns a status and leaves the state untouched on failure;

@@ -46,6 +46,10 @@
 #include "hb_rk_method.h"
 
 /* Dormand-Prince 5(4): order 5, embedded 4, dense output 4; 7 stages (6 new per step, FSAL) */
+/* Why hand-written rather than taken from GSL: GSL has no Dormand-Prince 5(4): its rkf45 and
+ * rkck are not FSAL (6 new stages each step, no reuse) and have no continuous extension; DP5
+ * costs 6 RHS per step and carries Shampine's 4th-order dense output for locating R_min
+ * between steps. (Measured gain: hb_rk.h.) */
 static const double hb_rk_dopri5_c[7] = {
     0.0, 0.2, 0.3,
     0.8, 0.8888888888888888, 1.0,
@@ -97,6 +101,9 @@ static const hb_rk_method hb_rk_method_dopri5 = {
     hb_rk_dopri5_dense, 0.04, 0.2, 10.0};
 
 /* Tsitouras 5(4): order 5, embedded 4, dense output 4; 7 stages (6 new per step, FSAL) */
+/* Why hand-written rather than taken from GSL: GSL lacks it; same 6 RHS per step and dense
+ * output as DP5 but with smaller principal error coefficients (Tsitouras 2011), so it usually
+ * needs fewer steps at equal error. (Measured gain: hb_rk.h.) */
 static const double hb_rk_tsit5_c[7] = {
     0.0, 0.161, 0.327,
     0.9, 0.9800255409045097, 1.0,
@@ -148,6 +155,10 @@ static const hb_rk_method hb_rk_method_tsit5 = {
     hb_rk_tsit5_dense, 0.04, 0.2, 10.0};
 
 /* Verner 6(5) 'most efficient': order 6, embedded 5, dense output 6; 9 stages (8 new per step, FSAL), 3 extra for dense output */
+/* Why hand-written rather than taken from GSL: GSL has no 6(5) pair at all; the paper (Gaudron
+ * et al. 2015) used Verner's 1978 RK5/6 family, and this is Verner's later optimised 9-stage
+ * FSAL pair (8 RHS per step) with a 6th-order interpolant (3 extra stages, evaluated only when
+ * dense output is asked for). (Measured gain: hb_rk.h.) */
 static const double hb_rk_vern65_c[12] = {
     0.0, 0.06, 0.09593333333333333,
     0.1439, 0.4973, 0.9725,
@@ -239,6 +250,10 @@ static const hb_rk_method hb_rk_method_vern65 = {
     hb_rk_vern65_dense, 0.033, 0.2, 10.0};
 
 /* Dormand-Prince 8(5,3): order 8, embedded 5, dense output 7; 13 stages (12 new per step, FSAL), 3 extra for dense output */
+/* Why hand-written rather than taken from GSL: GSL's rk8pd is Prince-Dormand 8(7)13M: 13 RHS
+ * per step, no FSAL, no dense output; DOP853 needs 12 per step, controls the error with
+ * Hairer's combined 5th/3rd-order estimate, and has a 7th-order dense output (3 extra stages,
+ * lazily). (Measured gain: hb_rk.h.) */
 static const double hb_rk_dop853_c[16] = {
     0.0, 0.05260015195876773, 0.0789002279381516,
     0.1183503419072274, 0.2816496580927726, 0.3333333333333333,

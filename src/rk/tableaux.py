@@ -21,6 +21,7 @@ Sources (coefficients checked here, not trusted):
           output (3 extra stages).
 """
 import sys
+import textwrap
 from decimal import Decimal, getcontext
 from fractions import Fraction as F
 from pathlib import Path
@@ -212,7 +213,8 @@ def dopri5():
          3: q("-10690763975/1880347072"), 4: q("701980252875/199316789632"),
          5: q("-1453857185/822651844"), 6: q("69997945/29380423")}
     dense, deg = hairer_dense(7, 7, b, 0, 6, [d])
-    return dict(name="dopri5", title="Dormand-Prince 5(4)", order=5, order_emb=4, order_dense=4,
+    return dict(why="GSL has no Dormand-Prince 5(4): its rkf45 and rkck are not FSAL (6 new stages each step, no reuse) and have no continuous extension; DP5 costs 6 RHS per step and carries Shampine's 4th-order dense output for locating R_min between steps.",
+                name="dopri5", title="Dormand-Prince 5(4)", order=5, order_emb=4, order_dense=4,
                 err_order=4, stages=7, stages_dense=7, c=c, a=a, b=b, bhat=bhat, b3=None,
                 dense=dense, dense_degree=deg, tol=F(0), beta="0.04", facmin="0.2",
                 facmax="10.0")
@@ -270,7 +272,8 @@ def tsit5():
           "-34.87065786149660974"],
          ["0", "1.5", "-4", "2.5"]]
     dense = [[q(x) for x in row] for row in r]
-    return dict(name="tsit5", title="Tsitouras 5(4)", order=5, order_emb=4, order_dense=4,
+    return dict(why='GSL lacks it; same 6 RHS per step and dense output as DP5 but with smaller principal error coefficients (Tsitouras 2011), so it usually needs fewer steps at equal error.',
+                name="tsit5", title="Tsitouras 5(4)", order=5, order_emb=4, order_dense=4,
                 err_order=4, stages=7, stages_dense=7, c=c, a=a, b=b, bhat=bhat, b3=None,
                 dense=dense, dense_degree=4, tol=F(1, 10**14), beta="0.04", facmin="0.2",
                 facmax="10.0")
@@ -365,7 +368,8 @@ def vern65():
              "488281250/2563407", "-488281250/7690221"],
     }
     dense = [[q(x) for x in rr[i]] if i in rr else [F(0)] * 6 for i in range(12)]
-    return dict(name="vern65", title="Verner 6(5) 'most efficient'", order=6, order_emb=5,
+    return dict(why="GSL has no 6(5) pair at all; the paper (Gaudron et al. 2015) used Verner's 1978 RK5/6 family, and this is Verner's later optimised 9-stage FSAL pair (8 RHS per step) with a 6th-order interpolant (3 extra stages, evaluated only when dense output is asked for).",
+                name="vern65", title="Verner 6(5) 'most efficient'", order=6, order_emb=5,
                 order_dense=6, err_order=5, stages=9, stages_dense=12, c=c, a=a, b=b, bhat=bhat,
                 b3=None, dense=dense, dense_degree=6, tol=F(0), beta="0.033", facmin="0.2",
                 facmax="10.0")
@@ -471,7 +475,8 @@ def dop853():
     b3 = [q(bhh[j + 1]) if (j + 1) in bhh else F(0) for j in range(13)]
     dcoef = [{j - 1: q(v) for j, v in d.items()} for d in dd]
     dense, deg = hairer_dense(16, 16, b, 0, 12, dcoef)
-    return dict(name="dop853", title="Dormand-Prince 8(5,3)", order=8, order_emb=5,
+    return dict(why="GSL's rk8pd is Prince-Dormand 8(7)13M: 13 RHS per step, no FSAL, no dense output; DOP853 needs 12 per step, controls the error with Hairer's combined 5th/3rd-order estimate, and has a 7th-order dense output (3 extra stages, lazily).",
+                name="dop853", title="Dormand-Prince 8(5,3)", order=8, order_emb=5,
                 order_dense=7, err_order=7, stages=13, stages_dense=16, c=c, a=a, b=b,
                 bhat=bhat, b3=b3, dense=dense, dense_degree=deg, tol=F(1, 10**20), beta="0.025",
                 facmin="0.333", facmax="6.0")
@@ -520,6 +525,9 @@ def emit(methods, reports):
         L.append(f"/* {m['title']}: order {m['order']}, embedded {m['order_emb']}, "
                  f"dense output {m['order_dense']}; {s} stages ({s - 1} new per step, FSAL)"
                  + (f", {sd - s} extra for dense output" if sd > s else "") + " */")
+        why = textwrap.wrap("Why hand-written rather than taken from GSL: " + m["why"] +
+                            " (Measured gain: hb_rk.h.)", 92)
+        L.append("/* " + "\n * ".join(why) + " */")
         L.append(f"static const double hb_rk_{n}_c[{sd}] = {{\n{arr(m['c'])}\n}};")
         flat = [m["a"].get((i, j), F(0)) for i in range(sd) for j in range(sd)]
         L.append(f"static const double hb_rk_{n}_a[{sd * sd}] = {{ /* row-major, strictly lower */")

@@ -18,6 +18,8 @@ int hb_forcing_init(hb_forcing *f, const hb_config *cfg, int interp_kind) {
   f->cfg = cfg;
   f->interp = NULL;
   f->acc = NULL;
+  f->fn = NULL;
+  f->fn_ctx = NULL;
   if (cfg->forcing != HB_FORCING_TABLE) {
     return 0;
   }
@@ -46,6 +48,10 @@ void hb_forcing_free(hb_forcing *f) {
 }
 
 void hb_forcing_eval(hb_forcing *f, double t, double *p, double *dpdt) {
+  if (f->fn != NULL) {
+    f->fn(t, p, dpdt, f->fn_ctx);
+    return;
+  }
   const hb_config *c = f->cfg;
   const double p0 = c->ambient_pressure, A = c->amplitude;
   switch (c->forcing) {

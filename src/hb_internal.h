@@ -30,6 +30,8 @@ typedef struct hb_forcing {
   const hb_config *cfg;
   gsl_interp *interp;
   gsl_interp_accel *acc;
+  hb_pinf_fn fn; /* host-supplied p_inf(t), replaces the scene's forcing */
+  void *fn_ctx;
 } hb_forcing;
 int hb_forcing_init(hb_forcing *f, const hb_config *cfg, int interp_kind);
 void hb_forcing_free(hb_forcing *f);

@@ -63,6 +63,9 @@ struct hb_solver {
   hb_profile *profiles;
   size_t n_profiles;
   size_t next_out, next_prof;
+  /* run state */
+  double h, hmin_user, tau_end;
+  int started, stopped;
 };
 
 /* ------------------------------------------------------------- helpers */
@@ -674,104 +677,17 @@ static int step_rk(hb_solver *s, double tau_end) {
 }
 #endif
 
-hb_status hb_solver_run(hb_solver *s) {
+static int uses_gsl_error_handler(const hb_solver *s) {
+  return s->path == PATH_GSL_EVOLVE ||
+         (s->path == PATH_GSL && s->gsl_type != gsl_odeiv2_step_rk8pd &&
+          s->gsl_type != gsl_odeiv2_step_rkf45 && s->gsl_type != gsl_odeiv2_step_rkck);
+}
+
+/* Summary fields that depend on the last state. */
+static void finish(hb_solver *s) {
   const hb_config *cfg = s->cfg;
   hb_rhs_ctx *c = &s->rhs;
   hb_summary *u = &s->sum;
-  memset(u, 0, sizeof *u);
-  u->status = HB_STATUS_OK;
-  s->n_series = s->n_events = s->n_profiles = 0;
-  s->next_out = s->next_prof = 0;
-  s->steps = s->rejected = 0;
-  c->nrhs = 0;
-  c->last_fail = HB_RHS_OK;
-  gsl_error_handler_t *old_handler = NULL;
-  int handler_saved = 0;
-  if (s->path == PATH_GSL_EVOLVE ||
-      (s->path == PATH_GSL && s->gsl_type != gsl_odeiv2_step_rk8pd &&
-       s->gsl_type != gsl_odeiv2_step_rkf45 && s->gsl_type != gsl_odeiv2_step_rkck)) {
-    /* implicit GSL steppers may call the (process-wide) GSL error handler:
-     * off while we run, restored afterwards */
-    old_handler = gsl_set_error_handler_off();
-    handler_saved = 1;
-  }
-
-  const double tau_end = cfg->t_end / c->tscale;
-  const double hmin_user = cfg->h_min / c->tscale;
-  double h = cfg->h_init > 0.0 ? cfg->h_init / c->tscale : 1e-4 * fmin(tau_end, 1.0);
-  s->ta = 0.0;
-  s->ya[0] = cfg->initial_radius / c->R0;
-  s->ya[1] = cfg->initial_velocity / c->U;
-  u->R_min = u->R_max = cfg->initial_radius;
-  u->Rdot_max_abs = fabs(cfg->initial_velocity);
-  if (hb_rhs(0.0, s->ya, s->fa, c) != 0) {
-    u->status = fail_status(c->last_fail);
-    snprintf(u->message, sizeof u->message, "the initial state is invalid: %s",
-             fail_reason(c->last_fail));
-    goto finish;
-  }
-  s->tb = s->ta;
-  memcpy(s->yb, s->ya, sizeof s->ya);
-  memcpy(s->fb, s->fa, sizeof s->fa);
-  if (s->path == PATH_GSL || s->path == PATH_GSL_EVOLVE) {
-    gsl_odeiv2_driver_reset(s->drv);
-  }
-#ifdef HB_HAVE_RK
-  if (s->path == PATH_RK) {
-    hb_rk_control rc = {cfg->rtol, cfg->atol, cfg->h_init / c->tscale,
-                        hmin_user, 0.0,       cfg->max_steps};
-    int st = hb_rk_init(s->rk, rk_rhs, c, 0.0, s->ya, &rc);
-    if (st != HB_RK_OK) {
-      u->status = HB_STATUS_STEPPER_FAILURE;
-      snprintf(u->message, sizeof u->message, "%s", hb_rk_strerror(st));
-      goto finish;
-    }
-  }
-#endif
-  if (outputs_in_step(s) != 0) {
-    goto nomem;
-  }
-  while (s->ta < tau_end) {
-    if (s->steps >= cfg->max_steps) {
-      u->status = HB_STATUS_MAX_STEPS;
-      snprintf(u->message, sizeof u->message,
-               "solve.max_steps = %ld accepted steps reached at t = %.9g s", cfg->max_steps,
-               s->ta * c->tscale);
-      break;
-    }
-    int stop;
-    switch (s->path) {
-    case PATH_GSL:
-      stop = step_gsl(s, tau_end, &h, hmin_user);
-      break;
-    case PATH_GSL_EVOLVE:
-      stop = step_gsl_evolve(s, tau_end, &h, hmin_user);
-      break;
-    default:
-#ifdef HB_HAVE_RK
-      stop = step_rk(s, tau_end);
-#else
-      stop = 1;
-#endif
-      break;
-    }
-    if (stop) {
-      break;
-    }
-    s->steps++;
-    track(s, s->yb);
-    if (events_in_step(s) != 0 || outputs_in_step(s) != 0) {
-      goto nomem;
-    }
-    s->ta = s->tb;
-    memcpy(s->ya, s->yb, sizeof s->ya);
-    memcpy(s->fa, s->fb, sizeof s->fa);
-  }
-  goto finish;
-nomem:
-  u->status = HB_STATUS_STEPPER_FAILURE;
-  snprintf(u->message, sizeof u->message, "out of memory while recording");
-finish:
 #ifdef HB_HAVE_RK
   if (s->path == PATH_RK) {
     s->steps = hb_rk_nsteps(s->rk);
@@ -784,6 +700,7 @@ finish:
   u->R_final = s->ya[0] * c->R0;
   u->t_final = s->ta * c->tscale;
   u->mach_max = isfinite(cfg->sound_speed) ? u->Rdot_max_abs / cfg->sound_speed : 0.0;
+  u->n_warnings = 0;
   if (cfg->equation == HB_EQ_KELLER_MIKSIS && u->mach_max > 1.0) {
     warn(u, "max |Rdot|/c exceeds 1: Keller-Miksis is outside its validity");
   } else if (cfg->equation == HB_EQ_RAYLEIGH_PLESSET && isfinite(cfg->sound_speed) &&
@@ -794,10 +711,163 @@ finish:
       fabs(u->R_max - u->R_min) > 1e-6 * cfg->radius) {
     warn(u, "no extremum of R for t > 0 within t_end");
   }
+}
+
+/* Initial state, t = 0 outputs; s->stopped on failure. */
+static void begin(hb_solver *s) {
+  const hb_config *cfg = s->cfg;
+  hb_rhs_ctx *c = &s->rhs;
+  hb_summary *u = &s->sum;
+  memset(u, 0, sizeof *u);
+  u->status = HB_STATUS_OK;
+  s->n_series = s->n_events = s->n_profiles = 0;
+  s->next_out = s->next_prof = 0;
+  s->steps = s->rejected = 0;
+  s->started = 1;
+  s->stopped = 0;
+  c->nrhs = 0;
+  c->last_fail = HB_RHS_OK;
+  s->tau_end = cfg->t_end / c->tscale;
+  s->hmin_user = cfg->h_min / c->tscale;
+  s->h = cfg->h_init > 0.0 ? cfg->h_init / c->tscale : 1e-4 * fmin(s->tau_end, 1.0);
+  s->ta = 0.0;
+  s->ya[0] = cfg->initial_radius / c->R0;
+  s->ya[1] = cfg->initial_velocity / c->U;
+  u->R_min = u->R_max = cfg->initial_radius;
+  u->Rdot_max_abs = fabs(cfg->initial_velocity);
+  if (hb_rhs(0.0, s->ya, s->fa, c) != 0) {
+    u->status = fail_status(c->last_fail);
+    snprintf(u->message, sizeof u->message, "the initial state is invalid: %s",
+             fail_reason(c->last_fail));
+    s->stopped = 1;
+    return;
+  }
+  s->tb = s->ta;
+  memcpy(s->yb, s->ya, sizeof s->ya);
+  memcpy(s->fb, s->fa, sizeof s->fa);
+  if (s->path == PATH_GSL || s->path == PATH_GSL_EVOLVE) {
+    gsl_odeiv2_driver_reset(s->drv);
+  }
+#ifdef HB_HAVE_RK
+  if (s->path == PATH_RK) {
+    hb_rk_control rc = {cfg->rtol,    cfg->atol, cfg->h_init / c->tscale,
+                        s->hmin_user, 0.0,       cfg->max_steps};
+    int st = hb_rk_init(s->rk, rk_rhs, c, 0.0, s->ya, &rc);
+    if (st != HB_RK_OK) {
+      u->status = HB_STATUS_STEPPER_FAILURE;
+      snprintf(u->message, sizeof u->message, "%s", hb_rk_strerror(st));
+      s->stopped = 1;
+      return;
+    }
+  }
+#endif
+  if (outputs_in_step(s) != 0) {
+    u->status = HB_STATUS_STEPPER_FAILURE;
+    snprintf(u->message, sizeof u->message, "out of memory while recording");
+    s->stopped = 1;
+  }
+}
+
+/* Accepted steps until tau_target (<= tau_end) or a failure. */
+static void advance_to(hb_solver *s, double tau_target) {
+  const hb_config *cfg = s->cfg;
+  hb_rhs_ctx *c = &s->rhs;
+  hb_summary *u = &s->sum;
+  while (!s->stopped && s->ta < tau_target) {
+    if (s->steps >= cfg->max_steps) {
+      u->status = HB_STATUS_MAX_STEPS;
+      snprintf(u->message, sizeof u->message,
+               "solve.max_steps = %ld accepted steps reached at t = %.9g s", cfg->max_steps,
+               s->ta * c->tscale);
+      s->stopped = 1;
+      break;
+    }
+    int stop;
+    switch (s->path) {
+    case PATH_GSL:
+      stop = step_gsl(s, tau_target, &s->h, s->hmin_user);
+      break;
+    case PATH_GSL_EVOLVE:
+      stop = step_gsl_evolve(s, tau_target, &s->h, s->hmin_user);
+      break;
+    default:
+#ifdef HB_HAVE_RK
+      stop = step_rk(s, tau_target);
+#else
+      stop = 1;
+#endif
+      break;
+    }
+    if (stop) {
+      s->stopped = 1;
+      break;
+    }
+    s->steps++;
+    track(s, s->yb);
+    if (events_in_step(s) != 0 || outputs_in_step(s) != 0) {
+      u->status = HB_STATUS_STEPPER_FAILURE;
+      snprintf(u->message, sizeof u->message, "out of memory while recording");
+      s->stopped = 1;
+    }
+    s->ta = s->tb;
+    memcpy(s->ya, s->yb, sizeof s->ya);
+    memcpy(s->fa, s->fb, sizeof s->fa);
+  }
+}
+
+hb_status hb_solver_run(hb_solver *s) {
+  gsl_error_handler_t *old_handler = NULL;
+  int handler_saved = uses_gsl_error_handler(s);
+  if (handler_saved) {
+    /* implicit GSL steppers may call the (process-wide) GSL error handler:
+     * off while we run, restored afterwards */
+    old_handler = gsl_set_error_handler_off();
+  }
+  begin(s);
+  advance_to(s, s->tau_end);
+  finish(s);
   if (handler_saved) {
     gsl_set_error_handler(old_handler);
   }
-  return u->status;
+  return s->sum.status;
+}
+
+hb_status hb_solver_start(hb_solver *s) {
+  begin(s);
+  finish(s);
+  return s->sum.status;
+}
+
+hb_status hb_solver_advance(hb_solver *s, double t) {
+  if (!s->started) {
+    begin(s);
+  }
+  gsl_error_handler_t *old_handler = NULL;
+  int handler_saved = uses_gsl_error_handler(s);
+  if (handler_saved) {
+    old_handler = gsl_set_error_handler_off();
+  }
+  double tau = fmin(t / s->rhs.tscale, s->tau_end);
+  if (t >= s->cfg->t_end) {
+    tau = s->tau_end;
+  }
+  advance_to(s, tau);
+  finish(s);
+  if (handler_saved) {
+    gsl_set_error_handler(old_handler);
+  }
+  return s->sum.status;
+}
+
+void hb_solver_state(const hb_solver *s, double *t, double *R, double *Rdot) {
+  *t = s->ta * s->rhs.tscale;
+  *R = s->ya[0] * s->rhs.R0;
+  *Rdot = s->ya[1] * s->rhs.U;
+}
+
+void hb_solver_set_forcing(hb_solver *s, hb_pinf_fn fn, void *ctx) {
+  s->forcing.fn = fn;
+  s->forcing.fn_ctx = ctx;
 }
 
 const hb_summary *hb_solver_summary(const hb_solver *s) {

@@ -231,6 +231,22 @@ hb_status hb_solver_run(hb_solver *solver);
 
 void hb_solver_free(hb_solver *solver);
 
+/* Step by step, for a host code that advances the bubble with its own time
+ * steps (e.g. a sub-grid bubble in a CFD solver): hb_solver_start sets the
+ * initial state (t = 0); hb_solver_advance integrates to t (s, clipped to
+ * t_end) and returns the status so far; hb_solver_state gives the current t,
+ * R and Rdot.  The summary and records accumulate over the calls. */
+hb_status hb_solver_start(hb_solver *solver);
+hb_status hb_solver_advance(hb_solver *solver, double t);
+void hb_solver_state(const hb_solver *solver, double *t, double *R, double *Rdot);
+
+/* Far-field pressure from the host instead of the scene's [forcing]: fn fills
+ * p (Pa) and dp/dt (Pa/s) at time t (s); it must be smooth between the times
+ * passed to hb_solver_advance.  fn = NULL restores the scene's forcing.  The
+ * scene's ambient_pressure still sets p_G0 and the scales. */
+typedef void (*hb_pinf_fn)(double t, double *p, double *dpdt, void *ctx);
+void hb_solver_set_forcing(hb_solver *solver, hb_pinf_fn fn, void *ctx);
+
 const hb_summary *hb_solver_summary(const hb_solver *solver);
 size_t hb_solver_series_length(const hb_solver *solver);
 const hb_sample *hb_solver_series(const hb_solver *solver);

@@ -461,6 +461,42 @@ static void test_rhs_satisfies_km(void **state) {
   hb_scene_free(s);
 }
 
+/* A host that advances the bubble in its own time steps, with p_inf from a
+ * callback (here the same step as the scene's), gets the same trajectory as one
+ * hb_solver_run, to the solver tolerance. */
+static void host_step(double t, double *p, double *dpdt, void *ctx) {
+  (void)t;
+  *p = *(const double *)ctx;
+  *dpdt = 0.0;
+}
+
+static void test_host_driven_advance(void **state) {
+  (void)state;
+  hb_scene *s = tu_scene("neo_hookean", 1e5, NULL);
+  hb_solver *whole = tu_run(s, 0), *v = NULL;
+  char err[256];
+  assert_int_equal(hb_solver_alloc(s, 0, &v, err, sizeof err), 0);
+  double pinf = 1e5 + 1e7;
+  hb_solver_set_forcing(v, host_step, &pinf);
+  assert_int_equal(hb_solver_start(v), HB_STATUS_OK);
+  for (int k = 1; k <= 300; k++) { /* 1 ns host steps to t_end = 300 ns */
+    assert_int_equal(hb_solver_advance(v, k * 1e-9), HB_STATUS_OK);
+    double t, R, V;
+    hb_solver_state(v, &t, &R, &V);
+    assert_true(fabs(t - k * 1e-9) < 1e-20);
+  }
+  const hb_summary *a = hb_solver_summary(whole), *b = hb_solver_summary(v);
+  print_message("host-driven: R_min_first rel. diff %.2e, R_final %.2e (%ld vs %ld steps)\n",
+                tu_rel(b->R_min_first, a->R_min_first), tu_rel(b->R_final, a->R_final), b->steps,
+                a->steps);
+  assert_true(tu_rel(b->R_min_first, a->R_min_first) < 1e-9);
+  assert_true(tu_rel(b->R_final, a->R_final) < 1e-8);
+  assert_true(fabs(b->t_final - 3e-7) < 1e-20);
+  hb_solver_free(v);
+  hb_solver_free(whole);
+  hb_scene_free(s);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_rayleigh_collapse_time),
@@ -475,6 +511,7 @@ int main(void) {
       cmocka_unit_test(test_left_model_domain),
       cmocka_unit_test(test_collapse_radius_3_10),
       cmocka_unit_test(test_rhs_satisfies_km),
+      cmocka_unit_test(test_host_driven_advance),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

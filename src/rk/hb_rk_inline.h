@@ -392,7 +392,8 @@ static inline int HB_RK__F(attempt)(HB_RK__S *s, double h, double t_new, double 
   HB_RK__UNROLL_N
   for (size_t d = 0; d < n; ++d) {
     const double e = HB_RK__F(dsum)(s, tr, m->e, 1, S, S - 1, d);
-    const double sc = s->ctl.atol + s->ctl.rtol * fmax(fabs(y[d]), fabs(yn[d]));
+    const double ay = fabs(y[d]), an = fabs(yn[d]); /* (fmax is a libm call in C11 mode) */
+    const double sc = s->ctl.atol + s->ctl.rtol * (ay > an ? ay : an);
     const double q = hb_rk__scaled(h * e, sc);
     sum += q * q;
     if (m->e3) {

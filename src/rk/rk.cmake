@@ -15,3 +15,9 @@ if(UNIX)
   target_link_libraries(hb_rk PUBLIC m)
   target_link_libraries(hb_rk_inline INTERFACE m)
 endif()
+
+# Headers for embedding projects and generated specialised solvers (hyperbubble compile):
+# the template needs all four.
+install(FILES ${CMAKE_CURRENT_LIST_DIR}/hb_rk.h ${CMAKE_CURRENT_LIST_DIR}/hb_rk_inline.h
+              ${CMAKE_CURRENT_LIST_DIR}/hb_rk_method.h ${CMAKE_CURRENT_LIST_DIR}/hb_rk_tableaux.h
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hyperbubble)

@@ -608,6 +608,42 @@ static void test_max_steps_and_h_min(void **state) {
                       "values");
 }
 
+/* y' = y with a fatal RHS failure (< 0) beyond t = 0.5: HB_RK_E_RHS_FATAL, state unchanged. */
+static int f_fatal(double t, const double *y, double *dy, void *p) {
+  (void)p;
+  if (t > 0.5)
+    return -1;
+  dy[0] = y[0];
+  return 0;
+}
+
+static void test_rhs_fatal(void **state) {
+  (void)state;
+  for (int mi = 0; mi < NMETHODS; ++mi) {
+    const hb_rk_method *m = hb_rk_method_find(method_names[mi]);
+    hb_rk *r = hb_rk_alloc(m, 1);
+    const double y0 = 1.0;
+    hb_rk_control ctl = {1e-8, 1e-8, 0.0, 0.0, 0.0, 0};
+    assert_int_equal(hb_rk_init(r, f_fatal, NULL, 0.0, &y0, &ctl), HB_RK_OK);
+    int rc;
+    double t = 0.0, y = 1.0;
+    while ((rc = hb_rk_step(r, 2.0)) == HB_RK_OK) {
+      t = hb_rk_t(r);
+      y = hb_rk_y(r)[0];
+    }
+    assert_int_equal(rc, HB_RK_E_RHS_FATAL);
+    assert_true(hb_rk_t(r) == t && hb_rk_y(r)[0] == y && t <= 0.5);
+    assert_true(fabs(y - exp(t)) < 1e-6);
+    /* the dense output of the last accepted step still works after the failure */
+    if (t > 0.0) {
+      double yd;
+      assert_int_equal(hb_rk_dense(r, 0.5 * (hb_rk_t_prev(r) + t), &yd), HB_RK_OK);
+      assert_true(fabs(yd - exp(0.5 * (hb_rk_t_prev(r) + t))) < 1e-6);
+    }
+    hb_rk_free(r);
+  }
+}
+
 /* Van der Pol at mu = 1000 is stiff: an explicit method is stability-limited to tiny steps.
  * It must stop with HB_RK_E_MAX_STEPS, quickly, not hang or accept garbage. */
 static int f_vdp(double t, const double *y, double *dy, void *p) {
@@ -676,6 +712,7 @@ int main(void) {
       cmocka_unit_test(test_recoverable_never_accepted),
       cmocka_unit_test(test_nan_gives_nonfinite),
       cmocka_unit_test(test_max_steps_and_h_min),
+      cmocka_unit_test(test_rhs_fatal),
       cmocka_unit_test(test_van_der_pol_stiff),
       cmocka_unit_test(test_rhs_count),
   };

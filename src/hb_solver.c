@@ -65,6 +65,7 @@ struct hb_solver {
   size_t next_out, next_prof;
   /* run state */
   double h, hmin_user, tau_end;
+  double v_lo, v_hi; /* extreme Rdot/U since the last extremum of R */
   int started, stopped;
 };
 
@@ -504,8 +505,17 @@ static int add_event(hb_solver *s, hb_event_kind kind, double tau, double x) {
 /* Events within the accepted step [ta, tb]. */
 static int events_in_step(hb_solver *s) {
   double va = s->ya[1], vb = s->yb[1];
+  /* Rdot/U below the absolute tolerance is not resolved by the solver: a bubble
+   * at rest flickers around 0 at rounding level.  A minimum therefore needs
+   * Rdot < -atol somewhere since the last extremum (a maximum, > +atol), so
+   * that leaving a state of rest is not taken for an extremum. */
+  double vnoise = fmax(s->cfg->atol, 64.0 * DBL_EPSILON);
+  s->v_lo = fmin(s->v_lo, va);
+  s->v_hi = fmax(s->v_hi, va);
+  int resolved = (va < 0.0 && s->v_lo < -vnoise) || (va > 0.0 && s->v_hi > vnoise);
   /* extremum of R: Rdot changes sign (t = 0 itself excluded: va == 0 there is the start) */
-  if ((va < 0.0 && vb >= 0.0) || (va > 0.0 && vb <= 0.0)) {
+  if (((va < 0.0 && vb >= 0.0) || (va > 0.0 && vb <= 0.0)) && resolved) {
+    s->v_lo = s->v_hi = 0.0;
     double tr = vb == 0.0 ? s->tb : locate(s, 1, s->ta, va, s->tb, vb);
     double y[2];
     if (state_at(s, tr, y, NULL) == 0 &&
@@ -725,6 +735,7 @@ static void begin(hb_solver *s) {
   s->steps = s->rejected = 0;
   s->started = 1;
   s->stopped = 0;
+  s->v_lo = s->v_hi = 0.0;
   c->nrhs = 0;
   c->last_fail = HB_RHS_OK;
   s->tau_end = cfg->t_end / c->tscale;

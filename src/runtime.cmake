@@ -75,3 +75,18 @@ if(TARGET hb_models)
                 ${CMAKE_CURRENT_BINARY_DIR}/hyperbubbleConfigVersion.cmake
           DESTINATION ${HB_INSTALL_CMAKEDIR})
 endif()
+
+# Rewrite examples/expected/*.json from the current build (review the diff before committing):
+#   cmake --build build --target hb_update_expected
+if(TARGET hyperbubble)
+  file(GLOB _hb_example_scenes CONFIGURE_DEPENDS ${_hb_rt_dir}/../examples/*.toml)
+  set(_hb_update_cmds "")
+  foreach(_scene IN LISTS _hb_example_scenes)
+    get_filename_component(_name ${_scene} NAME_WE)
+    list(APPEND _hb_update_cmds COMMAND $<TARGET_FILE:hyperbubble> run examples/${_name}.toml
+         --summary examples/expected/${_name}.json || true)
+  endforeach()
+  get_filename_component(_hb_root ${_hb_rt_dir}/.. ABSOLUTE)
+  add_custom_target(hb_update_expected ${_hb_update_cmds} DEPENDS hyperbubble
+                    WORKING_DIRECTORY ${_hb_root} COMMENT "Rewriting examples/expected/*.json" VERBATIM)
+endif()

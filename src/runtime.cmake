@@ -84,7 +84,7 @@ if(TARGET hyperbubble)
   foreach(_scene IN LISTS _hb_example_scenes)
     get_filename_component(_name ${_scene} NAME_WE)
     list(APPEND _hb_update_cmds COMMAND $<TARGET_FILE:hyperbubble> run examples/${_name}.toml
-         --summary examples/expected/${_name}.json || true)
+         --summary examples/expected/${_name}.json)
   endforeach()
   get_filename_component(_hb_root ${_hb_rt_dir}/.. ABSOLUTE)
   add_custom_target(hb_update_expected ${_hb_update_cmds} DEPENDS hyperbubble

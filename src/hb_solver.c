@@ -284,7 +284,7 @@ static int state_at(hb_solver *s, double tq, double y[2], double f[2]) {
   /* GSL: re-step from the step's start.  Explicit methods re-step with their own
    * type (one partial step is at least as accurate as the accepted one); the
    * implicit ones take long steps, so rk8pd re-steps them in 16 sub-steps. */
-  double yerr[2], fin[2] = {s->fa[0], s->fa[1]}, fo[2];
+  double yerr[2], fin[2] = {s->fa[0], s->fa[1]}, fo[2] = {0.0, 0.0};
   memcpy(y, s->ya, sizeof s->ya);
   gsl_odeiv2_step_reset(s->restep);
   int nsub = s->restep_sub;

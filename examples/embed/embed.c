@@ -66,8 +66,8 @@ int main(int argc, char **argv) {
   }
   double t, R, Rdot;
   hb_solver_state(bubble, &t, &R, &Rdot);
-  printf("host-driven: status %s, t = %.3e s, R = %.6e m, Rdot = %.4f m/s\n", hb_status_name(st),
-         t, R, Rdot);
+  printf("host-driven: status %s, t = %.3e s, R = %.6e m, Rdot = %.4f m/s\n", hb_status_name(st), t,
+         R, Rdot);
   hb_solver_free(bubble);
   hb_scene_free(scene);
   return st == HB_STATUS_OK ? 0 : 1;

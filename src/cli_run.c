@@ -130,6 +130,7 @@ static int plot(const hb_scene *scene, const hb_solver *s, const char *series_pa
 
 int hb_cli_run(int argc, char **argv) {
   const char *scene_path = NULL, *series = NULL, *summary = NULL, *png = NULL, *profiles = NULL;
+  const char *events = NULL;
   char *sets[MAX_SETS];
   int nset = 0;
   long repeat = 1;
@@ -145,6 +146,8 @@ int hb_cli_run(int argc, char **argv) {
       summary = argv[++i];
     } else if (strcmp(a, "--plot") == 0 && more) {
       png = argv[++i];
+    } else if (strcmp(a, "--events") == 0 && more) {
+      events = argv[++i];
     } else if (strcmp(a, "--profiles") == 0 && more) {
       profiles = argv[++i];
     } else if (strcmp(a, "--set") == 0 && more) {
@@ -189,7 +192,7 @@ int hb_cli_run(int argc, char **argv) {
   if (series != NULL || png != NULL) {
     record |= HB_RECORD_SERIES;
   }
-  if (png != NULL) {
+  if (png != NULL || events != NULL) {
     record |= HB_RECORD_EVENTS;
   }
   if (profiles != NULL) {
@@ -232,6 +235,9 @@ int hb_cli_run(int argc, char **argv) {
             hb_solver_summary(solver)->message);
   }
   if (series != NULL && write_file(series, solver, hb_series_write_csv) != 0) {
+    out = 2;
+  }
+  if (events != NULL && write_file(events, solver, write_events) != 0) {
     out = 2;
   }
   if (profiles != NULL && write_file(profiles, solver, hb_profiles_write_csv) != 0) {

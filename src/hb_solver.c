@@ -65,7 +65,10 @@ struct hb_solver {
   size_t next_out, next_prof;
   /* run state */
   double h, hmin_user, tau_end;
-  double v_lo, v_hi; /* extreme Rdot/U since the last extremum of R */
+  double x_ref;    /* R/R0 at the last extremum (or t = 0) */
+  int has_pending; /* an extremum located but not yet resolved */
+  hb_event_kind pend_kind;
+  double pend_t, pend_x;
   int started, stopped;
 };
 
@@ -505,27 +508,45 @@ static int add_event(hb_solver *s, hb_event_kind kind, double tau, double x) {
 /* Events within the accepted step [ta, tb]. */
 static int events_in_step(hb_solver *s) {
   double va = s->ya[1], vb = s->yb[1];
-  /* Rdot/U below the absolute tolerance is not resolved by the solver: a bubble
-   * at rest flickers around 0 at rounding level.  A minimum therefore needs
-   * Rdot < -atol somewhere since the last extremum (a maximum, > +atol), so
-   * that leaving a state of rest is not taken for an extremum. */
-  double vnoise = fmax(s->cfg->atol, 64.0 * DBL_EPSILON);
-  s->v_lo = fmin(s->v_lo, va);
-  s->v_hi = fmax(s->v_hi, va);
-  int resolved = (va < 0.0 && s->v_lo < -vnoise) || (va > 0.0 && s->v_hi > vnoise);
-  /* extremum of R: Rdot changes sign (t = 0 itself excluded: va == 0 there is the start) */
-  if (((va < 0.0 && vb >= 0.0) || (va > 0.0 && vb <= 0.0)) && resolved) {
-    s->v_lo = s->v_hi = 0.0;
-    double tr = vb == 0.0 ? s->tb : locate(s, 1, s->ta, va, s->tb, vb);
-    double y[2];
-    if (state_at(s, tr, y, NULL) == 0 &&
-        add_event(s, va < 0.0 ? HB_EVENT_MIN : HB_EVENT_MAX, tr, y[0]) != 0) {
+  /* An extremum counts once it is resolved: R must differ from the previous
+   * extremum (or R(0)) by more than the solver's tolerance on R/R0, and R must
+   * then move away from it by as much.  Near a state of rest Rdot flickers
+   * around 0 at rounding level; those sign changes are never confirmed, and the
+   * end-point checks keep them from costing root finding. */
+  const double x_ref = s->has_pending ? s->pend_x : s->x_ref;
+  const double tol = s->cfg->rtol * fabs(x_ref) + s->cfg->atol + 4.0 * DBL_EPSILON * fabs(x_ref);
+  if (s->has_pending && fabs(s->yb[0] - s->pend_x) > tol) {
+    s->has_pending = 0;
+    s->x_ref = s->pend_x;
+    if (add_event(s, s->pend_kind, s->pend_t, s->pend_x) != 0) {
       return -1;
     }
   }
-  /* extremum of Rdot: Rddot changes sign */
+  /* extremum of R: Rdot changes sign (t = 0 itself excluded: va == 0 there is the start) */
+  if (((va < 0.0 && vb >= 0.0) || (va > 0.0 && vb <= 0.0)) &&
+      fmax(fabs(s->ya[0] - x_ref), fabs(s->yb[0] - x_ref)) > tol) {
+    double tr = vb == 0.0 ? s->tb : locate(s, 1, s->ta, va, s->tb, vb);
+    double y[2];
+    if (state_at(s, tr, y, NULL) == 0 && fabs(y[0] - s->x_ref) > tol) {
+      s->has_pending = 1;
+      s->pend_kind = va < 0.0 ? HB_EVENT_MIN : HB_EVENT_MAX;
+      s->pend_t = tr;
+      s->pend_x = y[0];
+      if (fabs(s->yb[0] - y[0]) > tol) { /* already resolved within this step */
+        s->has_pending = 0;
+        s->x_ref = y[0];
+        if (add_event(s, s->pend_kind, tr, y[0]) != 0) {
+          return -1;
+        }
+      }
+    }
+  }
+  /* extremum of Rdot: Rddot changes sign; only worth locating when it may raise
+   * max |Rdot| (the error control keeps the interior within a step close to the ends) */
   double aa = s->fa[1], ab = s->fb[1];
-  if ((aa < 0.0 && ab > 0.0) || (aa > 0.0 && ab < 0.0)) {
+  double vmax = s->sum.Rdot_max_abs / s->rhs.U;
+  if (((aa < 0.0 && ab > 0.0) || (aa > 0.0 && ab < 0.0)) &&
+      fmax(fabs(va), fabs(vb)) >= 0.5 * vmax) {
     double tr = locate(s, 3, s->ta, aa, s->tb, ab);
     double y[2];
     if (state_at(s, tr, y, NULL) == 0) {
@@ -735,7 +756,6 @@ static void begin(hb_solver *s) {
   s->steps = s->rejected = 0;
   s->started = 1;
   s->stopped = 0;
-  s->v_lo = s->v_hi = 0.0;
   c->nrhs = 0;
   c->last_fail = HB_RHS_OK;
   s->tau_end = cfg->t_end / c->tscale;
@@ -744,6 +764,8 @@ static void begin(hb_solver *s) {
   s->ta = 0.0;
   s->ya[0] = cfg->initial_radius / c->R0;
   s->ya[1] = cfg->initial_velocity / c->U;
+  s->x_ref = s->ya[0];
+  s->has_pending = 0;
   u->R_min = u->R_max = cfg->initial_radius;
   u->Rdot_max_abs = fabs(cfg->initial_velocity);
   if (hb_rhs(0.0, s->ya, s->fa, c) != 0) {

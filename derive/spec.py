@@ -1,0 +1,278 @@
+"""Spec files: one TOML file per constitutive model (see docs/models.md, "Writing a spec").
+
+A spec names exactly one constitutive law:
+
+    strain_energy     = "W(I1, I2)"          invariants of B = F Fᵀ
+    stretch_energy    = "W(l1, l2, l3)"      principal stretches (Ogden-type laws)
+    stress_difference = "D(lam)"             T_θθ − T_rr as a function of the hoop stretch λ = r/r_o
+
+Every error raised here is a SpecError whose message names the file, the key and what was
+expected, so a user can fix a spec without reading this code.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import math
+import re
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import sympy as sp
+from sympy.parsing.sympy_parser import parse_expr, standard_transformations
+
+LAW_KEYS = ("strain_energy", "stretch_energy", "stress_difference")
+TOP_KEYS = {"name", "description", "reference", "linear_shear_modulus", "parameters", "oracle",
+            "domain", *LAW_KEYS}
+PARAM_KEYS = {"name", "symbol", "unit", "default", "range", "description"}
+ORACLE_KEYS = {"E", "source"}
+DOMAIN_KEYS = {"constraint"}
+
+# Variables each kind of expression may use (besides the parameters).
+LAW_VARIABLES = {
+    "strain_energy": ("I1", "I2"),
+    "stretch_energy": ("l1", "l2", "l3"),
+    "stress_difference": ("lam",),
+}
+RESERVED = {"I1", "I2", "l1", "l2", "l3", "lam", "L", "pi", "E"}
+
+# Functions a spec expression may call.  Anything else is an unknown name.
+FUNCTIONS = {
+    "exp": sp.exp, "log": sp.log, "sqrt": sp.sqrt, "sin": sp.sin, "cos": sp.cos,
+    "tanh": sp.tanh, "sinh": sp.sinh, "cosh": sp.cosh, "atan": sp.atan, "Abs": sp.Abs,
+}
+_EXPR_CHARS = re.compile(r"^[A-Za-z0-9_+\-*/^().,\s<>=]*$")
+_NAME = re.compile(r"^[a-z][a-z0-9_]*$")
+_IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
+
+
+class SpecError(ValueError):
+    """A spec file is invalid.  str(e) is a complete message for a person."""
+
+
+@dataclass(frozen=True)
+class Parameter:
+    name: str          # spec key, also the C parameter name
+    symbol: sp.Symbol  # symbol used in expressions
+    unit: str
+    default: float
+    lo: float
+    hi: float
+    description: str
+
+
+@dataclass
+class ModelSpec:
+    path: Path
+    name: str
+    description: str
+    reference: str
+    law: str                  # one of LAW_KEYS
+    law_expr: sp.Expr         # W(I1, I2), W(l1, l2, l3) or D(lam)
+    parameters: list[Parameter]
+    shear_modulus: sp.Expr    # linear shear modulus η in terms of the parameter symbols
+    oracle: sp.Expr | None = None   # closed form E(L) to check against
+    oracle_source: str = ""
+    constraint: sp.Expr | None = None   # margin > 0 inside the domain, in I1, I2 and parameters
+    constraint_text: str = ""
+    sha256: str = ""
+    text: str = field(default="", repr=False)
+
+    @property
+    def symbols(self) -> list[sp.Symbol]:
+        return [p.symbol for p in self.parameters]
+
+    def defaults(self) -> dict[sp.Symbol, float]:
+        return {p.symbol: p.default for p in self.parameters}
+
+
+def _err(path: Path, key: str, expected: str) -> SpecError:
+    return SpecError(f"{path}: key '{key}': {expected}")
+
+
+def _symbol(name: str) -> sp.Symbol:
+    # All quantities of a spec are real; stretches and moduli are positive.
+    return sp.Symbol(name, real=True)
+
+
+def parse_expression(path: Path, key: str, text: object, allowed: dict[str, sp.Basic]) -> sp.Expr:
+    """Parse `text` into a sympy expression using only the names in `allowed` and FUNCTIONS."""
+    if not isinstance(text, str):
+        raise _err(path, key, f"expected a string holding an expression, got {type(text).__name__}")
+    if not text.strip():
+        raise _err(path, key, "expected an expression, got an empty string")
+    if len(text) > 4000:
+        raise _err(path, key, "expression longer than 4000 characters")
+    if not _EXPR_CHARS.match(text) or any(t in text for t in ("__", "lambda", ";")):
+        raise _err(path, key, f"expression has characters other than names, numbers and "
+                              f"+ - * / ^ ( ) , : {text!r}")
+    for ident in _IDENT.findall(text):
+        if re.fullmatch(r"[eE]\d*", ident):
+            continue  # exponent part of a number such as 1e5 is tokenised with the digits
+        if ident not in allowed and ident not in FUNCTIONS:
+            names = ", ".join(sorted(allowed))
+            raise _err(path, key, f"unknown symbol '{ident}' in {text!r}; expected one of: {names}"
+                                  f" (and functions {', '.join(sorted(FUNCTIONS))})")
+    local = dict(allowed)
+    local.update(FUNCTIONS)
+    try:
+        expr = parse_expr(text.replace("^", "**"), local_dict=local, global_dict={"Integer": sp.Integer,
+                          "Float": sp.Float, "Rational": sp.Rational, "Symbol": sp.Symbol},
+                          transformations=standard_transformations, evaluate=True)
+    except Exception as exc:  # sympy raises many types for bad syntax
+        raise _err(path, key, f"could not parse expression {text!r}: {type(exc).__name__}: {exc}") from None
+    if not isinstance(expr, sp.Expr):
+        raise _err(path, key, f"expected an arithmetic expression, got {text!r}")
+    expr = sp.nsimplify(expr, rational=True) if expr.has(sp.Float) else expr
+    extra = {str(s) for s in expr.free_symbols} - set(allowed)
+    if extra:
+        raise _err(path, key, f"unknown symbol(s) {sorted(extra)} in {text!r}")
+    return expr
+
+
+def _number(path: Path, key: str, value: object) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise _err(path, key, f"expected a number, got {type(value).__name__} {value!r}")
+    v = float(value)
+    if not math.isfinite(v):
+        raise _err(path, key, f"expected a finite number, got {value!r}")
+    return v
+
+
+def _string(path: Path, data: dict, key: str, required: bool = True) -> str:
+    if key not in data:
+        if required:
+            raise _err(path, key, "missing; expected a string")
+        return ""
+    v = data[key]
+    if not isinstance(v, str):
+        raise _err(path, key, f"expected a string, got {type(v).__name__}")
+    return v
+
+
+def _parameters(path: Path, raw: object) -> list[Parameter]:
+    if raw is None:
+        return []
+    if not isinstance(raw, list):
+        raise _err(path, "parameters", "expected an array of tables ([[parameters]])")
+    out: list[Parameter] = []
+    seen: set[str] = set()
+    for i, entry in enumerate(raw):
+        where = f"parameters[{i}]"
+        if not isinstance(entry, dict):
+            raise _err(path, where, "expected a table with name, unit, default, range")
+        for k in entry:
+            if k not in PARAM_KEYS:
+                raise _err(path, f"{where}.{k}", f"unknown key; expected one of {sorted(PARAM_KEYS)}")
+        name = _string(path, entry, "name") if "name" in entry else None
+        if name is None:
+            raise _err(path, f"{where}.name", "missing; expected the parameter's name")
+        if not _NAME.match(name) or name in RESERVED:
+            raise _err(path, f"{where}.name", f"expected a lower-case identifier not in "
+                                              f"{sorted(RESERVED)}, got {name!r}")
+        symbol = entry.get("symbol", name)
+        if not isinstance(symbol, str) or not _IDENT.fullmatch(symbol) or symbol in RESERVED \
+                or symbol in FUNCTIONS:
+            raise _err(path, f"{where}.symbol", f"expected an identifier not in {sorted(RESERVED)}, "
+                                                f"got {symbol!r}")
+        if "unit" not in entry:
+            raise _err(path, f"{where}.unit", f"parameter '{name}' has no unit; expected an SI unit "
+                                              f"string such as \"Pa\", or \"1\" if dimensionless")
+        unit = entry["unit"]
+        if not isinstance(unit, str) or not unit.strip():
+            raise _err(path, f"{where}.unit", "expected a non-empty string such as \"Pa\" or \"1\"")
+        if "default" not in entry:
+            raise _err(path, f"{where}.default", "missing; expected a number")
+        default = _number(path, f"{where}.default", entry["default"])
+        rng = entry.get("range")
+        if not (isinstance(rng, list) and len(rng) == 2):
+            raise _err(path, f"{where}.range", "expected [min, max], two numbers")
+        lo = _number(path, f"{where}.range", rng[0])
+        hi = _number(path, f"{where}.range", rng[1])
+        if not lo <= default <= hi:
+            raise _err(path, f"{where}.default", f"default {default} outside range [{lo}, {hi}]")
+        if name in seen or symbol in seen:
+            raise _err(path, f"{where}.name", f"duplicate parameter name or symbol {name!r}")
+        seen.update({name, symbol})
+        desc = entry.get("description", "")
+        if not isinstance(desc, str):
+            raise _err(path, f"{where}.description", "expected a string")
+        out.append(Parameter(name, _symbol(symbol), unit.strip(), default, lo, hi, desc))
+    return out
+
+
+def load_spec(path: str | Path) -> ModelSpec:
+    """Read and validate one spec file."""
+    path = Path(path)
+    try:
+        raw = path.read_bytes()
+    except OSError as exc:
+        raise SpecError(f"{path}: cannot read spec file: {exc.strerror}") from None
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError:
+        raise SpecError(f"{path}: not a UTF-8 text file; expected a TOML spec") from None
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise SpecError(f"{path}: TOML syntax error: {exc}") from None
+    for k in data:
+        if k not in TOP_KEYS:
+            raise _err(path, k, f"unknown key; expected one of {sorted(TOP_KEYS)}")
+    name = _string(path, data, "name")
+    if not _NAME.match(name) or len(name) > 48:
+        raise _err(path, "name", f"expected a lower-case identifier such as \"neo_hookean\", got {name!r}")
+    description = _string(path, data, "description")
+    reference = _string(path, data, "reference")
+    params = _parameters(path, data.get("parameters"))
+    if len(params) > 8:
+        raise _err(path, "parameters", "at most 8 parameters (HB_MODEL_MAX_PARAMS)")
+    psyms: dict[str, sp.Basic] = {str(p.symbol): p.symbol for p in params}
+    psyms.update({p.name: p.symbol for p in params})
+
+    laws = [k for k in LAW_KEYS if k in data]
+    if len(laws) != 1:
+        raise _err(path, "/".join(LAW_KEYS), f"expected exactly one constitutive law, found "
+                                             f"{len(laws)} ({', '.join(laws) or 'none'})")
+    law = laws[0]
+    variables = {v: _symbol(v) for v in LAW_VARIABLES[law]}
+    law_expr = parse_expression(path, law, data[law], {**psyms, **variables})
+
+    if "linear_shear_modulus" not in data:
+        raise _err(path, "linear_shear_modulus", "missing; expected an expression of the parameters "
+                                                 "giving the linear shear modulus η (\"0\" if none)")
+    eta = parse_expression(path, "linear_shear_modulus", data["linear_shear_modulus"], psyms)
+
+    oracle, oracle_source = None, ""
+    if "oracle" in data:
+        o = data["oracle"]
+        if not isinstance(o, dict):
+            raise _err(path, "oracle", "expected a table with keys E and source")
+        for k in o:
+            if k not in ORACLE_KEYS:
+                raise _err(path, f"oracle.{k}", f"unknown key; expected one of {sorted(ORACLE_KEYS)}")
+        oracle = parse_expression(path, "oracle.E", o.get("E"), {**psyms, "L": _symbol("L")})
+        oracle_source = _string(path, o, "source")
+
+    constraint, ctext = None, ""
+    if "domain" in data:
+        d = data["domain"]
+        if not isinstance(d, dict):
+            raise _err(path, "domain", "expected a table with key constraint")
+        for k in d:
+            if k not in DOMAIN_KEYS:
+                raise _err(path, f"domain.{k}", f"unknown key; expected one of {sorted(DOMAIN_KEYS)}")
+        ctext = _string(path, d, "constraint")
+        m = re.fullmatch(r"\s*(.+?)\s*(<|>)\s*(.+?)\s*", ctext)
+        if not m:
+            raise _err(path, "domain.constraint", f"expected 'A < B' or 'A > B', got {ctext!r}")
+        inv = {"I1": _symbol("I1"), "I2": _symbol("I2")}
+        a = parse_expression(path, "domain.constraint", m.group(1), {**psyms, **inv})
+        b = parse_expression(path, "domain.constraint", m.group(3), {**psyms, **inv})
+        constraint = (b - a) if m.group(2) == "<" else (a - b)
+
+    return ModelSpec(path=path, name=name, description=description, reference=reference, law=law,
+                     law_expr=law_expr, parameters=params, shear_modulus=eta, oracle=oracle,
+                     oracle_source=oracle_source, constraint=constraint, constraint_text=ctext,
+                     sha256=hashlib.sha256(raw).hexdigest(), text=text)

@@ -1,0 +1,101 @@
+/*
+ * GENERATED FILE - DO NOT EDIT. Model 'neo_hookean'.
+ * Generator: hyperbubble derive 0.1.0 (python3 -m derive), sympy 1.14.0
+ * Spec:      derive/models/neo_hookean.toml
+ * Spec hash: sha256 3b7960ea36e11386081d9a580a9b42475ba18b2c0bb668e6b967e6a266dbb7e7
+ * Law:       strain_energy = eta*(I1 - 3)/2
+ * E(L):      closed form
+ * Verified:  max |E - E_mp|/max(|E_mp|, eta|L-1|) = 3.27e-16 (at L = 0.00162575567); max |dE/dL - g_mp|/max(|g_mp|, eta) = 3.42e-16 (at L = 0.00988495905)
+ *            over 226 stretches in [1e-3, 1e3] within the domain, parameters at
+ *            their defaults; float64 mirror of this code vs mpmath at 30+ digits.
+ * Regenerate: cmake --build <build> --target regenerate
+ */
+
+#ifndef HB_MODEL_NEO_HOOKEAN_H
+#define HB_MODEL_NEO_HOOKEAN_H
+
+#include <math.h>
+
+#include "hb_model.h"
+#include "hb_model_support.h"
+
+/* Neo-Hookean solid, W = eta/2 (I1 - 3): one-parameter finite-strain elasticity
+ * Reference: Gaudron, Warnez & Johnsen (2015) eq. (2.18); Treloar (1943) */
+
+enum {
+  HB_NEO_HOOKEAN_SHEAR_MODULUS = 0,
+  HB_NEO_HOOKEAN_N_PARAMS = 1
+};
+
+/* linear shear modulus eta, Pa */
+static inline double hb_neo_hookean_shear_modulus_(double L, const double *p) {
+  (void)L;
+  const double eta = p[0]; /* shear_modulus, Pa */
+  const double r_ = eta;
+  return r_;
+}
+
+static inline double hb_neo_hookean_shear_modulus(const double *p) {
+  return hb_neo_hookean_shear_modulus_(1.0, p);
+}
+
+/* T_tt - T_rr at hoop stretch lam, Pa */
+static inline double hb_neo_hookean_D(double lam, const double *p) {
+  const double eta = p[0]; /* shear_modulus, Pa */
+  const double r_ = eta*((lam*lam*lam*lam*lam*lam) - 1.0)/(lam*lam*lam*lam);
+  return r_;
+}
+
+/* dE/dL = g(L) = 2 (T_tt - T_rr)/(L (L^3 - 1)), Pa */
+static inline double hb_neo_hookean_g(double L, const double *p) {
+  const double eta = p[0]; /* shear_modulus, Pa */
+  const double r_ = 2.0*eta*((L*L*L) + 1.0)/(L*L*L*L*L);
+  return r_;
+}
+
+/* d2E/dL2 = g'(L), Pa */
+static inline double hb_neo_hookean_dg(double L, const double *p) {
+  const double eta = p[0]; /* shear_modulus, Pa */
+  const double r_ = -2.0*eta*(2.0*(L*L*L) + 5.0)/(L*L*L*L*L*L);
+  return r_;
+}
+
+/* elastic term E(L), Pa: closed form, factored (exact near L = 1) */
+static inline double hb_neo_hookean_E(double L, const double *p) {
+  const double eta = p[0]; /* shear_modulus, Pa */
+  const double r_ = (1.0/2.0)*eta*(L - 1.0)*(5.0*(L*L*L) + (L*L) + L + 1.0)/(L*L*L*L);
+  return r_;
+}
+
+/* Inside the valid interval: model exists and E, dE/dL are finite in double precision. */
+static inline int hb_neo_hookean_ok(double L, const double *p) {
+  const double E = hb_neo_hookean_E(L, p), g = hb_neo_hookean_g(L, p);
+  return isfinite(E) && isfinite(g) && fabs(E) < 1e300 && fabs(g) < 1e300;
+}
+
+static inline void hb_neo_hookean_domain(const double *p, double *L_min, double *L_max) {
+  *L_min = hb_domain_edge(hb_neo_hookean_ok, p, -1.0);
+  *L_max = hb_domain_edge(hb_neo_hookean_ok, p, +1.0);
+}
+
+static inline void hb_neo_hookean_elastic(double L, const double *p, hb_elastic *out) {
+  out->E = hb_neo_hookean_E(L, p);
+  out->dE_dL = hb_neo_hookean_g(L, p);
+}
+
+static inline void hb_neo_hookean_elastic_d2(double L, const double *p, hb_elastic *out) {
+  out->E = hb_neo_hookean_E(L, p);
+  out->dE_dL = hb_neo_hookean_g(L, p);
+  out->d2E_dL2 = hb_neo_hookean_dg(L, p);
+}
+
+/* Deviatoric elastic stress at hoop stretch lam: tau_rr = -2D/3, tau_tt = D/3. */
+static inline void hb_neo_hookean_stress(double lam, const double *p, double out[2]) {
+  const double d = hb_neo_hookean_D(lam, p);
+  out[0] = -2.0 * d / 3.0;
+  out[1] = d / 3.0;
+}
+
+extern const hb_model hb_model_neo_hookean;
+
+#endif /* HB_MODEL_NEO_HOOKEAN_H */

@@ -1,0 +1,101 @@
+/*
+ * GENERATED FILE - DO NOT EDIT. Model 'yang_church'.
+ * Generator: hyperbubble derive 0.1.0 (python3 -m derive), sympy 1.14.0
+ * Spec:      derive/models/yang_church.toml
+ * Spec hash: sha256 5df7409e110374d62284851cc84758920d9ba19c2424d10d2774912638caff14
+ * Law:       stress_difference = 2*eta*(1 - 1/lam**3)
+ * E(L):      closed form
+ * Verified:  max |E - E_mp|/max(|E_mp|, eta|L-1|) = 4.39e-16 (at L = 0.148202071); max |dE/dL - g_mp|/max(|g_mp|, eta) = 2.43e-16 (at L = 0.138262217)
+ *            over 226 stretches in [1e-3, 1e3] within the domain, parameters at
+ *            their defaults; float64 mirror of this code vs mpmath at 30+ digits.
+ * Regenerate: cmake --build <build> --target regenerate
+ */
+
+#ifndef HB_MODEL_YANG_CHURCH_H
+#define HB_MODEL_YANG_CHURCH_H
+
+#include <math.h>
+
+#include "hb_model.h"
+#include "hb_model_support.h"
+
+/* Infinitesimal-strain linear Kelvin-Voigt elasticity of Yang & Church (2005)
+ * Reference: Gaudron, Warnez & Johnsen (2015) eqs (A9)-(A10); Yang & Church (2005) */
+
+enum {
+  HB_YANG_CHURCH_SHEAR_MODULUS = 0,
+  HB_YANG_CHURCH_N_PARAMS = 1
+};
+
+/* linear shear modulus eta, Pa */
+static inline double hb_yang_church_shear_modulus_(double L, const double *p) {
+  (void)L;
+  const double eta = p[0]; /* shear_modulus, Pa */
+  const double r_ = eta;
+  return r_;
+}
+
+static inline double hb_yang_church_shear_modulus(const double *p) {
+  return hb_yang_church_shear_modulus_(1.0, p);
+}
+
+/* T_tt - T_rr at hoop stretch lam, Pa */
+static inline double hb_yang_church_D(double lam, const double *p) {
+  const double eta = p[0]; /* shear_modulus, Pa */
+  const double r_ = 2.0*eta*(1.0 - 1.0/(lam*lam*lam));
+  return r_;
+}
+
+/* dE/dL = g(L) = 2 (T_tt - T_rr)/(L (L^3 - 1)), Pa */
+static inline double hb_yang_church_g(double L, const double *p) {
+  const double eta = p[0]; /* shear_modulus, Pa */
+  const double r_ = 4.0*eta/(L*L*L*L);
+  return r_;
+}
+
+/* d2E/dL2 = g'(L), Pa */
+static inline double hb_yang_church_dg(double L, const double *p) {
+  const double eta = p[0]; /* shear_modulus, Pa */
+  const double r_ = -16.0*eta/(L*L*L*L*L);
+  return r_;
+}
+
+/* elastic term E(L), Pa: closed form, factored (exact near L = 1) */
+static inline double hb_yang_church_E(double L, const double *p) {
+  const double eta = p[0]; /* shear_modulus, Pa */
+  const double r_ = (4.0/3.0)*eta*(L - 1.0)*((L*L) + L + 1.0)/(L*L*L);
+  return r_;
+}
+
+/* Inside the valid interval: model exists and E, dE/dL are finite in double precision. */
+static inline int hb_yang_church_ok(double L, const double *p) {
+  const double E = hb_yang_church_E(L, p), g = hb_yang_church_g(L, p);
+  return isfinite(E) && isfinite(g) && fabs(E) < 1e300 && fabs(g) < 1e300;
+}
+
+static inline void hb_yang_church_domain(const double *p, double *L_min, double *L_max) {
+  *L_min = hb_domain_edge(hb_yang_church_ok, p, -1.0);
+  *L_max = hb_domain_edge(hb_yang_church_ok, p, +1.0);
+}
+
+static inline void hb_yang_church_elastic(double L, const double *p, hb_elastic *out) {
+  out->E = hb_yang_church_E(L, p);
+  out->dE_dL = hb_yang_church_g(L, p);
+}
+
+static inline void hb_yang_church_elastic_d2(double L, const double *p, hb_elastic *out) {
+  out->E = hb_yang_church_E(L, p);
+  out->dE_dL = hb_yang_church_g(L, p);
+  out->d2E_dL2 = hb_yang_church_dg(L, p);
+}
+
+/* Deviatoric elastic stress at hoop stretch lam: tau_rr = -2D/3, tau_tt = D/3. */
+static inline void hb_yang_church_stress(double lam, const double *p, double out[2]) {
+  const double d = hb_yang_church_D(lam, p);
+  out[0] = -2.0 * d / 3.0;
+  out[1] = d / 3.0;
+}
+
+extern const hb_model hb_model_yang_church;
+
+#endif /* HB_MODEL_YANG_CHURCH_H */

@@ -20,6 +20,7 @@ static const command COMMANDS[] = {
 #ifdef HB_CLI_HAVE_MODELS
     {"models", hb_cli_models, "list the registered constitutive models"},
     {"elastic", hb_cli_elastic, "tabulate a model's elastic term E(R/R0)"},
+    {"verify", hb_cli_verify, "derive and check a model spec file (no build needed)"},
 #endif
 };
 

@@ -47,7 +47,8 @@ if(TARGET hb_models)
   target_link_libraries(hyperbubble PRIVATE hyperbubble_lib)
   target_compile_options(hyperbubble PRIVATE ${HB_WARNINGS})
   if(EXISTS ${_hb_rt_dir}/cli_models.c)
-    target_compile_definitions(hyperbubble PRIVATE HB_CLI_HAVE_MODELS=1)
+    target_compile_definitions(hyperbubble PRIVATE HB_CLI_HAVE_MODELS=1
+      HB_PYTHON_EXE="${HB_PYTHON}" HB_DERIVE_PATH="${PROJECT_SOURCE_DIR}")
   endif()
   target_compile_definitions(hyperbubble PRIVATE
     HB_PLOT_SCRIPT_BUILD="${_hb_rt_dir}/hb_plot.py"

@@ -1,0 +1,21 @@
+# Generated models (issue #2): compiled C against mpmath tables, the paper and Table 1;
+# a user model directory picked up with no other edit; generated/ fresh.
+set(_hb_mt ${CMAKE_CURRENT_LIST_DIR})
+add_executable(test_models ${_hb_mt}/test_models.c)
+target_link_libraries(test_models PRIVATE hb_models ${CMOCKA_LIBRARIES} m)
+target_include_directories(test_models PRIVATE ${CMOCKA_INCLUDE_DIR})
+target_compile_options(test_models PRIVATE ${HB_WARNINGS})
+target_compile_definitions(test_models PRIVATE HB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME models.test_models COMMAND test_models)
+set_tests_properties(models.test_models PROPERTIES LABELS models TIMEOUT 300)
+
+# generated/ must match derive/: the build regenerated the shipped models into the build tree.
+add_test(NAME derive.fresh
+         COMMAND ${HB_PYTHON} ${_hb_mt}/../check_fresh.py ${HB_DERIVED}/shipped ${PROJECT_SOURCE_DIR})
+set_tests_properties(derive.fresh PROPERTIES LABELS derive SKIP_RETURN_CODE 77)
+
+# A spec in a user directory becomes a model after a rebuild, with no other edit.
+add_test(NAME models.user_dir
+         COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_BINARY_DIR}/user_dir_test
+                 -DPYTHON=${HB_PYTHON} -P ${_hb_mt}/user_dir_test.cmake)
+set_tests_properties(models.user_dir PROPERTIES LABELS models TIMEOUT 900)

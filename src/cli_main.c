@@ -8,6 +8,10 @@
 #include "cli.h"
 #include "hyperbubble.h"
 
+#ifdef HB_CLI_HAVE_COMPILE
+int hb_cli_compile(int argc, char **argv); /* cli_compile.c */
+#endif
+
 typedef struct command {
   const char *name;
   int (*fn)(int argc, char **argv);
@@ -21,6 +25,9 @@ static const command COMMANDS[] = {
     {"models", hb_cli_models, "list the registered constitutive models"},
     {"elastic", hb_cli_elastic, "tabulate a model's elastic term E(R/R0)"},
     {"verify", hb_cli_verify, "derive and check a model spec file (no build needed)"},
+#endif
+#ifdef HB_CLI_HAVE_COMPILE
+    {"compile", hb_cli_compile, "write a standalone solver specialised for a scene"},
 #endif
 };
 

@@ -55,6 +55,10 @@ if(TARGET hb_models)
     HB_PLOT_SCRIPT_INSTALL="${CMAKE_INSTALL_FULL_DATADIR}/hyperbubble/hb_plot.py"
     HB_PLOT_PYTHON="${HB_PLOT_PYTHON}")
   set_target_properties(hyperbubble PROPERTIES LINKER_LANGUAGE CXX)
+  if(EXISTS ${_hb_rt_dir}/cli_compile.c) # `hyperbubble compile` (issue 4)
+    include(${_hb_rt_dir}/../cmake/hyperbubble_solver.cmake)
+    hb_setup_compile_cli(hyperbubble)
+  endif()
 
   # Install: library, headers, CLI, plot script, CMake package (find_package(hyperbubble)).
   include(CMakePackageConfigHelpers)

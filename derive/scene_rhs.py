@@ -1,0 +1,322 @@
+"""Specialised right-hand sides: a resolved scene (JSON from `hyperbubble compile`) -> C.
+
+The equation is exactly the runtime's (src/hb_equations.c): Keller–Miksis (2.19)–(2.20) of
+Gaudron, Warnez & Johnsen (2015) with the errata (E/rho in (2.19), 4 mu Rdot/R in (2.20)) and
+Rddot solved exactly (the viscous Rddot term of dp_a/dt moved to the left), which for
+inv_c = U/c = 0 is Rayleigh–Plesset (2.17) term by term:
+
+    lhs = (1 - v ic) x + 4 mu ic
+    rhs = (1 + v ic)(p_a - p_inf) - 3/2 (1 - v ic/3) v^2
+          + x ic (dp_B + 2 S v/x^2 + 4 mu v^2/x^2 - dE v - dp_inf)
+    p_a = p_B - 2 S/x - 4 mu v/x - E,   p_B = p_v + p_G x^(-3k)   (2.13),   dp_B = -3k (p_B - p_v) v/x
+
+in x = R/R0, v = Rdot/U, tau = t U/R0 (groups: src/hb_compile.h).  What is specialised:
+every group that is not --free is a named `static const double` with its exact value (C99
+hex float), so the compiler folds it; a group that is exactly 0 or 1 is substituted before
+printing, so its terms vanish (S = 0, mu = 0, p_v = 0, c = inf -> Rayleigh–Plesset, constant
+or step forcing -> no dp_inf/dt, E = 0 for a Newtonian medium); 3k integer or half-integer
+gives products and sqrt (derive/cprinter.py), not pow(); sympy's CSE shares subexpressions.
+E(L), dE/dL are the model's generated static inline functions (generated/hb_model_<name>.h),
+i.e. the very code the runtime calls, inlined here with its parameters folded.
+
+Usage:  python3 -m derive.scene_rhs SCENE.json -o NAME.c              (a standalone solver)
+        python3 -m derive.scene_rhs --check A.json B.json ... -o T.c   (test TU: every variant)
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+
+import sympy as sp
+
+from derive.cprinter import HbCPrinter, cse_block
+
+GENERATOR = "hyperbubble derive scene_rhs 0.1.0 (python3 -m derive.scene_rhs)"
+
+# Order = src/hb_compile.h, HB_CS_GROUP_NAMES.
+GROUPS = ["inv_c", "mu_h", "S_h", "pv_h", "pG_h", "k3", "inv_p0", "pstep_h", "sA_h", "w",
+          "tscale", "phase", "sAw_h", "L_min", "L_max"]
+ENUM = {g: "HB_CS_" + g.upper() for g in GROUPS}
+
+# Scene keys that may stay free, and the groups each one feeds.
+FREE_KEYS = {
+    "medium.viscosity": ["mu_h"],
+    "medium.surface_tension": ["S_h", "pG_h"],
+    "medium.sound_speed": ["inv_c"],
+    "bubble.vapour_pressure": ["pv_h", "pG_h"],
+    "bubble.gas_pressure": ["pG_h"],
+    "bubble.equilibrium_radius": ["pG_h"],
+    "bubble.polytropic_exponent": ["k3", "pG_h"],
+    "forcing.amplitude": ["pstep_h", "sA_h", "sAw_h"],
+    "forcing.frequency": ["w", "sAw_h"],
+    "forcing.phase": ["phase"],
+    "forcing.sign": ["sA_h", "sAw_h"],
+}
+STRUCTURAL = {"medium.density", "bubble.radius", "forcing.ambient_pressure", "medium.model",
+              "forcing.type", "solve.equation"}
+SPECIALISED_FORCING = {"constant", "step", "harmonic"}
+
+
+class SceneError(ValueError):
+    pass
+
+
+def _c_double(x: float) -> str:
+    if math.isinf(x):
+        return "HUGE_VAL" if x > 0 else "(-HUGE_VAL)"
+    if x == 0.0:
+        return "0.0"
+    return f"{float(x).hex()} /* {x!r} */"
+
+
+def free_groups(scene: dict) -> tuple[set[str], set[int]]:
+    """Groups and model-parameter indices that stay run-time values."""
+    groups: set[str] = set()
+    params: set[int] = set()
+    names = scene["param_names"]
+    for key in scene.get("free", []):
+        if key in FREE_KEYS:
+            groups.update(FREE_KEYS[key])
+        elif key.startswith("medium.parameters."):
+            name = key[len("medium.parameters."):]
+            if name not in names:
+                raise SceneError(f"--free {key}: model '{scene['model']}' has no parameter '{name}'")
+            params.add(names.index(name))
+            groups.update(["L_min", "L_max"])
+        elif key in STRUCTURAL:
+            raise SceneError(f"--free {key}: sets the scales or the structure of the equation; "
+                             "compile one solver per value")
+        else:
+            raise SceneError(f"--free {key}: not a key of the right-hand side (solve.*, output.* and "
+                             "the initial state are always read at run time)")
+    return groups, params
+
+
+class _Emitter:
+    """Builds one specialised RHS (prefix PFX) from a resolved scene."""
+
+    def __init__(self, scene: dict, pfx: str):
+        self.s = scene
+        self.pfx = pfx
+        self.free, self.free_params = free_groups(scene)
+        self.used: list[str] = []  # groups the code depends on (folded ones are checked)
+        self.consts: dict[str, float] = {}
+        self.pre: list[str] = []  # C lines before the CSE block
+        self.syms: dict[str, sp.Symbol] = {}
+
+    def g(self, name: str) -> sp.Expr:
+        """A group as a sympy value: exact 0/1 if folded to them, else a named symbol."""
+        if name not in self.used:
+            self.used.append(name)
+        val = float(self.s["groups"][name])
+        if name in self.free:
+            sym = sp.Symbol(f"f_{name}", real=True)
+            return sym
+        if val == 0.0:
+            return sp.Integer(0)
+        if val == 1.0:
+            return sp.Integer(1)
+        self.consts[name] = val
+        return sp.Symbol(f"{self.pfx}c_{name}", real=True)
+
+    def gc(self, name: str) -> str:
+        """A group as C text (for the hand-written lines before the CSE block)."""
+        e = self.g(name)
+        return HbCPrinter().doprint(e) if not isinstance(e, sp.Integer) else f"{int(e)}.0"
+
+    def build(self) -> str:
+        s = self.s
+        pfx = self.pfx
+        x, v = sp.symbols("x v", real=True)
+        lines: list[str] = []
+        # guards, as hb_rhs: non-finite, R <= 0, outside the model's domain
+        lmin, lmax = self.gc("L_min"), self.gc("L_max")
+        dom = []
+        if lmin != "0.0":
+            dom.append(f"x > {lmin}")
+        if not (s["groups"]["L_max"] == math.inf and "L_max" not in self.free):
+            dom.append(f"x < {lmax}")
+        self.pre.append("  if (!isfinite(x) || !isfinite(v))\n    return hb_cs_fail(F, HB_RHS_NONFINITE);")
+        self.pre.append("  if (!(x > 0.0))\n    return hb_cs_fail(F, HB_RHS_NONPOSITIVE);")
+        if dom:
+            self.pre.append(f"  if (!({' && '.join(dom)}))\n    return hb_cs_fail(F, HB_RHS_DOMAIN);")
+        # elastic term
+        if s["elastic_zero"] and not self.free_params:
+            E = dE = sp.Integer(0)
+        else:
+            P = "F->model" if self.free_params else f"{pfx}model"
+            ip0 = self.gc("inv_p0")
+            self.pre.append(f"  hb_elastic el_;\n  hb_{s['model']}_elastic(x, {P}, &el_);")
+            self.pre.append(f"  const double E = el_.E * {ip0}, dE = el_.dE_dL * {ip0};")
+            E, dE = sp.symbols("E dE", real=True)
+        # forcing
+        ftype = s["forcing"]
+        if ftype == "constant":
+            pinf, dpinf = sp.Integer(1), sp.Integer(0)
+        elif ftype == "step":
+            pinf, dpinf = self.g("pstep_h"), sp.Integer(0)
+        elif ftype == "harmonic":
+            # the argument exactly as hb_forcing_eval forms it: w (tau t*) + phi
+            arg = f"{self.gc('w')} * (tau * {self.gc('tscale')})"
+            ph = self.gc("phase")
+            if ph != "0.0":
+                arg += f" + {ph}"
+            self.pre.append(f"  const double arg_ = {arg};")
+            self.pre.append("  const double sn_ = sin(arg_), cs_ = cos(arg_);")
+            sn, cs = sp.symbols("sn_ cs_", real=True)
+            pinf = 1 - self.g("sA_h") * sn
+            dpinf = -self.g("sAw_h") * cs
+        else:
+            ip0 = self.gc("inv_p0")
+            self.pre.append(f"  double pd_, dpd_;\n  hb_forcing_eval(F->forcing, tau * {self.gc('tscale')}, &pd_, &dpd_);")
+            self.pre.append(f"  const double pinf = pd_ * {ip0}, dpinf = dpd_ * {self.gc('tscale')} * {ip0};")
+            pinf, dpinf = sp.symbols("pinf dpinf", real=True)
+        # gas: 3k integer or half-integer -> products / sqrt; otherwise one pow()
+        k3v = float(s["groups"]["k3"])
+        pG = self.g("pG_h")
+        if "k3" not in self.free and (2.0 * k3v).is_integer() and 0 < k3v <= 16:
+            k3 = sp.Rational(int(round(2 * k3v)), 2)
+            self.used.append("k3") if "k3" not in self.used else None
+            self.consts.pop("k3", None)
+            gas = pG * x ** (-k3)
+        else:
+            k3 = self.g("k3")
+            kk = HbCPrinter().doprint(k3)
+            self.pre.append(f"  const double xk_ = pow(x, -{kk});")
+            gas = pG * sp.Symbol("xk_", real=True)
+        pv, S, mu, ic = self.g("pv_h"), self.g("S_h"), self.g("mu_h"), self.g("inv_c")
+        pB = pv + gas
+        dpB = -k3 * gas * v / x
+        pa = pB - 2 * S / x - 4 * mu * v / x - E  # (2.20), errata
+        lhs = (1 - v * ic) * x + 4 * mu * ic
+        rhs = ((1 + v * ic) * (pa - pinf) - sp.Rational(3, 2) * (1 - v * ic / 3) * v**2
+               + x * ic * (dpB + 2 * S * v / x**2 + 4 * mu * v**2 / x**2 - dE * v - dpinf))
+        printer = HbCPrinter()
+        reps, (lhs_r, rhs_r) = cse_block([lhs, rhs], prefix="t")
+        body = [f"  const double {sym} = {printer.doprint(e)};" for sym, e in reps]
+        body.append(f"  const double lhs_ = {printer.doprint(lhs_r)};")
+        body.append(f"  const double rhs_ = {printer.doprint(rhs_r)};")
+        body.append("  dy[0] = v;")
+        body.append("  dy[1] = rhs_ / lhs_;")
+        lhs_pos = not (lhs == x)
+        body.append("  if (!isfinite(dy[1])" + (" || !(lhs_ > 0.0)" if lhs_pos else "") + ")")
+        body.append("    return hb_cs_fail(F, HB_RHS_NONFINITE);")
+        body.append("  return HB_RHS_OK;")
+        head = [f"static inline int {pfx}rhs(double tau, const double *y, double *dy, void *vp) {{",
+                "  hb_cs_params *F = vp;", "  const double x = y[0], v = y[1];"]
+        for gname in sorted(self.free & set(self.used)):
+            head.append(f"  const double f_{gname} = F->g[{ENUM[gname]}];")
+        uses_tau = ftype not in ("constant", "step")
+        if not uses_tau:
+            head.append("  (void)tau;")
+        if not self.free_params and not (ftype not in SPECIALISED_FORCING) and not self.free:
+            pass
+        return "\n".join(head + self.pre + body) + "\n}\n"
+
+    def decls(self) -> str:
+        s, pfx = self.s, self.pfx
+        out = [f"/* scene: {s['scene']}\n * model {s['model']}, {s['equation']}, forcing {s['forcing']}; "
+               f"free: {', '.join(s.get('free', [])) or 'none'} */"]
+        for name in GROUPS:
+            if name in self.consts:
+                out.append(f"static const double {pfx}c_{name} = {_c_double(self.consts[name])};")
+        n = len(s["params"])
+        vals = ", ".join(_c_double(p) for p in s["params"]) or "0.0"
+        out.append(f"static const double {pfx}model[HB_MODEL_MAX_PARAMS] = {{{vals}}}; /* {n} model parameter(s) */")
+        return "\n".join(out) + "\n"
+
+    def meta(self) -> str:
+        """Identity of the specialisation, checked by the driver against the loaded scene."""
+        s, pfx = self.s, self.pfx
+        folded = [g for g in self.used if g not in self.free]
+        fi = ", ".join(ENUM[g] for g in folded) or "-1"
+        fv = ", ".join(_c_double(float(s["groups"][g])) for g in folded) or "0.0"
+        fp = [i for i in range(len(s["params"])) if i not in self.free_params]
+        fpi = ", ".join(str(i) for i in fp) or "-1"
+        free = ", ".join(json.dumps(k) for k in s.get("free", []))
+        return "\n".join([
+            f"static const int {pfx}folded_idx[] = {{{fi}}};",
+            f"static const double {pfx}folded_val[] = {{{fv}}};",
+            f"static const int {pfx}n_folded = {len(folded)};",
+            f"static const int {pfx}folded_param_idx[] = {{{fpi}}};",
+            f"static const int {pfx}n_folded_params = {len(fp)};",
+            f"static const char *const {pfx}free_keys[] = {{{free + ', ' if free else ''}NULL}};",
+            f"static const char {pfx}model_name[] = {json.dumps(s['model'])};",
+            f"static const char {pfx}equation[] = {json.dumps(s['equation'])};",
+            f"static const char {pfx}forcing[] = {json.dumps(s['forcing'])};",
+            f"static const char {pfx}scene_path[] = {json.dumps(s['scene'])};",
+            f"static const char {pfx}default_method[] = {json.dumps(s.get('method', 'dop853'))};",
+        ]) + "\n"
+
+
+def _banner(inputs: list[str], what: str) -> str:
+    return ("/*\n * GENERATED FILE - DO NOT EDIT. " + what + "\n"
+            f" * Generator: {GENERATOR}, sympy {sp.__version__}\n"
+            " * Input:     " + ", ".join(inputs) + "\n"
+            " * Equation:  src/hb_equations.c (RP 2.17 / KM 2.19-2.20 with errata), groups src/hb_compile.h\n"
+            " * Regenerate: hyperbubble compile SCENE.toml -o NAME (or hyperbubble_add_solver)\n */\n")
+
+
+def emit_solver(scene: dict, json_name: str) -> str:
+    e = _Emitter(scene, "hbs_")
+    rhs = e.build()
+    return (_banner([json_name], "Specialised solver for one scene.")
+            + "#define _POSIX_C_SOURCE 200809L\n#include <math.h>\n#include <stddef.h>\n\n"
+            + "#include \"hb_compile.h\"\n"
+            + f"#include \"hb_model_{scene['model']}.h\"\n\n"
+            + e.decls() + "\n" + e.meta() + "\n" + rhs
+            + "\n#include \"hb_compile_driver.h\"\n")
+
+
+def emit_check(scenes: list[tuple[str, dict]]) -> str:
+    """One translation unit with every variant's RHS and a table of them (tests/compile)."""
+    parts = [_banner([n for n, _ in scenes], "Specialised RHS variants for the equality test."),
+             "#include <math.h>\n#include <stddef.h>\n\n#include \"hb_compile.h\"\n"]
+    models = sorted({s["model"] for _, s in scenes})
+    parts += [f"#include \"hb_model_{m}.h\"\n" for m in models]
+    table = []
+    for i, (name, s) in enumerate(scenes):
+        e = _Emitter(s, f"hbs{i}_")
+        rhs = e.build()
+        parts += ["\n", e.decls(), rhs]
+        table.append(f"  {{{json.dumps(s['label'])}, {json.dumps(s['scene'])}, hbs{i}_rhs}},")
+    parts.append("\ntypedef int (*hb_cs_rhs_fn)(double, const double *, double *, void *);\n"
+                 "typedef struct { const char *label; const char *scene; hb_cs_rhs_fn rhs; } hb_cs_variant;\n"
+                 "static const hb_cs_variant hb_cs_variants[] = {\n" + "\n".join(table) + "\n};\n"
+                 f"static const int hb_cs_n_variants = {len(scenes)};\n")
+    return "".join(parts)
+
+
+def _load(path: str) -> dict:
+    with open(path, encoding="utf-8") as fp:
+        s = json.load(fp)
+    s["groups"] = {k: (math.inf if v is None else float(v)) for k, v in s["groups"].items()}
+    return s
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="python3 -m derive.scene_rhs", description=__doc__.split("\n")[0])
+    ap.add_argument("scenes", nargs="+", help="resolved-scene JSON from `hyperbubble compile`")
+    ap.add_argument("-o", "--output", required=True)
+    ap.add_argument("--check", action="store_true", help="emit the test TU with every variant")
+    a = ap.parse_args(argv)
+    try:
+        if a.check:
+            text = emit_check([(p, _load(p)) for p in a.scenes])
+        else:
+            if len(a.scenes) != 1:
+                ap.error("one scene JSON (or --check)")
+            text = emit_solver(_load(a.scenes[0]), a.scenes[0])
+    except SceneError as exc:
+        print(f"scene_rhs: {exc}", file=sys.stderr)
+        return 2
+    with open(a.output, "w", encoding="utf-8") as fp:
+        fp.write(text)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

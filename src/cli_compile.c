@@ -1,0 +1,227 @@
+/* cli_compile.c — `hyperbubble compile SCENE.toml -o NAME`: a specialised solver for one scene.
+ *
+ * The runtime loads and validates the scene; its dimensionless groups (hb_compile.h, computed
+ * by the runtime's own hb_rhs_setup) and the model are written to NAME.scene.json;
+ * `python3 -m derive.scene_rhs` turns that into NAME.c (the scene's RHS, constants folded,
+ * + src/hb_compile_driver.h); the C compiler found at configure time builds NAME against
+ * libhyperbubble (scene loading, validation, output).  docs/design.md, "Specialised solvers". */
+#define _XOPEN_SOURCE 700
+#include <errno.h>
+#include <limits.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "hb_compile.h"
+#include "hyperbubble.h"
+
+#ifndef HB_PYTHON_EXE
+#define HB_PYTHON_EXE "python3"
+#endif
+#ifndef HB_DERIVE_PATH
+#define HB_DERIVE_PATH ""
+#endif
+#ifndef HB_COMPILE_CC
+#define HB_COMPILE_CC "cc"
+#endif
+#ifndef HB_COMPILE_CFLAGS
+#define HB_COMPILE_CFLAGS "-O3 -std=c11"
+#endif
+#ifndef HB_COMPILE_INCLUDES
+#define HB_COMPILE_INCLUDES ""
+#endif
+#ifndef HB_COMPILE_LIBS
+#define HB_COMPILE_LIBS "-lhyperbubble -lgsl -lgslcblas -ltomlplusplus -lstdc++ -lm"
+#endif
+
+int hb_cli_compile(int argc, char **argv);
+
+static void compile_help(FILE *fp) {
+  fprintf(fp,
+          "usage: hyperbubble compile SCENE.toml -o NAME [--free KEY1,KEY2] [--method M]\n"
+          "                           [--set K=V ...] [--emit-c FILE.c]\n\n"
+          "Writes a standalone solver NAME for this scene: the right-hand side with the scene's\n"
+          "constants folded and vanishing terms dropped, inlined into a fixed-size stepper.\n"
+          "NAME [SCENE.toml] [--set K=V] [--summary F] [--repeat N] [--method M] then writes\n"
+          "the summary JSON of `hyperbubble run`.  Options:\n"
+          "  --free K1,K2   keys that stay run-time values (e.g. forcing.frequency,\n"
+          "                 medium.parameters.shear_modulus), so that a sweep compiles once\n"
+          "  --method M     default stepper of NAME: dopri5 tsit5 vern65 dop853 (default: the\n"
+          "                 scene's solve.method if it is one of them, else dop853)\n"
+          "  --emit-c FILE  only write the generated C (for hyperbubble_add_solver in CMake)\n");
+}
+
+static void shell_quote(char *out, size_t n, const char *s) {
+  size_t k = 0;
+  if (k + 1 < n)
+    out[k++] = '\'';
+  for (; *s && k + 5 < n; s++) {
+    if (*s == '\'') {
+      memcpy(out + k, "'\\''", 4);
+      k += 4;
+    } else {
+      out[k++] = *s;
+    }
+  }
+  if (k + 1 < n)
+    out[k++] = '\'';
+  out[k] = '\0';
+}
+
+static void json_double(FILE *fp, double x) {
+  if (isfinite(x))
+    fprintf(fp, "%.17g", x);
+  else
+    fprintf(fp, "null"); /* only L_max = +inf */
+}
+
+static int write_scene_json(const char *path, const char *scene_abs, const hb_config *cfg,
+                            const char *free_keys, const char *method) {
+  static const char *const ftypes[] = {"constant", "step",        "harmonic",
+                                       "gaussian", "histotripsy", "table"};
+  static const char *const gnames[] = HB_CS_GROUP_NAMES;
+  double g[HB_CS_N_GROUPS];
+  hb_cs_groups(cfg, g);
+  int zero = 1;
+  const double Ls[] = {0.3, 0.7, 1.5, 2.0, 3.7};
+  for (size_t i = 0; i < sizeof Ls / sizeof Ls[0]; i++) {
+    hb_elastic el = {0.0, 0.0, 0.0};
+    if (Ls[i] > g[HB_CS_L_MIN] && Ls[i] < g[HB_CS_L_MAX]) {
+      cfg->model->elastic(Ls[i], cfg->params, &el);
+      zero = zero && el.E == 0.0 && el.dE_dL == 0.0;
+    }
+  }
+  FILE *fp = fopen(path, "w");
+  if (fp == NULL)
+    return -1;
+  fprintf(fp, "{\n  \"scene\": \"%s\",\n  \"model\": \"%s\",\n", scene_abs, cfg->model->name);
+  fprintf(fp, "  \"equation\": \"%s\",\n  \"forcing\": \"%s\",\n  \"method\": \"%s\",\n",
+          cfg->equation == HB_EQ_KELLER_MIKSIS ? "keller_miksis" : "rayleigh_plesset",
+          ftypes[cfg->forcing], method);
+  fprintf(fp, "  \"elastic_zero\": %s,\n  \"params\": [", zero ? "true" : "false");
+  for (int i = 0; i < cfg->model->n_params; i++) {
+    fprintf(fp, "%s", i ? ", " : "");
+    json_double(fp, cfg->params[i]);
+  }
+  fprintf(fp, "],\n  \"param_names\": [");
+  for (int i = 0; i < cfg->model->n_params; i++)
+    fprintf(fp, "%s\"%s\"", i ? ", " : "", cfg->model->params[i].name);
+  fprintf(fp, "],\n  \"free\": [");
+  int nf = 0;
+  if (free_keys != NULL) {
+    char buf[1024];
+    snprintf(buf, sizeof buf, "%s", free_keys);
+    for (char *tok = strtok(buf, ","); tok != NULL; tok = strtok(NULL, ","))
+      fprintf(fp, "%s\"%s\"", nf++ ? ", " : "", tok);
+  }
+  fprintf(fp, "],\n  \"groups\": {");
+  for (int i = 0; i < HB_CS_N_GROUPS; i++) {
+    fprintf(fp, "%s\n    \"%s\": ", i ? "," : "", gnames[i]);
+    json_double(fp, g[i]);
+  }
+  fprintf(fp, "\n  }\n}\n");
+  return fclose(fp) == 0 ? 0 : -1;
+}
+
+static int is_ours(const char *m) {
+  static const char *const ours[] = {"dopri5", "tsit5", "vern65", "dop853"};
+  for (size_t i = 0; i < 4; i++)
+    if (strcmp(m, ours[i]) == 0)
+      return 1;
+  return 0;
+}
+
+int hb_cli_compile(int argc, char **argv) {
+  const char *scene_path = NULL, *out = NULL, *free_keys = NULL, *method = NULL, *emit = NULL;
+  char *sets[64];
+  int nset = 0;
+  for (int i = 1; i < argc; i++) {
+    const char *a = argv[i];
+    const int more = i + 1 < argc;
+    if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+      compile_help(stdout);
+      return 0;
+    } else if (strcmp(a, "-o") == 0 && more) {
+      out = argv[++i];
+    } else if (strcmp(a, "--free") == 0 && more) {
+      free_keys = argv[++i];
+    } else if (strcmp(a, "--method") == 0 && more) {
+      method = argv[++i];
+    } else if (strcmp(a, "--emit-c") == 0 && more) {
+      emit = argv[++i];
+    } else if (strcmp(a, "--set") == 0 && more && nset < 64) {
+      sets[nset++] = argv[++i];
+    } else if (a[0] == '-' || scene_path != NULL) {
+      fprintf(stderr, "hyperbubble compile: unexpected argument: %s\n", a);
+      compile_help(stderr);
+      return 2;
+    } else {
+      scene_path = a;
+    }
+  }
+  if (scene_path == NULL || (out == NULL && emit == NULL)) {
+    compile_help(stderr);
+    return 2;
+  }
+  hb_scene *scene = NULL;
+  char err[1024];
+  if (hb_scene_load(scene_path, &scene, err, sizeof err) != 0) {
+    fprintf(stderr, "hyperbubble: %s\n", err);
+    return 2;
+  }
+  for (int i = 0; i < nset; i++) {
+    if (hb_scene_set(scene, sets[i], err, sizeof err) != 0) {
+      fprintf(stderr, "hyperbubble: %s\n", err);
+      hb_scene_free(scene);
+      return 2;
+    }
+  }
+  const hb_config *cfg = hb_scene_config(scene);
+  if (method == NULL)
+    method = is_ours(cfg->method) ? cfg->method : "dop853";
+  if (!is_ours(method)) {
+    fprintf(stderr, "hyperbubble compile: --method must be dopri5, tsit5, vern65 or dop853\n");
+    hb_scene_free(scene);
+    return 2;
+  }
+  char scene_abs[PATH_MAX];
+  if (realpath(scene_path, scene_abs) == NULL)
+    snprintf(scene_abs, sizeof scene_abs, "%s", scene_path);
+  char cpath[PATH_MAX], jpath[PATH_MAX];
+  if (emit != NULL)
+    snprintf(cpath, sizeof cpath, "%s", emit);
+  else
+    snprintf(cpath, sizeof cpath, "%s.c", out);
+  snprintf(jpath, sizeof jpath, "%s.scene.json", emit != NULL ? emit : out);
+  int rc = 0;
+  if (write_scene_json(jpath, scene_abs, cfg, free_keys, method) != 0) {
+    fprintf(stderr, "hyperbubble compile: cannot write %s: %s\n", jpath, strerror(errno));
+    rc = 2;
+  }
+  hb_scene_free(scene);
+  if (rc != 0)
+    return rc;
+  if (HB_DERIVE_PATH[0] != '\0' && getenv("PYTHONPATH") == NULL)
+    setenv("PYTHONPATH", HB_DERIVE_PATH, 1);
+  const char *py = getenv("HB_PYTHON");
+  char qj[PATH_MAX + 16], qc[PATH_MAX + 16], qo[PATH_MAX + 16], cmd[8 * PATH_MAX];
+  shell_quote(qj, sizeof qj, jpath);
+  shell_quote(qc, sizeof qc, cpath);
+  snprintf(cmd, sizeof cmd, "%s -m derive.scene_rhs %s -o %s", py && *py ? py : HB_PYTHON_EXE, qj,
+           qc);
+  if (system(cmd) != 0) {
+    fprintf(stderr, "hyperbubble compile: code generation failed: %s\n", cmd);
+    return 2;
+  }
+  if (emit != NULL)
+    return 0;
+  const char *cc = getenv("CC");
+  shell_quote(qo, sizeof qo, out);
+  snprintf(cmd, sizeof cmd, "%s %s %s %s -o %s %s", cc && *cc ? cc : HB_COMPILE_CC,
+           HB_COMPILE_CFLAGS, HB_COMPILE_INCLUDES, qc, qo, HB_COMPILE_LIBS);
+  if (system(cmd) != 0) {
+    fprintf(stderr, "hyperbubble compile: compiling failed: %s\n", cmd);
+    return 2;
+  }
+  return 0;
+}

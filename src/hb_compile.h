@@ -1,0 +1,170 @@
+/*
+ * hb_compile.h — what `hyperbubble compile` and a compiled (specialised) solver share.
+ *
+ * The dimensionless groups of a scene, computed in ONE place (from the runtime's own
+ * hb_rhs_setup, so a specialised right-hand side folds exactly the numbers the generic one
+ * uses): `hyperbubble compile` writes them to the resolved-scene JSON that derive/scene_rhs.py
+ * folds into C; a compiled solver recomputes them from the scene it loads (after --set) and
+ * uses the free ones at run time and checks the folded ones (a --set of a folded key is an
+ * error, not a silently ignored override).  Not installed; internal to the build tree.
+ */
+#ifndef HB_COMPILE_H
+#define HB_COMPILE_H
+
+#include <math.h>
+#include <string.h>
+
+#include "hb_internal.h"
+
+/* Groups of the dimensionless RHS (docs/design.md, "Specialised solvers").  The order is
+ * the order of HB_CS_GROUP_NAMES and of the generator's group table. */
+enum {
+  HB_CS_INV_C,   /* U/c, 0 for Rayleigh–Plesset or c = inf */
+  HB_CS_MU_H,    /* mu/(rho U R0) */
+  HB_CS_S_H,     /* S/(p0 R0) */
+  HB_CS_PV_H,    /* p_v/p0 */
+  HB_CS_PG_H,    /* p_G0/p0 */
+  HB_CS_K3,      /* 3k */
+  HB_CS_INV_P0,  /* 1/p0, Pa^-1 (scales E and dE/dL) */
+  HB_CS_PSTEP_H, /* (p0 + A)/p0: step forcing */
+  HB_CS_SA_H,    /* sign A/p0: harmonic forcing */
+  HB_CS_W,       /* 2 pi f, rad/s: harmonic forcing (the argument is formed as the runtime's) */
+  HB_CS_TSCALE,  /* t_s = R0/U, s */
+  HB_CS_PHASE,   /* phi, rad */
+  HB_CS_SAW_H,   /* sign A w t_s / p0 (dp_inf/dt, harmonic; t_s = R0/U) */
+  HB_CS_L_MIN,   /* model domain (L_min, L_max) */
+  HB_CS_L_MAX,
+  HB_CS_N_GROUPS
+};
+
+#define HB_CS_GROUP_NAMES                                                                          \
+  {                                                                                                \
+    "inv_c", "mu_h", "S_h", "pv_h", "pG_h", "k3", "inv_p0", "pstep_h", "sA_h", "w", "tscale",      \
+        "phase", "sAw_h", "L_min", "L_max"                                                         \
+  }
+
+/* Run-time parameters of a specialised RHS: the free groups and model parameters, the
+ * forcing for types that are not specialised, and the reason of the last refusal. */
+typedef struct hb_cs_params {
+  double g[HB_CS_N_GROUPS];
+  double model[HB_MODEL_MAX_PARAMS];
+  hb_forcing *forcing; /* gaussian, histotripsy, table: the runtime's p_inf(t) */
+  double tscale;       /* s, t = tau t* */
+  double p0;           /* Pa */
+  int last_fail;       /* HB_RHS_* of the last refused state */
+} hb_cs_params;
+
+/* The groups of `cfg`, from the runtime's own set-up (identical numbers). */
+static inline void hb_cs_groups(const hb_config *cfg, double g[HB_CS_N_GROUPS]) {
+  hb_rhs_ctx c;
+  hb_rhs_setup(&c, cfg, NULL);
+  memset(g, 0, sizeof(double) * HB_CS_N_GROUPS);
+  g[HB_CS_INV_C] = c.inv_c;
+  g[HB_CS_MU_H] = c.mu_h;
+  g[HB_CS_S_H] = c.S_h;
+  g[HB_CS_PV_H] = c.pv_h;
+  g[HB_CS_PG_H] = c.pG_h;
+  g[HB_CS_K3] = c.k3;
+  g[HB_CS_INV_P0] = 1.0 / c.p0;
+  g[HB_CS_PSTEP_H] = (cfg->ambient_pressure + cfg->amplitude) / c.p0;
+  const double w = 2.0 * M_PI * cfg->frequency;
+  g[HB_CS_SA_H] = cfg->sign * cfg->amplitude / c.p0;
+  g[HB_CS_W] = w;
+  g[HB_CS_TSCALE] = c.tscale;
+  g[HB_CS_PHASE] = cfg->phase;
+  g[HB_CS_SAW_H] = cfg->sign * cfg->amplitude * w * c.tscale / c.p0;
+  g[HB_CS_L_MIN] = c.L_min;
+  g[HB_CS_L_MAX] = c.L_max;
+}
+
+/* A refused state: remember why (for the run's status), ask for a smaller step. */
+static inline int hb_cs_fail(hb_cs_params *F, int why) {
+  F->last_fail = why;
+  return why;
+}
+
+/* Fill the run-time parameters of a specialised RHS from a loaded scene. */
+static inline void hb_cs_params_fill(hb_cs_params *F, const hb_config *cfg, hb_forcing *forcing) {
+  memset(F, 0, sizeof *F);
+  hb_cs_groups(cfg, F->g);
+  for (int i = 0; i < HB_MODEL_MAX_PARAMS; i++)
+    F->model[i] = cfg->params[i];
+  F->forcing = forcing;
+  F->tscale = F->g[HB_CS_TSCALE];
+  F->p0 = cfg->ambient_pressure;
+}
+
+typedef int (*hb_cs_rhs_fn)(double tau, const double *y, double *dy, void *params);
+
+/* splitmix64 -> uniform [0, 1) (deterministic random states for the equality test) */
+static inline double hb_cs_uniform(unsigned long long *st) {
+  unsigned long long z = (*st += 0x9E3779B97F4A7C15ULL);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  z ^= z >> 31;
+  return (double)(z >> 11) * 0x1.0p-53;
+}
+
+/*
+ * Specialised vs generic RHS (hb_rhs) at n random states (x log-uniform in the model's
+ * domain within [0.05, 20], v in [-20, 20], tau in [0, tau_end]).  The error of R-ddot is
+ * measured in ulps of the largest term of the sum that forms it, |term|/lhs (a plain relative
+ * error is meaningless near equilibrium, where the sum cancels to ~0).  Returns the worst
+ * ratio; *n_ok counts states both accept, *n_mismatch those where only one accepts.
+ */
+static inline double hb_cs_compare_rhs(const hb_config *cfg, hb_forcing *forcing, hb_cs_rhs_fn fn,
+                                       hb_cs_params *F, int n, unsigned long long seed, int *n_ok,
+                                       int *n_mismatch) {
+  hb_rhs_ctx c;
+  hb_rhs_setup(&c, cfg, forcing);
+  const double lo = log(fmax(c.L_min * 1.0001, 0.05)), hi = log(fmin(c.L_max / 1.0001, 20.0));
+  const double tau_end = cfg->t_end / c.tscale;
+  double worst = 0.0;
+  *n_ok = *n_mismatch = 0;
+  for (int i = 0; i < n; i++) {
+    const double x = exp(lo + (hi - lo) * hb_cs_uniform(&seed));
+    const double v = 40.0 * hb_cs_uniform(&seed) - 20.0;
+    const double tau = tau_end * hb_cs_uniform(&seed);
+    const double y[2] = {x, v};
+    double dg[2] = {0.0, 0.0}, ds[2] = {0.0, 0.0};
+    const int rg = hb_rhs(tau, y, dg, &c), rs = fn(tau, y, ds, F);
+    if ((rg == 0) != (rs == 0)) {
+      (*n_mismatch)++;
+      continue;
+    }
+    if (rg != 0)
+      continue;
+    (*n_ok)++;
+    /* the terms of (2.19) as hb_equations.c forms them */
+    hb_elastic el;
+    c.model->elastic(x, c.params, &el);
+    double pinf, dpinf;
+    hb_forcing_eval(forcing, tau * c.tscale, &pinf, &dpinf);
+    const double ic = c.inv_c, gas = c.pG_h * pow(x, -c.k3);
+    const double terms[] = {c.pv_h,
+                            gas,
+                            2.0 * c.S_h / x,
+                            4.0 * c.mu_h * v / x,
+                            el.E / c.p0,
+                            pinf / c.p0,
+                            1.5 * v * v,
+                            x * ic * c.k3 * gas * v / x,
+                            ic * 2.0 * c.S_h * v / x,
+                            ic * 4.0 * c.mu_h * v * v / x,
+                            x * ic * el.dE_dL / c.p0 * v,
+                            x * ic * dpinf * c.tscale / c.p0};
+    double big = 0.0;
+    for (size_t k = 0; k < sizeof terms / sizeof terms[0]; k++)
+      big = fmax(big, fabs(terms[k]) * (1.0 + fabs(v * ic)));
+    const double lhs = (1.0 - v * ic) * x + 4.0 * c.mu_h * ic;
+    const double ulp = big / lhs * 0x1.0p-52;
+    const double e = fabs(ds[1] - dg[1]) / (ulp > 0.0 ? ulp : 0x1.0p-1074);
+    if (ds[0] != dg[0])
+      worst = HUGE_VAL;
+    if (e > worst)
+      worst = e;
+  }
+  return worst;
+}
+
+#endif /* HB_COMPILE_H */

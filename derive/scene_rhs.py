@@ -133,12 +133,13 @@ class _Emitter:
         x, v = sp.symbols("x v", real=True)
         lines: list[str] = []
         # guards, as hb_rhs: non-finite, R <= 0, outside the model's domain
-        lmin, lmax = self.gc("L_min"), self.gc("L_max")
         dom = []
-        if lmin != "0.0":
-            dom.append(f"x > {lmin}")
-        if not (s["groups"]["L_max"] == math.inf and "L_max" not in self.free):
-            dom.append(f"x < {lmax}")
+        for name, op in (("L_min", ">"), ("L_max", "<")):
+            trivial = s["groups"][name] == (0.0 if name == "L_min" else math.inf)
+            if trivial and name not in self.free:
+                self.used.append(name)  # (0, inf): only R > 0 is checked; still compared
+            else:
+                dom.append(f"x {op} {self.gc(name)}")
         self.pre.append("  if (!isfinite(x) || !isfinite(v))\n    return hb_cs_fail(F, HB_RHS_NONFINITE);")
         self.pre.append("  if (!(x > 0.0))\n    return hb_cs_fail(F, HB_RHS_NONPOSITIVE);")
         if dom:

@@ -24,3 +24,29 @@ set_tests_properties(models.user_dir PROPERTIES LABELS models TIMEOUT 900)
 add_test(NAME derive.errata COMMAND ${HB_PYTHON} -m unittest -v tests.python.test_errata
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(derive.errata PROPERTIES LABELS derive ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}")
+
+# The CLI's model commands: numbers fixed by the closed forms.
+if(TARGET hyperbubble)
+  # neo-Hookean at L = 0.5: E = eta/2 (5 - 8 - 16) = -9.5e5 Pa, dE/dL = 2 eta (4 + 32) = 7.2e6 Pa
+  add_test(NAME models.cli_elastic
+           COMMAND hyperbubble elastic neo_hookean --set shear_modulus=1e5 --stretch 0.5)
+  set_tests_properties(models.cli_elastic PROPERTIES LABELS models
+    PASS_REGULAR_EXPRESSION "\"E\": -950000, \"dE_dL\": 7200000, ")
+  add_test(NAME models.cli_elastic_bad_param COMMAND hyperbubble elastic neo_hookean --set nope=1 --stretch 2)
+  set_tests_properties(models.cli_elastic_bad_param PROPERTIES LABELS models
+    PASS_REGULAR_EXPRESSION "model 'neo_hookean' has no parameter 'nope'; expected shear_modulus")
+  add_test(NAME models.cli_elastic_outside COMMAND hyperbubble elastic gent --stretch 3)
+  set_tests_properties(models.cli_elastic_outside PROPERTIES LABELS models
+    PASS_REGULAR_EXPRESSION "outside the valid interval \\(0.5325")
+  add_test(NAME models.cli_models COMMAND hyperbubble models)
+  set_tests_properties(models.cli_models PROPERTIES LABELS models
+    PASS_REGULAR_EXPRESSION "arruda_boyce.*fung.*gent.*linear_elastic.*mooney_rivlin.*neo_hookean.*newtonian.*ogden.*quadratic_kv.*yang_church.*yeoh")
+  add_test(NAME models.cli_models_json COMMAND hyperbubble models --json)
+  set_tests_properties(models.cli_models_json PROPERTIES LABELS models
+    PASS_REGULAR_EXPRESSION "\"name\": \"gent\".*\"parameters\": \\[\\{\"name\": \"shear_modulus\", \"unit\": \"Pa\", \"default\": 100000")
+  add_test(NAME models.cli_verify COMMAND hyperbubble verify derive/models/mooney_rivlin.toml
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(models.cli_verify PROPERTIES LABELS models
+    ENVIRONMENT "HB_PYTHON=${HB_PYTHON}"
+    PASS_REGULAR_EXPRESSION "PASS  oracle.*OK: [0-9]+/[0-9]+ checks passed")
+endif()

@@ -60,6 +60,13 @@ def build_one(path: Path, root: Path | None, params: dict | None = None) -> Buil
                 raise SpecError(f"{path}: --set {k}: unknown parameter; expected one of {sorted(names)}")
         values = [params.get(p.name, p.default) for p in spec.parameters]
     report = verify(spec, mech, term, values)
+    bad = [c for c in report.checks if c.name.startswith("closed form vs mpmath") and not c.passed]
+    if term.method == "closed_form" and bad and not term.E_rational:
+        # sympy's integrate can return a wrong antiderivative (seen for Gent with a numeric Jm):
+        # never emit it; fall back to the quadrature, which is verified on its own.
+        term = derive_elastic(spec, mech, allow_closed_form=False)
+        term.note = f"sympy's antiderivative disagreed with mpmath quadrature ({bad[0].value})"
+        report = verify(spec, mech, term, values)
     return Built(spec, mech, term, report, rel_to(path, root))
 
 

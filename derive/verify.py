@@ -242,7 +242,14 @@ def verify(spec: ModelSpec, mech: Mechanics, term: ElasticTerm, params: list[flo
         orc = spec.oracle.subs(sp.Symbol("L", real=True), L)
         if term.E is not None:
             ok = is_zero(term.E - orc)
-            rep.add(f"oracle ({spec.oracle_source})", ok, "identical" if ok else f"differs: E - oracle = {sp.simplify(term.E - orc)}")
+            fo = sp.lambdify(L, orc.subs(subs), modules="mpmath")
+            fe = sp.lambdify(L, term.E.subs(subs), modules="mpmath")
+            with mpmath.workdps(DPS + 20):
+                gap = max(float(abs(fo(mpmath.mpf(x)) - fe(mpmath.mpf(x))) /
+                                max(abs(fe(mpmath.mpf(x))), abs(eta * (x - 1)), 1e-300))
+                          for x in (1e-3, 0.1, 0.5, 0.9, 1.1, 2.0, 10.0, 1e3) if lo < x < hi)
+            rep.add(f"oracle ({spec.oracle_source})", ok,
+                    f"symbolically {'identical' if ok else 'different'}; max relative gap {gap:.2e}")
         else:
             fo = sp.lambdify(L, orc.subs(subs), modules="mpmath")
             worst = max(float(abs(fo(mpmath.mpf(x)) - ref.E(x)) / max(abs(ref.E(x)), 1e-300))

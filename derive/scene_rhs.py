@@ -195,6 +195,15 @@ class _Emitter:
         lhs = (1 - v * ic) * x + 4 * mu * ic
         rhs = ((1 + v * ic) * (pa - pinf) - sp.Rational(3, 2) * (1 - v * ic / 3) * v**2
                + x * ic * (dpB + 2 * S * v / x**2 + 4 * mu * v**2 / x**2 - dE * v - dpinf))
+        # one division for every negative power of x: x^-n -> ix^n, ix = 1/x
+        ix = sp.Symbol("ix_", positive=True)
+
+        def _inv(e):
+            return e.replace(lambda q: q.is_Pow and q.base == x and q.exp.is_negative,
+                             lambda q: ix ** (-q.exp))
+        lhs, rhs = _inv(lhs), _inv(rhs)
+        if rhs.has(ix) or lhs.has(ix):
+            self.pre.append("  const double ix_ = 1.0 / x;")
         printer = HbCPrinter()
         reps, (lhs_r, rhs_r) = cse_block([lhs, rhs], prefix="t")
         body = [f"  const double {sym} = {printer.doprint(e)};" for sym, e in reps]
@@ -283,9 +292,11 @@ def emit_check(scenes: list[tuple[str, dict]]) -> str:
         e = _Emitter(s, f"hbs{i}_")
         rhs = e.build()
         parts += ["\n", e.decls(), rhs]
-        table.append(f"  {{{json.dumps(s['label'])}, {json.dumps(s['scene'])}, hbs{i}_rhs}},")
-    parts.append("\ntypedef int (*hb_cs_rhs_fn)(double, const double *, double *, void *);\n"
-                 "typedef struct { const char *label; const char *scene; hb_cs_rhs_fn rhs; } hb_cs_variant;\n"
+        label = f"{s['model']} {s['equation']} {s['forcing']} " + " ".join(s.get("sets", []))
+        sets = "\n".join(s.get("sets", []))
+        table.append(f"  {{{json.dumps(label)}, {json.dumps(s['scene'])}, {json.dumps(sets)}, hbs{i}_rhs}},")
+    parts.append("\ntypedef struct {\n  const char *label, *scene, *sets; /* sets: --set assignments, one a line */\n"
+                 "  hb_cs_rhs_fn rhs;\n} hb_cs_variant;\n"
                  "static const hb_cs_variant hb_cs_variants[] = {\n" + "\n".join(table) + "\n};\n"
                  f"static const int hb_cs_n_variants = {len(scenes)};\n")
     return "".join(parts)

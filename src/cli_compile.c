@@ -48,7 +48,8 @@ static void compile_help(FILE *fp) {
           "                 medium.parameters.shear_modulus), so that a sweep compiles once\n"
           "  --method M     default stepper of NAME: dopri5 tsit5 vern65 dop853 (default: the\n"
           "                 scene's solve.method if it is one of them, else dop853)\n"
-          "  --emit-c FILE  only write the generated C (for hyperbubble_add_solver in CMake)\n");
+          "  --emit-c FILE  only write the generated C (for hyperbubble_add_solver in CMake)\n"
+          "  --emit-json F  only write the resolved scene (input of derive/scene_rhs.py)\n");
 }
 
 static void shell_quote(char *out, size_t n, const char *s) {
@@ -76,7 +77,7 @@ static void json_double(FILE *fp, double x) {
 }
 
 static int write_scene_json(const char *path, const char *scene_abs, const hb_config *cfg,
-                            const char *free_keys, const char *method) {
+                            const char *free_keys, const char *method, char **sets, int nset) {
   static const char *const ftypes[] = {"constant", "step",        "harmonic",
                                        "gaussian", "histotripsy", "table"};
   static const char *const gnames[] = HB_CS_GROUP_NAMES;
@@ -114,6 +115,13 @@ static int write_scene_json(const char *path, const char *scene_abs, const hb_co
     for (char *tok = strtok(buf, ","); tok != NULL; tok = strtok(NULL, ","))
       fprintf(fp, "%s\"%s\"", nf++ ? ", " : "", tok);
   }
+  fprintf(fp, "],\n  \"sets\": [");
+  for (int i = 0; i < nset; i++) {
+    fprintf(fp, "%s\"", i ? ", " : "");
+    for (const char *c = sets[i]; *c; c++)
+      fprintf(fp, (*c == '"' || *c == '\\') ? "\\%c" : "%c", *c);
+    fprintf(fp, "\"");
+  }
   fprintf(fp, "],\n  \"groups\": {");
   for (int i = 0; i < HB_CS_N_GROUPS; i++) {
     fprintf(fp, "%s\n    \"%s\": ", i ? "," : "", gnames[i]);
@@ -133,6 +141,7 @@ static int is_ours(const char *m) {
 
 int hb_cli_compile(int argc, char **argv) {
   const char *scene_path = NULL, *out = NULL, *free_keys = NULL, *method = NULL, *emit = NULL;
+  const char *emit_json = NULL;
   char *sets[64];
   int nset = 0;
   for (int i = 1; i < argc; i++) {
@@ -149,6 +158,8 @@ int hb_cli_compile(int argc, char **argv) {
       method = argv[++i];
     } else if (strcmp(a, "--emit-c") == 0 && more) {
       emit = argv[++i];
+    } else if (strcmp(a, "--emit-json") == 0 && more) {
+      emit_json = argv[++i];
     } else if (strcmp(a, "--set") == 0 && more && nset < 64) {
       sets[nset++] = argv[++i];
     } else if (a[0] == '-' || scene_path != NULL) {
@@ -159,7 +170,7 @@ int hb_cli_compile(int argc, char **argv) {
       scene_path = a;
     }
   }
-  if (scene_path == NULL || (out == NULL && emit == NULL)) {
+  if (scene_path == NULL || (out == NULL && emit == NULL && emit_json == NULL)) {
     compile_help(stderr);
     return 2;
   }
@@ -192,14 +203,17 @@ int hb_cli_compile(int argc, char **argv) {
     snprintf(cpath, sizeof cpath, "%s", emit);
   else
     snprintf(cpath, sizeof cpath, "%s.c", out);
-  snprintf(jpath, sizeof jpath, "%s.scene.json", emit != NULL ? emit : out);
+  if (emit_json != NULL)
+    snprintf(jpath, sizeof jpath, "%s", emit_json);
+  else
+    snprintf(jpath, sizeof jpath, "%s.scene.json", emit != NULL ? emit : out);
   int rc = 0;
-  if (write_scene_json(jpath, scene_abs, cfg, free_keys, method) != 0) {
+  if (write_scene_json(jpath, scene_abs, cfg, free_keys, method, sets, nset) != 0) {
     fprintf(stderr, "hyperbubble compile: cannot write %s: %s\n", jpath, strerror(errno));
     rc = 2;
   }
   hb_scene_free(scene);
-  if (rc != 0)
+  if (rc != 0 || emit_json != NULL)
     return rc;
   if (HB_DERIVE_PATH[0] != '\0' && getenv("PYTHONPATH") == NULL)
     setenv("PYTHONPATH", HB_DERIVE_PATH, 1);

@@ -16,6 +16,8 @@
 #include <string.h>
 #include <time.h>
 
+#include <pthread.h>
+
 #include <gsl/gsl_errno.h>
 
 #include "hb_rk.h"
@@ -30,6 +32,9 @@ typedef struct hbs_run {
   hb_event_kind pend_kind;
   double pend_t, pend_x;
   long extra_rhs; /* RHS calls outside the stepper (initial state, R-ddot on the dense output) */
+  double *max_t, *max_R; /* optional (--map): located maxima, caller-owned, cap_max entries */
+  size_t n_max, cap_max;
+  int probe; /* extra dense samples per step for extrema of R (0: as the runtime) */
   int stopped;
   hb_summary sum;
 } hbs_run;
@@ -75,6 +80,10 @@ static void hbs_add_event(hbs_run *u, hb_event_kind kind, double tau, double x) 
     }
   } else {
     m->n_maxima++;
+    if (u->n_max < u->cap_max) {
+      u->max_t[u->n_max] = t;
+      u->max_R[u->n_max++] = R;
+    }
   }
   if (R < m->R_min)
     m->R_min = R;
@@ -89,6 +98,7 @@ static void hbs_begin(hbs_run *u) {
   m->status = HB_STATUS_OK;
   u->stopped = 0;
   u->extra_rhs = 0;
+  u->n_max = 0;
   u->F->last_fail = HB_RHS_OK;
   u->tau_end = cfg->t_end / u->tscale;
   u->hmin_user = cfg->h_min / u->tscale;
@@ -287,7 +297,8 @@ static int hbs_check_scene(const hb_config *cfg, const double g[HB_CS_N_GROUPS])
 static void hbs_usage(FILE *fp, const char *argv0) {
   fprintf(fp,
           "usage: %s [SCENE.toml] [--set K=V ...] [--summary FILE] [--repeat N] [--method M]\n"
-          "          [--check-rhs N]\n"
+          "          [--check-rhs N] [--time-rhs N] [--map K1=lo:hi:n --map K2=lo:hi:n\n"
+          "          [--map-out FILE.csv] [--threads T]]\n"
           "Specialised solver for %s (model %s, %s, forcing %s; free: ",
           argv0, hbs_scene_path, hbs_model_name, hbs_equation, hbs_forcing);
   for (int i = 0; hbs_free_keys[i] != NULL; i++)
@@ -299,12 +310,207 @@ static void hbs_usage(FILE *fp, const char *argv0) {
           hbs_free_keys[0] ? "" : "none", hbs_default_method);
 }
 
+/* --time-rhs N: ns per evaluation of the generic (hb_rhs, through a pointer) and of this
+ * specialised RHS, over 1024 states along x in [0.5, 2], v in [-2, 2] (min of 5 passes). */
+static void hbs_time_rhs(const hb_config *cfg, hb_forcing *forcing, hb_cs_params *F, long n) {
+  static double ys[1024][2], ts[1024];
+  unsigned long long seed = 99u;
+  hb_rhs_ctx c;
+  hb_rhs_setup(&c, cfg, forcing);
+  const double tau_end = cfg->t_end / c.tscale;
+  for (int i = 0; i < 1024; i++) {
+    ys[i][0] = 0.5 + 1.5 * hb_cs_uniform(&seed);
+    ys[i][1] = 4.0 * hb_cs_uniform(&seed) - 2.0;
+    ts[i] = tau_end * hb_cs_uniform(&seed);
+  }
+  int (*volatile generic)(double, const double *, double *, void *) = hb_rhs;
+  double best_g = HUGE_VAL, best_s = HUGE_VAL, sink = 0.0;
+  for (int pass = 0; pass < 5; pass++) {
+    double dy[2];
+    double t0 = hbs_now();
+    for (long k = 0; k < n; k++) {
+      generic(ts[k & 1023], ys[k & 1023], dy, &c);
+      sink += dy[1];
+    }
+    double t1 = hbs_now();
+    for (long k = 0; k < n; k++) {
+      hbs_rhs(ts[k & 1023], ys[k & 1023], dy, F);
+      sink += dy[1];
+    }
+    double t2 = hbs_now();
+    best_g = fmin(best_g, (t1 - t0) / (double)n * 1e9);
+    best_s = fmin(best_s, (t2 - t1) / (double)n * 1e9);
+  }
+  printf("{\"evaluations\": %ld, \"ns_generic\": %.4g, \"ns_specialised\": %.4g, \"sink\": %.3g}\n",
+         n, best_g, best_s, sink);
+}
+
+/* --map: a log-spaced grid over two free keys, on --threads threads.  Amplitude (fig. 4 of
+ * the paper): the mean over the forcing periods of the latter half of the run of
+ * (R_max - R0)/R0, R_max the largest located maximum within the period (so that a small
+ * ripple maximum, found or not depending on the tolerance, does not change the mean). */
+typedef struct {
+  const char *path;
+  char *const *sets;
+  int nset;
+  const char *key[2];
+  double lo[2], hi[2];
+  int n[2];
+  const hbs_method *m;
+  double *amp;
+  int *status;
+  int thread, nthreads;
+  int probe;
+} hbs_map_job;
+
+static void *hbs_map_worker(void *vp) {
+  hbs_map_job *J = vp;
+  char err[1024], buf[256];
+  hb_scene *scene = NULL;
+  if (hb_scene_load(J->path, &scene, err, sizeof err) != 0)
+    return NULL;
+  for (int i = 0; i < J->nset; i++)
+    hb_scene_set(scene, J->sets[i], err, sizeof err);
+  static __thread double mt[8192], mr[8192];
+  const int total = J->n[0] * J->n[1];
+  for (int idx = J->thread; idx < total; idx += J->nthreads) {
+    const int i = idx / J->n[1], j = idx % J->n[1];
+    const int ij[2] = {i, j};
+    int bad = 0;
+    for (int k = 0; k < 2; k++) {
+      const double f = J->n[k] > 1 ? (double)ij[k] / (J->n[k] - 1) : 0.0;
+      const double val = J->lo[k] * pow(J->hi[k] / J->lo[k], f);
+      snprintf(buf, sizeof buf, "%s=%.17g", J->key[k], val);
+      bad |= hb_scene_set(scene, buf, err, sizeof err) != 0;
+    }
+    const hb_config *cfg = hb_scene_config(scene);
+    hb_forcing forcing;
+    hb_cs_params F;
+    hb_cs_params_fill(&F, cfg, NULL);
+    if (bad || hbs_check_scene(cfg, F.g) != 0 ||
+        hb_forcing_init(&forcing, cfg, scene->tab_interp) != 0) {
+      J->status[idx] = -1;
+      J->amp[idx] = NAN;
+      continue;
+    }
+    F.forcing = &forcing;
+    hbs_run u;
+    memset(&u, 0, sizeof u);
+    u.cfg = cfg;
+    u.F = &F;
+    u.R0 = cfg->radius;
+    u.U = hb_scene_velocity_scale(scene);
+    u.tscale = hb_scene_time_scale(scene);
+    u.max_t = mt;
+    u.max_R = mr;
+    u.cap_max = 8192;
+    u.probe = J->probe;
+    J->m->run(&u);
+    /* per forcing period of the latter half, the largest located maximum; their mean */
+    double binmax[64];
+    const double T = 1.0 / cfg->frequency, t_half = 0.5 * cfg->t_end;
+    for (int b = 0; b < 64; b++)
+      binmax[b] = -HUGE_VAL;
+    for (size_t k = 0; k < u.n_max; k++) {
+      if (mt[k] >= t_half) {
+        const int b = (int)((mt[k] - t_half) / T);
+        if (b >= 0 && b < 64 && mr[k] > binmax[b])
+          binmax[b] = mr[k];
+      }
+    }
+    double acc = 0.0;
+    int cnt = 0;
+    for (int b = 0; b < 64; b++) {
+      if (binmax[b] > -HUGE_VAL) {
+        acc += (binmax[b] - cfg->radius) / cfg->radius;
+        cnt++;
+      }
+    }
+    J->amp[idx] = cnt ? acc / cnt : 0.0;
+    J->status[idx] = (int)u.sum.status;
+    hb_forcing_free(&forcing);
+  }
+  hb_scene_free(scene);
+  return NULL;
+}
+
+static int hbs_parse_axis(const char *spec, hbs_map_job *J, int k) {
+  static char keys[2][256];
+  const char *eq = strchr(spec, '=');
+  if (eq == NULL || (size_t)(eq - spec) >= sizeof keys[0])
+    return -1;
+  memcpy(keys[k], spec, (size_t)(eq - spec));
+  keys[k][eq - spec] = '\0';
+  J->key[k] = keys[k];
+  return sscanf(eq + 1, "%lf:%lf:%d", &J->lo[k], &J->hi[k], &J->n[k]) == 3 && J->n[k] > 0 &&
+                 J->lo[k] > 0 && J->hi[k] > 0
+             ? 0
+             : -1;
+}
+
+static int hbs_map(const char *path, char **sets, int nset, const char *axes[2], const char *out,
+                   int nthreads, const hbs_method *m, int probe) {
+  hbs_map_job base;
+  memset(&base, 0, sizeof base);
+  if (hbs_parse_axis(axes[0], &base, 0) != 0 || hbs_parse_axis(axes[1], &base, 1) != 0) {
+    fprintf(stderr, "--map KEY=lo:hi:n (twice)\n");
+    return 2;
+  }
+  base.path = path;
+  base.sets = sets;
+  base.nset = nset;
+  base.m = m;
+  base.probe = probe;
+  const int total = base.n[0] * base.n[1];
+  base.amp = calloc((size_t)total, sizeof(double));
+  base.status = calloc((size_t)total, sizeof(int));
+  hbs_map_job jobs[64];
+  pthread_t th[64];
+  if (nthreads < 1 || nthreads > 64)
+    nthreads = 1;
+  const double t0 = hbs_now();
+  for (int t = 0; t < nthreads; t++) {
+    jobs[t] = base;
+    jobs[t].thread = t;
+    jobs[t].nthreads = nthreads;
+    pthread_create(&th[t], NULL, hbs_map_worker, &jobs[t]);
+  }
+  for (int t = 0; t < nthreads; t++)
+    pthread_join(th[t], NULL);
+  const double wall = hbs_now() - t0;
+  int nbad = 0;
+  FILE *fp = out ? fopen(out, "w") : NULL;
+  if (fp)
+    fprintf(fp, "%s,%s,amplitude,status\n", base.key[0], base.key[1]);
+  for (int idx = 0; idx < total; idx++) {
+    const int i = idx / base.n[1], j = idx % base.n[1];
+    nbad += base.status[idx] != 0;
+    if (fp)
+      fprintf(fp, "%.17g,%.17g,%.17g,%d\n",
+              base.lo[0] *
+                  pow(base.hi[0] / base.lo[0], base.n[0] > 1 ? (double)i / (base.n[0] - 1) : 0.0),
+              base.lo[1] *
+                  pow(base.hi[1] / base.lo[1], base.n[1] > 1 ? (double)j / (base.n[1] - 1) : 0.0),
+              base.amp[idx], base.status[idx]);
+  }
+  if (fp)
+    fclose(fp);
+  printf(
+      "{\"points\": %d, \"failed\": %d, \"threads\": %d, \"wall_s\": %.6g, \"method\": \"%s\"}\n",
+      total, nbad, nthreads, wall, m->name);
+  free(base.amp);
+  free(base.status);
+  return nbad ? 1 : 0;
+}
+
 int main(int argc, char **argv) {
   gsl_set_error_handler_off();
   const char *scene_path = hbs_scene_path, *summary = NULL, *method = hbs_default_method;
   char *sets[64];
   int nset = 0;
-  long repeat = 1, check = 0;
+  long repeat = 1, check = 0, time_rhs = 0;
+  const char *axes[2] = {NULL, NULL}, *map_out = NULL;
+  int nthreads = 1, probe = 3;
   for (int i = 1; i < argc; i++) {
     const char *a = argv[i];
     const int more = i + 1 < argc;
@@ -317,6 +523,16 @@ int main(int argc, char **argv) {
       summary = argv[++i];
     } else if (strcmp(a, "--method") == 0 && more) {
       method = argv[++i];
+    } else if (strcmp(a, "--map") == 0 && more) {
+      axes[axes[0] != NULL] = argv[++i];
+    } else if (strcmp(a, "--map-out") == 0 && more) {
+      map_out = argv[++i];
+    } else if (strcmp(a, "--probe") == 0 && more) {
+      probe = atoi(argv[++i]);
+    } else if (strcmp(a, "--threads") == 0 && more) {
+      nthreads = atoi(argv[++i]);
+    } else if (strcmp(a, "--time-rhs") == 0 && more) {
+      time_rhs = atol(argv[++i]);
     } else if ((strcmp(a, "--repeat") == 0 || strcmp(a, "--check-rhs") == 0) && more) {
       char *end;
       long n = strtol(argv[++i], &end, 10);
@@ -341,6 +557,8 @@ int main(int argc, char **argv) {
     fprintf(stderr, "%s: unknown method %s (dopri5 tsit5 vern65 dop853)\n", argv[0], method);
     return 2;
   }
+  if (axes[1] != NULL)
+    return hbs_map(scene_path, sets, nset, axes, map_out, nthreads, m, probe);
   char err[1024];
   hb_scene *scene = NULL;
   if (hb_scene_load(scene_path, &scene, err, sizeof err) != 0) {
@@ -363,7 +581,9 @@ int main(int argc, char **argv) {
   hb_cs_params F;
   hb_cs_params_fill(&F, cfg, &forcing);
   int rc = hbs_check_scene(cfg, F.g);
-  if (rc == 0 && check > 0) {
+  if (rc == 0 && time_rhs > 0) {
+    hbs_time_rhs(cfg, &forcing, &F, time_rhs);
+  } else if (rc == 0 && check > 0) {
     int n_ok = 0, n_mis = 0;
     double worst = hb_cs_compare_rhs(cfg, &forcing, hbs_rhs, &F, (int)check, 12345u, &n_ok, &n_mis);
     printf("{\"states\": %ld, \"accepted\": %d, \"mismatched\": %d, \"worst_ulps\": %.3g}\n", check,

@@ -85,31 +85,56 @@ static double HBS__F(locate)(hbs_run *u, HBS__RK(state) * s, int comp, double a,
   return fabs(ga) < fabs(gb) ? a : b;
 }
 
-static void HBS__F(events)(hbs_run *u, HBS__RK(state) * s) {
+/* Extrema of R on [ta, tb] (a whole step, or a piece of it, see events()). */
+static void HBS__F(r_extrema)(hbs_run *u, HBS__RK(state) * s, double ta, const double ya[2],
+                              double tb, const double yb[2]) {
   const hb_config *cfg = u->cfg;
-  double va = u->ya[1], vb = u->yb[1];
+  const double va = ya[1], vb = yb[1];
   const double x_ref = u->has_pending ? u->pend_x : u->x_ref;
   const double tol = cfg->rtol * fabs(x_ref) + cfg->atol + 4.0 * DBL_EPSILON * fabs(x_ref);
-  if (u->has_pending && fabs(u->yb[0] - u->pend_x) > tol) {
+  if (u->has_pending && fabs(yb[0] - u->pend_x) > tol) {
     u->has_pending = 0;
     u->x_ref = u->pend_x;
     hbs_add_event(u, u->pend_kind, u->pend_t, u->pend_x);
   }
   if (((va < 0.0 && vb >= 0.0) || (va > 0.0 && vb <= 0.0)) &&
-      fmax(fabs(u->ya[0] - x_ref), fabs(u->yb[0] - x_ref)) > tol) {
-    double tr = vb == 0.0 ? u->tb : HBS__F(locate)(u, s, 1, u->ta, va, u->tb, vb);
+      fmax(fabs(ya[0] - x_ref), fabs(yb[0] - x_ref)) > tol) {
+    double tr = vb == 0.0 ? tb : HBS__F(locate)(u, s, 1, ta, va, tb, vb);
     double y[2];
     if (HBS__F(state_at)(u, s, tr, y, NULL) == 0 && fabs(y[0] - u->x_ref) > tol) {
       u->has_pending = 1;
       u->pend_kind = va < 0.0 ? HB_EVENT_MIN : HB_EVENT_MAX;
       u->pend_t = tr;
       u->pend_x = y[0];
-      if (fabs(u->yb[0] - y[0]) > tol) {
+      if (fabs(yb[0] - y[0]) > tol) {
         u->has_pending = 0;
         u->x_ref = y[0];
         hbs_add_event(u, u->pend_kind, tr, y[0]);
       }
     }
+  }
+}
+
+/* Events within the accepted step [ta, tb], as hb_solver.c's events_in_step.  With
+ * u->probe = P > 0 (the --map mode) the step is first cut into P + 1 pieces on the dense
+ * output, so that two sign changes of Rdot inside one long step (a maximum and a minimum of a
+ * fast ripple) are both found; the runtime has that limit (docs/design.md, Known limits). */
+static void HBS__F(events)(hbs_run *u, HBS__RK(state) * s) {
+  double va = u->ya[1], vb = u->yb[1];
+  if (u->probe > 0) {
+    double tp = u->ta, yp[2] = {u->ya[0], u->ya[1]};
+    for (int k = 1; k <= u->probe + 1; k++) {
+      double tq = k == u->probe + 1 ? u->tb : u->ta + (u->tb - u->ta) * k / (u->probe + 1);
+      double yq[2];
+      if (HBS__F(state_at)(u, s, tq, yq, NULL) != 0)
+        break;
+      HBS__F(r_extrema)(u, s, tp, yp, tq, yq);
+      tp = tq;
+      yp[0] = yq[0];
+      yp[1] = yq[1];
+    }
+  } else {
+    HBS__F(r_extrema)(u, s, u->ta, u->ya, u->tb, u->yb);
   }
   double aa = u->fa[1], ab = u->fb[1];
   double vmax = u->sum.Rdot_max_abs / u->U;

@@ -159,6 +159,19 @@ class BadSpecs(TempDirCase):
                 self.assertEqual(len(s.sha256), 64)
 
 
+class _ByPrefix:
+    """checks[prefix] -> the one check whose name starts with prefix (names carry details)."""
+
+    def __init__(self, checks):
+        self.checks = checks
+
+    def __getitem__(self, prefix):
+        hits = [c for c in self.checks if c.name.startswith(prefix)]
+        if len(hits) != 1:
+            raise KeyError(f"{prefix!r}: {[c.name for c in self.checks]}")
+        return hits[0]
+
+
 class NotStressFree(TempDirCase):
     """Specs that parse but describe a medium that is not at rest at L = 1: verify() fails them."""
 
@@ -166,13 +179,13 @@ class NotStressFree(TempDirCase):
         spec = load_spec(self.write("s.toml", text))
         mech = derive_mechanics(spec)
         rep = verify(spec, mech, derive_elastic(spec, mech, allow_closed_form=closed))
-        return rep, {c.name: c for c in rep.checks}
+        return rep, _ByPrefix(rep.checks)
 
     def test_stress_difference_not_zero_at_reference(self):
         # D(λ) = 2ηλ: D(1) = 2η ≠ 0.
         text = sub(sub(NH, NH_LAW, 'stress_difference = "2*eta*lam"'), NH_ORACLE, "")
         rep, checks = self.run_verify(text, closed=False)
-        c = checks["stress-free reference: (T_tt - T_rr)(1) = 0"]
+        c = checks["stress-free reference"]
         self.assertFalse(c.passed)
         self.assertEqual(c.value, "2*eta")
         self.assertFalse(rep.passed)
@@ -181,8 +194,8 @@ class NotStressFree(TempDirCase):
         # W = η I1/2: the stress is neo-Hookean (stress-free at λ = 1) but W(3, 3) = 3η/2.
         text = sub(sub(NH, NH_LAW, 'strain_energy = "eta/2*I1"'), NH_ORACLE, "")
         rep, checks = self.run_verify(text)
-        self.assertTrue(checks["stress-free reference: (T_tt - T_rr)(1) = 0"].passed)
-        c = checks["zero energy at reference: W(I1=3, I2=3) = 0"]
+        self.assertTrue(checks["stress-free reference"].passed)
+        c = checks["zero energy at reference"]
         self.assertFalse(c.passed)
         self.assertEqual(c.value, "3*eta/2")
         self.assertEqual([x.name for x in rep.checks if not x.passed], [c.name])
@@ -191,8 +204,8 @@ class NotStressFree(TempDirCase):
         # η declared as 2·eta: the small-strain checks fail with coefficient ratio 1/2.
         text = sub(NH, 'linear_shear_modulus = "shear_modulus"', 'linear_shear_modulus = "2*eta"')
         rep, checks = self.run_verify(text)
-        self.assertFalse(checks["small strain: dE/dL(1) = 4*eta (symbolic)"].passed)
-        c = checks["small strain: E(1+1e-6)/(4*eta*1e-6) (double)"]
+        self.assertFalse(checks["small strain: dE/dL(1) = 4*eta"].passed)
+        c = checks["small strain: E(1+1e-6)"]
         self.assertFalse(c.passed)
         self.assertAlmostEqual(float(c.value), 0.5, places=5)
 

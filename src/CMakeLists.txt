@@ -3,3 +3,4 @@
 #   runtime.cmake  — scene, forcing, equations, solver, I/O, library and CLI
 include(${CMAKE_CURRENT_SOURCE_DIR}/rk/rk.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/runtime.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/sweep.cmake OPTIONAL)   # sweeps (issue 5)

@@ -21,6 +21,7 @@ typedef struct command {
 static const command COMMANDS[] = {
     {"run", hb_cli_run, "solve a scene: summary JSON, series CSV, profiles, plot"},
     {"analyze", hb_cli_analyze, "closed-form analysis of a scene (frequencies, equilibria)"},
+    {"sweep", hb_cli_sweep, "solve a scene over a grid of key values: CSV map, resume, plot"},
 #ifdef HB_CLI_HAVE_MODELS
     {"models", hb_cli_models, "list the registered constitutive models"},
     {"elastic", hb_cli_elastic, "tabulate a model's elastic term E(R/R0)"},

@@ -4,3 +4,5 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/python.cmake OPTIONAL)     # derive/ unit te
 include(${CMAKE_CURRENT_SOURCE_DIR}/c/models.cmake OPTIONAL)   # generated models vs oracles
 include(${CMAKE_CURRENT_SOURCE_DIR}/c/rk.cmake OPTIONAL)       # stepper order tests
 include(${CMAKE_CURRENT_SOURCE_DIR}/c/runtime.cmake OPTIONAL)  # solver, scenes, CLI
+include(${CMAKE_CURRENT_SOURCE_DIR}/c/sweep.cmake OPTIONAL)    # sweeps: resume, MPI, resonance
+include(${CMAKE_CURRENT_SOURCE_DIR}/c/robust.cmake OPTIONAL)    # stress suite, bad input

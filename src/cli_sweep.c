@@ -1,0 +1,712 @@
+/* cli_sweep.c — `hyperbubble sweep SCENE.toml --vary ... --measure ... -o map.csv`.
+ *
+ * Points run in parallel with OpenMP (one scene and one solver per point, nothing shared but
+ * the read-only sweep); completed rows are appended to a journal (OUT.partial) with an fsync
+ * per batch, so that --resume after Ctrl-C or SIGKILL recomputes only the missing points and
+ * writes the same bytes as an uninterrupted run.  Built with HB_SWEEP_MPI (hyperbubble-mpi),
+ * the points are also dealt out over MPI ranks and rank 0 writes the merged CSV. */
+#define _POSIX_C_SOURCE 200809L
+#include <errno.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+#ifdef HB_SWEEP_MPI
+#include <mpi.h>
+#endif
+
+#include "cli.h"
+#include "hb_sweep.h"
+
+#ifndef HB_SWEEP_PLOT_SCRIPT_BUILD
+#define HB_SWEEP_PLOT_SCRIPT_BUILD ""
+#endif
+#ifndef HB_SWEEP_PLOT_SCRIPT_INSTALL
+#define HB_SWEEP_PLOT_SCRIPT_INSTALL ""
+#endif
+#ifndef HB_PLOT_PYTHON
+#define HB_PLOT_PYTHON ""
+#endif
+
+#define JOURNAL_MAGIC "# hyperbubble sweep journal 1 "
+
+static volatile sig_atomic_t g_interrupted = 0; /* the CLI's own process state */
+
+static void on_signal(int sig) {
+  (void)sig;
+  g_interrupted = 1;
+}
+
+static void sweep_help(FILE *fp) {
+  fprintf(
+      fp,
+      "usage: hyperbubble sweep SCENE.toml --vary KEY=SPEC [--vary ...] --measure M [...]\n"
+      "                         -o map.csv [--set K=V ...] [--resume] [--plot map.png] [-j N]\n\n"
+      "Solves the scene at every point of a grid and writes one CSV row per point.\n"
+      "  --vary KEY=START:STOP:N[:lin|:log]   N values (end points included; lin by default)\n"
+      "  --vary KEY=v1,v2,...                 explicit values (numbers or bare words)\n"
+      "      KEY is any scene key as for `run --set`, e.g. forcing.frequency or\n"
+      "      medium.parameters.shear_modulus.  The last --vary varies fastest.\n"
+      "  --measure M   amplitude (mean (R_max,i - R0)/R0 over the maxima in the latter half\n"
+      "                of the run, Gaudron et al. 2015 §3.2), R_max, R_min (as R/R0),\n"
+      "                Rdot_max_abs (m/s), collapse_time (s), or a summary key: R_min_first,\n"
+      "                t_min_first, R_final, t_final, mach_max, steps, rejected_steps,\n"
+      "                rhs_evals, n_minima, n_maxima\n"
+      "  -o FILE       the CSV: index, the varied keys, the measures, status, message\n"
+      "  --set K=V     a fixed override applied before the varied keys\n"
+      "  --resume      continue an interrupted sweep from FILE.partial (same arguments)\n"
+      "  --plot PNG    heat map (2 axes) or curve (1 axis) of the first measure\n"
+      "                (needs Python 3 with matplotlib: apt-get install python3-matplotlib)\n"
+      "  -j N          threads (default: OpenMP's default, usually the core count)\n"
+      "  --quiet       no progress line\n"
+      "Exit status: 0 every point ok, 1 some points failed (their rows say why),\n"
+      "2 bad arguments or I/O error, 130 interrupted (resume with --resume).\n");
+}
+
+static double now_s(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* ---------------------------------------------------------------- journal */
+
+typedef struct journal {
+  int fd;
+  char *pending; /* rows not yet written */
+  size_t plen, pcap;
+  size_t prows;
+  double last_flush;
+} journal;
+
+static int write_all(int fd, const char *s, size_t n) {
+  while (n > 0) {
+    ssize_t w = write(fd, s, n);
+    if (w < 0) {
+      if (errno == EINTR) {
+        continue;
+      }
+      return -1;
+    }
+    s += w;
+    n -= (size_t)w;
+  }
+  return 0;
+}
+
+static int journal_flush(journal *j) {
+  if (j->fd < 0 || j->plen == 0) {
+    return 0;
+  }
+  int rc = write_all(j->fd, j->pending, j->plen);
+  if (rc == 0) {
+    rc = fsync(j->fd);
+  }
+  j->plen = 0;
+  j->prows = 0;
+  j->last_flush = now_s();
+  return rc;
+}
+
+static int journal_add(journal *j, const char *row) {
+  size_t n = strlen(row);
+  if (j->plen + n + 1 > j->pcap) {
+    size_t cap = j->pcap == 0 ? 65536 : j->pcap;
+    while (cap < j->plen + n + 1) {
+      cap *= 2;
+    }
+    char *p = realloc(j->pending, cap);
+    if (p == NULL) {
+      return -1;
+    }
+    j->pending = p;
+    j->pcap = cap;
+  }
+  memcpy(j->pending + j->plen, row, n);
+  j->plen += n;
+  j->prows++;
+  /* one fsync per batch: at most every 0.5 s, or per 256 rows */
+  if (j->prows >= 256 || now_s() - j->last_flush > 0.5) {
+    return journal_flush(j);
+  }
+  return 0;
+}
+
+static char *read_file(const char *path, size_t *len) {
+  FILE *fp = fopen(path, "rb");
+  if (fp == NULL) {
+    return NULL;
+  }
+  size_t cap = 65536, n = 0;
+  char *s = malloc(cap);
+  while (s != NULL) {
+    size_t r = fread(s + n, 1, cap - n - 1, fp);
+    n += r;
+    if (n + 1 < cap) {
+      break;
+    }
+    char *t = realloc(s, cap * 2);
+    if (t == NULL) {
+      free(s);
+      s = NULL;
+      break;
+    }
+    s = t;
+    cap *= 2;
+  }
+  fclose(fp);
+  if (s != NULL) {
+    s[n] = '\0';
+    *len = n;
+  }
+  return s;
+}
+
+/* Read the rows of a journal into rows[] (those not yet known); returns the byte length of its
+ * valid prefix (a torn last line is dropped), or -1 if it belongs to another sweep. */
+static long journal_load(const char *path, const char *magic_line, const hb_sweep *sw,
+                         size_t expect_fields, char **rows, size_t *nloaded) {
+  size_t len = 0;
+  char *s = read_file(path, &len);
+  *nloaded = 0;
+  if (s == NULL) {
+    return 0;
+  }
+  size_t ml = strlen(magic_line);
+  if (len < ml || memcmp(s, magic_line, ml) != 0) {
+    free(s);
+    return len == 0 ? 0 : -1;
+  }
+  size_t pos = ml;
+  while (pos < len) {
+    char *nl = memchr(s + pos, '\n', len - pos);
+    if (nl == NULL) {
+      break; /* torn by the kill */
+    }
+    size_t ll = (size_t)(nl - (s + pos)) + 1;
+    size_t idx = hb_sweep_row_index(s + pos, ll);
+    /* a complete row has the right number of fields outside the quoted message */
+    size_t commas = 0;
+    int inq = 0;
+    for (size_t k = 0; k < ll; k++) {
+      char ch = s[pos + k];
+      if (ch == '"') {
+        inq = !inq;
+      } else if (ch == ',' && !inq) {
+        commas++;
+      }
+    }
+    if (idx == (size_t)-1 || idx >= sw->npoints || commas + 1 != expect_fields) {
+      break;
+    }
+    if (rows[idx] == NULL) {
+      rows[idx] = malloc(ll + 1);
+      if (rows[idx] != NULL) {
+        memcpy(rows[idx], s + pos, ll);
+        rows[idx][ll] = '\0';
+        (*nloaded)++;
+      }
+    }
+    pos += ll;
+  }
+  free(s);
+  return (long)pos;
+}
+
+/* ---------------------------------------------------------------- plot */
+
+static const char *plot_script(void) {
+  const char *env = getenv("HB_SWEEP_PLOT_SCRIPT");
+  if (env != NULL && env[0] != '\0') {
+    return env;
+  }
+  if (access(HB_SWEEP_PLOT_SCRIPT_BUILD, R_OK) == 0) {
+    return HB_SWEEP_PLOT_SCRIPT_BUILD;
+  }
+  return HB_SWEEP_PLOT_SCRIPT_INSTALL;
+}
+
+/* Unit of a varied key for the axis label: a model parameter's unit from the registry, else a
+ * small table of the scene keys (docs/scene-format.md). */
+static const char *key_unit(const hb_sweep *sw, const char *key) {
+  static const struct {
+    const char *key, *unit;
+  } T[] = {{"forcing.frequency", "Hz"},
+           {"forcing.amplitude", "Pa"},
+           {"forcing.ambient_pressure", "Pa"},
+           {"forcing.phase", "rad"},
+           {"forcing.delay", "s"},
+           {"forcing.width", "s"},
+           {"bubble.radius", "m"},
+           {"bubble.initial_radius", "m"},
+           {"bubble.initial_velocity", "m/s"},
+           {"bubble.vapour_pressure", "Pa"},
+           {"bubble.gas_pressure", "Pa"},
+           {"bubble.equilibrium_radius", "m"},
+           {"medium.density", "kg/m^3"},
+           {"medium.sound_speed", "m/s"},
+           {"medium.viscosity", "Pa s"},
+           {"medium.surface_tension", "N/m"},
+           {"solve.t_end", "s"}};
+  for (size_t i = 0; i < sizeof T / sizeof T[0]; i++) {
+    if (strcmp(T[i].key, key) == 0) {
+      return T[i].unit;
+    }
+  }
+  const char *pfx = "medium.parameters.";
+  if (strncmp(key, pfx, strlen(pfx)) == 0) {
+    hb_scene *sc = NULL;
+    if (hb_scene_load(sw->scene_path, &sc, NULL, 0) == 0) {
+      const hb_model *m = hb_scene_config(sc)->model;
+      static char unit[64];
+      unit[0] = '\0';
+      for (int p = 0; m != NULL && p < m->n_params; p++) {
+        if (strcmp(m->params[p].name, key + strlen(pfx)) == 0) {
+          snprintf(unit, sizeof unit, "%s", m->params[p].unit);
+        }
+      }
+      hb_scene_free(sc);
+      return unit;
+    }
+  }
+  return "";
+}
+
+static int plot(const hb_sweep *sw, const char *csv, const char *png) {
+  const char *py = getenv("HB_PLOT_PYTHON");
+  if (py == NULL || py[0] == '\0') {
+    py = HB_PLOT_PYTHON;
+  }
+  if (py[0] == '\0') {
+    fprintf(stderr, "hyperbubble sweep: --plot needs Python 3 with matplotlib; install it with\n"
+                    "  apt-get install python3-matplotlib\n"
+                    "and reconfigure (or set HB_PLOT_PYTHON=/path/to/python3)\n");
+    return 2;
+  }
+  const char *script = plot_script();
+  /* axes as KEY|SCALE|UNIT; the measure as COLUMN|UNIT */
+  char axes[HB_SWEEP_MAX_AXES][256];
+  char measure[128];
+  char *args[8 + HB_SWEEP_MAX_AXES];
+  int na = 0;
+  args[na++] = (char *)py;
+  args[na++] = (char *)script;
+  args[na++] = (char *)csv;
+  args[na++] = (char *)png;
+  snprintf(measure, sizeof measure, "%s|%s", hb_measure_column(sw->measures[0]),
+           hb_measure_unit(sw->measures[0]));
+  args[na++] = measure;
+  for (size_t a = 0; a < sw->naxes && a < 2; a++) {
+    const char *sc = sw->axes[a].scale == HB_SWEEP_LOG    ? "log"
+                     : sw->axes[a].scale == HB_SWEEP_LIST ? "list"
+                                                          : "lin";
+    snprintf(axes[a], sizeof axes[a], "%s|%s|%s", sw->axes[a].key, sc,
+             key_unit(sw, sw->axes[a].key));
+    args[na++] = axes[a];
+  }
+  args[na] = NULL;
+  fflush(NULL);
+  pid_t pid = fork();
+  if (pid < 0) {
+    fprintf(stderr, "hyperbubble sweep: cannot start %s: %s\n", py, strerror(errno));
+    return 2;
+  }
+  if (pid == 0) {
+    execv(py, args);
+    _exit(127);
+  }
+  int wst = 0;
+  waitpid(pid, &wst, 0);
+  if (!WIFEXITED(wst) || WEXITSTATUS(wst) != 0) {
+    fprintf(stderr,
+            "hyperbubble sweep: plotting failed (%s %s); if matplotlib is missing:\n"
+            "  apt-get install python3-matplotlib\n",
+            py, script);
+    return 2;
+  }
+  return 0;
+}
+
+/* ---------------------------------------------------------------- run */
+
+static void progress(size_t done, size_t total, double t0, size_t done0) {
+  double el = now_s() - t0;
+  double rate = el > 0 ? (double)(done - done0) / el : 0.0;
+  double eta = rate > 0 ? (double)(total - done) / rate : 0.0;
+  fprintf(stderr, "\r  %zu/%zu points  %.1f points/s  ETA %.0f s   ", done, total, rate, eta);
+}
+
+/* Solve the points of todo[0..ntodo) into rows[], journaling each; returns 0, or 2 on a
+ * journal write error. */
+static int compute(const hb_sweep *sw, const size_t *todo, size_t ntodo, char **rows, journal *j,
+                   int show, size_t done_before, size_t total, size_t *nfail) {
+  double t0 = now_s();
+  size_t done = done_before;
+  double last = 0.0;
+  int io_err = 0;
+  size_t fails = 0;
+  long long n = (long long)ntodo;
+#ifdef _OPENMP
+#pragma omp parallel for schedule(dynamic, 1) reduction(+ : fails)
+#endif
+  for (long long k = 0; k < n; k++) {
+    if (g_interrupted || io_err) {
+      continue; /* stop taking points; those done are in the journal */
+    }
+    int ok = 0;
+    char *row = hb_sweep_point(sw, todo[k], &ok);
+    fails += !ok;
+#ifdef _OPENMP
+#pragma omp critical(hb_sweep_journal)
+#endif
+    {
+      rows[todo[k]] = row;
+      if (row == NULL || journal_add(j, row) != 0) {
+        io_err = 1;
+      }
+      done++;
+      if (show && (now_s() - last > 0.25 || done == total)) {
+        last = now_s();
+        progress(done, total, t0, done_before);
+      }
+    }
+  }
+  if (journal_flush(j) != 0) {
+    io_err = 1;
+  }
+  if (show) {
+    fprintf(stderr, "\n");
+  }
+  *nfail = fails;
+  return io_err ? 2 : 0;
+}
+
+static int write_csv(const char *path, const char *header, char **rows, size_t n) {
+  char tmp[4200];
+  snprintf(tmp, sizeof tmp, "%s.tmp", path);
+  FILE *fp = fopen(tmp, "wb");
+  if (fp == NULL) {
+    fprintf(stderr, "hyperbubble sweep: cannot write %s: %s\n", tmp, strerror(errno));
+    return 2;
+  }
+  fputs(header, fp);
+  for (size_t i = 0; i < n; i++) {
+    fputs(rows[i], fp);
+  }
+  int bad = ferror(fp);
+  bad |= fflush(fp) != 0;
+  bad |= fsync(fileno(fp)) != 0;
+  bad |= fclose(fp) != 0;
+  if (bad || rename(tmp, path) != 0) {
+    fprintf(stderr, "hyperbubble sweep: error writing %s\n", path);
+    return 2;
+  }
+  return 0;
+}
+
+static int count_failed(char **rows, size_t n, size_t nmeasures, size_t naxes) {
+  /* status is the field after index, axes and measures */
+  size_t nf = 0;
+  for (size_t i = 0; i < n; i++) {
+    const char *p = rows[i];
+    for (size_t c = 0; c < 1 + naxes + nmeasures && p != NULL; c++) {
+      p = strchr(p, ',');
+      p = p != NULL ? p + 1 : NULL;
+    }
+    if (p == NULL || strncmp(p, "ok,", 3) != 0) {
+      nf++;
+    }
+  }
+  return (int)nf;
+}
+
+int hb_cli_sweep(int argc, char **argv) {
+  int rank = 0, nranks = 1;
+#ifdef HB_SWEEP_MPI
+  int mpi_inited = 0;
+  MPI_Initialized(&mpi_inited);
+  if (!mpi_inited) {
+    MPI_Init(&argc, &argv);
+  }
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &nranks);
+#define HB_EXIT(code)                                                                              \
+  do {                                                                                             \
+    MPI_Finalize();                                                                                \
+    return (code);                                                                                 \
+  } while (0)
+#else
+#define HB_EXIT(code) return (code)
+#endif
+  hb_sweep sw;
+  hb_sweep_init(&sw);
+  const char *out = NULL, *png = NULL;
+  int resume = 0, quiet = 0;
+  long threads = 0;
+  char err[1024];
+  int rc = 0;
+  for (int i = 1; i < argc && rc == 0; i++) {
+    const char *a = argv[i];
+    int more = i + 1 < argc;
+    if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+      if (rank == 0) {
+        sweep_help(stdout);
+      }
+      hb_sweep_free(&sw);
+      HB_EXIT(0);
+    } else if (strcmp(a, "--vary") == 0 && more) {
+      rc = hb_sweep_add_axis(&sw, argv[++i], err, sizeof err);
+    } else if (strcmp(a, "--measure") == 0 && more) {
+      rc = hb_sweep_add_measure(&sw, argv[++i], err, sizeof err);
+    } else if (strcmp(a, "--set") == 0 && more) {
+      rc = hb_sweep_add_set(&sw, argv[++i], err, sizeof err);
+    } else if (strcmp(a, "-o") == 0 && more) {
+      out = argv[++i];
+    } else if (strcmp(a, "--plot") == 0 && more) {
+      png = argv[++i];
+    } else if (strcmp(a, "--resume") == 0) {
+      resume = 1;
+    } else if (strcmp(a, "--quiet") == 0) {
+      quiet = 1;
+    } else if (strcmp(a, "-j") == 0 && more) {
+      char *end;
+      threads = strtol(argv[++i], &end, 10);
+      if (*end != '\0' || threads < 1 || threads > 4096) {
+        snprintf(err, sizeof err, "-j needs a positive integer");
+        rc = 2;
+      }
+    } else if (a[0] == '-' && a[1] != '\0') {
+      snprintf(err, sizeof err, "unknown option or missing value: %s", a);
+      rc = 2;
+    } else if (sw.scene_path[0] == '\0' && strlen(a) < sizeof sw.scene_path) {
+      snprintf(sw.scene_path, sizeof sw.scene_path, "%s", a);
+    } else {
+      snprintf(err, sizeof err, "more than one scene: %s", a);
+      rc = 2;
+    }
+  }
+  if (rc == 0 && out == NULL) {
+    snprintf(err, sizeof err, "-o FILE.csv is required");
+    rc = 2;
+  }
+  if (rc == 0) {
+    rc = hb_sweep_finish(&sw, err, sizeof err);
+  }
+  if (rc != 0) {
+    if (rank == 0) {
+      fprintf(stderr, "hyperbubble sweep: %s\n", err);
+      if (argc <= 1) {
+        sweep_help(stderr);
+      }
+    }
+    hb_sweep_free(&sw);
+    HB_EXIT(2);
+  }
+#ifdef _OPENMP
+  if (threads > 0) {
+    omp_set_num_threads((int)threads);
+  }
+#else
+  (void)threads;
+#endif
+
+  char *header = hb_sweep_header(&sw);
+  char **rows = calloc(sw.npoints, sizeof *rows);
+  size_t *todo = malloc(sw.npoints * sizeof *todo);
+  if (header == NULL || rows == NULL || todo == NULL) {
+    fprintf(stderr, "hyperbubble sweep: out of memory for %zu points\n", sw.npoints);
+    free(header);
+    free(rows);
+    free(todo);
+    hb_sweep_free(&sw);
+    HB_EXIT(2);
+  }
+  size_t expect_fields = 1 + sw.naxes + sw.nmeasures + 2;
+
+  /* journal: OUT.partial, or OUT.partial.RANK under MPI (resume with the same -np) */
+  char jpath[4300], magic[128], fp[17];
+  if (nranks > 1) {
+    snprintf(jpath, sizeof jpath, "%s.partial.%d", out, rank);
+  } else {
+    snprintf(jpath, sizeof jpath, "%s.partial", out);
+  }
+  hb_sweep_fingerprint(&sw, fp);
+  snprintf(magic, sizeof magic, "%s%s np=%d\n", JOURNAL_MAGIC, fp, nranks);
+  int status = 0;
+  size_t nloaded = 0;
+  long valid = 0;
+  struct stat stbuf;
+  if (!resume && stat(jpath, &stbuf) == 0) {
+    fprintf(stderr,
+            "hyperbubble sweep: %s exists (an interrupted sweep): rerun with --resume, or "
+            "remove it to start over\n",
+            jpath);
+    status = 2;
+  } else if (resume) {
+    valid = journal_load(jpath, magic, &sw, expect_fields, rows, &nloaded);
+    if (valid < 0) {
+      fprintf(stderr,
+              "hyperbubble sweep: %s belongs to a different sweep (scene, --set, --vary, "
+              "--measure or version differ, or another -np); remove it to start over\n",
+              jpath);
+      status = 2;
+    }
+  }
+  journal j = {.fd = -1, .last_flush = now_s()};
+  if (status == 0) {
+    j.fd = open(jpath, O_WRONLY | O_CREAT, 0644);
+    if (j.fd < 0 || ftruncate(j.fd, valid) != 0 || lseek(j.fd, 0, SEEK_END) < 0 ||
+        (valid == 0 && (write_all(j.fd, magic, strlen(magic)) != 0 || fsync(j.fd) != 0))) {
+      fprintf(stderr, "hyperbubble sweep: cannot write %s: %s\n", jpath, strerror(errno));
+      status = 2;
+    }
+  }
+  size_t ntodo = 0, mine = 0;
+  for (size_t i = 0; i < sw.npoints; i++) {
+    if ((int)(i % (size_t)nranks) == rank) {
+      mine++;
+      if (rows[i] == NULL) {
+        todo[ntodo++] = i;
+      }
+    }
+  }
+  size_t nfail = 0;
+  if (status == 0) {
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+    int show = !quiet && rank == 0 && isatty(STDERR_FILENO);
+    if (resume && rank == 0 && !quiet) {
+      fprintf(stderr, "hyperbubble sweep: resuming: %zu of %zu points from %s\n", nloaded, mine,
+              jpath);
+    }
+    status = compute(&sw, todo, ntodo, rows, &j, show, mine - ntodo, mine, &nfail);
+    if (status != 0) {
+      fprintf(stderr, "hyperbubble sweep: cannot write %s: %s\n", jpath, strerror(errno));
+    }
+  }
+  if (j.fd >= 0) {
+    close(j.fd);
+  }
+  free(j.pending);
+  if (status == 0 && g_interrupted) {
+    fprintf(stderr,
+            "hyperbubble sweep: interrupted; the completed points are in %s; rerun with "
+            "--resume to finish\n",
+            jpath);
+    status = 130;
+  }
+
+#ifdef HB_SWEEP_MPI
+  /* merge: every rank sends its rows to rank 0 (all-or-nothing: a failed rank stops all) */
+  int any_bad = status != 0, bad_all = 0;
+  MPI_Allreduce(&any_bad, &bad_all, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  if (bad_all && status == 0) {
+    status = 2;
+  }
+  if (!bad_all && nranks > 1) {
+    size_t blen = 0;
+    for (size_t i = (size_t)rank; i < sw.npoints; i += (size_t)nranks) {
+      blen += strlen(rows[i]);
+    }
+    char *buf = malloc(blen + 1);
+    size_t off = 0;
+    for (size_t i = (size_t)rank; buf != NULL && i < sw.npoints; i += (size_t)nranks) {
+      size_t l = strlen(rows[i]);
+      memcpy(buf + off, rows[i], l);
+      off += l;
+    }
+    long long mylen = buf != NULL ? (long long)blen : -1;
+    long long *lens = rank == 0 ? malloc((size_t)nranks * sizeof *lens) : NULL;
+    MPI_Gather(&mylen, 1, MPI_LONG_LONG, lens, 1, MPI_LONG_LONG, 0, MPI_COMM_WORLD);
+    if (rank == 0) {
+      for (int r = 1; r < nranks; r++) {
+        if (lens[r] < 0) {
+          status = 2;
+          continue;
+        }
+        char *rb = malloc((size_t)lens[r] + 1);
+        MPI_Recv(rb, (int)lens[r], MPI_CHAR, r, 7, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+        rb[lens[r]] = '\0';
+        for (char *p = rb; *p;) {
+          char *nl = strchr(p, '\n');
+          size_t ll = (size_t)(nl - p) + 1;
+          size_t idx = hb_sweep_row_index(p, ll);
+          if (idx < sw.npoints && rows[idx] == NULL) {
+            rows[idx] = malloc(ll + 1);
+            memcpy(rows[idx], p, ll);
+            rows[idx][ll] = '\0';
+          }
+          p = nl + 1;
+        }
+        free(rb);
+      }
+      free(lens);
+    } else if (buf != NULL) {
+      MPI_Send(buf, (int)blen, MPI_CHAR, 0, 7, MPI_COMM_WORLD);
+    }
+    free(buf);
+  }
+#endif
+
+  if (status == 0 && rank == 0) {
+    for (size_t i = 0; i < sw.npoints; i++) {
+      if (rows[i] == NULL) {
+        fprintf(stderr, "hyperbubble sweep: internal error: point %zu missing\n", i);
+        status = 2;
+        break;
+      }
+    }
+    if (status == 0) {
+      status = write_csv(out, header, rows, sw.npoints);
+    }
+    if (status == 0) {
+      int failed = count_failed(rows, sw.npoints, sw.nmeasures, sw.naxes);
+      if (failed > 0) {
+        fprintf(stderr, "hyperbubble sweep: %d of %zu points failed (see their status)\n", failed,
+                sw.npoints);
+      }
+      if (png != NULL && sw.naxes <= 2 && plot(&sw, out, png) != 0) {
+        status = 2;
+      } else if (png != NULL && sw.naxes > 2) {
+        fprintf(stderr, "hyperbubble sweep: --plot draws 1 or 2 varied keys, not %zu\n", sw.naxes);
+        status = 2;
+      }
+      if (status == 0 && failed > 0) {
+        status = 1;
+      }
+    }
+  }
+#ifdef HB_SWEEP_MPI
+  int wrote = status == 0 || status == 1;
+  MPI_Bcast(&wrote, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  if (wrote) {
+    remove(jpath); /* the CSV is complete: the journal is no longer needed */
+  }
+  MPI_Bcast(&status, 1, MPI_INT, 0, MPI_COMM_WORLD);
+#else
+  if (status == 0 || status == 1) {
+    remove(jpath);
+  }
+#endif
+  (void)nfail;
+  for (size_t i = 0; i < sw.npoints; i++) {
+    free(rows[i]);
+  }
+  free(rows);
+  free(todo);
+  free(header);
+  hb_sweep_free(&sw);
+  HB_EXIT(status);
+}

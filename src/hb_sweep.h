@@ -1,0 +1,98 @@
+/*
+ * hb_sweep.h — parameter sweeps over scene keys (`hyperbubble sweep`, docs/design.md "Sweeps").
+ *
+ * A sweep is a grid (the Cartesian product of one axis per varied key, the last axis varying
+ * fastest), a list of measures, and a base scene (a file plus --set overrides).  Each point is
+ * solved from a fresh copy of the scene, so a point depends only on its own values: the CSV is
+ * the same whatever the thread count, the MPI rank count, or the order in which points ran.
+ *
+ * Nothing here prints or exits; functions return 0 or an hb_error with a message.  The objects
+ * are read-only once built, so any number of threads may call hb_sweep_point on one sweep.
+ */
+#ifndef HB_SWEEP_H
+#define HB_SWEEP_H
+
+#include <stddef.h>
+
+#include "hyperbubble.h"
+
+#define HB_SWEEP_MAX_AXES 8
+#define HB_SWEEP_MAX_MEASURES 16
+#define HB_SWEEP_MAX_SETS 64
+
+typedef enum hb_sweep_scale { HB_SWEEP_LIN, HB_SWEEP_LOG, HB_SWEEP_LIST } hb_sweep_scale;
+
+typedef struct hb_sweep_axis {
+  char key[128];        /* scene key, as for hb_scene_set ("forcing.frequency") */
+  hb_sweep_scale scale; /* lin/log grid or an explicit list */
+  size_t n;             /* values on this axis */
+  char **text;          /* value as written into "key=value" and into the CSV (%.17g) */
+} hb_sweep_axis;
+
+typedef enum hb_measure_kind {
+  HB_M_AMPLITUDE,     /* mean (R_max,i - R0)/R0 over maxima with t >= t_end/2 (§3.2) */
+  HB_M_R_MAX,         /* R_max/R0 */
+  HB_M_R_MIN,         /* R_min/R0 */
+  HB_M_RDOT_MAX_ABS,  /* m/s */
+  HB_M_COLLAPSE_TIME, /* s: first located minimum */
+  HB_M_R_MIN_FIRST,   /* m */
+  HB_M_T_MIN_FIRST,   /* s */
+  HB_M_R_FINAL,       /* m */
+  HB_M_T_FINAL,       /* s */
+  HB_M_MACH_MAX,
+  HB_M_STEPS,
+  HB_M_REJECTED_STEPS,
+  HB_M_RHS_EVALS,
+  HB_M_N_MINIMA,
+  HB_M_N_MAXIMA
+} hb_measure_kind;
+
+typedef struct hb_sweep {
+  char scene_path[4096];
+  size_t nset;
+  char *sets[HB_SWEEP_MAX_SETS]; /* base overrides, applied before the varied keys */
+  size_t naxes;
+  hb_sweep_axis axes[HB_SWEEP_MAX_AXES];
+  size_t nmeasures;
+  hb_measure_kind measures[HB_SWEEP_MAX_MEASURES];
+  size_t npoints;
+  unsigned record; /* HB_RECORD_* the measures need */
+  char scene_sha256[65];
+} hb_sweep;
+
+/* Column name of a measure in the CSV (units in the name, as in the series CSV). */
+const char *hb_measure_column(hb_measure_kind m);
+/* Unit of a measure for plot labels ("" when dimensionless). */
+const char *hb_measure_unit(hb_measure_kind m);
+
+/* Build a sweep; hb_sweep_free releases it (safe on a zeroed or partly built one). */
+void hb_sweep_init(hb_sweep *sw);
+int hb_sweep_add_set(hb_sweep *sw, const char *assignment, char *err, size_t errlen);
+/* "KEY=START:STOP:N[:log|:lin]" or "KEY=v1,v2,..." */
+int hb_sweep_add_axis(hb_sweep *sw, const char *spec, char *err, size_t errlen);
+/* amplitude, R_max, R_min, Rdot_max_abs, collapse_time or a summary key */
+int hb_sweep_add_measure(hb_sweep *sw, const char *name, char *err, size_t errlen);
+/* Checks the sweep (at least one axis and measure, point count) and loads the base scene once
+ * to report errors in the file or the --set overrides before anything runs. */
+int hb_sweep_finish(hb_sweep *sw, char *err, size_t errlen);
+void hb_sweep_free(hb_sweep *sw);
+
+/* Value index on each axis of point `index` (last axis fastest). */
+void hb_sweep_coords(const hb_sweep *sw, size_t index, size_t coords[HB_SWEEP_MAX_AXES]);
+
+/* The CSV header line, '\n'-terminated, into a new string (NULL: no memory). */
+char *hb_sweep_header(const hb_sweep *sw);
+
+/* A 64-bit fingerprint (hex) of everything that determines the rows: the scene file's bytes,
+ * overrides, axes, measures and library version.  A journal from another sweep is refused. */
+void hb_sweep_fingerprint(const hb_sweep *sw, char out[17]);
+
+/* Solve point `index` and return its CSV row ('\n'-terminated, a new string; NULL: no
+ * memory).  A point that fails keeps its status and message in the row; *ok is set to 1 when
+ * the status is "ok". */
+char *hb_sweep_point(const hb_sweep *sw, size_t index, int *ok);
+
+/* Index at the start of a row ("12,..."), or (size_t)-1 if the text does not start so. */
+size_t hb_sweep_row_index(const char *row, size_t len);
+
+#endif

@@ -1,0 +1,42 @@
+# Sweeps (issue 5): `hyperbubble sweep` (src/cli_sweep.c, src/hb_sweep.c) in the CLI, with
+# OpenMP when the compiler has it (serial otherwise), and `hyperbubble-mpi` (the same CLI
+# with the sweep's points also dealt out over MPI ranks) when MPI is found.
+if(TARGET hyperbubble)
+  set(_hb_sw_dir ${CMAKE_CURRENT_LIST_DIR})
+  find_package(OpenMP COMPONENTS C)
+  find_package(MPI COMPONENTS C QUIET)
+
+  function(_hb_sweep_setup target)
+    target_sources(${target} PRIVATE ${_hb_sw_dir}/cli_sweep.c ${_hb_sw_dir}/hb_sweep.c)
+    target_compile_definitions(${target} PRIVATE
+      HB_SWEEP_PLOT_SCRIPT_BUILD="${_hb_sw_dir}/hb_sweep_plot.py"
+      HB_SWEEP_PLOT_SCRIPT_INSTALL="${CMAKE_INSTALL_FULL_DATADIR}/hyperbubble/hb_sweep_plot.py")
+    if(OpenMP_C_FOUND)
+      target_link_libraries(${target} PRIVATE OpenMP::OpenMP_C)
+    endif()
+  endfunction()
+
+  _hb_sweep_setup(hyperbubble)
+  install(PROGRAMS ${_hb_sw_dir}/hb_sweep_plot.py DESTINATION ${CMAKE_INSTALL_DATADIR}/hyperbubble)
+  if(OpenMP_C_FOUND)
+    message(STATUS "hyperbubble sweep: OpenMP ${OpenMP_C_VERSION}")
+  else()
+    message(STATUS "hyperbubble sweep: no OpenMP, points run serially")
+  endif()
+
+  option(HB_SWEEP_MPI "Build hyperbubble-mpi (sweeps over MPI ranks) when MPI is found" ON)
+  if(HB_SWEEP_MPI AND MPI_C_FOUND)
+    get_target_property(_hb_cli_src hyperbubble SOURCES)
+    list(FILTER _hb_cli_src EXCLUDE REGEX "(cli_sweep|hb_sweep)\\.c$")
+    get_target_property(_hb_cli_defs hyperbubble COMPILE_DEFINITIONS)
+    get_target_property(_hb_cli_libs hyperbubble LINK_LIBRARIES)
+    add_executable(hyperbubble-mpi ${_hb_cli_src})
+    target_compile_definitions(hyperbubble-mpi PRIVATE ${_hb_cli_defs} HB_SWEEP_MPI=1)
+    target_link_libraries(hyperbubble-mpi PRIVATE ${_hb_cli_libs} MPI::MPI_C)
+    target_compile_options(hyperbubble-mpi PRIVATE ${HB_WARNINGS})
+    set_target_properties(hyperbubble-mpi PROPERTIES LINKER_LANGUAGE CXX)
+    _hb_sweep_setup(hyperbubble-mpi)
+    install(TARGETS hyperbubble-mpi RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+    message(STATUS "hyperbubble sweep: MPI ${MPI_C_VERSION}: building hyperbubble-mpi")
+  endif()
+endif()

@@ -1,0 +1,23 @@
+# Sweep tests (issue 5): resume after SIGKILL and SIGINT (byte-identical CSV), thread-count
+# independence, failed points, the small-amplitude resonance peak vs (3.5), plots, and a
+# 2-rank MPI sweep identical to the serial one.  Driver: tests/sweep/sweep_test.sh.
+if(TARGET hyperbubble)
+  set(_hb_sw_test ${CMAKE_CURRENT_LIST_DIR}/../sweep/sweep_test.sh)
+  foreach(_case kill sigint threads failed resonance)
+    add_test(NAME sweep.${_case}
+             COMMAND bash ${_hb_sw_test} ${_case} $<TARGET_FILE:hyperbubble> ${PROJECT_SOURCE_DIR}
+                     ${CMAKE_CURRENT_BINARY_DIR}/sweep_${_case})
+    set_tests_properties(sweep.${_case} PROPERTIES TIMEOUT 300 LABELS sweep)
+  endforeach()
+  add_test(NAME sweep.plot
+           COMMAND bash ${_hb_sw_test} plot $<TARGET_FILE:hyperbubble> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/sweep_plot "${HB_PLOT_PYTHON}")
+  set_tests_properties(sweep.plot PROPERTIES TIMEOUT 300 LABELS sweep)
+  if(TARGET hyperbubble-mpi AND MPIEXEC_EXECUTABLE)
+    add_test(NAME sweep.mpi
+             COMMAND bash ${_hb_sw_test} mpi $<TARGET_FILE:hyperbubble> ${PROJECT_SOURCE_DIR}
+                     ${CMAKE_CURRENT_BINARY_DIR}/sweep_mpi ${MPIEXEC_EXECUTABLE}
+                     $<TARGET_FILE:hyperbubble-mpi>)
+    set_tests_properties(sweep.mpi PROPERTIES TIMEOUT 300 LABELS sweep)
+  endif()
+endif()

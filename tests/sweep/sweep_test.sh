@@ -1,0 +1,110 @@
+#!/usr/bin/env bash
+# Sweep tests (tests/c/sweep.cmake): sweep_test.sh CASE HYPERBUBBLE SOURCE_DIR WORK_DIR [extra...]
+# Each case prints what it checks and exits non-zero on failure.
+set -u
+case_name=$1 hb=$2 src=$3 work=$4
+shift 4
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 2
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+# A sweep slow enough to be interrupted (~0.1-0.2 s a point at 10-30 kHz, 15 cycles).
+SCENE=$src/examples/fig4_neo_hookean.toml
+SLOW=(--vary forcing.frequency=1e4:3e4:8:log --vary medium.parameters.shear_modulus=1,1e3,1e5
+      --measure amplitude --measure R_max --measure collapse_time -j 2 --quiet)
+
+
+interrupt_and_resume() { # $1 = signal
+  "$hb" sweep "$SCENE" "${SLOW[@]}" -o ref.csv || fail "uninterrupted sweep"
+  "$hb" sweep "$SCENE" "${SLOW[@]}" -o map.csv &
+  pid=$!
+  # wait until the journal holds at least 2 completed points, then kill
+  for _ in $(seq 1 600); do
+    n=$(grep -c '' map.csv.partial 2>/dev/null || echo 0)
+    [ "$n" -ge 3 ] && break
+    sleep 0.05
+  done
+  kill -"$1" "$pid"
+  wait "$pid"; rc=$?
+  echo "killed with SIG$1: exit $rc, journal lines $(grep -c '' map.csv.partial)"
+  [ -f map.csv ] && fail "the interrupted sweep wrote map.csv"
+  [ -f map.csv.partial ] || fail "no journal after SIG$1"
+  done_rows=$(($(grep -c '' map.csv.partial) - 1))
+  [ "$done_rows" -lt 24 ] || fail "the sweep finished before it was killed ($done_rows rows)"
+  if [ "$1" = INT ]; then [ "$rc" -eq 130 ] || fail "SIGINT: exit $rc, expected 130"; fi
+  # a row torn by the kill must be dropped, not trusted
+  printf '23,10000,1e5,0.1' >> map.csv.partial
+  "$hb" sweep "$SCENE" "${SLOW[@]}" -o map.csv 2>/dev/null && fail "a journal exists: no --resume must refuse"
+  "$hb" sweep "$SCENE" "${SLOW[@]}" --measure n_maxima -o map.csv --resume 2>/dev/null \
+    && fail "a journal of another sweep was accepted"
+  "$hb" sweep "$SCENE" "${SLOW[@]}" -o map.csv --resume || fail "resume"
+  cmp ref.csv map.csv || fail "resumed CSV differs from the uninterrupted one"
+  [ -f map.csv.partial ] && fail "journal left after a complete sweep"
+  echo "resumed after SIG$1 ($done_rows of 24 points journaled): byte-identical to the uninterrupted run"
+}
+
+case $case_name in
+kill) interrupt_and_resume KILL ;;
+sigint) interrupt_and_resume INT ;;
+threads)
+  A=(--vary forcing.frequency=2e5:6e5:9 --vary medium.parameters.shear_modulus=1,1e5
+     --measure amplitude --measure Rdot_max_abs --measure steps --quiet)
+  "$hb" sweep "$SCENE" "${A[@]}" -o j1.csv -j 1 || fail "-j 1"
+  "$hb" sweep "$SCENE" "${A[@]}" -o j2.csv -j 2 || fail "-j 2"
+  "$hb" sweep "$SCENE" "${A[@]}" -o j3.csv -j 3 || fail "-j 3"
+  cmp j1.csv j2.csv && cmp j1.csv j3.csv || fail "thread count changes the CSV"
+  [ "$(grep -c '' j1.csv)" -eq 19 ] || fail "expected a header and 18 rows"
+  head -1 j1.csv | grep -qx 'index,forcing.frequency,medium.parameters.shear_modulus,amplitude,Rdot_max_abs_m_per_s,steps,status,message' \
+    || fail "header: $(head -1 j1.csv)"
+  # grid order: the last --vary fastest
+  sed -n 2,3p j1.csv | cut -d, -f1-3 | tr '\n' ' ' | grep -qx '0,200000,1 1,200000,1e5 ' || fail "grid order"
+  echo "-j 1, 2, 3 give byte-identical CSVs in grid order" ;;
+failed)
+  "$hb" sweep "$SCENE" --vary bubble.polytropic_exponent=0.5,1 --vary forcing.frequency=3e5 \
+    --measure amplitude --measure collapse_time -o f.csv --quiet
+  rc=$?
+  cat f.csv
+  [ "$rc" -eq 1 ] || fail "exit $rc with a failed point, expected 1"
+  sed -n 2p f.csv | grep -q '^0,0.5,3e5,,,scene_error,".*polytropic_exponent.*"$' || fail "failed row"
+  sed -n 3p f.csv | grep -q '^1,1,3e5,[0-9.e+-]*,[0-9.e+-]*,ok,""$' || fail "ok row"
+  grep -qi nan f.csv && fail "NaN in the CSV"
+  "$hb" sweep "$SCENE" --vary no_such.key=1,2 --measure amplitude -o g.csv --quiet 2>/dev/null
+  [ $? -eq 2 ] || fail "a misspelt key must be a usage error"
+  echo "a failed point keeps its status and message; the sweep goes on" ;;
+resonance)
+  # small amplitude, Rayleigh-Plesset: the peak of the 1-D sweep vs (3.5) from `analyze`
+  S=$src/examples/sweep_resonance_linear.toml
+  "$hb" sweep "$S" --vary forcing.frequency=3.6e5:4.9e5:66 --measure amplitude -o r.csv --quiet \
+    || fail "sweep"
+  "$hb" analyze "$S" > a.json || fail "analyze"
+  python3 - <<'PY' || exit 1
+import csv, json
+fp = json.load(open("a.json"))["peak_frequency_Hz"]
+rows = list(csv.DictReader(open("r.csv")))
+best = max(rows, key=lambda r: float(r["amplitude"]))
+f = float(best["forcing.frequency"])
+print("sweep peak %.6g Hz, linear peak frequency (3.5) %.6g Hz, relative %.2e" % (f, fp, f / fp - 1))
+assert abs(f / fp - 1) < 0.02, "peak off by more than 2 %"
+PY
+  ;;
+plot)
+  py=$1
+  [ -n "$py" ] || { echo "no matplotlib: skipped"; exit 0; }
+  "$hb" sweep "$SCENE" --vary medium.parameters.shear_modulus=1:1e6:3:log \
+    --vary forcing.frequency=1e5:1e6:4:log --measure amplitude -o p.csv --plot p.png --quiet || fail "2-D plot"
+  "$hb" sweep "$SCENE" --vary forcing.frequency=1e5:1e6:4:log --measure R_max -o q.csv \
+    --plot q.png --quiet || fail "1-D plot"
+  [ -s p.png ] && [ -s q.png ] || fail "no PNG"
+  head -c 8 p.png | od -c | grep -q 'P   N   G' || fail "not a PNG"
+  echo "heat map and curve written" ;;
+mpi)
+  mpiexec=$1 hbmpi=$2
+  A=(--vary forcing.frequency=2e5:6e5:7 --vary medium.parameters.shear_modulus=1,1e5
+     --measure amplitude --measure R_min --quiet -j 1)
+  "$hb" sweep "$SCENE" "${A[@]}" -o serial.csv || fail "serial"
+  "$mpiexec" --allow-run-as-root --oversubscribe -np 2 "$hbmpi" sweep "$SCENE" "${A[@]}" -o mpi.csv \
+    || fail "mpirun -np 2"
+  cmp serial.csv mpi.csv || fail "MPI CSV differs from the serial one"
+  ls mpi.csv.partial* 2>/dev/null && fail "journals left"
+  echo "2-rank MPI sweep: byte-identical to the serial CSV" ;;
+*) fail "unknown case $case_name" ;;
+esac

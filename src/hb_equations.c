@@ -30,11 +30,15 @@ void hb_rhs_setup(hb_rhs_ctx *c, const hb_config *cfg, hb_forcing *f) {
   c->pG_h = cfg->gas_pressure / c->p0;
   c->k3 = 3.0 * cfg->polytropic_exponent;
   c->nrhs = 0;
+  c->n_domain = 0;
   c->last_fail = HB_RHS_OK;
 }
 
 static int reject(hb_rhs_ctx *c, int why) {
   c->last_fail = why;
+  if (why == HB_RHS_DOMAIN) {
+    c->n_domain++;
+  }
   return why;
 }
 

@@ -53,6 +53,7 @@ typedef struct hb_rhs_ctx {
   /* dimensionless constants: pressures / p0, mu_h = mu/(rho U R0), inv_c = U/c */
   double inv_c, mu_h, S_h, pv_h, pG_h, k3;
   long nrhs;
+  long n_domain; /* evaluations rejected for leaving the domain */
   int last_fail; /* HB_RHS_* of the last failed evaluation */
 } hb_rhs_ctx;
 void hb_rhs_setup(hb_rhs_ctx *c, const hb_config *cfg, hb_forcing *f);

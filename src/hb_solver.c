@@ -592,6 +592,7 @@ static int step_gsl(hb_solver *s, double tau_end, double *h, double hmin_user) {
   gsl_odeiv2_step *st = s->drv->s;
   gsl_odeiv2_control *ctl = s->drv->c;
   int why = -1;
+  long domain0 = s->rhs.n_domain; /* trials of this step that left the domain */
   for (;;) {
     double hmin = fmax(hmin_user, 4.0 * DBL_EPSILON * fmax(fabs(s->ta), 1e-6 * tau_end));
     double hh = *h, tnew;
@@ -601,10 +602,21 @@ static int step_gsl(hb_solver *s, double tau_end, double *h, double hmin_user) {
       clipped = 1;
     }
     if (hh < hmin && !clipped) {
+      /* trials that crossed the domain's edge make it a domain failure, even if the
+       * last ones failed the error test (E grows without bound at the edge) */
+      if (s->rhs.n_domain > domain0) {
+        why = HB_RHS_DOMAIN;
+      }
       s->sum.status = fail_status(why);
       snprintf(s->sum.message, sizeof s->sum.message,
-               "step size %.3g s fell below the minimum %.3g s at t = %.9g s: %s",
-               hh * s->rhs.tscale, hmin * s->rhs.tscale, s->ta * s->rhs.tscale, fail_reason(why));
+               "step size %.3g s fell below the minimum %.3g s at t = %.9g s, R/R0 = %.9g: %s",
+               hh * s->rhs.tscale, hmin * s->rhs.tscale, s->ta * s->rhs.tscale, s->ya[0],
+               fail_reason(why));
+      if (why == HB_RHS_DOMAIN) {
+        size_t n = strlen(s->sum.message);
+        snprintf(s->sum.message + n, sizeof s->sum.message - n, " (%.6g, %.6g)", s->rhs.L_min,
+                 s->rhs.L_max);
+      }
       return 1;
     }
     if (s->steps + s->rejected >= 20 * s->cfg->max_steps) {
@@ -682,6 +694,7 @@ static int rk_rhs(double t, const double y[], double dydt[], void *p) {
 }
 
 static int step_rk(hb_solver *s, double tau_end) {
+  long domain0 = s->rhs.n_domain;
   int rc = hb_rk_step(s->rk, tau_end);
   if (rc != HB_RK_OK) {
     hb_status st = HB_STATUS_STEPPER_FAILURE;
@@ -694,6 +707,9 @@ static int step_rk(hb_solver *s, double tau_end) {
                                                   : HB_STATUS_STEP_SIZE_UNDERFLOW;
       if (rc == HB_RK_E_NONFINITE && s->rhs.last_fail == HB_RHS_OK) {
         st = HB_STATUS_NONFINITE;
+      }
+      if (s->rhs.n_domain > domain0) {
+        st = HB_STATUS_LEFT_MODEL_DOMAIN;
       }
     }
     s->sum.status = st;
@@ -783,8 +799,9 @@ static void begin(hb_solver *s) {
   }
 #ifdef HB_HAVE_RK
   if (s->path == PATH_RK) {
-    hb_rk_control rc = {cfg->rtol,    cfg->atol, cfg->h_init / c->tscale,
-                        s->hmin_user, 0.0,       cfg->max_steps};
+    /* a minimum step so that a stalling run ends (the GSL path uses a few ulps of t) */
+    double hmin = fmax(s->hmin_user, 4.0 * DBL_EPSILON * s->tau_end);
+    hb_rk_control rc = {cfg->rtol, cfg->atol, cfg->h_init / c->tscale, hmin, 0.0, cfg->max_steps};
     int st = hb_rk_init(s->rk, rk_rhs, c, 0.0, s->ya, &rc);
     if (st != HB_RK_OK) {
       u->status = HB_STATUS_STEPPER_FAILURE;

@@ -51,6 +51,9 @@ static const struct {
     {"rhs_evals", HB_M_RHS_EVALS, "rhs_evals", ""},
     {"n_minima", HB_M_N_MINIMA, "n_minima", ""},
     {"n_maxima", HB_M_N_MAXIMA, "n_maxima", ""},
+    {"f_peak", HB_M_F_PEAK, "f_peak_Hz", "Hz"},
+    {"f_natural", HB_M_F_NATURAL, "f_natural_Hz", "Hz"},
+    {"omega2_natural", HB_M_OMEGA2_NATURAL, "omega2_natural_rad2_per_s2", "rad^2/s^2"},
 };
 #define N_MEASURES (sizeof MEASURES / sizeof MEASURES[0])
 
@@ -258,6 +261,11 @@ int hb_sweep_add_measure(hb_sweep *sw, const char *name, char *err, size_t errle
       sw->measures[sw->nmeasures++] = MEASURES[i].kind;
       if (MEASURES[i].kind == HB_M_AMPLITUDE) {
         sw->record |= HB_RECORD_EVENTS;
+      }
+      if (MEASURES[i].kind >= HB_M_F_PEAK) {
+        sw->analyze = 1;
+      } else {
+        sw->solve = 1;
       }
       return HB_OK;
     }
@@ -473,6 +481,26 @@ static int amplitude(const hb_solver *s, const hb_config *c, double *out) {
   return 1;
 }
 
+static void analysis_measure(hb_measure_kind m, const hb_analysis *an, double *v, int *have,
+                             char *note, size_t notelen) {
+  *have = 1;
+  if (m == HB_M_F_PEAK) {
+    *v = an->f_peak;
+    if (!(an->f_peak > 0)) {
+      *have = 0;
+      snprintf(note, notelen, "f_peak: (3.5) has no real root (omega_p^2 <= 0)");
+    }
+  } else if (m == HB_M_F_NATURAL) {
+    *v = an->f_natural;
+    if (!(an->f_natural > 0)) {
+      *have = 0;
+      snprintf(note, notelen, "f_natural: omega_n^2 <= 0 (no stable equilibrium)");
+    }
+  } else {
+    *v = an->omega2_at_R0;
+  }
+}
+
 char *hb_sweep_point(const hb_sweep *sw, size_t index, int *ok) {
   size_t coords[HB_SWEEP_MAX_AXES];
   hb_sweep_coords(sw, index, coords);
@@ -485,6 +513,8 @@ char *hb_sweep_point(const hb_sweep *sw, size_t index, int *ok) {
 
   hb_scene *scene = NULL;
   hb_solver *solver = NULL;
+  hb_analysis an;
+  memset(&an, 0, sizeof an);
   int rc = base_scene(sw, &scene, err, sizeof err);
   for (size_t a = 0; rc == HB_OK && a < sw->naxes; a++) {
     char buf[512];
@@ -493,6 +523,13 @@ char *hb_sweep_point(const hb_sweep *sw, size_t index, int *ok) {
   }
   if (rc != HB_OK) {
     status = rc == HB_E_NOMEM ? "no_memory" : "scene_error";
+  } else if (sw->analyze && hb_analyze(scene, &an, err, sizeof err) != HB_OK) {
+    status = "analysis_error";
+  } else if (!sw->solve) {
+    *ok = 1;
+    for (size_t m = 0; m < sw->nmeasures; m++) {
+      analysis_measure(sw->measures[m], &an, &values[m], &have[m], note, sizeof note);
+    }
   } else if (hb_solver_alloc(scene, sw->record, &solver, err, sizeof err) != HB_OK) {
     status = "solver_error";
   } else {
@@ -554,6 +591,11 @@ char *hb_sweep_point(const hb_sweep *sw, size_t index, int *ok) {
           break;
         case HB_M_N_MAXIMA:
           v = (double)sm->n_maxima;
+          break;
+        case HB_M_F_PEAK:
+        case HB_M_F_NATURAL:
+        case HB_M_OMEGA2_NATURAL:
+          analysis_measure(sw->measures[m], &an, &v, &h, note, sizeof note);
           break;
         }
         have[m] = h && isfinite(v);

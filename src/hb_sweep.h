@@ -44,7 +44,11 @@ typedef enum hb_measure_kind {
   HB_M_REJECTED_STEPS,
   HB_M_RHS_EVALS,
   HB_M_N_MINIMA,
-  HB_M_N_MAXIMA
+  HB_M_N_MAXIMA,
+  /* closed-form analysis of the point's scene (hb_analyze), no solve needed: */
+  HB_M_F_PEAK,        /* Hz: peak frequency (3.5); empty where (3.5) has no real root */
+  HB_M_F_NATURAL,     /* Hz: (3.5) with nu = 0 */
+  HB_M_OMEGA2_NATURAL /* rad^2/s^2: omega_n^2 at R0, > 0 iff the equilibrium is stable */
 } hb_measure_kind;
 
 typedef struct hb_sweep {
@@ -57,6 +61,8 @@ typedef struct hb_sweep {
   hb_measure_kind measures[HB_SWEEP_MAX_MEASURES];
   size_t npoints;
   unsigned record; /* HB_RECORD_* the measures need */
+  int solve;       /* some measure needs a solver run */
+  int analyze;     /* some measure needs hb_analyze */
   char scene_sha256[65];
 } hb_sweep;
 
@@ -70,7 +76,8 @@ void hb_sweep_init(hb_sweep *sw);
 int hb_sweep_add_set(hb_sweep *sw, const char *assignment, char *err, size_t errlen);
 /* "KEY=START:STOP:N[:log|:lin]" or "KEY=v1,v2,..." */
 int hb_sweep_add_axis(hb_sweep *sw, const char *spec, char *err, size_t errlen);
-/* amplitude, R_max, R_min, Rdot_max_abs, collapse_time or a summary key */
+/* amplitude, R_max, R_min, Rdot_max_abs, collapse_time, a summary key, or f_peak, f_natural,
+ * omega2_natural (hb_analyze) */
 int hb_sweep_add_measure(hb_sweep *sw, const char *name, char *err, size_t errlen);
 /* Checks the sweep (at least one axis and measure, point count) and loads the base scene once
  * to report errors in the file or the --set overrides before anything runs. */

@@ -40,3 +40,22 @@ if(TARGET hyperbubble)
     message(STATUS "hyperbubble sweep: MPI ${MPI_C_VERSION}: building hyperbubble-mpi")
   endif()
 endif()
+
+# Paper figures 3-11 (figures/make.py, docs/figures.md): `cmake --build B --target figures`
+# rewrites figures/*.png and figures/claims.json at the paper's resolution (fig. 4: 100 x 100,
+# a few minutes on 2 cores); ctest runs a coarse version (tests/c/sweep.cmake).
+if(TARGET hyperbubble)
+  get_filename_component(_hb_sw_root ${CMAKE_CURRENT_LIST_DIR}/.. ABSOLUTE)
+  if(HB_PLOT_PYTHON)
+    add_custom_target(figures
+      COMMAND ${HB_PLOT_PYTHON} ${_hb_sw_root}/figures/make.py --hb $<TARGET_FILE:hyperbubble>
+              --out ${_hb_sw_root}/figures
+      DEPENDS hyperbubble WORKING_DIRECTORY ${_hb_sw_root} USES_TERMINAL
+      COMMENT "Regenerating figures/fig3..fig11.png (Gaudron et al. 2015) from hyperbubble")
+  else()
+    add_custom_target(figures
+      COMMAND ${CMAKE_COMMAND} -E echo
+              "figures need Python 3 with matplotlib: apt-get install python3-matplotlib, then reconfigure"
+      COMMAND ${CMAKE_COMMAND} -E false)
+  endif()
+endif()

@@ -21,3 +21,12 @@ if(TARGET hyperbubble)
     set_tests_properties(sweep.mpi PROPERTIES TIMEOUT 300 LABELS sweep)
   endif()
 endif()
+
+# Figures 3-11 at coarse resolution (fig. 4 10 x 10, fig. 5 40 points) into the build tree, and
+# the paper's two natural frequencies checked from the figure data.
+if(TARGET hyperbubble AND HB_PLOT_PYTHON)
+  add_test(NAME sweep.figures_coarse
+           COMMAND bash ${_hb_sw_test} figures $<TARGET_FILE:hyperbubble> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/sweep_figures "${HB_PLOT_PYTHON}")
+  set_tests_properties(sweep.figures_coarse PROPERTIES TIMEOUT 600 LABELS sweep)
+endif()

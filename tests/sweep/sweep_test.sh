@@ -106,5 +106,21 @@ mpi)
   cmp serial.csv mpi.csv || fail "MPI CSV differs from the serial one"
   ls mpi.csv.partial* 2>/dev/null && fail "journals left"
   echo "2-rank MPI sweep: byte-identical to the serial CSV" ;;
+figures)
+  py=$1
+  "$py" "$src/figures/make.py" --hb "$hb" --out "$work/figures" --fig4-grid 10 --fig5-points 40 \
+    || fail "figures/make.py"
+  for n in 3 4 4_R_max 5 6 7 8 9 10 11; do [ -s "figures/fig$n.png" ] || fail "no fig$n.png"; done
+  "$py" - "$work/figures/claims.json" <<'PY' || exit 1
+import json, sys
+c = json.load(open(sys.argv[1]))
+fn0 = c["fig5"]["newtonian"]["f_natural_Hz"]
+fn1 = c["fig5"]["neo_hookean"]["f_natural_Hz"]
+print("f_n = %.1f kHz (paper 282), %.1f kHz at eta = 100 kPa (paper 425)" % (fn0 / 1e3, fn1 / 1e3))
+assert abs(fn0 / 282e3 - 1) < 0.005 and abs(fn1 / 425e3 - 1) < 0.005
+for m in ("newtonian", "linear_elastic", "yang_church", "neo_hookean"):
+    assert c["fig7_8"][m]["status"] == "ok"
+PY
+  echo "figures 3-11 regenerated (coarse)" ;;
 *) fail "unknown case $case_name" ;;
 esac

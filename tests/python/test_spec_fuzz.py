@@ -251,5 +251,76 @@ class SpecFuzz(unittest.TestCase):
         self.check_outcomes(results)
 
 
+NH_LAW = 'strain_energy = "shear_modulus/2 * (I1 - 3)"'
+
+
+class Regressions(unittest.TestCase):
+    """Hostile specs found by hand and by the fuzzer.  Each must end cleanly within its limit.
+
+    The expected failures are bugs in derive/ (reported to the lead; see each comment)."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls._td = tempfile.TemporaryDirectory(prefix="hb_regress_")
+        cls.tmp = Path(cls._td.name)
+        cls.load = Worker("load")
+        cls.pipe = Worker("pipeline")
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.load.stop()
+        cls.pipe.stop()
+        cls._td.cleanup()
+
+    def outcome(self, law, worker, limit):
+        p = self.tmp / f"case{len(list(self.tmp.iterdir()))}.toml"
+        text = spec_text("neo_hookean").replace(NH_LAW, f'strain_energy = "{law}"')
+        p.write_text(text.split("[oracle]")[0])
+        r = worker.run(p, limit)
+        ok = r["kind"] in ("model", "report") or (
+            r["kind"] == "spec_error" and r["message"].startswith(f"{p}: key 'strain_energy'"))
+        return ok, r
+
+    def assert_clean(self, law, worker, limit):
+        ok, r = self.outcome(law, worker, limit)
+        self.assertTrue(ok, f"{law!r}: {r['kind']}: {r['message'][:300]}\n{r.get('traceback', '')[-600:]}")
+
+    def test_clean_cases(self):
+        for law in ("eta*(I1-3)*1e999", "eta*(I1 - 3)*1e-400", "eta*(I1-3) < 1", "eta*(I1-3), 1",
+                    "eta*(I1-3)=1", "(" * 90 + "I1-3" + ")" * 90 + "*eta", "(" * 2000 + "I1" + ")" * 2000,
+                    "eta*(I1-3)**1000000", "eta*exp(exp(exp(I1)))", "eta*(I1-3)/0", "eta*log(0)*I1"):
+            with self.subTest(law):
+                self.assert_clean(law, self.load, LOAD_LIMIT_S)
+
+    # BUG derive/spec.py: parse_expr(..., evaluate=True) evaluates integer powers, so a spec
+    # with "9**9**9" (or 10**10000000) makes load_spec compute a 370-million-digit integer:
+    # it never returns (in C, no signal interrupts it), and the build hangs.
+    @unittest.expectedFailure
+    def test_huge_integer_power_does_not_hang_loader(self):
+        self.assert_clean("eta*(I1-3)*9**9**9", self.load, 8.0)
+
+    # BUG derive/mechanics.py: "eta*(I1-3)/0" loads (W = zoo·η(I1 − 3)); derive_mechanics then
+    # fails with TypeError: 'NaN' object is not subscriptable, and `python3 -m derive verify`
+    # prints a traceback.  load_spec should reject a law containing zoo/nan/oo.
+    @unittest.expectedFailure
+    def test_division_by_zero_in_law(self):
+        self.assert_clean("eta*(I1-3)/0", self.pipe, 30.0)
+
+    # BUG derive/verify.py: a law that overflows a double everywhere (exp(exp(exp(I1))) is
+    # exp(5e8) at the reference) raises OverflowError from mirror.E(1 + 1e-6) in the
+    # small-strain check instead of failing it; cmd_verify does not catch it (cmd_generate does).
+    @unittest.expectedFailure
+    def test_overflowing_law_fails_checks_not_crashes(self):
+        self.assert_clean("eta*exp(exp(exp(I1)))", self.pipe, 40.0)
+
+    # BUG derive/elastic.py: W = η(I1 − 3)^1000000 is polynomial in I1, and
+    # laurent_antiderivative expands (2λ² + λ⁻⁴ − 3)^999999 term by term: the derivation does
+    # not finish (minutes; the build hangs).  A degree limit in the loader, or a time limit on
+    # the expansion, would end it with a SpecError or the quadrature path.
+    @unittest.expectedFailure
+    def test_huge_polynomial_degree_does_not_hang_derivation(self):
+        self.assert_clean("eta*(I1-3)**1000000", self.pipe, 20.0)
+
+
 if __name__ == "__main__":
     unittest.main()

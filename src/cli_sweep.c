@@ -360,7 +360,12 @@ static int compute(const hb_sweep *sw, const size_t *todo, size_t ntodo, char **
 #pragma omp parallel for schedule(dynamic, 1) reduction(+ : fails)
 #endif
   for (long long k = 0; k < n; k++) {
-    if (g_interrupted || io_err) {
+    int stop;
+#ifdef _OPENMP
+#pragma omp atomic read
+#endif
+    stop = io_err;
+    if (g_interrupted || stop) {
       continue; /* stop taking points; those done are in the journal */
     }
     int ok = 0;
@@ -372,6 +377,9 @@ static int compute(const hb_sweep *sw, const size_t *todo, size_t ntodo, char **
     {
       rows[todo[k]] = row;
       if (row == NULL || journal_add(j, row) != 0) {
+#ifdef _OPENMP
+#pragma omp atomic write
+#endif
         io_err = 1;
       }
       done++;
@@ -546,13 +554,30 @@ int hb_cli_sweep(int argc, char **argv) {
   size_t nloaded = 0;
   long valid = 0;
   struct stat stbuf;
+  journal j = {.fd = -1, .last_flush = now_s()};
   if (!resume && stat(jpath, &stbuf) == 0) {
     fprintf(stderr,
             "hyperbubble sweep: %s exists (an interrupted sweep): rerun with --resume, or "
             "remove it to start over\n",
             jpath);
     status = 2;
-  } else if (resume) {
+  } else {
+    /* one writer per journal: a second sweep on the same output (or a rank of a killed
+     * mpirun that is still running) holds the lock until it exits */
+    struct flock lk;
+    memset(&lk, 0, sizeof lk);
+    lk.l_type = F_WRLCK;
+    lk.l_whence = SEEK_SET;
+    j.fd = open(jpath, O_RDWR | O_CREAT, 0644);
+    if (j.fd < 0) {
+      fprintf(stderr, "hyperbubble sweep: cannot write %s: %s\n", jpath, strerror(errno));
+      status = 2;
+    } else if (fcntl(j.fd, F_SETLK, &lk) != 0) {
+      fprintf(stderr, "hyperbubble sweep: %s is in use by another running sweep\n", jpath);
+      status = 2;
+    }
+  }
+  if (status == 0 && resume) {
     valid = journal_load(jpath, magic, &sw, expect_fields, rows, &nloaded);
     if (valid < 0) {
       fprintf(stderr,
@@ -562,14 +587,11 @@ int hb_cli_sweep(int argc, char **argv) {
       status = 2;
     }
   }
-  journal j = {.fd = -1, .last_flush = now_s()};
-  if (status == 0) {
-    j.fd = open(jpath, O_WRONLY | O_CREAT, 0644);
-    if (j.fd < 0 || ftruncate(j.fd, valid) != 0 || lseek(j.fd, 0, SEEK_END) < 0 ||
-        (valid == 0 && (write_all(j.fd, magic, strlen(magic)) != 0 || fsync(j.fd) != 0))) {
-      fprintf(stderr, "hyperbubble sweep: cannot write %s: %s\n", jpath, strerror(errno));
-      status = 2;
-    }
+  if (status == 0 &&
+      (ftruncate(j.fd, valid) != 0 || lseek(j.fd, 0, SEEK_END) < 0 ||
+       (valid == 0 && (write_all(j.fd, magic, strlen(magic)) != 0 || fsync(j.fd) != 0)))) {
+    fprintf(stderr, "hyperbubble sweep: cannot write %s: %s\n", jpath, strerror(errno));
+    status = 2;
   }
   size_t ntodo = 0, mine = 0;
   for (size_t i = 0; i < sw.npoints; i++) {

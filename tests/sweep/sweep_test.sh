@@ -23,6 +23,10 @@ interrupt_and_resume() { # $1 = signal
     [ "$n" -ge 3 ] && break
     sleep 0.05
   done
+  # a second sweep on the same journal while the first runs must be refused
+  "$hb" sweep "$SCENE" "${SLOW[@]}" -o map.csv --resume 2>second.err
+  src2=$?
+  grep -q "in use" second.err || fail "a concurrent --resume was not refused (exit $src2)"
   kill -"$1" "$pid"
   wait "$pid"; rc=$?
   echo "killed with SIG$1: exit $rc, journal lines $(grep -c '' map.csv.partial)"

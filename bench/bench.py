@@ -142,6 +142,48 @@ def cheapest(rows, scene, path, method, target, key="time_per_solve_s"):
     return min(c) if c else None
 
 
+def interleaved(rows: list[dict]) -> list[dict]:
+    """The headline ratios again, robust to a loaded machine: for each scene and target error,
+    the cheapest GSL configuration and the cheapest specialised one (method and tolerance from
+    the sweep) are re-timed alternately, 5 rounds, and each keeps its minimum."""
+    out = []
+    for label, scene in SCENES:
+        sp = os.path.join(ROOT, scene)
+        exe = os.path.join(OUT, "solver_" + label)
+        for target in TARGETS:
+            def best(path, methods):
+                c = [r for r in rows if r["scene"] == label and r["path"] == path and
+                     r["method"] in methods and r["status"] == "ok" and r["error"] <= target]
+                return min(c, key=lambda r: r["time_per_solve_s"]) if c else None
+            g = best("generic", GSL)
+            sb = best("specialised", OURS)
+            sd = best("specialised", ["dop853"])
+            ob = best("generic", OURS)
+            if not (g and sb):
+                continue
+            cfgs = {"gsl": ([CLI, "run", sp, "--set", f"solve.method={g['method']}"], g),
+                    "spec": ([exe, sp, "--method", sb["method"]], sb),
+                    "spec_dop853": ([exe, sp, "--method", "dop853"], sd),
+                    "ours_generic": ([CLI, "run", sp, "--set", f"solve.method={ob['method']}"], ob)}
+            tmin = {k: math.inf for k in cfgs}
+            for _ in range(5):
+                for k, (cmd, r) in cfgs.items():
+                    if r is None:
+                        continue
+                    rep = max(3, min(20000, int(0.1 / max(r["time_per_solve_s"], 1e-7))))
+                    t = solve(cmd, r["rtol"], rep).get("time_per_solve_s", math.inf)
+                    tmin[k] = min(tmin[k], t)
+            out.append({"scene": label, "target": target,
+                        "gsl_method": g["method"], "gsl_rtol": g["rtol"], "gsl_s": tmin["gsl"],
+                        "spec_method": sb["method"], "spec_rtol": sb["rtol"], "spec_s": tmin["spec"],
+                        "spec_rhs": sb["rhs_evals"],
+                        "dop853_rtol": sd["rtol"] if sd else None, "dop853_s": tmin["spec_dop853"],
+                        "ours_method": ob["method"] if ob else None, "ours_s": tmin["ours_generic"]})
+            print(f"bench: interleaved {label} {target:g}: GSL {g['method']} {tmin['gsl'] * 1e6:.1f} us, "
+                  f"spec {sb['method']} {tmin['spec'] * 1e6:.1f} us", flush=True)
+    return out
+
+
 def fig4(exe: str) -> dict:
     """Errors on a 50 x 50 map (same ranges) against rtol 1e-12; the full 100 x 100 map timed
     for the cheapest configuration that reaches error <= 1e-5 there."""
@@ -181,25 +223,36 @@ def fig4(exe: str) -> dict:
     # generic runtime: a coarse 10 x 10 subset of the same grid, through the CLI (time per solve
     # measured inside each process with --repeat), extrapolated to the full map on 2 cores
     sub = 10
-    total = 0.0
     tol = 1e-7
+    totals = {"generic rk8pd": 0.0, "specialised dop853": 0.0, "specialised dopri5": 0.0}
     for i in range(sub):
         f = 1e4 * (1e3) ** (i / (sub - 1))
         for j in range(sub):
             eta = 1.0 * (1e7) ** (j / (sub - 1))
-            s = run_summary([CLI, "run", fig_scene, "--set", f"forcing.frequency={f!r}", "--set",
-                             f"medium.parameters.shear_modulus={eta!r}", "--set", "solve.method=rk8pd",
-                             "--set", f"solve.rtol={tol!r}", "--set", f"solve.atol={tol!r}",
-                             "--repeat", "3"])
-            total += s["time_per_solve_s"]
-    res["generic_subset"] = {"method": "rk8pd", "rtol": tol, "points": sub * sub, "cpu_s": total,
-                             "extrapolated_wall_s_2cores": total * (n * n) / (sub * sub) / 2}
-    sub_axes = ["--map", f"forcing.frequency=1e4:1e7:{sub}", "--map",
-                f"medium.parameters.shear_modulus=1:1e7:{sub}", "--threads", "1"]
-    rs = json.loads(sh([exe, fig_scene, "--method", "dop853", "--set", f"solve.rtol={tol!r}",
-                        "--set", f"solve.atol={tol!r}"] + sub_axes))
-    res["specialised_subset"] = {"method": "dop853", "rtol": tol, "points": sub * sub,
-                                 "wall_s_1thread": rs["wall_s"]}
+            sets = ["--set", f"forcing.frequency={f!r}", "--set",
+                    f"medium.parameters.shear_modulus={eta!r}", "--set", f"solve.rtol={tol!r}",
+                    "--set", f"solve.atol={tol!r}", "--repeat", "3"]
+            totals["generic rk8pd"] += run_summary([CLI, "run", fig_scene, "--set", "solve.method=rk8pd"]
+                                                   + sets)["time_per_solve_s"]
+            for m in ("dop853", "dopri5"):
+                totals[f"specialised {m}"] += run_summary([exe, fig_scene, "--method", m]
+                                                          + sets)["time_per_solve_s"]
+    # the runtime's own sweep command (OpenMP), when this build has it: the full generic map
+    res["sweep"] = []
+    if "sweep" in sh([CLI, "--help"]):
+        for m in ("rk8pd", "dop853"):
+            t0 = time.perf_counter()
+            r = subprocess.run([CLI, "sweep", fig_scene, "--vary", "forcing.frequency=1e4:1e7:100:log",
+                                "--vary", "medium.parameters.shear_modulus=1:1e7:100:log",
+                                "--measure", "amplitude", "-o", os.path.join(OUT, f"sweep_{m}.csv"),
+                                "--set", f"solve.method={m}", "--set", f"solve.rtol={tol!r}",
+                                "--set", f"solve.atol={tol!r}", "-j", "2", "--quiet"],
+                               capture_output=True, text=True)
+            wall = time.perf_counter() - t0
+            res["sweep"].append({"method": m, "rtol": tol, "wall_s": wall, "rc": r.returncode})
+            print(f"bench: hyperbubble sweep 100x100 {m} {tol:g}: {wall:.2f} s (rc {r.returncode})", flush=True)
+    res["subset"] = {"rtol": tol, "points": sub * sub, "cpu_s": totals,
+                     "extrapolated_wall_s_2cores": {k: v * 100 / 2 for k, v in totals.items()}}
     return res
 
 
@@ -245,7 +298,7 @@ def fmt(x, d=3):
     return str(x)
 
 
-def write_doc(rows, refs, costs, f4, png, elapsed):
+def write_doc(rows, refs, costs, f4, png, elapsed, inter=None):
     L = []
     w = L.append
     w("# Performance\n")
@@ -332,6 +385,22 @@ def write_doc(rows, refs, costs, f4, png, elapsed):
           f"{fmt(sb[0] * 1e6 if sb[0] else None)} ({sb[1]}) | {fmt(su)} | {fmt(sd * 1e6 if sd else None)} | "
           f"{fmt(sud)} | {fmt(r['floor'] * 1e6 if r['floor'] else None)} | {fmt(fl)} |")
     w("")
+    if inter:
+        w("### The same ratios, re-timed interleaved\n")
+        w("The sweep's timings are taken minutes apart on a shared machine. Here the chosen "
+          "configurations (the cheapest per path that reached the error in the sweep) are "
+          "re-timed alternately, 5 rounds, minimum kept. These are the headline ratios.\n")
+        w("| scene | error ≤ | GSL best (method, rtol) | µs | specialised best (method, rtol) | µs | speed-up | specialised dop853 µs | speed-up dop853 | floor µs | spec. / floor |")
+        w("|---|---|---|---|---|---|---|---|---|---|---|")
+        for r in inter:
+            nr = [x for x in ratios if x["scene"] == r["scene"] and x["target"] == r["target"]]
+            fl = nr[0]["floor"] if nr and nr[0]["floor"] else None
+            w(f"| {r['scene']} | {r['target']:g} | {r['gsl_method']}, {r['gsl_rtol']:.2g} | {r['gsl_s'] * 1e6:.3g} | "
+              f"{r['spec_method']}, {r['spec_rtol']:.2g} | {r['spec_s'] * 1e6:.3g} | {r['gsl_s'] / r['spec_s']:.2f} | "
+              f"{fmt(r['dop853_s'] * 1e6 if math.isfinite(r['dop853_s']) else None)} | "
+              f"{fmt(r['gsl_s'] / r['dop853_s'] if math.isfinite(r['dop853_s']) else None)} | "
+              f"{fmt(fl * 1e6 if fl else None)} | {fmt(r['spec_s'] / fl if fl else None)} |")
+        w("")
     w("## Generic runtime: our steppers against GSL's best at equal error\n")
     w("(time of GSL's best stepper / time of ours, both through `hyperbubble run`; > 1: ours faster.) "
       "These are the numbers for the \"Measured:\" lines of src/rk/hb_rk.h.\n")
@@ -363,8 +432,9 @@ def write_doc(rows, refs, costs, f4, png, elapsed):
         w(f"{f4['n']} × {f4['n']} log-spaced points, f = 10 kHz … 10 MHz, η = 1 Pa … 10 MPa; "
           "neo-Hookean, R0 = 10 µm, k = 1, μ = 1 cP, S = 0.05 N/m, p_v = 2300 Pa, c = 1500 m/s, "
           "p0 = 1 bar, driving amplitude 0.8 bar, Keller–Miksis, 15 cycles from rest "
-          "(bench/fig4.toml). Amplitude = mean of (R_max − R0)/R0 over the located maxima in the latter "
-          "half. One specialised solver compiled with `--free forcing.frequency,"
+          "(bench/fig4.toml). Amplitude = mean over the forcing periods of the latter half of "
+          "(R_max − R0)/R0, R_max the largest located maximum in that period (so that a small ripple "
+          "maximum, found or not depending on the tolerance, does not move the mean). One specialised solver compiled with `--free forcing.frequency,"
           "medium.parameters.shear_modulus`, run with `--map … --threads 2` (all points in one "
           "process, wall time measured inside it). Error = largest absolute amplitude difference "
           "against the same map with dop853 at rtol 1e-12 "
@@ -372,9 +442,9 @@ def write_doc(rows, refs, costs, f4, png, elapsed):
         w(f"Errors are measured on a {f4['n']} × {f4['n']} map over the same ranges (its reference costs "
           "as much as many full maps); the full 100 × 100 map is then timed for the cheapest "
           "configuration that reached error ≤ 1e-5 there. Extrema are found on the dense output "
-          "at 3 interior points of every step (`--probe 3`): without that, a long step of an "
+          "at 7 interior points of every step (`--probe 7`): without that, a long step of an "
           "8th-order method steps over a maximum–minimum pair of a fast ripple and the amplitude is "
-          "off by up to 2·10⁻² (the runtime has that limit too, docs/design.md, Known limits).\n")
+          "off by up to 2·10⁻², and with 3 points dop853 at rtol 1e-7 still missed one pair (the runtime has that limit too, docs/design.md, Known limits).\n")
         w(f"| method | rtol = atol | wall [s] for {f4['n']}×{f4['n']}, 2 threads | max abs error | failed points |")
         w("|---|---|---|---|---|")
         for m in f4["maps"]:
@@ -384,13 +454,22 @@ def write_doc(rows, refs, costs, f4, png, elapsed):
         w(f"**Full map, measured:** {fu['points']} points with {fu['method']} at rtol {fu['rtol']:g}: "
           f"**{fu['wall_s']:.2f} s wall on 2 threads** (error {fu['err_on_50x50']:.1e} on the 50 × 50 "
           f"check; target ≤ 1 s at ≤ 1e-5).\n")
-        g, s = f4["generic_subset"], f4["specialised_subset"]
-        w(f"Generic runtime (EXTRAPOLATED): a {int(math.sqrt(g['points']))} × {int(math.sqrt(g['points']))} "
-          f"subset of the same grid with `hyperbubble run` ({g['method']}, rtol {g['rtol']:g}) took "
-          f"{g['cpu_s']:.3f} s of solve time (sum of per-point time_per_solve_s), i.e. about "
-          f"{g['extrapolated_wall_s_2cores']:.1f} s for the 100 × 100 map on 2 cores if it parallelised "
-          f"perfectly. The specialised solver (dop853, same rtol) ran that subset in "
-          f"{s['wall_s_1thread']:.3f} s on one thread.\n")
+        sb = f4["subset"]
+        w(f"**Generic runtime vs specialised, per solve (EXTRAPOLATED):** a 10 × 10 subset of the same "
+          f"grid (same ranges, so the same share of expensive low-frequency points), each point "
+          f"timed inside its own process with `--repeat 3` (minimum), rtol = atol = {sb['rtol']:g}, "
+          "events as in `hyperbubble run` (no probes). Sum of the 100 solve times, and ×100/2 for the "
+          "100 × 100 map on 2 cores assuming perfect parallelism (which `--map` shows is close):\n")
+        for sw in f4.get("sweep", []):
+            w(f"**Generic runtime, measured:** `hyperbubble sweep` (the runtime's OpenMP grid command) "
+              f"over the full 100 × 100 grid, {sw['method']}, rtol = atol = {sw['rtol']:g}, `-j 2`: "
+              f"**{sw['wall_s']:.2f} s wall** (exit {sw['rc']}; its amplitude is the mean over *all* "
+              "maxima of the latter half, so its error is not comparable with the column above).\n")
+        w("| path | 100 solves [s] | extrapolated 100×100 on 2 cores [s] |")
+        w("|---|---|---|")
+        for k, v in sb["cpu_s"].items():
+            w(f"| {k} | {v:.3f} | {sb['extrapolated_wall_s_2cores'][k]:.1f} |")
+        w("")
     if png:
         w("## Work-precision plot\n")
         w("![work-precision](../bench/work_precision.png)\n")
@@ -398,6 +477,67 @@ def write_doc(rows, refs, costs, f4, png, elapsed):
     w("`bench/results.csv` (every run), `bench/rhs_cost.csv`, `bench/fig4.csv` (maps), "
       "`bench/work_precision.png`.\n")
     return L
+
+
+def finish(rows, refs, costs, fig_exe, t_start):
+    for label, scene in SCENES:  # RHS costs again, next to the interleaved timings
+        c = json.loads(sh([os.path.join(OUT, "solver_" + label), os.path.join(ROOT, scene),
+                           "--time-rhs", "2000000"]))
+        for k in ("ns_generic", "ns_specialised"):
+            costs[label][k] = min(costs[label][k], c[k])
+    with open(os.path.join(ROOT, "bench", "rhs_cost.csv"), "w", newline="") as fp:
+        wr = csv.writer(fp)
+        wr.writerow(["scene", "ns_generic", "ns_specialised", "ref_R_min", "ref_R_final", "ref_agreement"])
+        for label, _ in SCENES:
+            wr.writerow([label, costs[label]["ns_generic"], costs[label]["ns_specialised"],
+                         repr(refs[label]["R_min"]), repr(refs[label]["R_final"]), refs[label]["agreement"]])
+    inter = interleaved(rows)
+    with open(os.path.join(ROOT, "bench", "ratios.csv"), "w", newline="") as fp:
+        if inter:
+            wr = csv.DictWriter(fp, fieldnames=list(inter[0].keys()))
+            wr.writeheader()
+            wr.writerows(inter)
+    f4 = fig4(fig_exe) if "--no-fig4" not in sys.argv else None
+    if f4:
+        with open(os.path.join(ROOT, "bench", "fig4.csv"), "w", newline="") as fp:
+            wr = csv.writer(fp)
+            wr.writerow(["method", "rtol", "wall_s_2threads", "max_abs_err", "failed", "points"])
+            for m in f4["maps"]:
+                wr.writerow([m["method"], m["rtol"], m["wall_s"], m["max_abs_err"], m["failed"], f4["n"] ** 2])
+            fu = f4["full"]
+            wr.writerow([fu["method"] + "_full", fu["rtol"], fu["wall_s"], fu["err_on_50x50"], fu["failed"], fu["points"]])
+            for k, v in f4["subset"]["extrapolated_wall_s_2cores"].items():
+                wr.writerow([k.replace(" ", "_") + "_extrapolated_from_10x10", f4["subset"]["rtol"], v, "", "", 10000])
+    png = plot(rows)
+    doc = write_doc(rows, refs, costs, f4, png, time.perf_counter() - t_start, inter)
+    extra = os.path.join(ROOT, "bench", "performance_notes.md")
+    if os.path.exists(extra):
+        with open(extra, encoding="utf-8") as fp:
+            doc.append(fp.read())
+    with open(os.path.join(ROOT, "docs", "performance.md"), "w", encoding="utf-8") as fp:
+        fp.write("\n".join(doc) + "\n")
+
+
+def resume(fig_exe, t_start):
+    with open(os.path.join(ROOT, "bench", "results.csv"), newline="") as fp:
+        rows = []
+        for r in csv.DictReader(fp):
+            for k in ("rtol", "atol", "time_per_solve_s", "ns_per_rhs_incl_stepper", "err_R_min",
+                      "err_R_final", "error"):
+                r[k] = float(r[k])
+            for k in ("rhs_evals", "steps", "rejected_steps"):
+                r[k] = int(r[k])
+            rows.append(r)
+    refs, costs = {}, {}
+    with open(os.path.join(ROOT, "bench", "rhs_cost.csv"), newline="") as fp:
+        for r in csv.DictReader(fp):
+            a = float(r["ref_agreement"])
+            refs[r["scene"]] = {"R_min": float(r["ref_R_min"]), "R_final": float(r["ref_R_final"]),
+                                "agreement": a, "digits": -math.log10(max(a, 1e-17))}
+            costs[r["scene"]] = {"ns_generic": float(r["ns_generic"]),
+                                 "ns_specialised": float(r["ns_specialised"])}
+    finish(rows, refs, costs, fig_exe, t_start)
+    return 0
 
 
 def main() -> int:
@@ -409,6 +549,8 @@ def main() -> int:
     fig_exe = compile_solver("bench/fig4.toml", "solver_fig4",
                              "forcing.frequency,medium.parameters.shear_modulus")
     refs, costs = {}, {}
+    if "--resume" in sys.argv:  # reuse the sweep of bench/results.csv; redo the rest
+        return resume(fig_exe, t_start)
     for label, scene in SCENES:
         refs[label] = reference(label, os.path.join(ROOT, scene), exes[label])
         costs[label] = json.loads(sh([exes[label], os.path.join(ROOT, scene), "--time-rhs",
@@ -428,26 +570,7 @@ def main() -> int:
         for label, _ in SCENES:
             wr.writerow([label, costs[label]["ns_generic"], costs[label]["ns_specialised"],
                          repr(refs[label]["R_min"]), repr(refs[label]["R_final"]), refs[label]["agreement"]])
-    f4 = fig4(fig_exe) if "--no-fig4" not in sys.argv else None
-    if f4:
-        with open(os.path.join(ROOT, "bench", "fig4.csv"), "w", newline="") as fp:
-            wr = csv.writer(fp)
-            wr.writerow(["method", "rtol", "wall_s_2threads", "max_abs_err", "failed", "points"])
-            for m in f4["maps"]:
-                wr.writerow([m["method"], m["rtol"], m["wall_s"], m["max_abs_err"], m["failed"], f4["n"] ** 2])
-            fu = f4["full"]
-            wr.writerow([fu["method"] + "_full", fu["rtol"], fu["wall_s"], fu["err_on_50x50"], fu["failed"], fu["points"]])
-            g = f4["generic_subset"]
-            wr.writerow(["generic_rk8pd_subset_extrapolated", g["rtol"], g["extrapolated_wall_s_2cores"],
-                         "", "", g["points"]])
-    png = plot(rows)
-    doc = write_doc(rows, refs, costs, f4, png, time.perf_counter() - t_start)
-    extra = os.path.join(ROOT, "bench", "performance_notes.md")
-    if os.path.exists(extra):
-        with open(extra, encoding="utf-8") as fp:
-            doc.append(fp.read())
-    with open(os.path.join(ROOT, "docs", "performance.md"), "w", encoding="utf-8") as fp:
-        fp.write("\n".join(doc) + "\n")
+    finish(rows, refs, costs, fig_exe, t_start)
     print(f"bench: wrote bench/results.csv, docs/performance.md ({time.perf_counter() - t_start:.0f} s)")
     return 0
 

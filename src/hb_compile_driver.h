@@ -510,7 +510,7 @@ int main(int argc, char **argv) {
   int nset = 0;
   long repeat = 1, check = 0, time_rhs = 0;
   const char *axes[2] = {NULL, NULL}, *map_out = NULL;
-  int nthreads = 1, probe = 3;
+  int nthreads = 1, probe = 7;
   for (int i = 1; i < argc; i++) {
     const char *a = argv[i];
     const int more = i + 1 < argc;

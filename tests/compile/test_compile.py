@@ -124,12 +124,13 @@ class CompileTests(unittest.TestCase):
                         if gen[key] is None:
                             self.assertIsNone(spec[key])
                             continue
-                        self.assertAlmostEqual(spec[key] / gen[key], 1.0, delta=1e-9, msg=f"{method} {key}")
+                        self.assertLessEqual(abs(spec[key] - gen[key]), 1e-9 * abs(gen[key]) + 1e-300,
+                                             msg=f"{method} {key}")
                 dflt = json.loads(run([CLI, "run", scene]).stdout)
                 spec = json.loads(run([exe, scene]).stdout)
                 tol = max(1e-7, 1e3 * dflt["provenance"]["rtol"])
                 for key in ("R_min", "R_max", "R_final"):
-                    self.assertAlmostEqual(spec[key] / dflt[key], 1.0, delta=tol, msg=f"default {key}")
+                    self.assertLessEqual(abs(spec[key] - dflt[key]), tol * abs(dflt[key]), msg=f"default {key}")
 
     def test_folded_and_free(self):
         scene = os.path.join(ROOT, "examples", "harmonic_282kHz_neo_hookean.toml")
@@ -143,7 +144,7 @@ class CompileTests(unittest.TestCase):
         spec = json.loads(run([free, scene, *sets]).stdout)
         gen = json.loads(run([CLI, "run", scene, *sets]).stdout)
         for key in ("R_min", "R_max", "R_final"):
-            self.assertAlmostEqual(spec[key] / gen[key], 1.0, delta=1e-9)
+            self.assertLessEqual(abs(spec[key] - gen[key]), 1e-9 * abs(gen[key]))
         r = run([CLI, "compile", scene, "-o", os.path.join(self.dir, "bad"), "--free", "medium.density"])
         self.assertEqual(r.returncode, 2)
 

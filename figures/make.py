@@ -73,12 +73,12 @@ class Maker:
         sh(cmd)
         return read_csv(out), time.time() - t0
 
-    def run(self, scene, sets=()):
+    def run(self, scene, interval):
+        """Solve a bundled scene; the series at a fixed interval (s) from the continuous solution."""
         base = os.path.join(self.data, os.path.splitext(os.path.basename(scene))[0])
         cmd = [self.hb, "run", os.path.join(EX, scene), "-o", base + ".series.csv",
                "--events", base + ".events.csv", "--summary", base + ".summary.json"]
-        for s in sets:
-            cmd += ["--set", s]
+        cmd += ["--set", "output.interval=%.17g" % interval]
         sh(cmd)
         with open(base + ".summary.json") as fp:
             summary = json.load(fp)
@@ -245,7 +245,7 @@ class Maker:
         plt = self.plt
         rho, R0, dp = 1000.0, 10e-6, 1e7
         tRC = 0.915 * R0 * math.sqrt(rho / dp)
-        runs = {m: self.run("rayleigh_collapse_%s.toml" % m) for m in MODELS4}
+        runs = {m: self.run("rayleigh_collapse_%s.toml" % m, 3e-7 / 6000) for m in MODELS4}
         fig, ax = plt.subplots(figsize=(7.5, 4.5))
         for m, (s, e, sm) in runs.items():
             ax.plot([num(r["t_s"]) / tRC for r in s], [num(r["R_m"]) / R0 for r in s], STYLE[m],
@@ -298,7 +298,7 @@ class Maker:
             fig, ax = plt.subplots(figsize=(7.5, 4.5))
             c = {"t_RC_s": tRC, "dp_Pa": dp}
             for m in MODELS4:
-                s, e, sm = self.run("out_of_equilibrium_ratio%s_%s.toml" % (ratio, m))
+                s, e, sm = self.run("out_of_equilibrium_ratio%s_%s.toml" % (ratio, m), 1e-5 / 4000)
                 ax.plot([num(r["t_s"]) / tRC for r in s], [num(r["R_m"]) / R0 for r in s],
                         STYLE[m], label=LABEL[m])
                 mx = [num(r["R_m"]) / R0 for r in e if r["kind"] == "max"]
@@ -324,7 +324,7 @@ class Maker:
         for ax, f, tag in zip(axes, freqs, "abcde"):
             c[f] = {}
             for m in MODELS4:
-                s, e, sm = self.run("harmonic_%dkHz_%s.toml" % (f, m))
+                s, e, sm = self.run("harmonic_%dkHz_%s.toml" % (f, m), 10 / (f * 1e3) / 4000)
                 ax.plot([num(r["t_s"]) * 1e6 for r in s], [num(r["R_m"]) / R0 for r in s],
                         STYLE[m], label=LABEL[m], lw=1)
                 c[f][m] = {"R_max_over_R0": sm["R_max"] / R0, "R_min_over_R0": sm["R_min"] / R0,

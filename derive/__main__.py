@@ -97,6 +97,9 @@ def cmd_verify(args) -> int:
     except SpecError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
+    except Exception as exc:  # a law the pipeline cannot handle must still get a clean message
+        print(f"error: {args.spec}: derivation failed: {type(exc).__name__}: {exc}", file=sys.stderr)
+        return 2
     print_report(b)
     return 0 if b.report.passed else 1
 

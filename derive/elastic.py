@@ -82,12 +82,12 @@ def laurent_antiderivative(g: sp.Expr) -> sp.Expr | None:
 
 def try_antiderivative(g: sp.Expr, timeout: int = INTEGRATE_TIMEOUT_S) -> tuple[sp.Expr | None, str]:
     """E(L) = ∫_1^L g dλ in closed form, or (None, reason)."""
-    E = laurent_antiderivative(g)
-    if E is not None:
-        return E, ""
     old = signal.signal(signal.SIGALRM, _alarm)
     signal.alarm(timeout)
     try:
+        E = laurent_antiderivative(g)
+        if E is not None:
+            return E, ""
         F = sp.integrate(g, lam)
         if F.has(sp.Integral) or F.has(sp.RootSum) or F.has(sp.Piecewise) or F.has(sp.RootOf):
             return None, "sympy returned no elementary antiderivative"
@@ -160,6 +160,9 @@ class Reference:
         self._g = sp.lambdify(L, term.g.subs(subs), modules="mpmath")
         self._dg = sp.lambdify(L, term.dg.subs(subs), modules="mpmath")
         self.singular = term.g_singular
+        if self.singular:
+            self._dD = sp.lambdify(L, term.dD.subs(subs), modules="mpmath")
+            self._d2D = sp.lambdify(L, term.d2D.subs(subs), modules="mpmath")
 
     def _at(self, f, x):
         # Extra working digits absorb the removable 0/0 of singular forms near L = 1.
@@ -169,10 +172,24 @@ class Reference:
                 x += mpmath.mpf(10) ** (-(self.dps + 30))
             return f(x)
 
+    def _near(self, x):
+        """(g, g') for a singular integrand near L = 1 from q = ∫₀¹ D'(1+th) dt, q' = ∫₀¹ t D''(1+th) dt."""
+        with mpmath.workdps(self.dps + 20):
+            x = mpmath.mpf(x)
+            h = x - 1
+            q = mpmath.quad(lambda t: self._dD(1 + t * h), [0, 1])
+            qp = mpmath.quad(lambda t: t * self._d2D(1 + t * h), [0, 1])
+            c, dc = x * (x * x + x + 1), 3 * x * x + 2 * x + 1
+            return 2 * q / c, 2 * qp / c - 2 * q * dc / (c * c)
+
     def g(self, x):
+        if self.singular and abs(x - 1) < 1e-4:
+            return self._near(x)[0]
         return self._at(self._g, x)
 
     def dg(self, x):
+        if self.singular and abs(x - 1) < 1e-4:
+            return self._near(x)[1]
         return self._at(self._dg, x)
 
     def E(self, Lv) -> mpmath.mpf:

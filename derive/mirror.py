@@ -78,6 +78,16 @@ class Mirror:
             self._d2D = _compile("d2D", term.d2D, params)
         self._E = _compile("E", term.E, params) if term.E is not None else None
 
+    def safe(self, f, x, p):
+        """f(x, p), with Python's OverflowError/ZeroDivisionError/ValueError mapped to the
+        inf/nan that the C code would produce (so a failing check fails, never crashes)."""
+        try:
+            return f(x, p)
+        except OverflowError:
+            return math.inf
+        except (ZeroDivisionError, ValueError):
+            return math.nan
+
     def g(self, x, p):
         if self.term.g_singular and abs(x - 1.0) < NEAR:
             h = x - 1.0

@@ -116,6 +116,7 @@ def parse_expression(path: Path, key: str, text: object, allowed: dict[str, sp.B
                                   f" (and functions {', '.join(sorted(FUNCTIONS))})")
     local = dict(allowed)
     local.update(FUNCTIONS)
+    _check_magnitudes(path, key, text, local)
     try:
         expr = parse_expr(text.replace("^", "**"), local_dict=local, global_dict={"Integer": sp.Integer,
                           "Float": sp.Float, "Rational": sp.Rational, "Symbol": sp.Symbol},
@@ -124,11 +125,53 @@ def parse_expression(path: Path, key: str, text: object, allowed: dict[str, sp.B
         raise _err(path, key, f"could not parse expression {text!r}: {type(exc).__name__}: {exc}") from None
     if not isinstance(expr, sp.Expr):
         raise _err(path, key, f"expected an arithmetic expression, got {text!r}")
+    if expr.has(sp.zoo, sp.oo, -sp.oo, sp.nan):
+        raise _err(path, key, f"expression is not finite (a division by zero or log(0)?): {text!r}")
     expr = sp.nsimplify(expr, rational=True) if expr.has(sp.Float) else expr
     extra = {str(s) for s in expr.free_symbols} - set(allowed)
     if extra:
         raise _err(path, key, f"unknown symbol(s) {sorted(extra)} in {text!r}")
     return expr
+
+
+MAX_EXPONENT = 64   # largest numeric exponent of a non-constant base (degree limit)
+
+
+def _check_magnitudes(path: Path, key: str, text: str, local: dict) -> None:
+    """Reject, before anything is evaluated exactly, numeric powers whose value is out of double
+    range (9**9**9 would otherwise be computed to 370 million digits) and polynomial degrees
+    above MAX_EXPONENT ((I1 - 3)**1000000 would be expanded term by term)."""
+    try:
+        tree = parse_expr(text.replace("^", "**"), local_dict=local, global_dict={"Integer": sp.Integer,
+                          "Float": sp.Float, "Rational": sp.Rational, "Symbol": sp.Symbol,
+                          "Add": sp.Add, "Mul": sp.Mul, "Pow": sp.Pow},
+                          transformations=standard_transformations, evaluate=False)
+    except Exception:
+        return  # syntax errors are reported by the evaluating parse, with its message
+    if not isinstance(tree, sp.Basic):
+        return
+    for node in sp.postorder_traversal(tree):
+        if isinstance(node, sp.Number) and node != 0 and not (1e-300 < abs(float(node)) < 1e300):
+            raise _err(path, key, f"the number {sp.N(node, 3)} is outside double range in {text!r}")
+        if not isinstance(node, sp.Pow):
+            continue
+        base, exp = node.args
+        if exp.free_symbols:
+            continue
+        try:
+            e = float(sp.N(exp, 15))
+        except (TypeError, ValueError, OverflowError):
+            raise _err(path, key, f"exponent {exp} is not a finite number in {text!r}") from None
+        if not base.free_symbols:
+            try:
+                b = abs(float(sp.N(base, 15)))
+            except (TypeError, ValueError, OverflowError):
+                raise _err(path, key, f"number {base} out of range in {text!r}") from None
+            if b not in (0.0, 1.0) and abs(e * math.log10(b)) > 300:
+                raise _err(path, key, f"the number {base}**{exp} is outside double range in {text!r}")
+        elif abs(e) > MAX_EXPONENT:
+            raise _err(path, key, f"exponent {exp} is larger than {MAX_EXPONENT} in {text!r}; "
+                                  f"expected a polynomial degree of at most {MAX_EXPONENT}")
 
 
 def _number(path: Path, key: str, value: object) -> float:

@@ -182,7 +182,7 @@ def verify(spec: ModelSpec, mech: Mechanics, term: ElasticTerm, params: list[flo
     if term.E is not None:
         E1 = sp.simplify(term.E.subs(L, 1))
         rep.add("E(1) = 0 (symbolic)", E1 == 0, f"{E1}")
-    e1 = mirror.E(1.0, p)
+    e1 = mirror.safe(mirror.E, 1.0, p)
     rep.add("E(1) = 0 (double)", e1 == 0.0, f"{e1:.3e}")
 
     # 4. small strain
@@ -191,8 +191,9 @@ def verify(spec: ModelSpec, mech: Mechanics, term: ElasticTerm, params: list[flo
     g1 = sp.simplify(g1)
     ok = is_zero(g1 - 4 * eta_sym)
     eps = 1e-6
-    coef = mirror.E(1 + eps, p) / eps
+    coef = mirror.safe(mirror.E, 1 + eps, p) / eps
     ratio = coef / (4 * eta) if eta != 0 else (0.0 if coef == 0 else math.inf)
+    ratio = ratio if math.isfinite(ratio) else math.inf
     rep.add("small strain: dE/dL(1) = 4*eta (symbolic)", ok, f"{sp.simplify(g1)} vs 4*({eta_sym})")
     rep.add("small strain: E(1+1e-6)/(4*eta*1e-6) (double)",
             (abs(ratio - 1) < 1e-5) if eta != 0 else coef == 0, f"{ratio:.12f}" if eta else f"{coef:.3e}")
@@ -201,6 +202,12 @@ def verify(spec: ModelSpec, mech: Mechanics, term: ElasticTerm, params: list[flo
     lo = domain_edge(domain_ok(mirror, spec, p), -1.0)
     hi = domain_edge(domain_ok(mirror, spec, p), +1.0)
     rep.domain = (lo, hi)
+    if not (lo < 0.999 and hi > 1.001):
+        # E or dE/dL overflow (or the constraint fails) right next to the reference state: no
+        # usable model, and the high-precision checks below would only spend minutes on it.
+        rep.add("valid stretch interval contains [0.999, 1.001] (E, dE/dL finite in double)", False,
+                f"({lo:.6g}, {hi:.6g})")
+        return rep
     pts = stretches(lo, hi)
 
     # 5. antiderivative against quadrature
@@ -228,11 +235,11 @@ def verify(spec: ModelSpec, mech: Mechanics, term: ElasticTerm, params: list[flo
     # 7b. the emitted E and dE/dL agree with each other (a central difference of the double E)
     worst = 0.0
     for x in (0.01, 0.3, 0.9, 1.2, 3.0, 30.0):
-        gx = mirror.g(x, p) if lo < x < hi else 0.0
-        kappa = abs(x * mirror.dg(x, p) / gx) if gx else 1.0
+        gx = mirror.safe(mirror.g, x, p) if lo < x < hi else 0.0
+        kappa = abs(x * mirror.safe(mirror.dg, x, p) / gx) if gx and math.isfinite(gx) else 1.0
         h = 1e-3 * x / max(1.0, kappa)
         if lo < x - 2 * h and x + 2 * h < hi:
-            E = [mirror.E(x + k * h, p) for k in (-2, -1, 1, 2)]
+            E = [mirror.safe(mirror.E, x + k * h, p) for k in (-2, -1, 1, 2)]
             fd = (E[0] - 8 * E[1] + 8 * E[2] - E[3]) / (12 * h)  # fourth-order central difference
             worst = max(worst, abs(fd - gx) / max(abs(gx), eta, 1e-300))
     rep.add("double dE/dL vs 4th-order central difference of double E", worst < 1e-7, f"{worst:.2e}")
@@ -272,8 +279,8 @@ def verify(spec: ModelSpec, mech: Mechanics, term: ElasticTerm, params: list[flo
         kD = float(abs(x * dgx / gx)) if gx != 0 else 1.0
         allowE = 1.0 + 4 * kE * u * float(abs(exact) / sE) / BOUND
         allowD = 1.0 + 4 * kD * u * float(abs(gx) / sD) / BOUND
-        rE = _rel(mirror.E(x, p), exact, sE) / allowE
-        rD = _rel(mirror.g(x, p), gx, sD) / allowD
+        rE = _rel(mirror.safe(mirror.E, x, p), exact, sE) / allowE
+        rD = _rel(mirror.safe(mirror.g, x, p), gx, sD) / allowD
         if rE > wE:
             wE, atE = rE, x
         if rD > wD:

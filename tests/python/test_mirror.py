@@ -162,7 +162,6 @@ class AtTheReference(unittest.TestCase):
     # numerator (∝ h² = 1e-120) is below the working precision, so Reference.dg(1.0) returns
     # −4e5 instead of −1.6e6 for Ogden (α = 3).  verify() and the CSV tables never ask for L = 1
     # exactly, so no shipped number is affected.
-    @unittest.expectedFailure
     def test_reference_dg_at_1_ogden(self):
         spec, _, term = build("ogden")
         ref = Reference(term, defaults_subs(spec), dps=30)

@@ -292,32 +292,28 @@ class Regressions(unittest.TestCase):
             with self.subTest(law):
                 self.assert_clean(law, self.load, LOAD_LIMIT_S)
 
-    # BUG derive/spec.py: parse_expr(..., evaluate=True) evaluates integer powers, so a spec
+    # FIXED (was a bug) derive/spec.py: parse_expr(..., evaluate=True) evaluates integer powers, so a spec
     # with "9**9**9" (or 10**10000000) makes load_spec compute a 370-million-digit integer:
     # it never returns (in C, no signal interrupts it), and the build hangs.
-    @unittest.expectedFailure
     def test_huge_integer_power_does_not_hang_loader(self):
         self.assert_clean("eta*(I1-3)*9**9**9", self.load, 8.0)
 
-    # BUG derive/mechanics.py: "eta*(I1-3)/0" loads (W = zoo·η(I1 − 3)); derive_mechanics then
+    # FIXED (was a bug) derive/mechanics.py: "eta*(I1-3)/0" loads (W = zoo·η(I1 − 3)); derive_mechanics then
     # fails with TypeError: 'NaN' object is not subscriptable, and `python3 -m derive verify`
     # prints a traceback.  load_spec should reject a law containing zoo/nan/oo.
-    @unittest.expectedFailure
     def test_division_by_zero_in_law(self):
         self.assert_clean("eta*(I1-3)/0", self.pipe, 30.0)
 
-    # BUG derive/verify.py: a law that overflows a double everywhere (exp(exp(exp(I1))) is
+    # FIXED (was a bug) derive/verify.py: a law that overflows a double everywhere (exp(exp(exp(I1))) is
     # exp(5e8) at the reference) raises OverflowError from mirror.E(1 + 1e-6) in the
     # small-strain check instead of failing it; cmd_verify does not catch it (cmd_generate does).
-    @unittest.expectedFailure
     def test_overflowing_law_fails_checks_not_crashes(self):
         self.assert_clean("eta*exp(exp(exp(I1)))", self.pipe, 40.0)
 
-    # BUG derive/elastic.py: W = η(I1 − 3)^1000000 is polynomial in I1, and
+    # FIXED (was a bug) derive/elastic.py: W = η(I1 − 3)^1000000 is polynomial in I1, and
     # laurent_antiderivative expands (2λ² + λ⁻⁴ − 3)^999999 term by term: the derivation does
     # not finish (minutes; the build hangs).  A degree limit in the loader, or a time limit on
     # the expansion, would end it with a SpecError or the quadrature path.
-    @unittest.expectedFailure
     def test_huge_polynomial_degree_does_not_hang_derivation(self):
         self.assert_clean("eta*(I1-3)**1000000", self.pipe, 20.0)
 

@@ -79,3 +79,18 @@ class TempDirCase(unittest.TestCase):
         else:
             p.write_text(text, encoding="utf-8")
         return p
+
+
+def fast_reference(term, subs, dps=30):
+    """derive.elastic.Reference, with g of a singular integrand evaluated directly at dps + 60
+    digits (Reference._at) rather than by the two nested quadratures Reference uses within 1e-4
+    of L = 1: the 0/0 of g is first order, so 60 extra digits absorb it even at L = 1 ± 1e-60,
+    and tables of E (a quadrature of g) are then ~20x faster.  g' keeps derive's own route
+    (its 0/0 is second order)."""
+    from derive.elastic import Reference
+
+    class _Fast(Reference):
+        def g(self, x):
+            return self._at(self._g, x)
+
+    return _Fast(term, subs, dps=dps)

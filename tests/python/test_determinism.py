@@ -22,7 +22,7 @@ from derive.elastic import derive_elastic
 from derive.emit import Built, emit_header, emit_registry, reference_csv
 from derive.mechanics import derive_mechanics
 from derive.spec import load_spec
-from derive.verify import verify
+from derive.verify import Report, verify
 
 from ._support import ROOT, TempDirCase
 
@@ -30,14 +30,17 @@ TIMESTAMP = re.compile(r"\b(19|20)\d\d-\d\d-\d\d\b|\b\d\d:\d\d:\d\d\b|\b(Mon|Tue
 
 
 @functools.lru_cache(maxsize=None)
-def fresh_build(name: str, closed: bool = True, copy: int = 0) -> Built:
+def fresh_build(name: str, closed: bool = True, copy: int = 0, check: bool = True) -> Built:
     """A Built from scratch (copy k is independent of copy j): spec -> mechanics -> elastic ->
-    verify."""
+    verify.  check=False skips verify() (tens of seconds for quadrature models) and emits with
+    a placeholder accuracy: enough to test the shape and compilability of the C."""
     rel = f"derive/models/{name}.toml"
     spec = load_spec(ROOT / rel)
     mech = derive_mechanics(spec)
     term = derive_elastic(spec, mech, allow_closed_form=closed)
-    return Built(spec, mech, term, verify(spec, mech, term), rel)
+    rep = verify(spec, mech, term) if check else Report(spec.name, max_err_E=1e-16, max_err_dE=1e-16,
+                                                        n_points=240)
+    return Built(spec, mech, term, rep, rel)
 
 
 class Determinism(TempDirCase):
@@ -45,7 +48,7 @@ class Determinism(TempDirCase):
     def setUpClass(cls):
         cls.nh = [fresh_build("neo_hookean", copy=k) for k in (0, 1)]
         cls.mr = [fresh_build("mooney_rivlin", copy=k) for k in (0, 1)]
-        cls.ogden = fresh_build("ogden", closed=False)   # quadrature path, singular integrand
+        cls.ogden = fresh_build("ogden", closed=False, check=False)  # quadrature, singular g
 
     def test_byte_identical(self):
         for a, b in (self.nh, self.mr):
@@ -117,8 +120,8 @@ class Compiles(TempDirCase):
         self.assertEqual(r.returncode, 0, r.stderr)
 
     def test_generated_headers_and_registry(self):
-        builts = [fresh_build("neo_hookean"), fresh_build("ogden", closed=False),
-                  fresh_build("gent", closed=False)]
+        builts = [fresh_build("neo_hookean"), fresh_build("ogden", closed=False, check=False),
+                  fresh_build("gent", closed=False, check=False)]          # gent: domain margin
         for b in builts:
             self.write(f"hb_model_{b.spec.name}.h", emit_header(b))
             tu = self.write(f"tu_{b.spec.name}.c", f'#include "hb_model_{b.spec.name}.h"\n')

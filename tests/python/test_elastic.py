@@ -16,7 +16,7 @@ from derive.elastic import Reference
 from derive.mechanics import L
 from derive.mirror import Mirror
 
-from ._support import MODEL_NAMES, QUADRATURE_MODELS, ROOT, build, defaults_subs
+from ._support import MODEL_NAMES, QUADRATURE_MODELS, ROOT, build, defaults_subs, fast_reference
 
 DPS = 30
 
@@ -45,7 +45,7 @@ def E_mp(name, subs=None):
     if term.E is not None:
         f = sp.lambdify(L, term.E.subs(subs), modules="mpmath")
         return lambda x: f(mpmath.mpf(x))
-    return Reference(term, subs, dps=DPS).E
+    return fast_reference(term, subs, dps=DPS).E
 
 
 def nh_E(etav):
@@ -175,7 +175,7 @@ class EveryModel(unittest.TestCase):
                 continue
             with self.subTest(name):
                 subs = defaults_subs(spec)
-                ref = Reference(term, subs, dps=DPS)
+                ref = fast_reference(term, subs, dps=DPS)
                 f = E_mp(name)
                 etav = float(spec.shear_modulus.subs(subs))
                 for x in ("0.001", "0.05", "0.7", "1.3", "20", "1000"):

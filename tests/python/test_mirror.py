@@ -21,7 +21,7 @@ from derive.elastic import NEAR_NODES, QUADRATURE, Reference, gauss_legendre
 from derive.mirror import Mirror
 from derive.verify import domain_edge, domain_ok, reference_E_table, stretches
 
-from ._support import MODEL_NAMES, build, defaults_subs
+from ._support import MODEL_NAMES, build, defaults_subs, fast_reference
 
 BOUND = 1e-13
 U = 2.0**-53
@@ -46,7 +46,7 @@ class MirrorAccuracy(unittest.TestCase):
             ok = domain_ok(mirror, spec, p)
             lo, hi = domain_edge(ok, -1.0), domain_edge(ok, +1.0)
             pts = stretches(lo, hi)
-            ref = Reference(term, subs, dps=30)
+            ref = fast_reference(term, subs, dps=30)
             table = reference_E_table(ref, term, subs, pts)
             eta = float(spec.shear_modulus.subs(subs))
             cls.data[name] = (spec, term, mirror, p, (lo, hi), pts, ref, table, eta)

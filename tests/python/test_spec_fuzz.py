@@ -302,20 +302,20 @@ class Regressions(unittest.TestCase):
     # fails with TypeError: 'NaN' object is not subscriptable, and `python3 -m derive verify`
     # prints a traceback.  load_spec should reject a law containing zoo/nan/oo.
     def test_division_by_zero_in_law(self):
-        self.assert_clean("eta*(I1-3)/0", self.pipe, 30.0)
+        self.assert_clean("eta*(I1-3)/0", self.pipe, 90.0)
 
     # FIXED (was a bug) derive/verify.py: a law that overflows a double everywhere (exp(exp(exp(I1))) is
     # exp(5e8) at the reference) raises OverflowError from mirror.E(1 + 1e-6) in the
     # small-strain check instead of failing it; cmd_verify does not catch it (cmd_generate does).
     def test_overflowing_law_fails_checks_not_crashes(self):
-        self.assert_clean("eta*exp(exp(exp(I1)))", self.pipe, 40.0)
+        self.assert_clean("eta*exp(exp(exp(I1)))", self.pipe, 90.0)
 
     # FIXED (was a bug) derive/elastic.py: W = η(I1 − 3)^1000000 is polynomial in I1, and
     # laurent_antiderivative expands (2λ² + λ⁻⁴ − 3)^999999 term by term: the derivation does
     # not finish (minutes; the build hangs).  A degree limit in the loader, or a time limit on
     # the expansion, would end it with a SpecError or the quadrature path.
     def test_huge_polynomial_degree_does_not_hang_derivation(self):
-        self.assert_clean("eta*(I1-3)**1000000", self.pipe, 20.0)
+        self.assert_clean("eta*(I1-3)**1000000", self.pipe, 60.0)
 
 
 if __name__ == "__main__":

@@ -582,6 +582,14 @@ static const char *fail_reason(int why) {
   }
 }
 
+/* The last accepted state lies on an edge of the model's domain (1e-6 relative).
+ * Where dE/dL diverges there (Gent at I1 - 3 = J_m), the steps shrink to underflow
+ * on the edge without a trial crossing it: that is the strain leaving the domain. */
+static int at_domain_edge(const hb_solver *s) {
+  double x = s->ya[0];
+  return fabs(x - s->rhs.L_min) <= 1e-6 * x || fabs(s->rhs.L_max - x) <= 1e-6 * x;
+}
+
 static int finite2(const double *a) {
   return isfinite(a[0]) && isfinite(a[1]);
 }
@@ -604,7 +612,7 @@ static int step_gsl(hb_solver *s, double tau_end, double *h, double hmin_user) {
     if (hh < hmin && !clipped) {
       /* trials that crossed the domain's edge make it a domain failure, even if the
        * last ones failed the error test (E grows without bound at the edge) */
-      if (s->rhs.n_domain > domain0) {
+      if (s->rhs.n_domain > domain0 || at_domain_edge(s)) {
         why = HB_RHS_DOMAIN;
       }
       s->sum.status = fail_status(why);
@@ -708,13 +716,19 @@ static int step_rk(hb_solver *s, double tau_end) {
       if (rc == HB_RK_E_NONFINITE && s->rhs.last_fail == HB_RHS_OK) {
         st = HB_STATUS_NONFINITE;
       }
-      if (s->rhs.n_domain > domain0) {
+      if (s->rhs.n_domain > domain0 || at_domain_edge(s)) {
         st = HB_STATUS_LEFT_MODEL_DOMAIN;
       }
     }
     s->sum.status = st;
     snprintf(s->sum.message, sizeof s->sum.message, "%s at t = %.9g s (%s)", hb_rk_strerror(rc),
-             hb_rk_t(s->rk) * s->rhs.tscale, fail_reason(s->rhs.last_fail));
+             hb_rk_t(s->rk) * s->rhs.tscale,
+             fail_reason(st == HB_STATUS_LEFT_MODEL_DOMAIN ? HB_RHS_DOMAIN : s->rhs.last_fail));
+    if (st == HB_STATUS_LEFT_MODEL_DOMAIN) {
+      size_t n = strlen(s->sum.message);
+      snprintf(s->sum.message + n, sizeof s->sum.message - n, ", R/R0 = %.9g, domain (%.6g, %.6g)",
+               s->ya[0], s->rhs.L_min, s->rhs.L_max);
+    }
     return 1;
   }
   s->tb = hb_rk_t(s->rk);

@@ -28,6 +28,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import re
 import sys
 
 import sympy as sp
@@ -95,6 +96,28 @@ def free_groups(scene: dict) -> tuple[set[str], set[int]]:
     return groups, params
 
 
+_IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
+_DECL = re.compile(r"^\s*(?:const\s+)?(?:double|hb_elastic)\s+([A-Za-z_]\w*)")
+
+
+def _prune(pre: list[str], body: list[str]) -> list[str]:
+    """Keep the set-up lines whose results the body needs (directly or through another kept
+    line), and every guard: -Werror allows no unused variable (e.g. dE and dp_inf/dt drop out
+    of Rayleigh–Plesset)."""
+    need = set(_IDENT.findall("\n".join(body)))
+    keep = []
+    for line in reversed(pre):
+        m = _DECL.match(line)
+        names = set(re.findall(r"(?:const\s+)?double\s+(\w+)\s*[=,;]", line)) | \
+            ({m.group(1)} if m else set())
+        if m is None or names & need or line.lstrip().startswith("double pd_"):
+            if line.lstrip().startswith("double pd_") and not ({"pd_", "dpd_"} & need):
+                continue
+            keep.append(line)
+            need |= set(_IDENT.findall(line))
+    return list(reversed(keep))
+
+
 class _Emitter:
     """Builds one specialised RHS (prefix PFX) from a resolved scene."""
 
@@ -151,7 +174,8 @@ class _Emitter:
             P = "F->model" if self.free_params else f"{pfx}model"
             ip0 = self.gc("inv_p0")
             self.pre.append(f"  hb_elastic el_;\n  hb_{s['model']}_elastic(x, {P}, &el_);")
-            self.pre.append(f"  const double E = el_.E * {ip0}, dE = el_.dE_dL * {ip0};")
+            self.pre.append(f"  const double E = el_.E * {ip0};")
+            self.pre.append(f"  const double dE = el_.dE_dL * {ip0};")
             E, dE = sp.symbols("E dE", real=True)
         # forcing
         ftype = s["forcing"]
@@ -166,14 +190,16 @@ class _Emitter:
             if ph != "0.0":
                 arg += f" + {ph}"
             self.pre.append(f"  const double arg_ = {arg};")
-            self.pre.append("  const double sn_ = sin(arg_), cs_ = cos(arg_);")
+            self.pre.append("  const double sn_ = sin(arg_);")
+            self.pre.append("  const double cs_ = cos(arg_);")
             sn, cs = sp.symbols("sn_ cs_", real=True)
             pinf = 1 - self.g("sA_h") * sn
             dpinf = -self.g("sAw_h") * cs
         else:
             ip0 = self.gc("inv_p0")
             self.pre.append(f"  double pd_, dpd_;\n  hb_forcing_eval(F->forcing, tau * {self.gc('tscale')}, &pd_, &dpd_);")
-            self.pre.append(f"  const double pinf = pd_ * {ip0}, dpinf = dpd_ * {self.gc('tscale')} * {ip0};")
+            self.pre.append(f"  const double pinf = pd_ * {ip0};")
+            self.pre.append(f"  const double dpinf = dpd_ * {self.gc('tscale')} * {ip0};")
             pinf, dpinf = sp.symbols("pinf dpinf", real=True)
         # gas: 3k integer or half-integer -> products / sqrt; otherwise one pow()
         k3v = float(s["groups"]["k3"])
@@ -215,11 +241,15 @@ class _Emitter:
         body.append("  if (!isfinite(dy[1])" + (" || !(lhs_ > 0.0)" if lhs_pos else "") + ")")
         body.append("    return hb_cs_fail(F, HB_RHS_NONFINITE);")
         body.append("  return HB_RHS_OK;")
+        self.pre = _prune(self.pre, body)
+        text = "\n".join(self.pre + body)
+        self.consts = {k: v for k, v in self.consts.items()
+                       if re.search(rf"\b{pfx}c_{k}\b", text)}
         head = [f"static inline int {pfx}rhs(double tau, const double *y, double *dy, void *vp) {{",
                 "  hb_cs_params *F = vp;", "  const double x = y[0], v = y[1];"]
         for gname in sorted(self.free & set(self.used)):
             head.append(f"  const double f_{gname} = F->g[{ENUM[gname]}];")
-        uses_tau = ftype not in ("constant", "step")
+        uses_tau = re.search(r"\btau\b", text) is not None
         if not uses_tau:
             head.append("  (void)tau;")
         if not self.free_params and not (ftype not in SPECIALISED_FORCING) and not self.free:

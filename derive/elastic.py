@@ -177,14 +177,13 @@ class Reference:
         with mpmath.workdps(self.dps + 20):
             x = mpmath.mpf(x)
             h = x - 1
-            q = mpmath.quad(lambda t: self._dD(1 + t * h), [0, 1])
-            qp = mpmath.quad(lambda t: t * self._d2D(1 + t * h), [0, 1])
+            q = mpmath.quad(lambda t: self._dD(1 + t * h), [0, 1], method="gauss-legendre")
+            qp = mpmath.quad(lambda t: t * self._d2D(1 + t * h), [0, 1], method="gauss-legendre")
             c, dc = x * (x * x + x + 1), 3 * x * x + 2 * x + 1
             return 2 * q / c, 2 * qp / c - 2 * q * dc / (c * c)
 
     def g(self, x):
-        if self.singular and abs(x - 1) < 1e-4:
-            return self._near(x)[0]
+        # g's 0/0 at L = 1 is first order: 60 extra digits in _at suffice (only g' needs _near)
         return self._at(self._g, x)
 
     def dg(self, x):

@@ -38,8 +38,8 @@ int main(void) {
     hb_cs_params F;
     hb_cs_params_fill(&F, cfg, &forcing);
     int n_ok = 0, n_mis = 0;
-    const double worst = hb_cs_compare_rhs(cfg, &forcing, v->rhs, &F, 1000, 777u + (unsigned)i,
-                                           &n_ok, &n_mis);
+    const double worst =
+        hb_cs_compare_rhs(cfg, &forcing, v->rhs, &F, 1000, 777u + (unsigned)i, &n_ok, &n_mis);
     const int ok = worst <= 16.0 && n_mis == 0 && n_ok >= 500;
     printf("%s %s: %d states accepted, %d mismatched, worst %.3g ulps of the largest term\n",
            ok ? "ok  " : "FAIL", v->label, n_ok, n_mis, worst);

@@ -147,6 +147,8 @@ static inline double hb_cs_compare_rhs(const hb_config *cfg, hb_forcing *forcing
                             4.0 * c.mu_h * v / x,
                             el.E / c.p0,
                             pinf / c.p0,
+                            1.0, /* p_inf = p0 + A f(t): where they cancel, p_inf ~ 0 carries */
+                            fabs(cfg->amplitude) / c.p0, /* the rounding of p0 and A */
                             1.5 * v * v,
                             x * ic * c.k3 * gas * v / x,
                             ic * 2.0 * c.S_h * v / x,

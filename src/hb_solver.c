@@ -172,11 +172,16 @@ int hb_solver_alloc(const hb_scene *scene, unsigned record, hb_solver **out, cha
     s->path = implicit == 2 ? PATH_GSL_EVOLVE : PATH_GSL;
     s->drv = gsl_odeiv2_driver_alloc_standard_new(&s->sys, s->gsl_type, 1e-6, s->cfg->atol,
                                                   s->cfg->rtol, 1.0, 0.0);
-    s->restep = gsl_odeiv2_step_alloc(implicit ? gsl_odeiv2_step_rk8pd : s->gsl_type, 2);
+    /* implicit steps are long where the problem is stiff: an explicit re-step is
+     * unstable there, so they are re-stepped by the A-stable rk4imp */
+    s->restep = gsl_odeiv2_step_alloc(implicit ? gsl_odeiv2_step_rk4imp : s->gsl_type, 2);
     s->restep_sub = implicit ? 16 : 1;
     if (s->drv == NULL || s->restep == NULL) {
       hb_solver_free(s);
       return HB_E_NOMEM;
+    }
+    if (implicit) {
+      gsl_odeiv2_step_set_driver(s->restep, s->drv);
     }
   } else {
 #ifdef HB_HAVE_RK
@@ -286,7 +291,7 @@ static int state_at(hb_solver *s, double tq, double y[2], double f[2]) {
 #endif
   /* GSL: re-step from the step's start.  Explicit methods re-step with their own
    * type (one partial step is at least as accurate as the accepted one); the
-   * implicit ones take long steps, so rk8pd re-steps them in 16 sub-steps. */
+   * implicit ones take long steps, so rk4imp re-steps them in 16 sub-steps. */
   double yerr[2], fin[2] = {s->fa[0], s->fa[1]}, fo[2] = {0.0, 0.0};
   memcpy(y, s->ya, sizeof s->ya);
   gsl_odeiv2_step_reset(s->restep);

@@ -157,8 +157,21 @@ static int finite_sample(const hb_sample *p) {
          isfinite(p->pB) && isfinite(p->pinf) && isfinite(p->E) && isfinite(p->p_emit);
 }
 
-static void check_records(const hb_solver *sv, int text, res *o) {
+static void check_records(const hb_solver *sv, const hb_config *cfg, int text, res *o) {
   const hb_sample *s = hb_solver_series(sv);
+  /* samples at output times come from the continuous solution between steps: they must
+   * lie within the run's extremes (step points and located extrema), up to 1e-3 of the
+   * range and 10x the tolerance (interpolation error) */
+  const hb_summary *u = hb_solver_summary(sv);
+  double slack =
+      1e-3 * (u->R_max - u->R_min) + 10.0 * (cfg->rtol * u->R_max + cfg->atol * cfg->radius);
+  for (size_t i = 0; i < hb_solver_series_length(sv); i++) {
+    if (isfinite(s[i].R) && (s[i].R < u->R_min - slack || s[i].R > u->R_max + slack)) {
+      violate(o, V_CONSIST, "series R = %g m at t = %g s outside [R_min, R_max] = [%g, %g] m",
+              s[i].R, s[i].t, u->R_min, u->R_max);
+      break;
+    }
+  }
   for (size_t i = 0; i < hb_solver_series_length(sv); i++) {
     if (!finite_sample(&s[i])) {
       violate(o, V_NONFINITE, "series sample at t = %g s, R = %g m", s[i].t, s[i].R);
@@ -337,7 +350,7 @@ static void run_one(const char *text, const char *path, int flags, res *o) {
   }
   hb_solver_run(sv);
   check_summary(sv, cfg, o);
-  check_records(sv, (flags & F_TEXT) != 0, o);
+  check_records(sv, cfg, (flags & F_TEXT) != 0, o);
   if (flags & F_DET) {
     hb_summary first = *hb_solver_summary(sv);
     hb_solver_run(sv);
@@ -576,6 +589,7 @@ static void add(tally *t, long index, const hb_stress_meta *m, const res *o) {
       snprintf(t->bad_what[t->n_bad], sizeof t->bad_what[0], "%s %s %s %s: %s | %s",
                OUT_NAMES[o->outcome], m->model, m->forcing, m->method, o->vmsg, o->msg);
       t->bad_index[t->n_bad] = index;
+      fprintf(stderr, "hb_stress: scene %ld: %s\n", index, t->bad_what[t->n_bad]);
     }
     t->n_bad++;
   }

@@ -8,6 +8,7 @@
 
 set(HB_DERIVED ${CMAKE_BINARY_DIR}/derived)
 file(GLOB HB_GENERATOR_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/derive/*.py)
+list(FILTER HB_GENERATOR_FILES EXCLUDE REGEX "/scene_[^/]*\\.py$")  # specialised-solver emitter, not a model input
 file(GLOB HB_SHIPPED_SPECS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/derive/models/*.toml)
 list(SORT HB_SHIPPED_SPECS)
 

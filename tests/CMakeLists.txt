@@ -7,3 +7,4 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/c/runtime.cmake OPTIONAL)  # solver, scenes,
 include(${CMAKE_CURRENT_SOURCE_DIR}/c/sweep.cmake OPTIONAL)    # sweeps: resume, MPI, resonance
 include(${CMAKE_CURRENT_SOURCE_DIR}/c/robust.cmake OPTIONAL)    # stress suite, bad input
 include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz.cmake OPTIONAL)     # libFuzzer targets (HB_FUZZ)
+include(${CMAKE_CURRENT_SOURCE_DIR}/c/compile.cmake OPTIONAL)  # specialised solvers vs generic

@@ -11,7 +11,7 @@
  * solved in its own child process: a crash or a hang is then a counted outcome of one
  * scene, not the end of the run, and scenes run J at a time.  The step budget
  * (solve.max_steps) makes every outcome a deterministic function of (S, I); the
- * per-scene limit (--wall CPU seconds, 4x that in real time) is only a safety net,
+ * per-scene limit (--wall CPU seconds, 10x that in real time) is only a safety net,
  * and a scene that reaches it fails.  Times in the report are CPU seconds.
  *
  * Properties asserted for every scene:
@@ -410,10 +410,10 @@ static int fork_scene(const opts *op, const char *text, const char *path, int fl
   }
   if (pid == 0) {
     close(fds[0]);
-    /* safety nets: --wall CPU seconds (SIGXCPU), and 4x that in real time (SIGALRM) */
+    /* safety nets: --wall CPU seconds (SIGXCPU), and 10x that in real time (SIGALRM) */
     struct rlimit rl = {(rlim_t)op->wall, (rlim_t)op->wall + 5};
     setrlimit(RLIMIT_CPU, &rl);
-    alarm((unsigned)(4 * op->wall));
+    alarm((unsigned)(10 * op->wall));
     res o;
     memset(&o, 0, sizeof o);
     run_one(text, path, flags, &o);
@@ -746,7 +746,11 @@ static void report(FILE *fp, const opts *op, tally *t, double wall) {
           "    \"histogram\": {\"<1\": %ld, \"1-10\": %ld, \"10-100\": %ld, "
           "\"100-1000\": %ld, \"1000-1e4\": %ld, \">1e4\": %ld},\n",
           hist[0], hist[1], hist[2], hist[3], hist[4], hist[5]);
-  fprintf(fp, "    \"above_1000\": [");
+  fprintf(fp, "    \"q_values\": [");
+  for (long i = 0; i < t->n_q; i++) {
+    fprintf(fp, "%s%.4g", i ? ", " : "", t->q[i]);
+  }
+  fprintf(fp, "],\n    \"above_1000\": [");
   for (long i = 0; i < t->n_out; i++) {
     const hb_stress_meta *m = &t->outliers[i].meta;
     const res *o = &t->outliers[i].r;

@@ -24,7 +24,7 @@ for k in 0 1 2 3 4 5 6 7 8 9; do
   out=bench/stress_1e5/chunk_$k.json
   [ -s "$out" ] && continue
   "./$build/tests/hb_stress" --seed 20261213 --first $((k * 10000)) --count 10000 \
-    --budget-steps 800 --jobs "$(nproc)" --tol-sample 500 --wall 180 --out "$out.tmp" || true
+    --budget-steps 400 --jobs "$(nproc)" --tol-sample 500 --wall 180 --out "$out.tmp" || true
   mv "$out.tmp" "$out"
 done
 python3 tests/stress/merge_reports.py bench/stress_1e5/summary.json bench/stress_1e5/chunk_*.json

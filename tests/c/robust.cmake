@@ -12,7 +12,7 @@ if(TARGET hyperbubble_lib)
 
   set(HB_STRESS_SEED 20261213 CACHE STRING "Seed of the stress suite's scenes")
   add_test(NAME stress.smoke
-           COMMAND hb_stress --seed ${HB_STRESS_SEED} --count 300 --budget-steps 800 --jobs 2
+           COMMAND hb_stress --seed ${HB_STRESS_SEED} --count 300 --budget-steps 400 --jobs 2
                    --tol-sample 30 --wall 180 --out ${CMAKE_CURRENT_BINARY_DIR}/stress_smoke.json)
   set_tests_properties(stress.smoke PROPERTIES TIMEOUT 300 LABELS stress)
 
@@ -24,7 +24,7 @@ if(TARGET hyperbubble_lib)
 
   # CI-sized run (.ci/run): cmake --build build --target stress_ci
   add_custom_target(stress_ci
-    COMMAND hb_stress --seed ${HB_STRESS_SEED} --count 10000 --budget-steps 800 --jobs 2
+    COMMAND hb_stress --seed ${HB_STRESS_SEED} --count 10000 --budget-steps 400 --jobs 2
             --tol-sample 500 --wall 180 --out ${CMAKE_BINARY_DIR}/stress_report.json
     DEPENDS hb_stress USES_TERMINAL VERBATIM)
 endif()

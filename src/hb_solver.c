@@ -461,7 +461,10 @@ static int outputs_in_step(hb_solver *s) {
     } else {
       while (s->next_out < cfg->n_output_times && cfg->output_times[s->next_out] / ts <= s->tb) {
         double tq = cfg->output_times[s->next_out] / ts;
-        if (state_at(s, tq, y, f) != 0 || add_sample(s, tq, y, f) != 0) {
+        if (state_at(s, tq, y, f) != 0) {
+          return -2; /* the solution inside the step could not be evaluated */
+        }
+        if (add_sample(s, tq, y, f) != 0) {
           return -1;
         }
         s->next_out++;
@@ -472,7 +475,7 @@ static int outputs_in_step(hb_solver *s) {
     while (s->next_prof < cfg->n_profile_times && cfg->profile_times[s->next_prof] / ts <= s->tb) {
       double tq = cfg->profile_times[s->next_prof] / ts;
       if (state_at(s, tq, y, f) != 0) {
-        return -1;
+        return -2;
       }
       fill_profile(s, &s->profiles[s->next_prof], tq, y, f);
       s->next_prof++;
@@ -873,9 +876,14 @@ static void advance_to(hb_solver *s, double tau_target) {
     }
     s->steps++;
     track(s, s->yb);
-    if (events_in_step(s) != 0 || outputs_in_step(s) != 0) {
+    int rec = events_in_step(s);
+    rec = rec != 0 ? rec : outputs_in_step(s);
+    if (rec != 0) {
       u->status = HB_STATUS_STEPPER_FAILURE;
-      snprintf(u->message, sizeof u->message, "out of memory while recording");
+      snprintf(u->message, sizeof u->message, "%s",
+               rec == -2 ? "the solution inside an accepted step could not be evaluated for "
+                           "the output times (the re-step failed)"
+                         : "out of memory while recording");
       s->stopped = 1;
     }
     s->ta = s->tb;

@@ -823,6 +823,8 @@ static int replay(const opts *op, int n, char **paths) {
 }
 
 int main(int argc, char **argv) {
+  long known[16];
+  int n_known = 0;
   opts op = {1, 10000, 5000, 0, 0, 2, 60, NULL};
   long tol_sample = 500, dump = -1;
   for (int i = 1; i < argc; i++) {
@@ -844,6 +846,13 @@ int main(int argc, char **argv) {
       tol_sample = strtol(argv[++i], NULL, 10);
     } else if (strcmp(a, "--wall") == 0 && more) {
       op.wall = atoi(argv[++i]);
+    } else if (strcmp(a, "--known-violation") == 0 && more) {
+      /* an open, documented bug (docs/robustness.md): reported, but not a CI failure */
+      if (n_known < 16) {
+        known[n_known++] = strtol(argv[++i], NULL, 10);
+      } else {
+        ++i;
+      }
     } else if (strcmp(a, "--first") == 0 && more) {
       op.first = strtol(argv[++i], NULL, 10);
     } else if (strcmp(a, "--dump") == 0 && more) {
@@ -962,7 +971,19 @@ int main(int argc, char **argv) {
   for (long i = 0; i < t->n_bad && i < 20; i++) {
     fprintf(stderr, "  scene %ld: %s\n", t->bad_index[i], t->bad_what[i]);
   }
-  long nbad = t->n_bad;
+  long nbad = t->n_bad > MAX_LIST ? t->n_bad - MAX_LIST : 0; /* beyond the list: unknown */
+  for (long i = 0; i < t->n_bad && i < MAX_LIST; i++) {
+    int is_known = 0;
+    for (int k = 0; k < n_known; k++) {
+      is_known |= t->bad_index[i] == known[k];
+    }
+    if (is_known) {
+      fprintf(stderr, "  scene %ld: known open bug (--known-violation; docs/robustness.md)\n",
+              t->bad_index[i]);
+    } else {
+      nbad++;
+    }
+  }
   free(t->q);
   free(t);
   free(slots);

@@ -6,16 +6,20 @@
  * that gives no dense output, so an event such as R_min could only be found at step points):
  *   "dopri5"  Dormand–Prince 5(4), 4th-order dense output (Shampine)      6 RHS/step
  *             GSL has no DP5; rkf45/rkck spend 6 fresh stages per step and cannot interpolate.
- *             Measured: [TO FILL from bench/ — time vs GSL's best at equal error].
+ *             Measured (docs/performance.md, GSL best / ours at equal error, 5 scenes): 0.79-1.12x
+ *             at 1e-6, 0.28-0.70x at 1e-9; kept for its dense output (events).
  *   "tsit5"   Tsitouras 5(4), 4th-order dense output                      6 RHS/step
  *             Not in GSL; DP5's cost with smaller principal error coefficients.
- *             Measured: [TO FILL from bench/ — time vs GSL's best at equal error].
+ *             Measured (docs/performance.md, GSL best / ours at equal error, 5 scenes): 0.75-1.10x
+ *             at 1e-6, 0.27-0.86x at 1e-9; kept for its dense output (events).
  *   "vern65"  Verner 6(5) "most efficient", 6th-order dense output        8 RHS/step (+3 lazily)
  *             No 6(5) pair in GSL; the paper used Verner's 1978 RK5/6 family.
- *             Measured: [TO FILL from bench/ — time vs GSL's best at equal error].
+ *             Measured (docs/performance.md, GSL best / ours at equal error, 5 scenes): 0.88-1.17x
+ *             at 1e-6, 0.90-1.01x at 1e-9.
  *   "dop853"  Dormand–Prince 8(5,3), 7th-order dense output (Hairer)    12 RHS/step (+3 lazily)
  *             GSL's rk8pd (8(7)13M) takes 13 RHS/step, is not FSAL and has no dense output.
- *             Measured: [TO FILL from bench/ — time vs GSL's best at equal error].
+ *             Measured (docs/performance.md, GSL best / ours at equal error, 5 scenes): 0.87-1.24x
+ *             at 1e-6, 0.83-1.18x at 1e-9; specialised (inlined RHS) 1.5-2.7x.
  * The hot loop is hb_rk_inline.h, also usable directly as a fixed-dimension template with the
  * RHS inlined (specialised solvers); this library is an instantiation of it.  Coefficients:
  * hb_rk_tableaux.h, generated and order-checked by tableaux.py.  Design notes: docs/design.md.

@@ -7,10 +7,13 @@ shift 4
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 2
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
-# A sweep slow enough to be interrupted (36 points, ~0.1-0.2 s each at 10-30 kHz, 15 cycles).
+# A sweep slow enough to be interrupted: 200 points on one thread (~3 s on an idle machine; the
+# journal is flushed every 0.5 s, so it must run well past that — 36 points on 2 threads took
+# 0.5 s on an idle machine and finished before the test could interrupt it).
 SCENE=$src/examples/fig4_neo_hookean.toml
-SLOW=(--vary forcing.frequency=1e4:3e4:12:log --vary medium.parameters.shear_modulus=1,1e3,1e5
-      --measure amplitude --measure R_max --measure collapse_time -j 2 --quiet)
+NPTS=200
+SLOW=(--vary forcing.frequency=1e4:3e4:40:log --vary medium.parameters.shear_modulus=1,10,1e3,1e4,1e5
+      --measure amplitude --measure R_max --measure collapse_time -j 1 --quiet)
 
 
 interrupt_and_resume() { # $1 = signal
@@ -33,17 +36,17 @@ interrupt_and_resume() { # $1 = signal
   [ -f map.csv ] && fail "the interrupted sweep wrote map.csv"
   [ -f map.csv.partial ] || fail "no journal after SIG$1"
   done_rows=$(($(grep -c '' map.csv.partial) - 1))
-  [ "$done_rows" -lt 36 ] || fail "the sweep finished before it was killed ($done_rows rows)"
+  [ "$done_rows" -lt "$NPTS" ] || fail "the sweep finished before it was killed ($done_rows rows)"
   if [ "$1" = INT ]; then [ "$rc" -eq 130 ] || fail "SIGINT: exit $rc, expected 130"; fi
   # a row torn by the kill must be dropped, not trusted
-  printf '35,30000,1e5,0.1' >> map.csv.partial
+  printf '%s,30000,1e5,0.1' "$((NPTS - 1))" >> map.csv.partial
   "$hb" sweep "$SCENE" "${SLOW[@]}" -o map.csv 2>/dev/null && fail "a journal exists: no --resume must refuse"
   "$hb" sweep "$SCENE" "${SLOW[@]}" --measure n_maxima -o map.csv --resume 2>/dev/null \
     && fail "a journal of another sweep was accepted"
   "$hb" sweep "$SCENE" "${SLOW[@]}" -o map.csv --resume || fail "resume"
   cmp ref.csv map.csv || fail "resumed CSV differs from the uninterrupted one"
   [ -f map.csv.partial ] && fail "journal left after a complete sweep"
-  echo "resumed after SIG$1 ($done_rows of 36 points journaled): byte-identical to the uninterrupted run"
+  echo "resumed after SIG$1 ($done_rows of $NPTS points journaled): byte-identical to the uninterrupted run"
 }
 
 case $case_name in

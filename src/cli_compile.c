@@ -11,6 +11,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "hb_compile.h"
 #include "hyperbubble.h"
@@ -30,11 +32,16 @@
 #ifndef HB_COMPILE_INCLUDES
 #define HB_COMPILE_INCLUDES ""
 #endif
+#ifndef HB_KERNEL_CFLAGS
+#define HB_KERNEL_CFLAGS "-DHBS_KERNEL -fPIC -shared"
+#endif
 #ifndef HB_COMPILE_LIBS
 #define HB_COMPILE_LIBS "-lhyperbubble -lgsl -lgslcblas -ltomlplusplus -lstdc++ -lm"
 #endif
 
 int hb_cli_compile(int argc, char **argv);
+int hb_compile_kernel(const char *scene_path, char **sets, int nset, const char *free_keys,
+                      const char *method, char *so_path, size_t so_len, int *cached);
 
 static void compile_help(FILE *fp) {
   fprintf(fp,
@@ -48,6 +55,8 @@ static void compile_help(FILE *fp) {
           "                 medium.parameters.shear_modulus), so that a sweep compiles once\n"
           "  --method M     default stepper of NAME: dopri5 tsit5 vern65 dop853 (default: the\n"
           "                 scene's solve.method if it is one of them, else dop853)\n"
+          "  --kernel       NAME is a shared object for `hyperbubble sweep` (hb_kernel.h)\n"
+          "                 instead of an executable; sweeps build and cache these themselves\n"
           "  --emit-c FILE  only write the generated C (for hyperbubble_add_solver in CMake)\n"
           "  --emit-json F  only write the resolved scene (input of derive/scene_rhs.py)\n");
 }
@@ -139,41 +148,12 @@ static int is_ours(const char *m) {
   return 0;
 }
 
-int hb_cli_compile(int argc, char **argv) {
-  const char *scene_path = NULL, *out = NULL, *free_keys = NULL, *method = NULL, *emit = NULL;
-  const char *emit_json = NULL;
-  char *sets[64];
-  int nset = 0;
-  for (int i = 1; i < argc; i++) {
-    const char *a = argv[i];
-    const int more = i + 1 < argc;
-    if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
-      compile_help(stdout);
-      return 0;
-    } else if (strcmp(a, "-o") == 0 && more) {
-      out = argv[++i];
-    } else if (strcmp(a, "--free") == 0 && more) {
-      free_keys = argv[++i];
-    } else if (strcmp(a, "--method") == 0 && more) {
-      method = argv[++i];
-    } else if (strcmp(a, "--emit-c") == 0 && more) {
-      emit = argv[++i];
-    } else if (strcmp(a, "--emit-json") == 0 && more) {
-      emit_json = argv[++i];
-    } else if (strcmp(a, "--set") == 0 && more && nset < 64) {
-      sets[nset++] = argv[++i];
-    } else if (a[0] == '-' || scene_path != NULL) {
-      fprintf(stderr, "hyperbubble compile: unexpected argument: %s\n", a);
-      compile_help(stderr);
-      return 2;
-    } else {
-      scene_path = a;
-    }
-  }
-  if (scene_path == NULL || (out == NULL && emit == NULL && emit_json == NULL)) {
-    compile_help(stderr);
-    return 2;
-  }
+/* Resolve the scene, write its JSON, generate C (python3 -m derive.scene_rhs) and, unless only
+ * the C is wanted (emit_c), compile it: an executable, or with `kernel` a sweep kernel
+ * (hb_kernel.h: -DHBS_KERNEL -fPIC -shared, libhyperbubble's symbols from the host). */
+static int compile_scene(const char *scene_path, char **sets, int nset, const char *free_keys,
+                         const char *method, const char *out, const char *emit,
+                         const char *emit_json, int kernel) {
   hb_scene *scene = NULL;
   char err[1024];
   if (hb_scene_load(scene_path, &scene, err, sizeof err) != 0) {
@@ -231,11 +211,162 @@ int hb_cli_compile(int argc, char **argv) {
     return 0;
   const char *cc = getenv("CC");
   shell_quote(qo, sizeof qo, out);
-  snprintf(cmd, sizeof cmd, "%s %s %s %s -o %s %s", cc && *cc ? cc : HB_COMPILE_CC,
-           HB_COMPILE_CFLAGS, HB_COMPILE_INCLUDES, qc, qo, HB_COMPILE_LIBS);
+  if (kernel)
+    snprintf(cmd, sizeof cmd, "%s %s %s %s %s -o %s", cc && *cc ? cc : HB_COMPILE_CC,
+             HB_COMPILE_CFLAGS, HB_KERNEL_CFLAGS, HB_COMPILE_INCLUDES, qc, qo);
+  else
+    snprintf(cmd, sizeof cmd, "%s %s %s %s -o %s %s", cc && *cc ? cc : HB_COMPILE_CC,
+             HB_COMPILE_CFLAGS, HB_COMPILE_INCLUDES, qc, qo, HB_COMPILE_LIBS);
   if (system(cmd) != 0) {
     fprintf(stderr, "hyperbubble compile: compiling failed: %s\n", cmd);
     return 2;
   }
   return 0;
+}
+
+int hb_cli_compile(int argc, char **argv) {
+  const char *scene_path = NULL, *out = NULL, *free_keys = NULL, *method = NULL, *emit = NULL;
+  const char *emit_json = NULL;
+  char *sets[64];
+  int nset = 0, kernel = 0;
+  for (int i = 1; i < argc; i++) {
+    const char *a = argv[i];
+    const int more = i + 1 < argc;
+    if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+      compile_help(stdout);
+      return 0;
+    } else if (strcmp(a, "-o") == 0 && more) {
+      out = argv[++i];
+    } else if (strcmp(a, "--free") == 0 && more) {
+      free_keys = argv[++i];
+    } else if (strcmp(a, "--method") == 0 && more) {
+      method = argv[++i];
+    } else if (strcmp(a, "--emit-c") == 0 && more) {
+      emit = argv[++i];
+    } else if (strcmp(a, "--emit-json") == 0 && more) {
+      emit_json = argv[++i];
+    } else if (strcmp(a, "--kernel") == 0) {
+      kernel = 1;
+    } else if (strcmp(a, "--set") == 0 && more && nset < 64) {
+      sets[nset++] = argv[++i];
+    } else if (a[0] == '-' || scene_path != NULL) {
+      fprintf(stderr, "hyperbubble compile: unexpected argument: %s\n", a);
+      compile_help(stderr);
+      return 2;
+    } else {
+      scene_path = a;
+    }
+  }
+  if (scene_path == NULL || (out == NULL && emit == NULL && emit_json == NULL)) {
+    compile_help(stderr);
+    return 2;
+  }
+  return compile_scene(scene_path, sets, nset, free_keys, method, out, emit, emit_json, kernel);
+}
+
+/* ------------------------------------------------------------ cached sweep kernels */
+
+static int mkdir_p(const char *path) {
+  char buf[PATH_MAX];
+  snprintf(buf, sizeof buf, "%s", path);
+  for (char *p = buf + 1; *p; p++) {
+    if (*p == '/') {
+      *p = '\0';
+      if (mkdir(buf, 0755) != 0 && errno != EEXIST)
+        return -1;
+      *p = '/';
+    }
+  }
+  return mkdir(buf, 0755) != 0 && errno != EEXIST ? -1 : 0;
+}
+
+static void kernel_cache_dir(char *out, size_t n) {
+  const char *e = getenv("HB_KERNEL_CACHE"), *x = getenv("XDG_CACHE_HOME"), *h = getenv("HOME");
+  if (e != NULL && *e)
+    snprintf(out, n, "%s", e);
+  else if (x != NULL && *x)
+    snprintf(out, n, "%s/hyperbubble/kernels", x);
+  else if (h != NULL && *h)
+    snprintf(out, n, "%s/.cache/hyperbubble/kernels", h);
+  else
+    snprintf(out, n, "/tmp/hyperbubble-kernels-%ld", (long)getuid());
+}
+
+static void rm_tree_shallow(const char *dir) {
+  static const char *const files[] = {"k.c", "k.c.scene.json", "k.i", "k.so"};
+  char p[2 * PATH_MAX + 64];
+  for (size_t i = 0; i < sizeof files / sizeof files[0]; i++) {
+    snprintf(p, sizeof p, "%s/%s", dir, files[i]);
+    remove(p);
+  }
+  rmdir(dir);
+}
+
+int hb_compile_kernel(const char *scene_path, char **sets, int nset, const char *free_keys,
+                      const char *method, char *so_path, size_t so_len, int *cached) {
+  char dir[PATH_MAX], tmp[PATH_MAX + 32];
+  kernel_cache_dir(dir, sizeof dir);
+  *cached = 0;
+  if (mkdir_p(dir) != 0) {
+    fprintf(stderr, "hyperbubble: cannot create the kernel cache %s: %s\n", dir, strerror(errno));
+    return 2;
+  }
+  snprintf(tmp, sizeof tmp, "%s/tmp.XXXXXX", dir);
+  if (mkdtemp(tmp) == NULL) {
+    fprintf(stderr, "hyperbubble: cannot write in the kernel cache %s: %s\n", dir, strerror(errno));
+    return 2;
+  }
+  char cpath[PATH_MAX + 64], ipath[PATH_MAX + 64], opath[PATH_MAX + 64];
+  snprintf(cpath, sizeof cpath, "%s/k.c", tmp);
+  snprintf(ipath, sizeof ipath, "%s/k.i", tmp);
+  snprintf(opath, sizeof opath, "%s/k.so", tmp);
+  int rc = compile_scene(scene_path, sets, nset, free_keys, method, NULL, cpath, NULL, 1);
+  /* the cache key: the preprocessed kernel (scene constants, every header it includes) and the
+   * compiler command, so that a changed generator, header or flag never reuses a stale .so */
+  char q1[PATH_MAX + 96], q2[PATH_MAX + 96], cmd[4 * PATH_MAX + 2048], flags[2048];
+  const char *cc = getenv("CC");
+  snprintf(flags, sizeof flags, "%s %s %s %s", cc && *cc ? cc : HB_COMPILE_CC, HB_COMPILE_CFLAGS,
+           HB_KERNEL_CFLAGS, HB_COMPILE_INCLUDES);
+  shell_quote(q1, sizeof q1, cpath);
+  shell_quote(q2, sizeof q2, ipath);
+  if (rc == 0) {
+    snprintf(cmd, sizeof cmd, "%s -E -P %s -o %s", flags, q1, q2);
+    rc = system(cmd) == 0 ? 0 : 2;
+  }
+  unsigned char *text = NULL;
+  size_t len = 0;
+  FILE *fp = rc == 0 ? fopen(ipath, "rb") : NULL;
+  if (fp != NULL) {
+    fseek(fp, 0, SEEK_END);
+    long n = ftell(fp);
+    fseek(fp, 0, SEEK_SET);
+    size_t fl = strlen(flags);
+    text = n >= 0 ? malloc((size_t)n + fl + 1) : NULL;
+    if (text != NULL && fread(text, 1, (size_t)n, fp) == (size_t)n) {
+      memcpy(text + n, flags, fl);
+      len = (size_t)n + fl;
+    }
+    fclose(fp);
+  }
+  if (rc == 0 && len == 0)
+    rc = 2;
+  char key[65];
+  if (rc == 0) {
+    hb_sha256_hex(text, len, key);
+    key[24] = '\0';
+    snprintf(so_path, so_len, "%s/%s.so", dir, key);
+    if (access(so_path, R_OK) == 0) {
+      *cached = 1;
+    } else {
+      shell_quote(q2, sizeof q2, opath);
+      snprintf(cmd, sizeof cmd, "%s %s -o %s", flags, q1, q2);
+      if (system(cmd) != 0 || rename(opath, so_path) != 0) {
+        fprintf(stderr, "hyperbubble compile: compiling the sweep kernel failed: %s\n", cmd);
+        rc = 2;
+      }
+    }
+  }
+  free(text);
+  rm_tree_shallow(tmp);
+  return rc;
 }

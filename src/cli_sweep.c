@@ -25,6 +25,7 @@
 #endif
 
 #include "cli.h"
+#include "cli_sweep_kernel.h"
 #include "hb_sweep.h"
 
 #ifndef HB_SWEEP_PLOT_SCRIPT_BUILD
@@ -68,6 +69,9 @@ static void sweep_help(FILE *fp) {
       "  --plot PNG    heat map (2 axes) or curve (1 axis) of the first measure\n"
       "                (needs Python 3 with matplotlib: apt-get install python3-matplotlib)\n"
       "  -j N          threads (default: OpenMP's default, usually the core count)\n"
+      "  --kernel K    auto (default): compile the scene once with the varied keys left free\n"
+      "                (`hyperbubble compile --free`, cached) and solve the points with it,\n"
+      "                else the generic runtime; compiled: fail if it cannot; generic: never\n"
       "  --quiet       no progress line\n"
       "Exit status: 0 every point ok, 1 some points failed (their rows say why),\n"
       "2 bad arguments or I/O error, 130 interrupted (resume with --resume).\n");
@@ -460,6 +464,7 @@ int hb_cli_sweep(int argc, char **argv) {
   hb_sweep_init(&sw);
   const char *out = NULL, *png = NULL;
   int resume = 0, quiet = 0;
+  const char *kernel_mode = "auto";
   long threads = 0;
   char err[1024];
   int rc = 0;
@@ -486,6 +491,13 @@ int hb_cli_sweep(int argc, char **argv) {
       resume = 1;
     } else if (strcmp(a, "--quiet") == 0) {
       quiet = 1;
+    } else if (strcmp(a, "--kernel") == 0 && more) {
+      kernel_mode = argv[++i];
+      if (strcmp(kernel_mode, "auto") != 0 && strcmp(kernel_mode, "compiled") != 0 &&
+          strcmp(kernel_mode, "generic") != 0) {
+        snprintf(err, sizeof err, "--kernel %s: expected auto, compiled or generic", kernel_mode);
+        rc = 2;
+      }
     } else if (strcmp(a, "-j") == 0 && more) {
       char *end;
       threads = strtol(argv[++i], &end, 10);
@@ -528,6 +540,7 @@ int hb_cli_sweep(int argc, char **argv) {
   (void)threads;
 #endif
 
+  void *kernel_handle = NULL;
   char *header = hb_sweep_header(&sw);
   char **rows = calloc(sw.npoints, sizeof *rows);
   size_t *todo = malloc(sw.npoints * sizeof *todo);
@@ -536,6 +549,7 @@ int hb_cli_sweep(int argc, char **argv) {
     free(header);
     free(rows);
     free(todo);
+    hb_sweep_kernel_close(&sw, kernel_handle);
     hb_sweep_free(&sw);
     HB_EXIT(2);
   }
@@ -548,8 +562,6 @@ int hb_cli_sweep(int argc, char **argv) {
   } else {
     snprintf(jpath, sizeof jpath, "%s.partial", out);
   }
-  hb_sweep_fingerprint(&sw, fp);
-  snprintf(magic, sizeof magic, "%s%s np=%d\n", JOURNAL_MAGIC, fp, nranks);
   int status = 0;
   size_t nloaded = 0;
   long valid = 0;
@@ -577,6 +589,43 @@ int hb_cli_sweep(int argc, char **argv) {
       status = 2;
     }
   }
+  /* the compiled kernel: built by rank 0 (into the cache), then loaded by every rank; all
+   * ranks use it or none does, so that the CSV is the serial one */
+  if (strcmp(kernel_mode, "generic") != 0 && (status == 0 || nranks > 1)) {
+    char why[1400] = "";
+    int loaded = 0;
+    if (rank == 0) {
+      loaded = hb_sweep_kernel_open(&sw, &kernel_handle, why, sizeof why) == 0;
+    }
+#ifdef HB_SWEEP_MPI
+    MPI_Bcast(&loaded, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    if (rank != 0 && loaded) {
+      loaded = hb_sweep_kernel_open(&sw, &kernel_handle, why, sizeof why) == 0;
+    }
+    int all = loaded;
+    MPI_Allreduce(&loaded, &all, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+    if (loaded && !all) {
+      hb_sweep_kernel_close(&sw, kernel_handle);
+      kernel_handle = NULL;
+      snprintf(why, sizeof why, "another rank could not load the kernel");
+    }
+    loaded = all;
+#endif
+    if (rank == 0 && !loaded && strcmp(kernel_mode, "compiled") == 0) {
+      fprintf(stderr, "hyperbubble sweep: --kernel compiled: no compiled kernel: %s\n", why);
+    } else if (rank == 0 && !quiet) {
+      if (loaded) {
+        fprintf(stderr, "hyperbubble sweep: compiled kernel (%s): %s\n", why, sw.kernel_id);
+      } else {
+        fprintf(stderr, "hyperbubble sweep: generic runtime (%s)\n", why);
+      }
+    }
+    if (!loaded && strcmp(kernel_mode, "compiled") == 0) {
+      status = 2;
+    }
+  }
+  hb_sweep_fingerprint(&sw, fp);
+  snprintf(magic, sizeof magic, "%s%s np=%d\n", JOURNAL_MAGIC, fp, nranks);
   if (status == 0 && resume) {
     valid = journal_load(jpath, magic, &sw, expect_fields, rows, &nloaded);
     if (valid < 0) {
@@ -730,6 +779,7 @@ int hb_cli_sweep(int argc, char **argv) {
   free(rows);
   free(todo);
   free(header);
+  hb_sweep_kernel_close(&sw, kernel_handle);
   hb_sweep_free(&sw);
   HB_EXIT(status);
 }

@@ -20,6 +20,7 @@
 
 #include <gsl/gsl_errno.h>
 
+#include "hb_kernel.h"
 #include "hb_rk.h"
 
 typedef struct hbs_run {
@@ -35,6 +36,8 @@ typedef struct hbs_run {
   double *max_t, *max_R; /* optional (--map): located maxima, caller-owned, cap_max entries */
   size_t n_max, cap_max;
   int probe; /* extra dense samples per step for extrema of R (0: as the runtime) */
+  hb_kernel_event_fn on_event; /* optional (kernel): every located extremum */
+  void *ev_ctx;
   int stopped;
   hb_summary sum;
 } hbs_run;
@@ -71,6 +74,8 @@ static void hbs_track(hbs_run *u, const double y[2]) {
 static void hbs_add_event(hbs_run *u, hb_event_kind kind, double tau, double x) {
   hb_summary *m = &u->sum;
   double R = x * u->R0, t = tau * u->tscale;
+  if (u->on_event != NULL)
+    u->on_event(u->ev_ctx, kind, t, R);
   if (kind == HB_EVENT_MIN) {
     m->n_minima++;
     if (!m->has_min_first) {
@@ -182,6 +187,7 @@ static const hbs_method hbs_methods[] = {{"dopri5", hbs_dopri5_run},
                                          {"vern65", hbs_vern65_run},
                                          {"dop853", hbs_dop853_run}};
 
+#ifndef HBS_KERNEL
 /* The summary JSON of `hyperbubble run` (keys: docs/scene-format.md, writer: hb_output.c). */
 static void hbs_json_num(FILE *fp, const char *key, double x) {
   if (isfinite(x))
@@ -258,42 +264,47 @@ static double hbs_now(void) {
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+#endif /* !HBS_KERNEL */
+
 static const char *const hbs_group_names[] = HB_CS_GROUP_NAMES;
 
-/* The loaded scene must be the compiled one in everything that was folded. */
-static int hbs_check_scene(const hb_config *cfg, const double g[HB_CS_N_GROUPS]) {
+/* The loaded scene must be the compiled one in everything that was folded; 0, or 2 with the
+ * reason in err. */
+static int hbs_check_scene(const hb_config *cfg, const double g[HB_CS_N_GROUPS], char *err,
+                           size_t errlen) {
   const char *eq = cfg->equation == HB_EQ_KELLER_MIKSIS ? "keller_miksis" : "rayleigh_plesset";
   static const char *const ftypes[] = {"constant", "step",        "harmonic",
                                        "gaussian", "histotripsy", "table"};
   if (strcmp(cfg->model->name, hbs_model_name) != 0 || strcmp(eq, hbs_equation) != 0 ||
       strcmp(ftypes[cfg->forcing], hbs_forcing) != 0) {
-    fprintf(stderr, "solver: compiled for model %s, %s, forcing %s; the scene has %s, %s, %s\n",
-            hbs_model_name, hbs_equation, hbs_forcing, cfg->model->name, eq, ftypes[cfg->forcing]);
+    snprintf(err, errlen, "compiled for model %s, %s, forcing %s; the scene has %s, %s, %s",
+             hbs_model_name, hbs_equation, hbs_forcing, cfg->model->name, eq, ftypes[cfg->forcing]);
     return 2;
   }
   for (int i = 0; i < hbs_n_folded; i++) {
     const int k = hbs_folded_idx[i];
     if (memcmp(&g[k], &hbs_folded_val[i], sizeof(double)) != 0) {
-      fprintf(stderr,
-              "solver: group %s = %.17g was folded at compile time as %.17g; recompile with "
-              "--free for the key that changed it\n",
-              hbs_group_names[k], g[k], hbs_folded_val[i]);
+      snprintf(err, errlen,
+               "group %s = %.17g was folded at compile time as %.17g; recompile with --free "
+               "for the key that changed it",
+               hbs_group_names[k], g[k], hbs_folded_val[i]);
       return 2;
     }
   }
   for (int i = 0; i < hbs_n_folded_params; i++) {
     const int k = hbs_folded_param_idx[i];
     if (memcmp(&cfg->params[k], &hbs_model[k], sizeof(double)) != 0) {
-      fprintf(stderr,
-              "solver: model parameter %s was folded at compile time; recompile with --free "
-              "medium.parameters.%s\n",
-              cfg->model->params[k].name, cfg->model->params[k].name);
+      snprintf(err, errlen,
+               "model parameter %s was folded at compile time; recompile with --free "
+               "medium.parameters.%s",
+               cfg->model->params[k].name, cfg->model->params[k].name);
       return 2;
     }
   }
   return 0;
 }
 
+#ifndef HBS_KERNEL
 static void hbs_usage(FILE *fp, const char *argv0) {
   fprintf(fp,
           "usage: %s [SCENE.toml] [--set K=V ...] [--summary FILE] [--repeat N] [--method M]\n"
@@ -387,7 +398,7 @@ static void *hbs_map_worker(void *vp) {
     hb_forcing forcing;
     hb_cs_params F;
     hb_cs_params_fill(&F, cfg, NULL);
-    if (bad || hbs_check_scene(cfg, F.g) != 0 ||
+    if (bad || hbs_check_scene(cfg, F.g, err, sizeof err) != 0 ||
         hb_forcing_init(&forcing, cfg, scene->tab_interp) != 0) {
       J->status[idx] = -1;
       J->amp[idx] = NAN;
@@ -580,7 +591,9 @@ int main(int argc, char **argv) {
   }
   hb_cs_params F;
   hb_cs_params_fill(&F, cfg, &forcing);
-  int rc = hbs_check_scene(cfg, F.g);
+  int rc = hbs_check_scene(cfg, F.g, err, sizeof err);
+  if (rc != 0)
+    fprintf(stderr, "%s: %s\n", argv[0], err);
   if (rc == 0 && time_rhs > 0) {
     hbs_time_rhs(cfg, &forcing, &F, time_rhs);
   } else if (rc == 0 && check > 0) {
@@ -624,3 +637,64 @@ int main(int argc, char **argv) {
   hb_scene_free(scene);
   return rc;
 }
+#else  /* HBS_KERNEL */
+
+/* ---------------------------------------------------------------- sweep kernel (hb_kernel.h)
+ * Built with -DHBS_KERNEL -fPIC -shared: no main(); `hyperbubble sweep` calls hb_kernel_solve
+ * once per point.  The stepper is the one chosen at compile time (hbs_default_method); extrema
+ * are located as by the runtime (probe 0), so that a compiled sweep and a generic one agree to
+ * the tolerance. */
+int hb_kernel_abi(void);
+const char *hb_kernel_describe(void);
+int hb_kernel_solve(const hb_scene *scene, hb_kernel_event_fn on_event, void *ctx, hb_summary *sum,
+                    char *err, size_t errlen);
+
+int hb_kernel_abi(void) {
+  return HB_KERNEL_ABI;
+}
+
+/* Not thread-safe (one static buffer): the host calls it once, after dlopen. */
+const char *hb_kernel_describe(void) {
+  static char d[1024];
+  int n = snprintf(d, sizeof d, "%s: model %s, %s, forcing %s, method %s, free: ", hbs_scene_path,
+                   hbs_model_name, hbs_equation, hbs_forcing, hbs_default_method);
+  for (int i = 0; hbs_free_keys[i] != NULL && n > 0 && (size_t)n < sizeof d; i++)
+    n += snprintf(d + n, sizeof d - (size_t)n, "%s%s", i ? "," : "", hbs_free_keys[i]);
+  if (hbs_free_keys[0] == NULL && n > 0 && (size_t)n < sizeof d)
+    snprintf(d + n, sizeof d - (size_t)n, "none");
+  return d;
+}
+
+int hb_kernel_solve(const hb_scene *scene, hb_kernel_event_fn on_event, void *ctx, hb_summary *sum,
+                    char *err, size_t errlen) {
+  const hbs_method *m = NULL;
+  for (size_t i = 0; i < sizeof hbs_methods / sizeof hbs_methods[0]; i++)
+    if (strcmp(hbs_default_method, hbs_methods[i].name) == 0)
+      m = &hbs_methods[i];
+  const hb_config *cfg = hb_scene_config(scene);
+  hb_forcing forcing;
+  if (m == NULL || hb_forcing_init(&forcing, cfg, scene->tab_interp) != 0) {
+    snprintf(err, errlen, "%s", m == NULL ? "unknown method" : "the forcing could not be set up");
+    return HB_KERNEL_SETUP;
+  }
+  hb_cs_params F;
+  hb_cs_params_fill(&F, cfg, &forcing);
+  if (hbs_check_scene(cfg, F.g, err, errlen) != 0) {
+    hb_forcing_free(&forcing);
+    return HB_KERNEL_MISMATCH;
+  }
+  hbs_run u;
+  memset(&u, 0, sizeof u);
+  u.cfg = cfg;
+  u.F = &F;
+  u.R0 = cfg->radius;
+  u.U = hb_scene_velocity_scale(scene);
+  u.tscale = hb_scene_time_scale(scene);
+  u.on_event = on_event;
+  u.ev_ctx = ctx;
+  m->run(&u);
+  *sum = u.sum;
+  hb_forcing_free(&forcing);
+  return HB_KERNEL_SOLVED;
+}
+#endif /* HBS_KERNEL */

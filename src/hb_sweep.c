@@ -444,6 +444,9 @@ void hb_sweep_fingerprint(const hb_sweep *sw, char out[17]) {
   for (size_t m = 0; m < sw->nmeasures; m++) {
     h = fnv1a(h, hb_measure_column(sw->measures[m]));
   }
+  if (sw->kernel != NULL) {
+    h = fnv1a(h, sw->kernel_id);
+  }
   snprintf(out, 17, "%016llx", (unsigned long long)h);
 }
 
@@ -462,23 +465,25 @@ size_t hb_sweep_row_index(const char *row, size_t len) {
 /* ------------------------------------------------------------ a point */
 
 /* §3.2: the mean of (R_max,i - R_eq)/R_eq over the located maxima in the latter half of the
- * run (R_eq = R0).  Returns 0 if there is no such maximum. */
-static int amplitude(const hb_solver *s, const hb_config *c, double *out) {
-  const hb_event *e = hb_solver_events(s);
-  size_t ne = hb_solver_event_count(s);
-  double sum = 0.0;
-  size_t n = 0;
-  for (size_t i = 0; i < ne; i++) {
-    if (e[i].kind == HB_EVENT_MAX && e[i].t >= 0.5 * c->t_end) {
-      sum += (e[i].R - c->radius) / c->radius;
-      n++;
-    }
+ * run (R_eq = R0), accumulated event by event (from the solver's list or a kernel's calls). */
+typedef struct amp_acc {
+  double t_half, R0, sum;
+  size_t n;
+} amp_acc;
+
+static void amp_add(void *vp, hb_event_kind kind, double t, double R) {
+  amp_acc *a = vp;
+  if (kind == HB_EVENT_MAX && t >= a->t_half) {
+    a->sum += (R - a->R0) / a->R0;
+    a->n++;
   }
-  if (n == 0) {
-    return 0;
+}
+
+static void add_note(char *note, size_t notelen, const char *text) {
+  size_t n = strlen(note);
+  if (n + 1 < notelen) {
+    snprintf(note + n, notelen - n, "%s%s", n ? "; " : "", text);
   }
-  *out = sum / (double)n;
-  return 1;
 }
 
 static void analysis_measure(hb_measure_kind m, const hb_analysis *an, double *v, int *have,
@@ -499,6 +504,85 @@ static void analysis_measure(hb_measure_kind m, const hb_analysis *an, double *v
   } else {
     *v = an->omega2_at_R0;
   }
+}
+
+/* The measures of a solved point; returns its status name. */
+static const char *solved_point(const hb_sweep *sw, const hb_summary *sm, const hb_config *c,
+                                const amp_acc *acc, const hb_analysis *an, char *err, size_t errlen,
+                                char *note, size_t notelen, double *values, int *have, int *ok) {
+  snprintf(err, errlen, "%s", sm->status == HB_STATUS_OK ? "" : sm->message);
+  if (sm->status != HB_STATUS_OK) {
+    return hb_status_name(sm->status);
+  }
+  *ok = 1;
+  for (size_t m = 0; m < sw->nmeasures; m++) {
+    double v = 0.0;
+    int h = 1;
+    switch (sw->measures[m]) {
+    case HB_M_AMPLITUDE:
+      h = acc->n > 0;
+      v = h ? acc->sum / (double)acc->n : 0.0;
+      if (!h) {
+        add_note(note, notelen, "amplitude: no maximum in the latter half of the run");
+      }
+      break;
+    case HB_M_R_MAX:
+      v = sm->R_max / c->radius;
+      break;
+    case HB_M_R_MIN:
+      v = sm->R_min / c->radius;
+      break;
+    case HB_M_RDOT_MAX_ABS:
+      v = sm->Rdot_max_abs;
+      break;
+    case HB_M_COLLAPSE_TIME:
+    case HB_M_T_MIN_FIRST:
+      h = sm->has_min_first;
+      v = sm->t_min_first;
+      break;
+    case HB_M_R_MIN_FIRST:
+      h = sm->has_min_first;
+      v = sm->R_min_first;
+      break;
+    case HB_M_R_FINAL:
+      v = sm->R_final;
+      break;
+    case HB_M_T_FINAL:
+      v = sm->t_final;
+      break;
+    case HB_M_MACH_MAX:
+      v = sm->mach_max;
+      break;
+    case HB_M_STEPS:
+      v = (double)sm->steps;
+      break;
+    case HB_M_REJECTED_STEPS:
+      v = (double)sm->rejected_steps;
+      break;
+    case HB_M_RHS_EVALS:
+      v = (double)sm->rhs_evals;
+      break;
+    case HB_M_N_MINIMA:
+      v = (double)sm->n_minima;
+      break;
+    case HB_M_N_MAXIMA:
+      v = (double)sm->n_maxima;
+      break;
+    case HB_M_F_PEAK:
+    case HB_M_F_NATURAL:
+    case HB_M_OMEGA2_NATURAL: {
+      char n2[256] = "";
+      analysis_measure(sw->measures[m], an, &v, &h, n2, sizeof n2);
+      if (n2[0]) {
+        add_note(note, notelen, n2);
+      }
+      break;
+    }
+    }
+    have[m] = h && isfinite(v);
+    values[m] = v;
+  }
+  return "ok";
 }
 
 char *hb_sweep_point(const hb_sweep *sw, size_t index, int *ok) {
@@ -530,77 +614,39 @@ char *hb_sweep_point(const hb_sweep *sw, size_t index, int *ok) {
     for (size_t m = 0; m < sw->nmeasures; m++) {
       analysis_measure(sw->measures[m], &an, &values[m], &have[m], note, sizeof note);
     }
-  } else if (hb_solver_alloc(scene, sw->record, &solver, err, sizeof err) != HB_OK) {
-    status = "solver_error";
   } else {
-    hb_status st = hb_solver_run(solver);
-    const hb_summary *sm = hb_solver_summary(solver);
     const hb_config *c = hb_scene_config(scene);
-    status = hb_status_name(st);
-    snprintf(err, sizeof err, "%s", st == HB_STATUS_OK ? "" : sm->message);
-    if (st == HB_STATUS_OK) {
-      *ok = 1;
-      for (size_t m = 0; m < sw->nmeasures; m++) {
-        double v = 0.0;
-        int h = 1;
-        switch (sw->measures[m]) {
-        case HB_M_AMPLITUDE:
-          h = amplitude(solver, c, &v);
-          if (!h) {
-            snprintf(note, sizeof note, "amplitude: no maximum in the latter half of the run");
-          }
-          break;
-        case HB_M_R_MAX:
-          v = sm->R_max / c->radius;
-          break;
-        case HB_M_R_MIN:
-          v = sm->R_min / c->radius;
-          break;
-        case HB_M_RDOT_MAX_ABS:
-          v = sm->Rdot_max_abs;
-          break;
-        case HB_M_COLLAPSE_TIME:
-        case HB_M_T_MIN_FIRST:
-          h = sm->has_min_first;
-          v = sm->t_min_first;
-          break;
-        case HB_M_R_MIN_FIRST:
-          h = sm->has_min_first;
-          v = sm->R_min_first;
-          break;
-        case HB_M_R_FINAL:
-          v = sm->R_final;
-          break;
-        case HB_M_T_FINAL:
-          v = sm->t_final;
-          break;
-        case HB_M_MACH_MAX:
-          v = sm->mach_max;
-          break;
-        case HB_M_STEPS:
-          v = (double)sm->steps;
-          break;
-        case HB_M_REJECTED_STEPS:
-          v = (double)sm->rejected_steps;
-          break;
-        case HB_M_RHS_EVALS:
-          v = (double)sm->rhs_evals;
-          break;
-        case HB_M_N_MINIMA:
-          v = (double)sm->n_minima;
-          break;
-        case HB_M_N_MAXIMA:
-          v = (double)sm->n_maxima;
-          break;
-        case HB_M_F_PEAK:
-        case HB_M_F_NATURAL:
-        case HB_M_OMEGA2_NATURAL:
-          analysis_measure(sw->measures[m], &an, &v, &h, note, sizeof note);
-          break;
-        }
-        have[m] = h && isfinite(v);
-        values[m] = v;
+    amp_acc acc = {0.5 * c->t_end, c->radius, 0.0, 0};
+    hb_summary ksum;
+    const hb_summary *sm = NULL;
+    int krc = -1;
+    if (sw->kernel != NULL) {
+      char kerr[512] = "";
+      krc = sw->kernel(scene, amp_add, &acc, &ksum, kerr, sizeof kerr);
+      if (krc == HB_KERNEL_SOLVED) {
+        sm = &ksum;
+      } else {
+        snprintf(note, sizeof note,
+                 "solved by the generic runtime: the compiled kernel refused "
+                 "this point (%s)",
+                 kerr);
+        acc.sum = 0.0;
+        acc.n = 0;
       }
+    }
+    if (sm == NULL && hb_solver_alloc(scene, sw->record, &solver, err, sizeof err) != HB_OK) {
+      status = "solver_error";
+    } else {
+      if (sm == NULL) {
+        hb_solver_run(solver);
+        sm = hb_solver_summary(solver);
+        const hb_event *e = hb_solver_events(solver);
+        for (size_t i = 0, ne = hb_solver_event_count(solver); i < ne; i++) {
+          amp_add(&acc, e[i].kind, e[i].t, e[i].R);
+        }
+      }
+      status =
+          solved_point(sw, sm, c, &acc, &an, err, sizeof err, note, sizeof note, values, have, ok);
     }
   }
   hb_solver_free(solver);

@@ -14,6 +14,7 @@
 
 #include <stddef.h>
 
+#include "hb_kernel.h"
 #include "hyperbubble.h"
 
 #define HB_SWEEP_MAX_AXES 8
@@ -64,6 +65,13 @@ typedef struct hb_sweep {
   int solve;       /* some measure needs a solver run */
   int analyze;     /* some measure needs hb_analyze */
   char scene_sha256[65];
+  /* A compiled kernel (hb_kernel.h) that solves the points, or NULL for the generic runtime.
+   * Set by the CLI (cli_sweep_kernel.c) after hb_sweep_finish; kernel_id (what it was compiled
+   * for, and its cache key) enters the fingerprint, so a journal is resumed by the same
+   * solver.  A point the kernel refuses (HB_KERNEL_MISMATCH) is solved by the runtime, and its
+   * row says so. */
+  hb_kernel_solve_fn kernel;
+  char kernel_id[1200];
 } hb_sweep;
 
 /* Column name of a measure in the CSV (units in the name, as in the series CSV). */

@@ -7,7 +7,12 @@ if(TARGET hyperbubble)
   find_package(MPI COMPONENTS C QUIET)
 
   function(_hb_sweep_setup target)
-    target_sources(${target} PRIVATE ${_hb_sw_dir}/cli_sweep.c ${_hb_sw_dir}/hb_sweep.c)
+    target_sources(${target} PRIVATE ${_hb_sw_dir}/cli_sweep.c ${_hb_sw_dir}/hb_sweep.c
+                                     ${_hb_sw_dir}/cli_sweep_kernel.c)
+    # compiled sweep kernels (hb_kernel.h) are dlopen'ed and resolve libhyperbubble's symbols
+    # against the executable: export them (-rdynamic)
+    target_link_libraries(${target} PRIVATE ${CMAKE_DL_LIBS})
+    set_target_properties(${target} PROPERTIES ENABLE_EXPORTS ON)
     target_compile_definitions(${target} PRIVATE
       HB_SWEEP_PLOT_SCRIPT_BUILD="${_hb_sw_dir}/hb_sweep_plot.py"
       HB_SWEEP_PLOT_SCRIPT_INSTALL="${CMAKE_INSTALL_FULL_DATADIR}/hyperbubble/hb_sweep_plot.py")
@@ -27,7 +32,7 @@ if(TARGET hyperbubble)
   option(HB_SWEEP_MPI "Build hyperbubble-mpi (sweeps over MPI ranks) when MPI is found" ON)
   if(HB_SWEEP_MPI AND MPI_C_FOUND)
     get_target_property(_hb_cli_src hyperbubble SOURCES)
-    list(FILTER _hb_cli_src EXCLUDE REGEX "(cli_sweep|hb_sweep)\\.c$")
+    list(FILTER _hb_cli_src EXCLUDE REGEX "(cli_sweep|hb_sweep|cli_sweep_kernel)\\.c$")
     get_target_property(_hb_cli_defs hyperbubble COMPILE_DEFINITIONS)
     get_target_property(_hb_cli_libs hyperbubble LINK_LIBRARIES)
     add_executable(hyperbubble-mpi ${_hb_cli_src})

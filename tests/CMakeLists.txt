@@ -5,6 +5,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/c/models.cmake OPTIONAL)   # generated model
 include(${CMAKE_CURRENT_SOURCE_DIR}/c/rk.cmake OPTIONAL)       # stepper order tests
 include(${CMAKE_CURRENT_SOURCE_DIR}/c/runtime.cmake OPTIONAL)  # solver, scenes, CLI
 include(${CMAKE_CURRENT_SOURCE_DIR}/c/sweep.cmake OPTIONAL)    # sweeps: resume, MPI, resonance
+include(${CMAKE_CURRENT_SOURCE_DIR}/c/sweep_kernel.cmake OPTIONAL) # sweeps' compiled kernels
 include(${CMAKE_CURRENT_SOURCE_DIR}/c/robust.cmake OPTIONAL)    # stress suite, bad input
 include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz.cmake OPTIONAL)     # libFuzzer targets (HB_FUZZ)
 include(${CMAKE_CURRENT_SOURCE_DIR}/c/compile.cmake OPTIONAL)  # specialised solvers vs generic

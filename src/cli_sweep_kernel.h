@@ -1,0 +1,16 @@
+/* cli_sweep_kernel.h — the compiled kernel of a sweep (cli_sweep_kernel.c). */
+#ifndef HB_CLI_SWEEP_KERNEL_H
+#define HB_CLI_SWEEP_KERNEL_H
+
+#include <stddef.h>
+
+#include "hb_sweep.h"
+
+/* Build (or find in the cache) and load the sweep's kernel: 0 and sw->kernel set, *handle
+ * for hb_sweep_kernel_close, and in why whether it came from the cache; or 1 with the reason
+ * in why (the sweep uses the generic runtime).  Prints the compiler's errors, if any, on stderr.
+ * Call before any thread runs. */
+int hb_sweep_kernel_open(hb_sweep *sw, void **handle, char *why, size_t whylen);
+void hb_sweep_kernel_close(hb_sweep *sw, void *handle);
+
+#endif

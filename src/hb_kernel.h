@@ -1,0 +1,46 @@
+/*
+ * hb_kernel.h — the ABI between `hyperbubble sweep` and a compiled sweep kernel.
+ *
+ * A kernel is a specialised solver (hb_compile_driver.h, built by `hyperbubble compile
+ * SCENE --kernel -o NAME.so --free KEYS`) built as a shared object instead of an executable.
+ * The sweep loads it with dlopen and calls hb_kernel_solve once per point; the kernel's
+ * references to libhyperbubble (scene, forcing, models) resolve to the host executable's own
+ * copy (it is linked with ENABLE_EXPORTS), so the kernel and the host share one library, one
+ * set of struct layouts (the kernel is compiled from the host's headers; the cache key in
+ * hb_sweep_kernel.c is the preprocessed source) and one version.  docs/design.md, "Sweeps".
+ *
+ * Thread safety: hb_kernel_solve keeps all its state on the stack and in the scene it is
+ * given, so any number of threads may call it at once on different scenes.
+ */
+#ifndef HB_KERNEL_H
+#define HB_KERNEL_H
+
+#include <stddef.h>
+
+#include "hyperbubble.h"
+
+#define HB_KERNEL_ABI 1
+
+/* Called for every located extremum of R, in time order (t in s, R in m). */
+typedef void (*hb_kernel_event_fn)(void *ctx, hb_event_kind kind, double t, double R);
+
+/* Return codes of hb_kernel_solve. */
+enum {
+  HB_KERNEL_SOLVED = 0,   /* *sum is filled; its status may be a failure of the run */
+  HB_KERNEL_MISMATCH = 1, /* the scene differs from the compiled one in a folded constant,
+                             the model, the equation or the forcing; err says which */
+  HB_KERNEL_SETUP = 2     /* the forcing could not be set up; err says why */
+};
+
+/* The symbols a kernel exports (looked up by these names):
+ *   int hb_kernel_abi(void);                         HB_KERNEL_ABI of the kernel
+ *   const char *hb_kernel_describe(void);            "model, equation, forcing, method, free"
+ *   int hb_kernel_solve(const hb_scene *scene, hb_kernel_event_fn on_event, void *ctx,
+ *                       hb_summary *sum, char *err, size_t errlen);
+ * `scene` is loaded and validated by the host (hb_scene_load + hb_scene_set). */
+typedef int (*hb_kernel_abi_fn)(void);
+typedef const char *(*hb_kernel_describe_fn)(void);
+typedef int (*hb_kernel_solve_fn)(const hb_scene *scene, hb_kernel_event_fn on_event, void *ctx,
+                                  hb_summary *sum, char *err, size_t errlen);
+
+#endif

@@ -1,0 +1,17 @@
+# Compiled sweep kernels (issue 5): `hyperbubble sweep` compiles the scene once with the varied
+# keys free and solves the points with it (src/cli_sweep_kernel.c).  Driver:
+# tests/sweep/kernel_test.sh.  Every sweep test builds its kernels into one cache in the build
+# tree (HB_KERNEL_CACHE), never into the user's ~/.cache.
+if(TARGET hyperbubble AND HB_PYTHON)
+  set(_hb_kcache ${CMAKE_CURRENT_BINARY_DIR}/kernel_cache)
+  add_test(NAME sweep.kernel
+           COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/../sweep/kernel_test.sh $<TARGET_FILE:hyperbubble>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_kernel)
+  set_tests_properties(sweep.kernel PROPERTIES TIMEOUT 600 LABELS sweep)
+  foreach(_t sweep.kill sweep.sigint sweep.threads sweep.failed sweep.resonance sweep.plot
+             sweep.mpi sweep.figures_coarse)
+    if(TEST ${_t})
+      set_property(TEST ${_t} APPEND PROPERTY ENVIRONMENT HB_KERNEL_CACHE=${_hb_kcache})
+    endif()
+  endforeach()
+endif()

@@ -19,6 +19,13 @@ if(TARGET hyperbubble)
                      ${CMAKE_CURRENT_BINARY_DIR}/sweep_mpi ${MPIEXEC_EXECUTABLE}
                      $<TARGET_FILE:hyperbubble-mpi>)
     set_tests_properties(sweep.mpi PROPERTIES TIMEOUT 300 LABELS sweep)
+    # kill -9 of a 2-rank mpirun mid-way (and of its orphaned ranks), resume under mpirun -np 2:
+    # byte-identical to a serial uninterrupted run, journaled rows reused on both ranks
+    add_test(NAME sweep.mpi_kill
+             COMMAND bash ${_hb_sw_test} mpi_kill $<TARGET_FILE:hyperbubble> ${PROJECT_SOURCE_DIR}
+                     ${CMAKE_CURRENT_BINARY_DIR}/sweep_mpi_kill ${MPIEXEC_EXECUTABLE}
+                     $<TARGET_FILE:hyperbubble-mpi>)
+    set_tests_properties(sweep.mpi_kill PROPERTIES TIMEOUT 600 LABELS sweep)
   endif()
 endif()
 

@@ -49,6 +49,106 @@ interrupt_and_resume() { # $1 = signal
   echo "resumed after SIG$1 ($done_rows of $NPTS points journaled): byte-identical to the uninterrupted run"
 }
 
+# MPI resume after SIGKILL (sweep.mpi_kill).  Open MPI 4 puts each rank in its own process group,
+# so `kill -9` of mpirun's group leaves the ranks running (orphans, until they notice mpirun is
+# gone): the test kills mpirun's group, checks that a resume is refused while an orphan holds
+# its journal, then SIGKILLs the orphans by pid (the whole job dies, as under the OOM killer or
+# a scheduler), resumes under mpirun -np 2 and compares with a serial uninterrupted run.
+MPI_NPTS=400
+MPI_SLOW=(--vary forcing.frequency=1e4:3e4:80:log --vary medium.parameters.shear_modulus=1,10,1e3,1e4,1e5
+          --measure amplitude --measure R_max --measure collapse_time -j 1)
+descendants() { # pids of all descendants of $1
+  local kids k
+  kids=$(ps -o pid= --ppid "$1" 2>/dev/null)
+  for k in $kids; do echo "$k"; descendants "$k"; done
+}
+complete_rows() { # newline-terminated rows after the journal's first line (a torn row is not one)
+  local n
+  n=$(tr -cd '\n' < "$1" | wc -c)
+  echo $((n > 0 ? n - 1 : 0))
+}
+wait_gone() { # $1 = seconds, then pids: wait until none of them is alive
+  local t=$1 p alive
+  shift
+  for _ in $(seq 1 $((t * 20))); do
+    alive=0
+    for p in "$@"; do kill -0 "$p" 2>/dev/null && alive=1; done
+    [ "$alive" -eq 0 ] && return 0
+    sleep 0.05
+  done
+  return 1
+}
+mpi_kill_resume() { # $1 = mpiexec, $2 = hyperbubble-mpi
+  local mpiexec=$1 hbmpi=$2 r0 r1 t
+  local MPIRUN=("$mpiexec" --allow-run-as-root --oversubscribe -np 2 "$hbmpi" sweep "$SCENE")
+  timeout 300 "$hb" sweep "$SCENE" "${MPI_SLOW[@]}" --quiet -o ref.csv || fail "serial sweep"
+  # mpirun in its own session and process group, so that kill -- -PGID reaches it
+  setsid "${MPIRUN[@]}" "${MPI_SLOW[@]}" --quiet -o map.csv >mpirun.log 2>&1 &
+  mpirun_pid=$!
+  kill_on_exit="-$mpirun_pid"
+  trap 'kill -9 -- $kill_on_exit 2>/dev/null' EXIT
+  [ "$(ps -o pgid= "$mpirun_pid" | tr -d ' ')" = "$mpirun_pid" ] || fail "mpirun is not a group leader"
+  # wait (at most 120 s) until both ranks' journals hold >= 3 complete rows
+  for t in $(seq 1 2400); do
+    r0=$(complete_rows map.csv.partial.0 2>/dev/null || echo 0)
+    r1=$(complete_rows map.csv.partial.1 2>/dev/null || echo 0)
+    [ "$r0" -ge 3 ] && [ "$r1" -ge 3 ] && break
+    kill -0 "$mpirun_pid" 2>/dev/null || { cat mpirun.log; fail "mpirun exited before it was killed"; }
+    sleep 0.05
+  done
+  [ "$r0" -ge 3 ] && [ "$r1" -ge 3 ] || fail "journals did not fill in 120 s ($r0, $r1 rows)"
+  ranks=$(descendants "$mpirun_pid" | while read -r p; do
+    [ "$(readlink "/proc/$p/exe" 2>/dev/null)" = "$(readlink -f "$hbmpi")" ] && echo "$p"; done)
+  kill_on_exit="-$mpirun_pid $ranks"
+  [ "$(echo "$ranks" | wc -w)" -eq 2 ] || fail "expected 2 ranks under mpirun, found: $ranks"
+  kill -9 -- "-$mpirun_pid"
+  wait "$mpirun_pid" 2>/dev/null
+  echo "kill -9 of mpirun's process group at $r0 + $r1 journaled rows; ranks $(echo $ranks)"
+  # an orphaned rank still holds its journal: a resume now must be refused, not share it
+  "${MPIRUN[@]}" "${MPI_SLOW[@]}" --quiet -o map.csv --resume >second.log 2>&1
+  rc=$?
+  alive=0
+  for p in $ranks; do kill -0 "$p" 2>/dev/null && alive=$((alive + 1)); done
+  if [ "$alive" -eq 2 ]; then # both orphans outlived the attempt: it must have been refused
+    [ "$rc" -ne 0 ] && grep -q "in use" second.log || { cat second.log; fail "a resume beside live orphaned ranks was not refused (exit $rc)"; }
+    echo "a resume beside the orphaned ranks was refused (exit $rc)"
+  else
+    echo "note: $((2 - alive)) orphaned rank(s) exited before the refusal could be checked"
+  fi
+  kill -9 $ranks 2>/dev/null
+  wait_gone 30 $ranks || fail "orphaned ranks survived SIGKILL for 30 s"
+  [ -f map.csv ] && fail "the killed sweep wrote map.csv"
+  [ -f map.csv.partial.0 ] && [ -f map.csv.partial.1 ] || fail "no journals after kill -9"
+  r0=$(complete_rows map.csv.partial.0) r1=$(complete_rows map.csv.partial.1)
+  [ $((r0 + r1)) -lt "$MPI_NPTS" ] || fail "the sweep finished before it was killed ($r0 + $r1 rows)"
+  # a row torn by the kill (index 399: rank 1's) must be dropped, not trusted
+  [ "$(tail -c 1 map.csv.partial.1 | od -An -c | tr -d ' ')" = '\n' ] \
+    && printf '%s,30000,1e5,0.1' "$((MPI_NPTS - 1))" >> map.csv.partial.1
+  "${MPIRUN[@]}" "${MPI_SLOW[@]}" -o map.csv >/dev/null 2>&1 && fail "journals exist: no --resume must refuse"
+  "${MPIRUN[@]}" "${MPI_SLOW[@]}" --measure n_maxima -o map.csv --resume >/dev/null 2>&1 \
+    && fail "journals of another sweep were accepted"
+  # a copy with one journaled row per rank marked: the resume must keep journaled rows, not redo them
+  mkdir -p marked && cp map.csv.partial.0 map.csv.partial.1 marked/ || fail "copy"
+  for k in 0 1; do
+    sed -i '2s/,""$/,"from the journal"/' "marked/map.csv.partial.$k"
+    sed -n 2p "marked/map.csv.partial.$k" | grep -q '"from the journal"$' || fail "cannot mark journal $k"
+  done
+  timeout 300 "${MPIRUN[@]}" "${MPI_SLOW[@]}" -o map.csv --resume 2>resume.err || { cat resume.err; fail "resume under mpirun -np 2"; }
+  cat resume.err
+  grep -q "resuming: $r0 of $((MPI_NPTS / 2)) points from map.csv.partial.0" resume.err \
+    || fail "rank 0 did not report resuming $r0 journaled points"
+  cmp ref.csv map.csv || fail "resumed MPI CSV differs from the serial uninterrupted one"
+  ls map.csv.partial* 2>/dev/null && fail "journals left after a complete sweep"
+  (cd marked && timeout 300 "${MPIRUN[@]}" "${MPI_SLOW[@]}" --quiet -o map.csv --resume) \
+    || fail "resume of the marked copy"
+  [ "$(grep -c '"from the journal"$' marked/map.csv)" -eq 2 ] \
+    || fail "a journaled row was recomputed on resume (marks in the CSV: $(grep -c 'from the journal' marked/map.csv))"
+  sed 's/,"from the journal"$/,""/' marked/map.csv | cmp - ref.csv || fail "marked resume differs beyond the marks"
+  trap - EXIT
+  echo "mpirun -np 2 killed with SIGKILL ($r0 + $r1 of $MPI_NPTS points journaled), resumed under" \
+       "mpirun -np 2: byte-identical to the serial run; journaled rows reused on both ranks"
+}
+
 case $case_name in
 kill) interrupt_and_resume KILL ;;
 sigint) interrupt_and_resume INT ;;
@@ -113,6 +213,7 @@ mpi)
   cmp serial.csv mpi.csv || fail "MPI CSV differs from the serial one"
   ls mpi.csv.partial* 2>/dev/null && fail "journals left"
   echo "2-rank MPI sweep: byte-identical to the serial CSV" ;;
+mpi_kill) mpi_kill_resume "$1" "$2" ;;
 figures)
   py=$1
   "$py" "$src/figures/make.py" --hb "$hb" --out "$work/figures" --fig4-grid 10 --fig5-points 40 \

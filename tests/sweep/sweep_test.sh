@@ -51,9 +51,10 @@ interrupt_and_resume() { # $1 = signal
 
 # MPI resume after SIGKILL (sweep.mpi_kill).  Open MPI 4 puts each rank in its own process group,
 # so `kill -9` of mpirun's group leaves the ranks running (orphans, until they notice mpirun is
-# gone): the test kills mpirun's group, checks that a resume is refused while an orphan holds
-# its journal, then SIGKILLs the orphans by pid (the whole job dies, as under the OOM killer or
-# a scheduler), resumes under mpirun -np 2 and compares with a serial uninterrupted run.
+# gone, about a second, journaling meanwhile): the test kills mpirun's group, checks that the
+# orphans still hold their journals' locks, then SIGKILLs them by pid (the whole job dies, as
+# under the OOM killer or a scheduler), resumes under mpirun -np 2 and compares with a serial
+# uninterrupted run.
 MPI_NPTS=400
 MPI_SLOW=(--vary forcing.frequency=1e4:3e4:80:log --vary medium.parameters.shear_modulus=1,10,1e3,1e4,1e5
           --measure amplitude --measure R_max --measure collapse_time -j 1)
@@ -77,6 +78,21 @@ wait_gone() { # $1 = seconds, then pids: wait until none of them is alive
     sleep 0.05
   done
   return 1
+}
+running() { [ -r "/proc/$1/stat" ] && [ "$(cut -d' ' -f3 "/proc/$1/stat" 2>/dev/null)" != Z ]; }
+lock_probe() { # "locked" or "free" for each file: is a POSIX record lock held on it?
+  "$(command -v /usr/bin/python3 || command -v python3)" - "$@" <<'PY'
+import fcntl, sys
+out = []
+for p in sys.argv[1:]:
+    with open(p, "r+") as f:
+        try:
+            fcntl.lockf(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            out.append("free")
+        except OSError:
+            out.append("locked")
+print(" ".join(out))
+PY
 }
 mpi_kill_resume() { # $1 = mpiexec, $2 = hyperbubble-mpi
   local mpiexec=$1 hbmpi=$2 r0 r1 t
@@ -103,17 +119,17 @@ mpi_kill_resume() { # $1 = mpiexec, $2 = hyperbubble-mpi
   [ "$(echo "$ranks" | wc -w)" -eq 2 ] || fail "expected 2 ranks under mpirun, found: $ranks"
   kill -9 -- "-$mpirun_pid"
   wait "$mpirun_pid" 2>/dev/null
-  echo "kill -9 of mpirun's process group at $r0 + $r1 journaled rows; ranks $(echo $ranks)"
-  # an orphaned rank still holds its journal: a resume now must be refused, not share it
-  "${MPIRUN[@]}" "${MPI_SLOW[@]}" --quiet -o map.csv --resume >second.log 2>&1
-  rc=$?
+  # the orphans hold their journals' record locks (so a --resume now is refused "in use", as
+  # sweep.kill checks); probed at once, since they exit within about a second.  (SIGSTOP cannot
+  # keep them: the kernel sends SIGHUP + SIGCONT to an orphaned process group with a stopped
+  # member.)
+  locks=$(lock_probe map.csv.partial.0 map.csv.partial.1)
   alive=0
-  for p in $ranks; do kill -0 "$p" 2>/dev/null && alive=$((alive + 1)); done
-  if [ "$alive" -eq 2 ]; then # both orphans outlived the attempt: it must have been refused
-    [ "$rc" -ne 0 ] && grep -q "in use" second.log || { cat second.log; fail "a resume beside live orphaned ranks was not refused (exit $rc)"; }
-    echo "a resume beside the orphaned ranks was refused (exit $rc)"
-  else
-    echo "note: $((2 - alive)) orphaned rank(s) exited before the refusal could be checked"
+  for p in $ranks; do running "$p" && alive=$((alive + 1)); done
+  echo "kill -9 of mpirun's process group at $r0 + $r1 journaled rows; ranks $(echo $ranks)," \
+       "$alive still running after the lock probe; journals: $locks"
+  if [ "$alive" -eq 2 ]; then
+    [ "$locks" = "locked locked" ] || fail "live orphaned ranks do not hold their journals ($locks)"
   fi
   kill -9 $ranks 2>/dev/null
   wait_gone 30 $ranks || fail "orphaned ranks survived SIGKILL for 30 s"

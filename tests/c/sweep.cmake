@@ -13,6 +13,28 @@ if(TARGET hyperbubble)
            COMMAND bash ${_hb_sw_test} plot $<TARGET_FILE:hyperbubble> ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/sweep_plot "${HB_PLOT_PYTHON}")
   set_tests_properties(sweep.plot PROPERTIES TIMEOUT 300 LABELS sweep)
+  # The sweep, series and events CSVs read with pandas.read_csv's defaults (skipped, exit 77,
+  # without pandas: Debian's python3-pandas installs for /usr/bin/python3, not for the first
+  # python3 on PATH, so look for it as python.cmake does for matplotlib), and checked against
+  # the rules MATLAB's readtable needs (standard library only; Octave has no readtable).
+  set(HB_PANDAS_PYTHON "" CACHE FILEPATH "Python 3 with pandas, for sweep.csv_pandas (optional)")
+  if(NOT HB_PANDAS_PYTHON)
+    foreach(_py IN ITEMS /usr/bin/python3 ${HB_PLOT_PYTHON} ${HB_PYTHON})
+      execute_process(COMMAND ${_py} -c "import pandas" RESULT_VARIABLE _rc OUTPUT_QUIET ERROR_QUIET)
+      if(_rc EQUAL 0)
+        set(HB_PANDAS_PYTHON ${_py} CACHE FILEPATH "Python 3 with pandas" FORCE)
+        break()
+      endif()
+    endforeach()
+  endif()
+  add_test(NAME sweep.csv_pandas
+           COMMAND bash ${_hb_sw_test} csv_pandas $<TARGET_FILE:hyperbubble> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/sweep_csv_pandas "${HB_PANDAS_PYTHON}")
+  set_tests_properties(sweep.csv_pandas PROPERTIES TIMEOUT 300 LABELS sweep SKIP_RETURN_CODE 77)
+  add_test(NAME sweep.csv_matlab
+           COMMAND bash ${_hb_sw_test} csv_matlab $<TARGET_FILE:hyperbubble> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/sweep_csv_matlab ${HB_PYTHON})
+  set_tests_properties(sweep.csv_matlab PROPERTIES TIMEOUT 300 LABELS sweep)
   if(TARGET hyperbubble-mpi AND MPIEXEC_EXECUTABLE)
     add_test(NAME sweep.mpi
              COMMAND bash ${_hb_sw_test} mpi $<TARGET_FILE:hyperbubble> ${PROJECT_SOURCE_DIR}

@@ -165,6 +165,25 @@ mpi_kill_resume() { # $1 = mpiexec, $2 = hyperbubble-mpi
        "mpirun -np 2: byte-identical to the serial run; journaled rows reused on both ranks"
 }
 
+# CSVs for the reader tests (sweep.csv_pandas, sweep.csv_matlab; tests/sweep/check_csv.py):
+# a sweep with ok points, a max_steps point and unknown-model points (a message with a comma and
+# quotes), the series and events of a run, and the series of a run that fails (max_steps).
+make_reader_csvs() {
+  "$hb" sweep "$SCENE" --vary solve.max_steps=20,1000000 --vary medium.model=neo_hookean,no_such_model \
+    --vary forcing.frequency=1e5,3e5 --measure amplitude --measure R_max --measure collapse_time \
+    --measure f_peak --measure steps -o sweep.csv --quiet 2>sweep.err
+  rc=$?
+  [ "$rc" -eq 1 ] || { cat sweep.err; fail "sweep with failed points: exit $rc, expected 1"; }
+  grep -q 'unknown model ""no_such_model"" (registered: [a-z_]*, ' sweep.csv \
+    || fail "no failed row whose message has a comma and a quote"
+  "$hb" run "$SCENE" --set output.emitted_pressure_distance=1e-3 -o series.csv --events events.csv \
+    --summary run.json || fail "run"
+  "$hb" run "$src/examples/rayleigh_collapse_neo_hookean.toml" --set solve.max_steps=40 -o failed.csv \
+    --summary failed.json 2>/dev/null
+  rc=$?
+  [ "$rc" -eq 1 ] || fail "run with max_steps = 40: exit $rc, expected 1"
+}
+
 case $case_name in
 kill) interrupt_and_resume KILL ;;
 sigint) interrupt_and_resume INT ;;
@@ -230,6 +249,15 @@ mpi)
   ls mpi.csv.partial* 2>/dev/null && fail "journals left"
   echo "2-rank MPI sweep: byte-identical to the serial CSV" ;;
 mpi_kill) mpi_kill_resume "$1" "$2" ;;
+csv_pandas)
+  py=$1
+  [ -n "$py" ] && "$py" -c "import pandas" 2>/dev/null || { echo "no Python with pandas: skipped"; exit 77; }
+  make_reader_csvs
+  "$py" "$src/tests/sweep/check_csv.py" pandas sweep.csv series.csv failed.csv events.csv ;;
+csv_matlab)
+  make_reader_csvs
+  "$1" "$src/tests/sweep/check_csv.py" matlab sweep.csv:medium.model,status,message series.csv: \
+    failed.csv: events.csv:kind ;;
 figures)
   py=$1
   "$py" "$src/figures/make.py" --hb "$hb" --out "$work/figures" --fig4-grid 10 --fig5-points 40 \

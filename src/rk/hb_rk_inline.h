@@ -116,11 +116,13 @@ static inline double hb_rk__exp2(double y) {
 #define HB_RK__N(s) ((size_t)(HB_RK_DIM))
 #define HB_RK__K(s, set, j) ((s)->kbuf[(set)][(j)])
 #define HB_RK__Y(s, idx) ((s)->ybuf[(idx)])
+#define HB_RK__P(s, k) ((s)->pbuf[(k)])
 #else
 #define HB_RK__N(s) ((s)->n)
 #define HB_RK__K(s, set, j)                                                                        \
   ((s)->kbuf + ((size_t)(set) * (size_t)HB_RK__M(s)->stages_dense + (size_t)(j)) * (s)->n)
 #define HB_RK__Y(s, idx) ((s)->ybuf + (size_t)(idx) * (s)->n)
+#define HB_RK__P(s, k) ((s)->pbuf + (size_t)(k) * (s)->n)
 #endif
 
 #ifdef HB_RK_METHOD
@@ -162,12 +164,13 @@ typedef struct {
 #endif
   void *params;
 #ifdef HB_RK_DIM
-  double kbuf[2][HB_RK_MAX_STAGES][HB_RK_DIM]; /* committed and trial stage sets */
-  double ybuf[3][HB_RK_DIM];                   /* y, y_prev, trial y (roles rotate) */
-  double tmp[HB_RK_DIM];                       /* stage argument */
+  double kbuf[2][HB_RK_MAX_STAGES][HB_RK_DIM];    /* committed and trial stage sets */
+  double ybuf[3][HB_RK_DIM];                      /* y, y_prev, trial y (roles rotate) */
+  double tmp[HB_RK_DIM];                          /* stage argument */
+  double pbuf[HB_RK_MAX_DENSE_DEGREE][HB_RK_DIM]; /* dense-output coefficients, see dense */
 #else
   size_t n;
-  double *kbuf, *ybuf, *tmp; /* caller-owned, see work_size */
+  double *kbuf, *ybuf, *tmp, *pbuf; /* caller-owned, see work_size */
 #endif
   hb_rk_control ctl;
   double t, t_prev; /* current time and start of the last accepted step */
@@ -175,15 +178,16 @@ typedef struct {
   double lfacold;   /* log2 of the previous accepted error (>= 1e-4), for the PI controller */
   int kc;           /* committed stage set (0/1); its last stage is f(t, y) */
   int yc, yp, yn;   /* roles of ybuf: current, previous, trial */
-  int dense_ready;  /* extra dense stages of the committed step evaluated */
+  int dense_ready;  /* extra dense stages of the committed step evaluated, pbuf filled */
   int ready;        /* init succeeded */
   long nsteps, nrejected, nrhs;
 } HB_RK__S;
 
 #ifndef HB_RK_DIM
-/* Doubles of workspace needed for dimension n (stage sets, 3 states, one stage argument). */
+/* Doubles of workspace needed for dimension n (stage sets, 3 states, one stage argument, the
+ * dense-output coefficients). */
 static inline size_t HB_RK__F(work_size)(const hb_rk_method *m, size_t n) {
-  return (2 * (size_t)m->stages_dense + 4) * n;
+  return (2 * (size_t)m->stages_dense + 4 + (size_t)m->dense_degree) * n;
 }
 
 static inline void HB_RK__F(attach)(HB_RK__S *s,
@@ -199,6 +203,7 @@ static inline void HB_RK__F(attach)(HB_RK__S *s,
   s->kbuf = work;
   s->ybuf = work + 2 * (size_t)HB_RK__M(s)->stages_dense * n;
   s->tmp = s->ybuf + 3 * n;
+  s->pbuf = s->tmp + n;
 }
 #endif
 
@@ -491,7 +496,17 @@ static inline int HB_RK__F(step)(HB_RK__S *s, double t_end) {
   }
 }
 
-/* Continuous extension on [t_prev, t] (see hb_rk_dense in hb_rk.h). */
+/* Continuous extension on [t_prev, t] (see hb_rk_dense in hb_rk.h).
+ *
+ * y(t_prev + theta h) = y0 + h (theta k_1 + sum_{i>1} b_i(theta) D_i), b_i(theta) = sum_k
+ * d_ik theta^(k+1) (Hairer, Nørsett & Wanner I, §II.6), is evaluated as
+ *   y0 + h theta (k_1 + sum_k theta^k P_k),   P_k = sum_{i>1} d_ik D_i,
+ * with the P_k formed once per accepted step, on the first dense call (with the extra stages
+ * of the continuous extension, if any), and each further call a Horner sum in theta: one
+ * product-sum per degree instead of one per stage and degree.  The --map mode of a compiled
+ * solver probes 7 points of every step, and the per-call stage sums were 25% of the fig-4
+ * map's time with dop853 (probe 7 vs probe 1, 0.85 s vs 0.65 s on the 20x20 map, rtol 1e-7;
+ * bench/map_bench.py). */
 static inline int HB_RK__F(dense)(HB_RK__S *s, double t, double *y_out) {
   if (!s->ready)
     return HB_RK_E_NOT_READY;
@@ -511,7 +526,7 @@ static inline int HB_RK__F(dense)(HB_RK__S *s, double t, double *y_out) {
   const int S = m->stages, Sd = m->stages_dense, deg = m->dense_degree;
   const double h = s->t - s->t_prev;
   const double *k1 = HB_RK__K(s, s->kc, 0);
-  if (Sd > S && !s->dense_ready) {
+  if (!s->dense_ready) {
     HB_RK__UNROLL_S
     for (int i = S; i < Sd; ++i) {
       const double *ai = m->a + (size_t)i * (size_t)Sd;
@@ -529,22 +544,28 @@ static inline int HB_RK__F(dense)(HB_RK__S *s, double t, double *y_out) {
       for (size_t d = 0; d < n; ++d)
         ki[d] -= k1[d];
     }
+    HB_RK__UNROLL_S
+    for (int k = 0; k < deg; ++k) {
+      double dk[HB_RK_MAX_STAGES]; /* column k of the dense coefficients: d_ik, i = 0 .. Sd-1 */
+      HB_RK__UNROLL_S
+      for (int i = 0; i < Sd; ++i)
+        dk[i] = m->dense[(size_t)i * (size_t)deg + (size_t)k];
+      double *pk = HB_RK__P(s, k);
+      HB_RK__UNROLL_N
+      for (size_t d = 0; d < n; ++d)
+        pk[d] = HB_RK__F(dsum)(s, s->kc, dk, 1, Sd, S - 1, d);
+    }
     s->dense_ready = 1;
   }
   const double theta = (t - s->t_prev) / h;
-  double bt[HB_RK_MAX_STAGES];
-  HB_RK__UNROLL_S
-  for (int i = 0; i < Sd; ++i) {
-    const double *di = m->dense + (size_t)i * (size_t)deg;
-    double p = 0.0;
-    HB_RK__UNROLL_S
-    for (int k = deg - 1; k >= 0; --k)
-      p = p * theta + di[k];
-    bt[i] = p * theta;
-  }
   HB_RK__UNROLL_N
-  for (size_t d = 0; d < n; ++d)
-    y_out[d] = y0[d] + h * (theta * k1[d] + HB_RK__F(dsum)(s, s->kc, bt, 1, Sd, S - 1, d));
+  for (size_t d = 0; d < n; ++d) {
+    double p = HB_RK__P(s, deg - 1)[d];
+    HB_RK__UNROLL_S
+    for (int k = deg - 2; k >= 0; --k)
+      p = p * theta + HB_RK__P(s, k)[d];
+    y_out[d] = y0[d] + h * theta * (k1[d] + p);
+  }
   return HB_RK_OK;
 }
 
@@ -553,6 +574,7 @@ static inline int HB_RK__F(dense)(HB_RK__S *s, double t, double *y_out) {
 #undef HB_RK__N
 #undef HB_RK__K
 #undef HB_RK__Y
+#undef HB_RK__P
 #undef HB_RK__M
 #undef HB_RK__CALL
 #undef HB_RK__UNROLL_S

@@ -10,7 +10,8 @@
 #ifndef HB_RK_METHOD_H
 #define HB_RK_METHOD_H
 
-#define HB_RK_MAX_STAGES 16 /* DOP853: 12 + FSAL + 3 dense */
+#define HB_RK_MAX_STAGES 16      /* DOP853: 12 + FSAL + 3 dense */
+#define HB_RK_MAX_DENSE_DEGREE 8 /* DOP853: 7 */
 
 typedef struct hb_rk_method hb_rk_method;
 

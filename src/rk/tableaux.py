@@ -31,6 +31,7 @@ getcontext().prec = 120
 HERE = Path(__file__).resolve().parent
 HEADER = HERE / "hb_rk_tableaux.h"
 MAX_STAGES = 16
+MAX_DENSE_DEGREE = 8  # hb_rk_method.h, HB_RK_MAX_DENSE_DEGREE (hb_rk_inline.h's pbuf)
 
 
 def q(s):
@@ -521,7 +522,7 @@ def emit(methods, reports):
           '#include "hb_rk_method.h"', ""]
     for m in methods:
         n, s, sd, deg = m["name"], m["stages"], m["stages_dense"], m["dense_degree"]
-        assert sd <= MAX_STAGES
+        assert sd <= MAX_STAGES and deg <= MAX_DENSE_DEGREE
         L.append(f"/* {m['title']}: order {m['order']}, embedded {m['order_emb']}, "
                  f"dense output {m['order_dense']}; {s} stages ({s - 1} new per step, FSAL)"
                  + (f", {sd - s} extra for dense output" if sd > s else "") + " */")

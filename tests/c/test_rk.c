@@ -467,8 +467,11 @@ static void test_dense_order(void **state) {
       print_message("%-7s dense  %-13s observed local order %.2f (theory %d+1, error %.1e)\n",
                     m->name, pb->name, p, m->order_dense, efin);
       /* the interpolants of vern65 and dop853 are pre-asymptotic down to ~1e-14 (observed
-       * 6.9-7.3 and 8.0-8.4): accept up to +0.5 above q+1, never below q+1-0.3 */
-      bad += !(p >= expect - 0.3 && p <= expect + 0.5);
+       * 6.9-7.9 and 8.0-8.4; vern65 on Kepler: 8.2, 7.7, 7.9, 7.8 for the pairs from h = 0.4
+       * to 0.025, errors 6e-5 .. 2e-14, i.e. its h^7 coefficient is small there; the last
+       * pair read 7.3 when its 2.7e-14 still carried ~1e-14 of round-off): accept up to +1
+       * above q+1, never below q+1-0.3 */
+      bad += !(p >= expect - 0.3 && p <= expect + 1.0);
     }
   }
   assert_int_equal(bad, 0);

@@ -114,6 +114,21 @@ static const key_spec KEYS[NKEYS] = {
     [P_POINTS] = {"profiles.points", K_INT, NULL},
 };
 
+/* The tables a scene may have; one may be empty ([output] with no keys). */
+static const char *const SECTIONS[] = {"medium", "medium.parameters", "bubble", "forcing", "solve",
+                                       "output", "profiles"};
+#define SECTIONS_EXPECTED                                                                          \
+  "[medium], [medium.parameters], [bubble], [forcing], [solve], [output] or [profiles]"
+
+static int known_section(const char *key) {
+  for (size_t i = 0; i < sizeof SECTIONS / sizeof SECTIONS[0]; i++) {
+    if (strcmp(SECTIONS[i], key) == 0) {
+      return 1;
+    }
+  }
+  return 0;
+}
+
 /* Solver methods: GSL odeiv2 steppers, then the hand-written RK pairs (src/rk). */
 static const char *const METHODS[] = {"rk2",    "rk4",    "rkf45",  "rkck",   "rk8pd",
                                       "rk1imp", "rk2imp", "rk4imp", "bsimp",  "msbdf",
@@ -191,6 +206,8 @@ static const char *type_name(hb_tv_type t) {
     return "a boolean";
   case HB_TV_ARRAY:
     return "an array";
+  case HB_TV_TABLE:
+    return "a table";
   default:
     return "a date, time or table array";
   }
@@ -291,15 +308,22 @@ static int resolve(ctx *c) {
   /* 1. every key known, every type right */
   for (size_t i = 0; i < s->n_vals; i++) {
     const hb_tv *v = &s->vals[i];
-    if (strncmp(v->key, "medium.parameters.", 18) == 0) {
-      continue; /* after the model is known */
-    }
     int k = -1;
     for (int j = 0; j < NKEYS; j++) {
       if (strcmp(KEYS[j].key, v->key) == 0) {
         k = j;
         break;
       }
+    }
+    if (v->type == HB_TV_TABLE && k < 0) { /* a table with no keys: known, or a typo */
+      if (known_section(v->key)) {
+        continue;
+      }
+      return fail_at(c, v,
+                     "unknown table (expected " SECTIONS_EXPECTED "; see docs/scene-format.md)");
+    }
+    if (strncmp(v->key, "medium.parameters.", 18) == 0) {
+      continue; /* after the model is known */
     }
     if (k < 0) {
       return fail_at(c, v, "unknown key (see docs/scene-format.md)");

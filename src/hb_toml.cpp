@@ -69,6 +69,20 @@ void flatten(const toml::table &t, const std::string &prefix, std::vector<hb_tv>
   for (auto &&[k, node] : t) {
     std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
     if (auto sub = node.as_table()) {
+      if (sub->empty()) { // no leaf would name it: an entry of its own, at its header
+        hb_tv v{};
+        v.key = dup_string(key);
+        if (v.key == nullptr) {
+          throw std::bad_alloc();
+        }
+        v.type = HB_TV_TABLE;
+        // a [header] at its '[', an inline `key = {}` at its key
+        const toml::source_region &src =
+            (sub->is_inline() || node.source().begin.line == 0) ? k.source() : node.source();
+        v.line = static_cast<int>(src.begin.line);
+        v.column = static_cast<int>(src.begin.column);
+        out.push_back(v);
+      }
       flatten(*sub, key, out);
       continue;
     }

@@ -21,7 +21,8 @@ typedef enum hb_tv_type {
   HB_TV_STRING, /* str */
   HB_TV_BOOL,   /* ival 0/1 */
   HB_TV_ARRAY,  /* arr[0..n_arr) when every element is a number (arr_ok), else arr_ok = 0 */
-  HB_TV_OTHER   /* dates, times, arrays of tables: never valid in a scene */
+  HB_TV_OTHER,  /* dates, times, arrays of tables: never valid in a scene */
+  HB_TV_TABLE   /* a table with no keys (e.g. "[output]"), so that an unknown one is seen */
 } hb_tv_type;
 
 typedef struct hb_tv {
@@ -36,8 +37,9 @@ typedef struct hb_tv {
   int line, column; /* 1-based position in the source; 0 when unknown */
 } hb_tv;
 
-/* Parse TOML `text` (length len) and flatten every leaf value into a newly
- * allocated array *out of *n entries (document order).  `name` labels error
+/* Parse TOML `text` (length len) and flatten every leaf value, and every table
+ * with no keys (HB_TV_TABLE), into a newly allocated array *out of *n entries
+ * (document order).  `name` labels error
  * messages.  Returns 0, or -1 with "name:line:column: description" in err. */
 int hb_toml_flatten(const char *text, size_t len, const char *name, hb_tv **out, size_t *n,
                     char *err, size_t errlen);

@@ -20,6 +20,7 @@ int hb_forcing_init(hb_forcing *f, const hb_config *cfg, int interp_kind) {
   f->acc = NULL;
   f->fn = NULL;
   f->fn_ctx = NULL;
+  f->flat_lo = f->flat_hi = 0;
   if (cfg->forcing != HB_FORCING_TABLE) {
     return 0;
   }
@@ -100,6 +101,95 @@ void hb_forcing_eval(hb_forcing *f, double t, double *p, double *dpdt) {
   }
   *p = p0;
   *dpdt = 0.0;
+}
+
+/* Fractions of the forcing's time scale that bound a step (docs/robustness.md).  A Gaussian
+ * exp(-((t - t0)/w)^2) is resolved by steps of w/4 within |t - t0| <= 6 w (beyond, it is
+ * below 3e-16 of its amplitude); the histotripsy pulse, whose core is a Gaussian of width
+ * w_n = 1/(pi f sqrt(n)), by w_n/4 within its support |t - t0| <= 1/(2f); a harmonic drive
+ * by 1/8 of its period; a table, where it varies, by its rows: no step crosses a row, so
+ * every interval between two rows holds a step, and no step straddles a jump of the C1
+ * interpolant's second derivative (which costs the steppers their order). */
+#define HB_GAUSSIAN_WINDOW 6.0
+#define HB_PULSE_STEP_FRACTION 0.25
+#define HB_HARMONIC_STEP_FRACTION 0.125
+
+/* a step from t may go at most `cap` into the window [a, b], and `cap` within it */
+static double window_step_end(double t, double a, double b, double cap) {
+  if (t >= b) {
+    return INFINITY;
+  }
+  return fmax(t, a) + cap;
+}
+
+/* Table interval [t_j, t_j+1] is flat: rows j-1 .. j+2 have one p.  Then the Steffen and
+ * Akima interpolants are constant on it (their slopes at t_j and t_j+1 are 0); a natural
+ * cubic spline is nearly so, with a wiggle that decays by 0.27 per row from the nearest
+ * change, which the error control resolves: it is no feature narrower than a row. */
+static int table_flat(const double *p, size_t n, size_t j) {
+  size_t lo = j > 0 ? j - 1 : 0, hi = j + 2 < n ? j + 2 : n - 1;
+  for (size_t k = lo; k < hi; k++) {
+    if (p[k + 1] != p[k]) {
+      return 0;
+    }
+  }
+  return 1;
+}
+
+static double table_step_end(hb_forcing *f, double t) {
+  const double *tt = f->cfg->table_t, *p = f->cfg->table_p;
+  size_t n = f->cfg->table_length;
+  if (n < 2 || t >= tt[n - 1]) {
+    return INFINITY;
+  }
+  if (tt[0] - t > 1e-9 * (tt[1] - tt[0])) {
+    return tt[0]; /* before the first row */
+  }
+  size_t i = gsl_interp_bsearch(tt, t, 0, n - 1); /* tt[i] <= t < tt[i+1] */
+  if (tt[i + 1] - t <= 1e-9 * (tt[i + 1] - tt[i])) {
+    if (i + 2 >= n) {
+      return INFINITY; /* on the last row, within rounding */
+    }
+    i++; /* on row i+1, within rounding: the next interval */
+  }
+  if (!(i >= f->flat_lo && i < f->flat_hi) && table_flat(p, n, i)) {
+    size_t k = i + 1;
+    while (k + 1 < n && table_flat(p, n, k)) {
+      k++;
+    }
+    f->flat_lo = i;
+    f->flat_hi = k;
+  }
+  if (i >= f->flat_lo && i < f->flat_hi) {
+    return f->flat_hi + 1 < n ? tt[f->flat_hi] : INFINITY; /* to the end of the flat rows */
+  }
+  return tt[i + 1];
+}
+
+double hb_forcing_step_end(hb_forcing *f, double t) {
+  const hb_config *c = f->cfg;
+  if (f->fn != NULL) {
+    return INFINITY; /* the host's hb_solver_advance calls set the steps' ends */
+  }
+  switch (c->forcing) {
+  case HB_FORCING_HARMONIC:
+    return t + HB_HARMONIC_STEP_FRACTION / c->frequency;
+  case HB_FORCING_GAUSSIAN: {
+    double w = c->width;
+    return window_step_end(t, c->delay - HB_GAUSSIAN_WINDOW * w, c->delay + HB_GAUSSIAN_WINDOW * w,
+                           HB_PULSE_STEP_FRACTION * w);
+  }
+  case HB_FORCING_HISTOTRIPSY: {
+    double half = 0.5 / c->frequency, wn = 1.0 / (M_PI * c->frequency * sqrt(c->power));
+    return window_step_end(t, c->delay - half, c->delay + half, HB_PULSE_STEP_FRACTION * wn);
+  }
+  case HB_FORCING_TABLE:
+    return table_step_end(f, t);
+  case HB_FORCING_CONSTANT:
+  case HB_FORCING_STEP:
+    break;
+  }
+  return INFINITY;
 }
 
 void hb_scene_forcing(const hb_scene *scene, double t, double *p, double *dpdt) {

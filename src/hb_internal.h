@@ -32,10 +32,15 @@ typedef struct hb_forcing {
   gsl_interp_accel *acc;
   hb_pinf_fn fn; /* host-supplied p_inf(t), replaces the scene's forcing */
   void *fn_ctx;
+  size_t flat_lo, flat_hi; /* table: intervals flat_lo..flat_hi - 1 are flat (cache) */
 } hb_forcing;
 int hb_forcing_init(hb_forcing *f, const hb_config *cfg, int interp_kind);
 void hb_forcing_free(hb_forcing *f);
 void hb_forcing_eval(hb_forcing *f, double t, double *p, double *dpdt);
+/* Step limit from the forcing's time scale (issue 6): a step that starts at t (s) must
+ * end by the returned time (s), so that no stepper steps over a pulse or a cycle.
+ * INFINITY where p_inf is constant from t on, and for a host-supplied p_inf. */
+double hb_forcing_step_end(hb_forcing *f, double t);
 /* Read a two-column CSV (t s, p Pa).  Returns 0 or -1 with a message. */
 int hb_table_read_csv(const char *path, size_t min_rows, double **t, double **p, size_t *n,
                       char *err, size_t errlen);

@@ -602,9 +602,10 @@ static int finite2(const double *a) {
   return isfinite(a[0]) && isfinite(a[1]);
 }
 
-/* One accepted step with a GSL stepper and our own guarded control loop.
+/* One accepted step with a GSL stepper and our own guarded control loop, ending by
+ * tau_stop; tau_end (>= tau_stop) sets the minimum step.
  * Returns 0 (accepted), or sets the summary's status and returns 1. */
-static int step_gsl(hb_solver *s, double tau_end, double *h, double hmin_user) {
+static int step_gsl(hb_solver *s, double tau_stop, double tau_end, double *h, double hmin_user) {
   gsl_odeiv2_step *st = s->drv->s;
   gsl_odeiv2_control *ctl = s->drv->c;
   int why = -1;
@@ -613,8 +614,8 @@ static int step_gsl(hb_solver *s, double tau_end, double *h, double hmin_user) {
     double hmin = fmax(hmin_user, 4.0 * DBL_EPSILON * fmax(fabs(s->ta), 1e-6 * tau_end));
     double hh = *h, tnew;
     int clipped = 0;
-    if (s->ta + hh >= tau_end) {
-      hh = tau_end - s->ta;
+    if (s->ta + hh >= tau_stop) {
+      hh = tau_stop - s->ta;
       clipped = 1;
     }
     if (hh < hmin && !clipped) {
@@ -659,18 +660,19 @@ static int step_gsl(hb_solver *s, double tau_end, double *h, double hmin_user) {
       *h = hnew;
       continue;
     }
-    tnew = clipped ? tau_end : s->ta + hh;
+    tnew = clipped ? tau_stop : s->ta + hh;
     s->tb = tnew;
     memcpy(s->yb, y, sizeof y);
     memcpy(s->fb, fout, sizeof fout);
-    /* a clipped last step must not shrink the proposal for the next run */
+    /* a clipped step (t_end, or the forcing's step limit) must not shrink the proposal */
     *h = clipped ? fmax(*h, hnew) : hnew;
     return 0;
   }
 }
 
-/* msbdf: GSL's own evolve loop, with the result checked afterwards. */
-static int step_gsl_evolve(hb_solver *s, double tau_end, double *h, double hmin_user) {
+/* msbdf: GSL's own evolve loop towards tau_stop, with the result checked afterwards. */
+static int step_gsl_evolve(hb_solver *s, double tau_stop, double tau_end, double *h,
+                           double hmin_user) {
   for (;;) {
     double hmin = fmax(hmin_user, 4.0 * DBL_EPSILON * fmax(fabs(s->ta), 1e-6 * tau_end));
     if (*h < hmin) {
@@ -687,7 +689,7 @@ static int step_gsl_evolve(hb_solver *s, double tau_end, double *h, double hmin_
     }
     double t = s->ta, y[2] = {s->ya[0], s->ya[1]};
     size_t failed0 = s->drv->e->failed_steps;
-    int rc = gsl_odeiv2_evolve_apply(s->drv->e, s->drv->c, s->drv->s, &s->sys, &t, tau_end, h, y);
+    int rc = gsl_odeiv2_evolve_apply(s->drv->e, s->drv->c, s->drv->s, &s->sys, &t, tau_stop, h, y);
     s->rejected += (long)(s->drv->e->failed_steps - failed0);
     double f[2];
     if (rc == GSL_SUCCESS && finite2(y) && y[0] > 0.0 && hb_rhs(t, y, f, &s->rhs) == 0 &&
@@ -709,9 +711,9 @@ static int rk_rhs(double t, const double y[], double dydt[], void *p) {
   return hb_rhs(t, y, dydt, p);
 }
 
-static int step_rk(hb_solver *s, double tau_end) {
+static int step_rk(hb_solver *s, double tau_stop) {
   long domain0 = s->rhs.n_domain;
-  int rc = hb_rk_step(s->rk, tau_end);
+  int rc = hb_rk_step(s->rk, tau_stop);
   if (rc != HB_RK_OK) {
     hb_status st = HB_STATUS_STEPPER_FAILURE;
     if (rc == HB_RK_E_MAX_STEPS) {
@@ -854,17 +856,24 @@ static void advance_to(hb_solver *s, double tau_target) {
       s->stopped = 1;
       break;
     }
+    /* the forcing's time scale bounds every step, whatever the stepper (issue 6: the
+     * error control alone let steps cross a short pulse where R = R0 at both ends) */
+    double tau_stop =
+        fmin(tau_target, hb_forcing_step_end(&s->forcing, s->ta * c->tscale) / c->tscale);
+    if (!(tau_stop > s->ta)) {
+      tau_stop = tau_target; /* the limit is below the resolution of t */
+    }
     int stop;
     switch (s->path) {
     case PATH_GSL:
-      stop = step_gsl(s, tau_target, &s->h, s->hmin_user);
+      stop = step_gsl(s, tau_stop, tau_target, &s->h, s->hmin_user);
       break;
     case PATH_GSL_EVOLVE:
-      stop = step_gsl_evolve(s, tau_target, &s->h, s->hmin_user);
+      stop = step_gsl_evolve(s, tau_stop, tau_target, &s->h, s->hmin_user);
       break;
     default:
 #ifdef HB_HAVE_RK
-      stop = step_rk(s, tau_target);
+      stop = step_rk(s, tau_stop);
 #else
       stop = 1;
 #endif

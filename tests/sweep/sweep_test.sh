@@ -151,8 +151,10 @@ mpi_kill_resume() { # $1 = mpiexec, $2 = hyperbubble-mpi
   done
   timeout 300 "${MPIRUN[@]}" "${MPI_SLOW[@]}" -o map.csv --resume 2>resume.err || { cat resume.err; fail "resume under mpirun -np 2"; }
   cat resume.err
-  grep -q "resuming: $r0 of $((MPI_NPTS / 2)) points from map.csv.partial.0" resume.err \
-    || fail "rank 0 did not report resuming $r0 journaled points"
+  # rank 0 reports its own journal's rows, or (summed over the ranks) all of them
+  grep -q -e "resuming: $r0 of $((MPI_NPTS / 2)) points from map.csv.partial.0" \
+    -e "resuming: $((r0 + r1)) of $MPI_NPTS points from map.csv.partial" resume.err \
+    || fail "the resume did not report resuming the $r0 + $r1 journaled points"
   cmp ref.csv map.csv || fail "resumed MPI CSV differs from the serial uninterrupted one"
   ls map.csv.partial* 2>/dev/null && fail "journals left after a complete sweep"
   (cd marked && timeout 300 "${MPIRUN[@]}" "${MPI_SLOW[@]}" --quiet -o map.csv --resume) \
@@ -163,6 +165,51 @@ mpi_kill_resume() { # $1 = mpiexec, $2 = hyperbubble-mpi
   trap - EXIT
   echo "mpirun -np 2 killed with SIGKILL ($r0 + $r1 of $MPI_NPTS points journaled), resumed under" \
        "mpirun -np 2: byte-identical to the serial run; journaled rows reused on both ranks"
+}
+
+# Rank journals and another process count (sweep.mpi_np): after kill -9 of a 2-rank sweep, a
+# 1-process --resume and an `mpirun -np 3 --resume` must be refused and leave nothing behind; the
+# -np 2 resume then finishes it, identical to the serial run, with no journal left.
+mpi_np_mismatch() { # $1 = mpiexec, $2 = hyperbubble-mpi
+  local mpiexec=$1 hbmpi=$2 r0 r1 rc
+  local MPIRUN=("$mpiexec" --allow-run-as-root --oversubscribe)
+  timeout 300 "$hb" sweep "$SCENE" "${MPI_SLOW[@]}" --quiet -o ref.csv || fail "serial sweep"
+  setsid "${MPIRUN[@]}" -np 2 "$hbmpi" sweep "$SCENE" "${MPI_SLOW[@]}" --quiet -o map.csv >mpirun.log 2>&1 &
+  mpirun_pid=$!
+  kill_on_exit="-$mpirun_pid"
+  trap 'kill -9 -- $kill_on_exit 2>/dev/null' EXIT
+  for _ in $(seq 1 2400); do
+    r0=$(complete_rows map.csv.partial.0 2>/dev/null || echo 0)
+    r1=$(complete_rows map.csv.partial.1 2>/dev/null || echo 0)
+    [ "$r0" -ge 1 ] && [ "$r1" -ge 1 ] && break
+    kill -0 "$mpirun_pid" 2>/dev/null || { cat mpirun.log; fail "mpirun exited before it was killed"; }
+    sleep 0.05
+  done
+  ranks=$(descendants "$mpirun_pid" | while read -r p; do
+    [ "$(readlink "/proc/$p/exe" 2>/dev/null)" = "$(readlink -f "$hbmpi")" ] && echo "$p"; done)
+  kill_on_exit="-$mpirun_pid $ranks"
+  kill -9 -- "-$mpirun_pid" $ranks
+  wait "$mpirun_pid" 2>/dev/null
+  wait_gone 30 $ranks || fail "ranks survived SIGKILL for 30 s"
+  [ -f map.csv.partial.0 ] && [ -f map.csv.partial.1 ] && [ ! -f map.csv ] || fail "no 2-rank journals"
+  echo "2-rank journals after kill -9: $(complete_rows map.csv.partial.0) + $(complete_rows map.csv.partial.1) rows"
+  timeout 300 "$hb" sweep "$SCENE" "${MPI_SLOW[@]}" --quiet -o map.csv --resume 2>one.err
+  rc=$?
+  ls map.csv.partial map.csv 2>/dev/null
+  [ "$rc" -eq 2 ] && [ ! -f map.csv ] && [ ! -f map.csv.partial ] \
+    || fail "a 1-process --resume beside 2-rank journals was not refused (exit $rc; it recomputes every point and leaves the rank journals)"
+  cat one.err
+  timeout 300 "${MPIRUN[@]}" -np 3 "$hbmpi" sweep "$SCENE" "${MPI_SLOW[@]}" --quiet -o map.csv --resume \
+    >three.err 2>&1
+  rc=$?
+  [ "$rc" -ne 0 ] && [ ! -f map.csv ] || fail "mpirun -np 3 --resume of 2-rank journals: exit $rc"
+  [ -f map.csv.partial.2 ] && fail "a refused mpirun -np 3 --resume left map.csv.partial.2 behind"
+  timeout 300 "${MPIRUN[@]}" -np 2 "$hbmpi" sweep "$SCENE" "${MPI_SLOW[@]}" --quiet -o map.csv --resume \
+    || fail "mpirun -np 2 --resume"
+  cmp ref.csv map.csv || fail "resumed CSV differs from the serial one"
+  ls map.csv.partial* 2>/dev/null && fail "journals left after a complete sweep"
+  trap - EXIT
+  echo "1-process and 3-rank resumes of 2-rank journals refused, nothing left behind; -np 2 resume identical"
 }
 
 # CSVs for the reader tests (sweep.csv_pandas, sweep.csv_matlab; tests/sweep/check_csv.py):
@@ -249,6 +296,7 @@ mpi)
   ls mpi.csv.partial* 2>/dev/null && fail "journals left"
   echo "2-rank MPI sweep: byte-identical to the serial CSV" ;;
 mpi_kill) mpi_kill_resume "$1" "$2" ;;
+mpi_np) mpi_np_mismatch "$1" "$2" ;;
 csv_pandas)
   py=$1
   [ -n "$py" ] && "$py" -c "import pandas" 2>/dev/null || { echo "no Python with pandas: skipped"; exit 77; }

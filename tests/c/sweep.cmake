@@ -68,3 +68,12 @@ if(TARGET hyperbubble AND HB_PLOT_PYTHON)
                    ${CMAKE_CURRENT_BINARY_DIR}/sweep_figures "${HB_PLOT_PYTHON}")
   set_tests_properties(sweep.figures_coarse PROPERTIES TIMEOUT 600 LABELS sweep)
 endif()
+
+# The tests above that sweep build their kernels into the build tree's cache, as the ones
+# sweep_kernel.cmake lists do (never into the user's ~/.cache).
+foreach(_t sweep.csv_pandas sweep.csv_matlab sweep.mpi_kill sweep.mpi_np)
+  if(TEST ${_t})
+    set_property(TEST ${_t} APPEND PROPERTY ENVIRONMENT
+                 HB_KERNEL_CACHE=${CMAKE_CURRENT_BINARY_DIR}/kernel_cache)
+  endif()
+endforeach()

@@ -103,6 +103,35 @@ static inline double hb_rk__exp2(double y) {
   return ef * p2;
 }
 
+/* Quintic Hermite interpolant of a second-order system y = (x, v), x' = v, v' = a = f[1], on
+ * [t0, t0 + h] from the step's end points alone (no RHS evaluation, no stage): x(theta) matches
+ * x, v h and a h^2 at both ends (error O(h^6)), v(theta) is its derivative (O(h^5)).  For cheap
+ * probing of a step for sign changes of v before the method's own dense output is used to
+ * locate them: it spares dop853's 3 extra dense stages on the steps without an extremum.
+ * Measured with the --map probes on it (private copy of hb_compile_loop.h, change proposed):
+ * 100x100 fig-4 map, dop853, rtol 3e-7, 2 threads: CPU 15.1 s -> 13.4 s and 15.1 -> 14.4 s
+ * (two interleaved pairs), max error 3.77e-6 in all four; 20x20 map 0.66 s -> 0.59 s.
+ * Basis on theta in [0, 1]:
+ *   H5 = 10t^3 - 15t^4 + 6t^5 (= 1 - H0),   H1 = t - 6t^3 + 8t^4 - 3t^5,
+ *   H4 = -4t^3 + 7t^4 - 3t^5,   H2 = (t^2 - 3t^3 + 3t^4 - t^5)/2,   H3 = (t^3 - 2t^4 + t^5)/2. */
+static inline void hb_rk_hermite2(double h, double theta, const double y0[2], const double f0[2],
+                                  const double y1[2], const double f1[2], double y[2]) {
+  const double t = theta, t2 = t * t, t3 = t2 * t;
+  const double h5 = t3 * (10.0 + t * (-15.0 + 6.0 * t));
+  const double h1 = t + t3 * (-6.0 + t * (8.0 - 3.0 * t));
+  const double h4 = t3 * (-4.0 + t * (7.0 - 3.0 * t));
+  const double h2 = 0.5 * t2 * (1.0 + t * (-3.0 + t * (3.0 - t)));
+  const double h3 = 0.5 * t3 * (1.0 + t * (-2.0 + t));
+  const double d5 = 30.0 * t2 * (1.0 + t * (-2.0 + t)); /* derivatives in theta */
+  const double d1 = 1.0 + t2 * (-18.0 + t * (32.0 - 15.0 * t));
+  const double d4 = t2 * (-12.0 + t * (28.0 - 15.0 * t));
+  const double d2 = t * (1.0 + t * (-4.5 + t * (6.0 - 2.5 * t)));
+  const double d3 = t2 * (1.5 + t * (-4.0 + 2.5 * t));
+  const double dx = y1[0] - y0[0];
+  y[0] = y0[0] + h5 * dx + h * (h1 * y0[1] + h4 * y1[1] + h * (h2 * f0[1] + h3 * f1[1]));
+  y[1] = d5 * dx / h + d1 * y0[1] + d4 * y1[1] + h * (d2 * f0[1] + d3 * f1[1]);
+}
+
 #endif /* HB_RK_INLINE_COMMON_H */
 
 /* ------------------------------------------------------------------ template instantiation */

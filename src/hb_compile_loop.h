@@ -115,6 +115,26 @@ static void HBS__F(r_extrema)(hbs_run *u, HBS__RK(state) * s, double ta, const d
   }
 }
 
+/* A maximum and a minimum of R inside one step (a ripple): Rdot keeps its sign at both ends
+ * but has an interior extremum that moves it towards 0 (Rddot changes sign against Rdot).  The
+ * extremum of Rdot is located; if Rdot has crossed 0 there, the step is split at it and each
+ * half has one sign change (hb_solver.c's ripple(), the same rule).  Such steps are rare: in a
+ * plain oscillation the extrema of Rdot are its peaks, away from 0.  Returns 1 if it split. */
+static int HBS__F(ripple)(hbs_run *u, HBS__RK(state) * s) {
+  const double va = u->ya[1], vb = u->yb[1], aa = u->fa[1], ab = u->fb[1];
+  if (!((va > 0.0 && vb > 0.0 && aa < 0.0 && ab > 0.0) ||
+        (va < 0.0 && vb < 0.0 && aa > 0.0 && ab < 0.0)))
+    return 0;
+  const double tm = HBS__F(locate)(u, s, 3, u->ta, aa, u->tb, ab);
+  double ym[2];
+  if (!(tm > u->ta && tm < u->tb) || HBS__F(state_at)(u, s, tm, ym, NULL) != 0 ||
+      (va > 0.0 ? ym[1] > 0.0 : ym[1] < 0.0))
+    return 0;
+  HBS__F(r_extrema)(u, s, u->ta, u->ya, tm, ym);
+  HBS__F(r_extrema)(u, s, tm, ym, u->tb, u->yb);
+  return 1;
+}
+
 /* Events within the accepted step [ta, tb], as hb_solver.c's events_in_step.  With
  * u->probe = P > 0 (the --map mode) the step is first cut into P + 1 pieces on the dense
  * output, so that two sign changes of Rdot inside one long step (a maximum and a minimum of a
@@ -133,7 +153,7 @@ static void HBS__F(events)(hbs_run *u, HBS__RK(state) * s) {
       yp[0] = yq[0];
       yp[1] = yq[1];
     }
-  } else {
+  } else if (!HBS__F(ripple)(u, s)) {
     HBS__F(r_extrema)(u, s, u->ta, u->ya, u->tb, u->yb);
   }
   double aa = u->fa[1], ab = u->fb[1];
@@ -173,7 +193,16 @@ static void HBS__F(run)(hbs_run *u) {
                u->ta * u->tscale);
       break;
     }
-    int rc = HBS__RK(step)(&s, u->tau_end);
+    /* the forcing's time scale bounds every step (hb_forcing_step_end, as hb_solver.c's
+     * advance_to: the error control alone can step over a short pulse) */
+    double tau_stop = u->tau_end;
+    if (u->F->forcing != NULL) {
+      tau_stop =
+          fmin(u->tau_end, hb_forcing_step_end(u->F->forcing, u->ta * u->tscale) / u->tscale);
+      if (!(tau_stop > u->ta))
+        tau_stop = u->tau_end; /* the limit is below the resolution of t */
+    }
+    int rc = HBS__RK(step)(&s, tau_stop);
     if (rc != HB_RK_OK) {
       hbs_step_failed(u, rc, s.t);
       break;

@@ -513,17 +513,16 @@ static int add_event(hb_solver *s, hb_event_kind kind, double tau, double x) {
   return 0;
 }
 
-/* Events within the accepted step [ta, tb]. */
-static int events_in_step(hb_solver *s) {
-  double va = s->ya[1], vb = s->yb[1];
-  /* An extremum counts once it is resolved: R must differ from the previous
-   * extremum (or R(0)) by more than the solver's tolerance on R/R0, and R must
-   * then move away from it by as much.  Near a state of rest Rdot flickers
-   * around 0 at rounding level; those sign changes are never confirmed, and the
-   * end-point checks keep them from costing root finding. */
+/* Extrema of R on [ta, tb] (the accepted step, or a piece of it, see ripple()).  An extremum
+ * counts once it is resolved: R must differ from the previous extremum (or R(0)) by more than
+ * the solver's tolerance on R/R0, and R must then move away from it by as much.  Near a state
+ * of rest Rdot flickers around 0 at rounding level; those sign changes are never confirmed, and
+ * the end-point checks keep them from costing root finding. */
+static int r_extrema(hb_solver *s, double ta, const double ya[2], double tb, const double yb[2]) {
+  const double va = ya[1], vb = yb[1];
   const double x_ref = s->has_pending ? s->pend_x : s->x_ref;
   const double tol = s->cfg->rtol * fabs(x_ref) + s->cfg->atol + 4.0 * DBL_EPSILON * fabs(x_ref);
-  if (s->has_pending && fabs(s->yb[0] - s->pend_x) > tol) {
+  if (s->has_pending && fabs(yb[0] - s->pend_x) > tol) {
     s->has_pending = 0;
     s->x_ref = s->pend_x;
     if (add_event(s, s->pend_kind, s->pend_t, s->pend_x) != 0) {
@@ -532,15 +531,15 @@ static int events_in_step(hb_solver *s) {
   }
   /* extremum of R: Rdot changes sign (t = 0 itself excluded: va == 0 there is the start) */
   if (((va < 0.0 && vb >= 0.0) || (va > 0.0 && vb <= 0.0)) &&
-      fmax(fabs(s->ya[0] - x_ref), fabs(s->yb[0] - x_ref)) > tol) {
-    double tr = vb == 0.0 ? s->tb : locate(s, 1, s->ta, va, s->tb, vb);
+      fmax(fabs(ya[0] - x_ref), fabs(yb[0] - x_ref)) > tol) {
+    double tr = vb == 0.0 ? tb : locate(s, 1, ta, va, tb, vb);
     double y[2];
     if (state_at(s, tr, y, NULL) == 0 && fabs(y[0] - s->x_ref) > tol) {
       s->has_pending = 1;
       s->pend_kind = va < 0.0 ? HB_EVENT_MIN : HB_EVENT_MAX;
       s->pend_t = tr;
       s->pend_x = y[0];
-      if (fabs(s->yb[0] - y[0]) > tol) { /* already resolved within this step */
+      if (fabs(yb[0] - y[0]) > tol) { /* already resolved within this piece */
         s->has_pending = 0;
         s->x_ref = y[0];
         if (add_event(s, s->pend_kind, tr, y[0]) != 0) {
@@ -548,6 +547,42 @@ static int events_in_step(hb_solver *s) {
         }
       }
     }
+  }
+  return 0;
+}
+
+/* A maximum and a minimum of R inside one step (a ripple): Rdot keeps its sign at both ends but
+ * has an interior extremum that moves it towards 0 (Rddot changes sign against Rdot).  The
+ * extremum of Rdot is located; if Rdot has crossed 0 there, the step is split at it and each
+ * half has one sign change.  Without this a loose tolerance, or even rtol = 1e-12, steps over
+ * such pairs: on a 50 x 50 fig. 4 map, one point lost a maximum at rtol 1e-12 and the amplitude
+ * of §3.2 moved by 0.0058; at rtol 1e-7 by 0.035 (docs/figures.md).  Such steps are rare: in a
+ * plain oscillation the extrema of Rdot are its peaks, away from 0.  Returns 1 if it split,
+ * 0 if not, -1 on no memory.  hb_compile_loop.h has the same rule. */
+static int ripple(hb_solver *s) {
+  const double va = s->ya[1], vb = s->yb[1], aa = s->fa[1], ab = s->fb[1];
+  if (!((va > 0.0 && vb > 0.0 && aa < 0.0 && ab > 0.0) ||
+        (va < 0.0 && vb < 0.0 && aa > 0.0 && ab < 0.0))) {
+    return 0;
+  }
+  const double tm = locate(s, 3, s->ta, aa, s->tb, ab);
+  double ym[2];
+  if (!(tm > s->ta && tm < s->tb) || state_at(s, tm, ym, NULL) != 0 ||
+      (va > 0.0 ? ym[1] > 0.0 : ym[1] < 0.0)) {
+    return 0;
+  }
+  if (r_extrema(s, s->ta, s->ya, tm, ym) != 0 || r_extrema(s, tm, ym, s->tb, s->yb) != 0) {
+    return -1;
+  }
+  return 1;
+}
+
+/* Events within the accepted step [ta, tb]. */
+static int events_in_step(hb_solver *s) {
+  double va = s->ya[1], vb = s->yb[1];
+  int split = ripple(s);
+  if (split < 0 || (split == 0 && r_extrema(s, s->ta, s->ya, s->tb, s->yb) != 0)) {
+    return -1;
   }
   /* extremum of Rdot: Rddot changes sign; only worth locating when it may raise
    * max |Rdot| (the error control keeps the interior within a step close to the ends) */

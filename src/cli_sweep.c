@@ -567,7 +567,28 @@ int hb_cli_sweep(int argc, char **argv) {
   long valid = 0;
   struct stat stbuf;
   journal j = {.fd = -1, .last_flush = now_s()};
-  if (!resume && stat(jpath, &stbuf) == 0) {
+  /* a journal written with another rank count (OUT.partial under MPI, OUT.partial.0 without,
+   * OUT.partial.NRANKS with fewer ranks) is not this run's: refuse rather than redo its points
+   * and leave it behind */
+  char other[4300];
+  snprintf(other, sizeof other, nranks > 1 ? "%s.partial" : "%s.partial.0", out);
+  int foreign = stat(other, &stbuf) == 0;
+  if (!foreign && nranks > 1) {
+    snprintf(other, sizeof other, "%s.partial.%d", out, nranks);
+    foreign = stat(other, &stbuf) == 0;
+  }
+#ifdef HB_SWEEP_MPI
+  int created = stat(jpath, &stbuf) != 0;
+#endif
+  if (foreign) {
+    if (rank == 0) {
+      fprintf(stderr,
+              "hyperbubble sweep: %s is the journal of this output with another number of MPI "
+              "ranks (its first line says np=N): resume with mpirun -np N, or remove it\n",
+              other);
+    }
+    status = 2;
+  } else if (!resume && stat(jpath, &stbuf) == 0) {
     fprintf(stderr,
             "hyperbubble sweep: %s exists (an interrupted sweep): rerun with --resume, or "
             "remove it to start over\n",
@@ -592,7 +613,7 @@ int hb_cli_sweep(int argc, char **argv) {
   /* the compiled kernel: built by rank 0 (into the cache), then loaded by every rank; all
    * ranks use it or none does, so that the CSV is the serial one */
   if (strcmp(kernel_mode, "generic") != 0 && (status == 0 || nranks > 1)) {
-    char why[1400] = "";
+    char why[4200] = "";
     int loaded = 0;
     if (rank == 0) {
       loaded = hb_sweep_kernel_open(&sw, &kernel_handle, why, sizeof why) == 0;
@@ -615,7 +636,7 @@ int hb_cli_sweep(int argc, char **argv) {
       fprintf(stderr, "hyperbubble sweep: --kernel compiled: no compiled kernel: %s\n", why);
     } else if (rank == 0 && !quiet) {
       if (loaded) {
-        fprintf(stderr, "hyperbubble sweep: compiled kernel (%s): %s\n", why, sw.kernel_id);
+        fprintf(stderr, "hyperbubble sweep: compiled kernel for %s (%s)\n", sw.kernel_id, why);
       } else {
         fprintf(stderr, "hyperbubble sweep: generic runtime (%s)\n", why);
       }
@@ -631,7 +652,8 @@ int hb_cli_sweep(int argc, char **argv) {
     if (valid < 0) {
       fprintf(stderr,
               "hyperbubble sweep: %s belongs to a different sweep (scene, --set, --vary, "
-              "--measure or version differ, or another -np); remove it to start over\n",
+              "--measure, version or solver differ: a compiled kernel vs the generic runtime, "
+              "see --kernel); remove it to start over\n",
               jpath);
       status = 2;
     }
@@ -642,6 +664,20 @@ int hb_cli_sweep(int argc, char **argv) {
     fprintf(stderr, "hyperbubble sweep: cannot write %s: %s\n", jpath, strerror(errno));
     status = 2;
   }
+#ifdef HB_SWEEP_MPI
+  /* all ranks agree before any computes: a rank refused (another sweep's journal, one in use)
+   * stops all, and a journal that this run created for nothing is removed */
+  int start_bad = status != 0, start_bad_all = 0;
+  MPI_Allreduce(&start_bad, &start_bad_all, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  if (start_bad_all && status == 0) {
+    status = 2;
+    if (created && valid == 0) {
+      close(j.fd);
+      j.fd = -1;
+      remove(jpath);
+    }
+  }
+#endif
   size_t ntodo = 0, mine = 0;
   for (size_t i = 0; i < sw.npoints; i++) {
     if ((int)(i % (size_t)nranks) == rank) {
@@ -659,9 +695,14 @@ int hb_cli_sweep(int argc, char **argv) {
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
     int show = !quiet && rank == 0 && isatty(STDERR_FILENO);
+    unsigned long long counts[2] = {nloaded, mine}, total[2] = {nloaded, mine};
+#ifdef HB_SWEEP_MPI
+    MPI_Reduce(counts, total, 2, MPI_UNSIGNED_LONG_LONG, MPI_SUM, 0, MPI_COMM_WORLD);
+#endif
+    (void)counts;
     if (resume && rank == 0 && !quiet) {
-      fprintf(stderr, "hyperbubble sweep: resuming: %zu of %zu points from %s\n", nloaded, mine,
-              jpath);
+      fprintf(stderr, "hyperbubble sweep: resuming: %llu of %llu points from %s%s\n", total[0],
+              total[1], nranks > 1 ? out : jpath, nranks > 1 ? ".partial.*" : "");
     }
     status = compute(&sw, todo, ntodo, rows, &j, show, mine - ntodo, mine, &nfail);
     if (status != 0) {

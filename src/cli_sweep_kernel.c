@@ -110,10 +110,11 @@ int hb_sweep_kernel_open(hb_sweep *sw, void **handle, char *why, size_t whylen) 
     dlclose(h);
     return 1;
   }
-  const char *base = strrchr(so, '/');
-  snprintf(sw->kernel_id, sizeof sw->kernel_id, "%.1000s [%.150s]", describe(),
-           base ? base + 1 : so);
-  snprintf(why, whylen, "%s", cached ? "from the cache" : "built now");
+  /* the identity enters the journal fingerprint; the cache key does not, so that a rebuilt
+   * kernel of the same scene (another compiler, an edited header) resumes a journal, as a
+   * rebuilt runtime does */
+  snprintf(sw->kernel_id, sizeof sw->kernel_id, "%.1100s", describe());
+  snprintf(why, whylen, "%s %.3000s", cached ? "from the cache" : "built now", so);
   sw->kernel = solve;
   *handle = h;
   return 0;

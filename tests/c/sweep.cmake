@@ -48,15 +48,14 @@ if(TARGET hyperbubble)
                      ${CMAKE_CURRENT_BINARY_DIR}/sweep_mpi_kill ${MPIEXEC_EXECUTABLE}
                      $<TARGET_FILE:hyperbubble-mpi>)
     set_tests_properties(sweep.mpi_kill PROPERTIES TIMEOUT 600 LABELS sweep)
-    # 2-rank journals resumed by 1 process or 3 ranks must be refused and leave nothing behind.
-    # Fails on the current src/cli_sweep.c (a 1-process --resume ignores OUT.partial.RANK and
-    # recomputes every point; a refused -np 3 leaves OUT.partial.2): disabled until the fix
-    # lands (the diff is in the commit message that added this test); then drop DISABLED.
+    # 2-rank journals resumed by 1 process or 3 ranks must be refused and leave nothing behind
+    # (before the fix in cli_sweep.c a 1-process --resume ignored OUT.partial.RANK and
+    # recomputed every point, and a refused -np 3 left OUT.partial.2 behind).
     add_test(NAME sweep.mpi_np
              COMMAND bash ${_hb_sw_test} mpi_np $<TARGET_FILE:hyperbubble> ${PROJECT_SOURCE_DIR}
                      ${CMAKE_CURRENT_BINARY_DIR}/sweep_mpi_np ${MPIEXEC_EXECUTABLE}
                      $<TARGET_FILE:hyperbubble-mpi>)
-    set_tests_properties(sweep.mpi_np PROPERTIES TIMEOUT 600 LABELS sweep DISABLED TRUE)
+    set_tests_properties(sweep.mpi_np PROPERTIES TIMEOUT 600 LABELS sweep)
   endif()
 endif()
 

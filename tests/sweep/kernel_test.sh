@@ -17,10 +17,10 @@ A=(--vary forcing.frequency=1e5:6e5:6:log --vary medium.parameters.shear_modulus
 "$hb" sweep "$SCENE" "${A[@]}" --kernel generic -o generic.csv 2>generic.err || fail "generic sweep"
 grep -q "kernel" generic.err && fail "--kernel generic mentioned a kernel: $(cat generic.err)"
 "$hb" sweep "$SCENE" "${A[@]}" --kernel compiled -o k1.csv 2>k1.err || fail "compiled sweep: $(cat k1.err)"
-grep -q "compiled kernel (built now).*free: forcing.frequency,medium.parameters.shear_modulus" k1.err ||
-  fail "no 'compiled kernel (built now)' line: $(cat k1.err)"
+grep -q "compiled kernel for .*free: forcing.frequency,medium.parameters.shear_modulus (built now" k1.err ||
+  fail "no 'compiled kernel ... (built now' line: $(cat k1.err)"
 "$hb" sweep "$SCENE" "${A[@]}" -o k2.csv 2>k2.err || fail "second compiled sweep"
-grep -q "compiled kernel (from the cache)" k2.err || fail "the kernel was not reused: $(cat k2.err)"
+grep -q "compiled kernel for .* (from the cache" k2.err || fail "the kernel was not reused: $(cat k2.err)"
 cmp k1.csv k2.csv || fail "the cached kernel gave other rows"
 echo "kernel built once, reused from the cache, same bytes"
 
@@ -74,10 +74,10 @@ echo "fallbacks: bubble.radius, msbdf, analysis-only; --kernel compiled fails wi
 
 # a folded constant changed by --set is another kernel; solve.* keys are run-time values
 "$hb" sweep "$SCENE" --set medium.viscosity=2e-3 "${A[@]}" -o v.csv 2>v.err || fail "viscosity 2 cP"
-grep -q "compiled kernel (built now)" v.err || fail "a changed folded constant reused a kernel"
+grep -q "compiled kernel for .* (built now" v.err || fail "a changed folded constant reused a kernel"
 "$hb" sweep "$SCENE" --vary solve.rtol=1e-8,1e-9 --vary forcing.frequency=2e5,3e5 --measure R_max \
   -o t.csv 2>t.err || fail "sweep over solve.rtol"
-grep -q "compiled kernel.*free: forcing.frequency \[" t.err || fail "solve.rtol was made free: $(cat t.err)"
+grep -q "compiled kernel for .*free: forcing.frequency (" t.err || fail "solve.rtol was made free: $(cat t.err)"
 echo "kernels are keyed by the folded constants; solve.* stays a run-time value"
 
 # a journal is resumed by the solver that wrote it: a generic journal is refused by the kernel

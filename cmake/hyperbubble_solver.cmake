@@ -2,11 +2,30 @@
 #
 #   hb_setup_compile_cli(TARGET)   adds `hyperbubble compile` to the CLI target (runtime.cmake)
 #   hyperbubble_add_solver(NAME SCENE [FREE key1,key2] [METHOD m])
-#                                  an executable NAME specialised for SCENE, in your build
+#                                  an executable NAME specialised for SCENE, in your build:
+#                                  this project's, or one with find_package(hyperbubble)
+#                                  (installed with hyperbubbleConfig.cmake; project(... C CXX))
 #
 # The generated C includes src/hb_compile_driver.h and hb_rk_inline.h, and links
 # hyperbubble_lib; it is compiled with the project's warnings (-Werror).
+#
+# Installed, `hyperbubble compile` (and the sweep's kernels) use the headers installed in
+# HB_INSTALL_COMPILE_INCDIR (src/runtime.cmake) and the installed libhyperbubble.a, found
+# relative to the executable; the build tree's while it exists (src/cli_tools.h).
 set(_hb_solver_root ${CMAKE_CURRENT_LIST_DIR}/..)
+
+# The link flag of an imported library for an installed solver: -lNAME where the linker finds
+# it anyway (a system directory), else its absolute path found at configure time.
+function(_hb_link_flag out target)
+  get_target_property(_loc ${target} LOCATION)
+  get_filename_component(_dir "${_loc}" DIRECTORY)
+  get_filename_component(_file "${_loc}" NAME)
+  if(_dir IN_LIST CMAKE_C_IMPLICIT_LINK_DIRECTORIES AND _file MATCHES "^lib(.+)\\.(so|a)(\\..*)?$")
+    set(${out} "-l${CMAKE_MATCH_1}" PARENT_SCOPE)
+  else()
+    set(${out} "${_loc}" PARENT_SCOPE)
+  endif()
+endfunction()
 
 function(hb_setup_compile_cli target)
   target_sources(${target} PRIVATE ${_hb_solver_root}/src/cli_compile.c)
@@ -16,11 +35,42 @@ function(hb_setup_compile_cli target)
     string(APPEND _inc " -I${HB_DERIVED}/user")
   endif()
   target_compile_definitions(${target} PRIVATE HB_CLI_HAVE_COMPILE=1
-    HB_PYTHON_EXE="${HB_PYTHON}" HB_DERIVE_PATH="${PROJECT_SOURCE_DIR}"
+    HB_PYTHON_EXE="${HB_PYTHON}"
     HB_COMPILE_CC="${CMAKE_C_COMPILER}"
     HB_COMPILE_CFLAGS="-O3 -std=c11 ${_warn}"
     HB_COMPILE_INCLUDES="${_inc}"
     HB_COMPILE_LIBS="$<TARGET_FILE:hyperbubble_lib> $<TARGET_FILE:GSL::gsl> $<TARGET_FILE:GSL::gslcblas> $<TARGET_FILE:tomlplusplus::tomlplusplus> -lstdc++ -lm")
+
+  # The installation: paths relative to the installed executable, and the libraries after it.
+  file(RELATIVE_PATH _rel_inc ${CMAKE_INSTALL_FULL_BINDIR}
+       ${CMAKE_INSTALL_PREFIX}/${HB_INSTALL_COMPILE_INCDIR})
+  file(RELATIVE_PATH _rel_lib ${CMAKE_INSTALL_FULL_BINDIR}
+       ${CMAKE_INSTALL_FULL_LIBDIR}/${CMAKE_STATIC_LIBRARY_PREFIX}hyperbubble${CMAKE_STATIC_LIBRARY_SUFFIX})
+  set(_libs "")
+  foreach(_t GSL::gsl GSL::gslcblas tomlplusplus::tomlplusplus)
+    _hb_link_flag(_f ${_t})
+    string(APPEND _libs "${_f} ")
+  endforeach()
+  target_compile_definitions(${target} PRIVATE HB_BUILD_TREE_LIB="$<TARGET_FILE:hyperbubble_lib>"
+    HB_REL_COMPILE_INCDIR="${_rel_inc}" HB_REL_LIBRARY="${_rel_lib}"
+    HB_INSTALL_LIBS="${_libs}-lstdc++ -lm")
+
+  # What the generated C includes: hb_compile.h, hb_compile_driver.h and theirs, the steppers,
+  # the models' E(L) headers (shipped and HB_MODEL_DIRS ones), in one directory.
+  set(_hdrs "")
+  foreach(_h hb_compile.h hb_compile_driver.h hb_compile_loop.h hb_kernel.h hb_internal.h
+             hb_toml.h hyperbubble.h hb_model.h hb_model_support.h)
+    list(APPEND _hdrs ${_hb_solver_root}/src/${_h})
+  endforeach()
+  install(FILES ${_hdrs} DESTINATION ${HB_INSTALL_COMPILE_INCDIR})
+  install(DIRECTORY ${_hb_solver_root}/src/rk/ DESTINATION ${HB_INSTALL_COMPILE_INCDIR}
+          FILES_MATCHING PATTERN "*.h")
+  file(GLOB _models CONFIGURE_DEPENDS ${_hb_solver_root}/generated/hb_model_*.h)
+  install(FILES ${_models} DESTINATION ${HB_INSTALL_COMPILE_INCDIR})
+  if(DEFINED HB_DERIVED)
+    install(DIRECTORY ${HB_DERIVED}/user/ DESTINATION ${HB_INSTALL_COMPILE_INCDIR}
+            FILES_MATCHING PATTERN "hb_model_*.h")
+  endif()
 endfunction()
 
 function(hyperbubble_add_solver name scene)
@@ -34,15 +84,28 @@ function(hyperbubble_add_solver name scene)
   if(_a_METHOD)
     list(APPEND _args --method ${_a_METHOD})
   endif()
+  if(TARGET hyperbubble) # this project's build
+    set(_exe $<TARGET_FILE:hyperbubble>)
+    set(_inc ${_hb_solver_root}/src ${_hb_solver_root}/src/rk)
+    set(_deps hyperbubble ${_hb_solver_root}/derive/scene_rhs.py)
+    set(_lib hyperbubble_lib)
+  else() # find_package(hyperbubble): hyperbubbleConfig.cmake
+    set(_exe ${HYPERBUBBLE_EXECUTABLE})
+    set(_inc ${HYPERBUBBLE_COMPILE_INCLUDE_DIR})
+    set(_deps ${HYPERBUBBLE_EXECUTABLE})
+    set(_lib hyperbubble::hyperbubble)
+  endif()
+  list(GET _inc 0 _hdir)
+  foreach(_h hb_compile.h hb_compile_driver.h hb_compile_loop.h)
+    list(APPEND _deps ${_hdir}/${_h})
+  endforeach()
   add_custom_command(OUTPUT ${_c}
-    COMMAND $<TARGET_FILE:hyperbubble> compile ${_scene} --emit-c ${_c} ${_args}
-    DEPENDS ${_scene} hyperbubble ${_hb_solver_root}/derive/scene_rhs.py
-            ${_hb_solver_root}/src/hb_compile.h ${_hb_solver_root}/src/hb_compile_driver.h
-            ${_hb_solver_root}/src/hb_compile_loop.h
+    COMMAND ${_exe} compile ${_scene} --emit-c ${_c} ${_args}
+    DEPENDS ${_scene} ${_deps}
     COMMENT "hyperbubble compile: ${name} from ${scene}" VERBATIM)
   add_executable(${name} ${_c})
-  target_include_directories(${name} PRIVATE ${_hb_solver_root}/src ${_hb_solver_root}/src/rk)
-  target_link_libraries(${name} PRIVATE hyperbubble_lib)
+  target_include_directories(${name} PRIVATE ${_inc})
+  target_link_libraries(${name} PRIVATE ${_lib})
   target_compile_options(${name} PRIVATE ${HB_WARNINGS})
   set_target_properties(${name} PROPERTIES LINKER_LANGUAGE CXX)
 endfunction()

@@ -4,7 +4,9 @@
  * by the runtime's own hb_rhs_setup) and the model are written to NAME.scene.json;
  * `python3 -m derive.scene_rhs` turns that into NAME.c (the scene's RHS, constants folded,
  * + src/hb_compile_driver.h); the C compiler found at configure time builds NAME against
- * libhyperbubble (scene loading, validation, output).  docs/design.md, "Specialised solvers". */
+ * libhyperbubble (scene loading, validation, output).  derive/, the headers and the library
+ * are the source and build trees', or the installation's (cli_tools.h).  docs/design.md,
+ * "Specialised solvers". */
 #define _XOPEN_SOURCE 700
 #include <errno.h>
 #include <limits.h>
@@ -14,14 +16,12 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "cli_tools.h"
 #include "hb_compile.h"
 #include "hyperbubble.h"
 
 #ifndef HB_PYTHON_EXE
 #define HB_PYTHON_EXE "python3"
-#endif
-#ifndef HB_DERIVE_PATH
-#define HB_DERIVE_PATH ""
 #endif
 #ifndef HB_COMPILE_CC
 #define HB_COMPILE_CC "cc"
@@ -37,6 +37,9 @@
 #endif
 #ifndef HB_COMPILE_LIBS
 #define HB_COMPILE_LIBS "-lhyperbubble -lgsl -lgslcblas -ltomlplusplus -lstdc++ -lm"
+#endif
+#ifndef HB_INSTALL_LIBS /* after the installed libhyperbubble.a */
+#define HB_INSTALL_LIBS "-lgsl -lgslcblas -ltomlplusplus -lstdc++ -lm"
 #endif
 
 int hb_cli_compile(int argc, char **argv);
@@ -140,6 +143,32 @@ static int write_scene_json(const char *path, const char *scene_abs, const hb_co
   return fclose(fp) == 0 ? 0 : -1;
 }
 
+/* The generated C's include flags and link line: the build tree's (HB_COMPILE_INCLUDES,
+ * HB_COMPILE_LIBS) or the installation's; PYTHONPATH then finds the matching derive/. */
+static int tool_flags(char *inc, size_t ni, char *libs, size_t nl) {
+  hb_cli_tools t;
+  char err[2 * PATH_MAX + 128];
+  if (hb_cli_tools_find(&t, err, sizeof err) != 0) {
+    fprintf(stderr, "hyperbubble compile: %s\n", err);
+    return -1;
+  }
+  if (t.build_tree) {
+    snprintf(inc, ni, "%s", HB_COMPILE_INCLUDES);
+    snprintf(libs, nl, "%s", HB_COMPILE_LIBS);
+  } else {
+    char q[PATH_MAX + 16];
+    shell_quote(q, sizeof q, t.include_dir);
+    snprintf(inc, ni, "-I%s", q);
+    shell_quote(q, sizeof q, t.library);
+    snprintf(libs, nl, "%s %s", q, HB_INSTALL_LIBS);
+  }
+  if (hb_cli_tools_pythonpath(&t) != 0) {
+    fprintf(stderr, "hyperbubble compile: cannot set PYTHONPATH\n");
+    return -1;
+  }
+  return 0;
+}
+
 static int is_ours(const char *m) {
   static const char *const ours[] = {"dopri5", "tsit5", "vern65", "dop853"};
   for (size_t i = 0; i < 4; i++)
@@ -195,8 +224,9 @@ static int compile_scene(const char *scene_path, char **sets, int nset, const ch
   hb_scene_free(scene);
   if (rc != 0 || emit_json != NULL)
     return rc;
-  if (HB_DERIVE_PATH[0] != '\0' && getenv("PYTHONPATH") == NULL)
-    setenv("PYTHONPATH", HB_DERIVE_PATH, 1);
+  char inc[2 * PATH_MAX], libs[2 * PATH_MAX];
+  if (tool_flags(inc, sizeof inc, libs, sizeof libs) != 0)
+    return 2;
   const char *py = getenv("HB_PYTHON");
   char qj[PATH_MAX + 16], qc[PATH_MAX + 16], qo[PATH_MAX + 16], cmd[8 * PATH_MAX];
   shell_quote(qj, sizeof qj, jpath);
@@ -213,10 +243,10 @@ static int compile_scene(const char *scene_path, char **sets, int nset, const ch
   shell_quote(qo, sizeof qo, out);
   if (kernel)
     snprintf(cmd, sizeof cmd, "%s %s %s %s %s -o %s", cc && *cc ? cc : HB_COMPILE_CC,
-             HB_COMPILE_CFLAGS, HB_KERNEL_CFLAGS, HB_COMPILE_INCLUDES, qc, qo);
+             HB_COMPILE_CFLAGS, HB_KERNEL_CFLAGS, inc, qc, qo);
   else
     snprintf(cmd, sizeof cmd, "%s %s %s %s -o %s %s", cc && *cc ? cc : HB_COMPILE_CC,
-             HB_COMPILE_CFLAGS, HB_COMPILE_INCLUDES, qc, qo, HB_COMPILE_LIBS);
+             HB_COMPILE_CFLAGS, inc, qc, qo, libs);
   if (system(cmd) != 0) {
     fprintf(stderr, "hyperbubble compile: compiling failed: %s\n", cmd);
     return 2;
@@ -323,10 +353,13 @@ int hb_compile_kernel(const char *scene_path, char **sets, int nset, const char 
   int rc = compile_scene(scene_path, sets, nset, free_keys, method, NULL, cpath, NULL, 1);
   /* the cache key: the preprocessed kernel (scene constants, every header it includes) and the
    * compiler command, so that a changed generator, header or flag never reuses a stale .so */
-  char q1[PATH_MAX + 96], q2[PATH_MAX + 96], cmd[4 * PATH_MAX + 2048], flags[2048];
+  char q1[PATH_MAX + 96], q2[PATH_MAX + 96], cmd[8 * PATH_MAX], flags[4 * PATH_MAX];
+  char inc[2 * PATH_MAX], libs[2 * PATH_MAX];
+  if (rc == 0 && tool_flags(inc, sizeof inc, libs, sizeof libs) != 0)
+    rc = 2;
   const char *cc = getenv("CC");
   snprintf(flags, sizeof flags, "%s %s %s %s", cc && *cc ? cc : HB_COMPILE_CC, HB_COMPILE_CFLAGS,
-           HB_KERNEL_CFLAGS, HB_COMPILE_INCLUDES);
+           HB_KERNEL_CFLAGS, rc == 0 ? inc : "");
   shell_quote(q1, sizeof q1, cpath);
   shell_quote(q2, sizeof q2, ipath);
   if (rc == 0) {

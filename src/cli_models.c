@@ -9,13 +9,11 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "cli_tools.h"
 #include "hb_registry.h"
 
 #ifndef HB_PYTHON_EXE
 #define HB_PYTHON_EXE "python3"
-#endif
-#ifndef HB_DERIVE_PATH
-#define HB_DERIVE_PATH ""
 #endif
 
 static void json_number(FILE *fp, double v) {
@@ -278,6 +276,13 @@ int hb_cli_verify(int argc, char **argv) {
           fp);
     return argc < 2 ? 2 : 0;
   }
+  /* derive/ of the source tree, or of the installation (cli_tools.h) */
+  hb_cli_tools tools;
+  char err[2 * PATH_MAX + 128] = "cannot set PYTHONPATH";
+  if (hb_cli_tools_find(&tools, err, sizeof err) != 0 || hb_cli_tools_pythonpath(&tools) != 0) {
+    fprintf(stderr, "hyperbubble verify: %s\n", err);
+    return 2;
+  }
   /* argv: verify SPEC [--set ...] -> python -m derive verify SPEC [--set ...] */
   char **args = calloc((size_t)argc + 4, sizeof *args);
   if (args == NULL) {
@@ -291,9 +296,6 @@ int hb_cli_verify(int argc, char **argv) {
   args[3] = (char *)"verify";
   for (int i = 1; i < argc; i++) {
     args[3 + i] = argv[i];
-  }
-  if (HB_DERIVE_PATH[0] != '\0' && getenv("PYTHONPATH") == NULL) {
-    setenv("PYTHONPATH", HB_DERIVE_PATH, 1);
   }
   execvp(args[0], args);
   fprintf(stderr,

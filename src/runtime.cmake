@@ -39,7 +39,8 @@ if(TARGET hb_models)
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/hyperbubble>)
   target_link_libraries(hyperbubble_lib PUBLIC GSL::gsl tomlplusplus::tomlplusplus m)
 
-  set(HB_CLI_SOURCES ${_hb_rt_dir}/cli_main.c ${_hb_rt_dir}/cli_run.c ${_hb_rt_dir}/cli_analyze.c)
+  set(HB_CLI_SOURCES ${_hb_rt_dir}/cli_main.c ${_hb_rt_dir}/cli_run.c ${_hb_rt_dir}/cli_analyze.c
+                     ${_hb_rt_dir}/cli_tools.c)
   if(EXISTS ${_hb_rt_dir}/cli_models.c)
     list(APPEND HB_CLI_SOURCES ${_hb_rt_dir}/cli_models.c)
   endif()
@@ -48,8 +49,18 @@ if(TARGET hb_models)
   target_compile_options(hyperbubble PRIVATE ${HB_WARNINGS})
   if(EXISTS ${_hb_rt_dir}/cli_models.c)
     target_compile_definitions(hyperbubble PRIVATE HB_CLI_HAVE_MODELS=1
-      HB_PYTHON_EXE="${HB_PYTHON}" HB_DERIVE_PATH="${PROJECT_SOURCE_DIR}")
+      HB_PYTHON_EXE="${HB_PYTHON}")
   endif()
+  # The build-time tooling of `verify`, `compile` and the sweep's kernels (src/cli_tools.h):
+  # the source and build trees', or the installation's, found relative to the executable:
+  # derive/ in HB_INSTALL_PYTHONDIR, the generated C's headers in HB_INSTALL_COMPILE_INCDIR
+  # (cmake/hyperbubble_solver.cmake).
+  set(HB_INSTALL_PYTHONDIR ${CMAKE_INSTALL_DATADIR}/hyperbubble/python)
+  set(HB_INSTALL_COMPILE_INCDIR ${CMAKE_INSTALL_INCLUDEDIR}/hyperbubble/compile)
+  file(RELATIVE_PATH _hb_rel_py ${CMAKE_INSTALL_FULL_BINDIR}
+       ${CMAKE_INSTALL_PREFIX}/${HB_INSTALL_PYTHONDIR})
+  target_compile_definitions(hyperbubble PRIVATE HB_DERIVE_PATH="${PROJECT_SOURCE_DIR}"
+                                                 HB_REL_PYTHONDIR="${_hb_rel_py}")
   target_compile_definitions(hyperbubble PRIVATE
     HB_PLOT_SCRIPT_BUILD="${_hb_rt_dir}/hb_plot.py"
     HB_PLOT_SCRIPT_INSTALL="${CMAKE_INSTALL_FULL_DATADIR}/hyperbubble/hb_plot.py"
@@ -70,15 +81,20 @@ if(TARGET hb_models)
   install(FILES ${_hb_rt_dir}/hyperbubble.h ${_hb_rt_dir}/hb_model.h ${_hb_rt_dir}/hb_registry.h
           DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hyperbubble)
   install(PROGRAMS ${_hb_rt_dir}/hb_plot.py DESTINATION ${CMAKE_INSTALL_DATADIR}/hyperbubble)
+  install(DIRECTORY ${_hb_rt_dir}/../derive DESTINATION ${HB_INSTALL_PYTHONDIR}
+          FILES_MATCHING PATTERN "*.py" PATTERN "*.toml" PATTERN "__pycache__" EXCLUDE)
   install(EXPORT hyperbubbleTargets NAMESPACE hyperbubble:: DESTINATION ${HB_INSTALL_CMAKEDIR})
   configure_package_config_file(${_hb_rt_dir}/../cmake/hyperbubbleConfig.cmake.in
     ${CMAKE_CURRENT_BINARY_DIR}/hyperbubbleConfig.cmake INSTALL_DESTINATION ${HB_INSTALL_CMAKEDIR}
-    PATH_VARS CMAKE_INSTALL_BINDIR)
+    PATH_VARS CMAKE_INSTALL_BINDIR HB_INSTALL_COMPILE_INCDIR)
   write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/hyperbubbleConfigVersion.cmake
     VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
   install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hyperbubbleConfig.cmake
                 ${CMAKE_CURRENT_BINARY_DIR}/hyperbubbleConfigVersion.cmake
           DESTINATION ${HB_INSTALL_CMAKEDIR})
+  if(EXISTS ${_hb_rt_dir}/cli_compile.c) # hyperbubble_add_solver() for find_package users
+    install(FILES ${_hb_rt_dir}/../cmake/hyperbubble_solver.cmake DESTINATION ${HB_INSTALL_CMAKEDIR})
+  endif()
 endif()
 
 # Rewrite examples/expected/*.json from the current build (review the diff before committing):

@@ -48,3 +48,12 @@ if(TARGET hyperbubble_lib)
                    -P ${_hb_rt_tests}/runtime_embed.cmake)
   set_tests_properties(runtime.embed_installed PROPERTIES TIMEOUT 600 LABELS runtime)
 endif()
+
+# The installed CLI's build-time tooling (compile, verify, sweep kernels) without the trees.
+if(TARGET hyperbubble_lib AND EXISTS ${_hb_rt_root}/src/cli_compile.c)
+  add_test(NAME runtime.installed_tools
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${_hb_rt_root}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/installed_tools_test -DCONFIG=$<CONFIG>
+                   -DPYTHON=${HB_PYTHON} -P ${_hb_rt_tests}/runtime_installed_tools.cmake)
+  set_tests_properties(runtime.installed_tools PROPERTIES TIMEOUT 600 LABELS runtime)
+endif()

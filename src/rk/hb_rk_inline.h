@@ -108,28 +108,54 @@ static inline double hb_rk__exp2(double y) {
  * x, v h and a h^2 at both ends (error O(h^6)), v(theta) is its derivative (O(h^5)).  For cheap
  * probing of a step for sign changes of v before the method's own dense output is used to
  * locate them: it spares dop853's 3 extra dense stages on the steps without an extremum.
- * Measured with the --map probes on it (private copy of hb_compile_loop.h, change proposed):
- * 100x100 fig-4 map, dop853, rtol 3e-7, 2 threads: CPU 15.1 s -> 13.4 s and 15.1 -> 14.4 s
- * (two interleaved pairs), max error 3.77e-6 in all four; 20x20 map 0.66 s -> 0.59 s.
- * Basis on theta in [0, 1]:
- *   H5 = 10t^3 - 15t^4 + 6t^5 (= 1 - H0),   H1 = t - 6t^3 + 8t^4 - 3t^5,
- *   H4 = -4t^3 + 7t^4 - 3t^5,   H2 = (t^2 - 3t^3 + 3t^4 - t^5)/2,   H3 = (t^3 - 2t^4 + t^5)/2. */
+ * Measured with the --map probes on it (bench/map_bench_proposal.diff for hb_compile_loop.h,
+ * fit once per step, one eval per probe): 100x100 fig-4 map, dop853, 2 threads, one
+ * interleaved run: rtol 3e-7 CPU 11.86 s -> 9.56 s, rtol 2e-7 12.58 s -> 10.10 s, max error
+ * unchanged (3.62e-6, 3.65e-6).
+ * Fitted once per step (hb_rk_hermite2_fit) in monomial form, x(theta) = sum_k cx_k theta^k:
+ * with p = v h, q = a h^2 at the ends and D = x1 - x0 - p0 - q0/2, E = p1 - p0 - q0,
+ * F = q1 - q0:  cx = (x0, p0, q0/2, 10D - 4E + F/2, -15D + 7E - F, 6D - 3E + F/2), and
+ * v(theta) = (1/h) sum_k k cx_k theta^(k-1); each probe is then two Horner sums
+ * (hb_rk_hermite2_eval) without a division (perf: the per-call basis and its 1/h were 10% of
+ * the map's samples). */
+typedef struct {
+  double cx[6], cv[5];
+} hb_rk_hermite2_coef;
+
+static inline void hb_rk_hermite2_fit(double h, const double y0[2], const double f0[2],
+                                      const double y1[2], const double f1[2],
+                                      hb_rk_hermite2_coef *c) {
+  const double p0 = h * y0[1], p1 = h * y1[1], q0 = h * h * f0[1], q1 = h * h * f1[1];
+  const double D = (y1[0] - y0[0]) - p0 - 0.5 * q0, E = p1 - p0 - q0, F = q1 - q0;
+  const double ih = 1.0 / h;
+  c->cx[0] = y0[0];
+  c->cx[1] = p0;
+  c->cx[2] = 0.5 * q0;
+  c->cx[3] = 10.0 * D - 4.0 * E + 0.5 * F;
+  c->cx[4] = -15.0 * D + 7.0 * E - F;
+  c->cx[5] = 6.0 * D - 3.0 * E + 0.5 * F;
+  c->cv[0] = y0[1];
+  c->cv[1] = h * f0[1];
+  for (int k = 2; k < 5; ++k)
+    c->cv[k] = (k + 1) * c->cx[k + 1] * ih;
+}
+
+static inline void hb_rk_hermite2_eval(const hb_rk_hermite2_coef *c, double theta, double y[2]) {
+  double x = c->cx[5], v = c->cv[4];
+  for (int k = 4; k >= 0; --k)
+    x = x * theta + c->cx[k];
+  for (int k = 3; k >= 0; --k)
+    v = v * theta + c->cv[k];
+  y[0] = x;
+  y[1] = v;
+}
+
+/* Fit and evaluate at one theta (the two calls above). */
 static inline void hb_rk_hermite2(double h, double theta, const double y0[2], const double f0[2],
                                   const double y1[2], const double f1[2], double y[2]) {
-  const double t = theta, t2 = t * t, t3 = t2 * t;
-  const double h5 = t3 * (10.0 + t * (-15.0 + 6.0 * t));
-  const double h1 = t + t3 * (-6.0 + t * (8.0 - 3.0 * t));
-  const double h4 = t3 * (-4.0 + t * (7.0 - 3.0 * t));
-  const double h2 = 0.5 * t2 * (1.0 + t * (-3.0 + t * (3.0 - t)));
-  const double h3 = 0.5 * t3 * (1.0 + t * (-2.0 + t));
-  const double d5 = 30.0 * t2 * (1.0 + t * (-2.0 + t)); /* derivatives in theta */
-  const double d1 = 1.0 + t2 * (-18.0 + t * (32.0 - 15.0 * t));
-  const double d4 = t2 * (-12.0 + t * (28.0 - 15.0 * t));
-  const double d2 = t * (1.0 + t * (-4.5 + t * (6.0 - 2.5 * t)));
-  const double d3 = t2 * (1.5 + t * (-4.0 + 2.5 * t));
-  const double dx = y1[0] - y0[0];
-  y[0] = y0[0] + h5 * dx + h * (h1 * y0[1] + h4 * y1[1] + h * (h2 * f0[1] + h3 * f1[1]));
-  y[1] = d5 * dx / h + d1 * y0[1] + d4 * y1[1] + h * (d2 * f0[1] + d3 * f1[1]);
+  hb_rk_hermite2_coef c;
+  hb_rk_hermite2_fit(h, y0, f0, y1, f1, &c);
+  hb_rk_hermite2_eval(&c, theta, y);
 }
 
 #endif /* HB_RK_INLINE_COMMON_H */

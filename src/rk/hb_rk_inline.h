@@ -103,61 +103,6 @@ static inline double hb_rk__exp2(double y) {
   return ef * p2;
 }
 
-/* Quintic Hermite interpolant of a second-order system y = (x, v), x' = v, v' = a = f[1], on
- * [t0, t0 + h] from the step's end points alone (no RHS evaluation, no stage): x(theta) matches
- * x, v h and a h^2 at both ends (error O(h^6)), v(theta) is its derivative (O(h^5)).  For cheap
- * probing of a step for sign changes of v before the method's own dense output is used to
- * locate them: it spares dop853's 3 extra dense stages on the steps without an extremum.
- * Measured with the --map probes on it (bench/map_bench_proposal.diff for hb_compile_loop.h,
- * fit once per step, one eval per probe): 100x100 fig-4 map, dop853, 2 threads, one
- * interleaved run: rtol 3e-7 CPU 11.86 s -> 9.56 s, rtol 2e-7 12.58 s -> 10.10 s, max error
- * unchanged (3.62e-6, 3.65e-6).
- * Fitted once per step (hb_rk_hermite2_fit) in monomial form, x(theta) = sum_k cx_k theta^k:
- * with p = v h, q = a h^2 at the ends and D = x1 - x0 - p0 - q0/2, E = p1 - p0 - q0,
- * F = q1 - q0:  cx = (x0, p0, q0/2, 10D - 4E + F/2, -15D + 7E - F, 6D - 3E + F/2), and
- * v(theta) = (1/h) sum_k k cx_k theta^(k-1); each probe is then two Horner sums
- * (hb_rk_hermite2_eval) without a division (perf: the per-call basis and its 1/h were 10% of
- * the map's samples). */
-typedef struct {
-  double cx[6], cv[5];
-} hb_rk_hermite2_coef;
-
-static inline void hb_rk_hermite2_fit(double h, const double y0[2], const double f0[2],
-                                      const double y1[2], const double f1[2],
-                                      hb_rk_hermite2_coef *c) {
-  const double p0 = h * y0[1], p1 = h * y1[1], q0 = h * h * f0[1], q1 = h * h * f1[1];
-  const double D = (y1[0] - y0[0]) - p0 - 0.5 * q0, E = p1 - p0 - q0, F = q1 - q0;
-  const double ih = 1.0 / h;
-  c->cx[0] = y0[0];
-  c->cx[1] = p0;
-  c->cx[2] = 0.5 * q0;
-  c->cx[3] = 10.0 * D - 4.0 * E + 0.5 * F;
-  c->cx[4] = -15.0 * D + 7.0 * E - F;
-  c->cx[5] = 6.0 * D - 3.0 * E + 0.5 * F;
-  c->cv[0] = y0[1];
-  c->cv[1] = h * f0[1];
-  for (int k = 2; k < 5; ++k)
-    c->cv[k] = (k + 1) * c->cx[k + 1] * ih;
-}
-
-static inline void hb_rk_hermite2_eval(const hb_rk_hermite2_coef *c, double theta, double y[2]) {
-  double x = c->cx[5], v = c->cv[4];
-  for (int k = 4; k >= 0; --k)
-    x = x * theta + c->cx[k];
-  for (int k = 3; k >= 0; --k)
-    v = v * theta + c->cv[k];
-  y[0] = x;
-  y[1] = v;
-}
-
-/* Fit and evaluate at one theta (the two calls above). */
-static inline void hb_rk_hermite2(double h, double theta, const double y0[2], const double f0[2],
-                                  const double y1[2], const double f1[2], double y[2]) {
-  hb_rk_hermite2_coef c;
-  hb_rk_hermite2_fit(h, y0, f0, y1, f1, &c);
-  hb_rk_hermite2_eval(&c, theta, y);
-}
-
 #endif /* HB_RK_INLINE_COMMON_H */
 
 /* ------------------------------------------------------------------ template instantiation */

@@ -17,8 +17,7 @@ if(UNIX)
 endif()
 
 # Headers for embedding projects and generated specialised solvers (hyperbubble compile):
-# the template needs all four; hb_ros_inline.h is the Rosenbrock stepper with the same interface.
+# the template needs all four.
 install(FILES ${CMAKE_CURRENT_LIST_DIR}/hb_rk.h ${CMAKE_CURRENT_LIST_DIR}/hb_rk_inline.h
-              ${CMAKE_CURRENT_LIST_DIR}/hb_ros_inline.h
               ${CMAKE_CURRENT_LIST_DIR}/hb_rk_method.h ${CMAKE_CURRENT_LIST_DIR}/hb_rk_tableaux.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hyperbubble)

@@ -1,7 +1,6 @@
 # Stepper tests (src/rk/): order conditions, convergence orders of the propagated, embedded and
 # dense solutions, adaptive-mode failure handling, and inline == library bit for bit.
-# test_ros: the Rosenbrock template hb_ros_inline.h (orders, stiff problems).
-foreach(_t IN ITEMS test_rk test_rk_inline test_ros)
+foreach(_t IN ITEMS test_rk test_rk_inline)
   add_executable(${_t} ${CMAKE_CURRENT_LIST_DIR}/${_t}.c)
   target_link_libraries(${_t} PRIVATE hb_rk)
   if(TARGET cmocka::cmocka)

@@ -1,7 +1,6 @@
 /* test_rk_inline.c — the header-only template (hb_rk_inline.h) instantiated as a specialised
  * solver would be (fixed dimension, RHS inlined, tableau fixed at compile time) gives
- * bit-identical results to the library (function pointer, run-time dimension and tableau); and
- * the end-point Hermite interpolant hb_rk_hermite2 has its orders. */
+ * bit-identical results to the library (function pointer, run-time dimension and tableau). */
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -130,38 +129,11 @@ static void test_inline_no_heap(void **state) {
   assert_int_equal(k, 10);
 }
 
-/* hb_rk_hermite2 (hb_rk_inline.h): x = sin t, v = cos t, a = -sin t on [0.3, 0.3 + h]; the
- * interpolant is exact at both ends, its interior error is O(h^6) in x and O(h^5) in v. */
-static void test_hermite2(void **state) {
-  (void)state;
-  double ex[2], ev[2];
-  for (int k = 0; k < 2; ++k) {
-    const double h = 0.4 / (1 << k), t0 = 0.3, t1 = t0 + h;
-    const double y0[2] = {sin(t0), cos(t0)}, f0[2] = {cos(t0), -sin(t0)};
-    const double y1[2] = {sin(t1), cos(t1)}, f1[2] = {cos(t1), -sin(t1)};
-    double y[2];
-    ex[k] = ev[k] = 0.0;
-    for (int i = 0; i <= 20; ++i) {
-      hb_rk_hermite2(h, i / 20.0, y0, f0, y1, f1, y);
-      ex[k] = fmax(ex[k], fabs(y[0] - sin(t0 + h * i / 20.0)));
-      ev[k] = fmax(ev[k], fabs(y[1] - cos(t0 + h * i / 20.0)));
-    }
-    hb_rk_hermite2(h, 0.0, y0, f0, y1, f1, y);
-    assert_true(y[0] == y0[0] && y[1] == y0[1]);
-    hb_rk_hermite2(h, 1.0, y0, f0, y1, f1, y);
-    assert_true(fabs(y[0] - y1[0]) <= 4e-16 && fabs(y[1] - y1[1]) <= 4e-15);
-  }
-  const double px = log2(ex[0] / ex[1]), pv = log2(ev[0] / ev[1]);
-  print_message("hermite2  x order %.2f (theory 6, error %.1e), v order %.2f (theory 5, %.1e)\n",
-                px, ex[1], pv, ev[1]);
-  assert_true(px > 5.6 && px < 6.5 && pv > 4.6 && pv < 5.5);
-}
-
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_inline_dopri5),  cmocka_unit_test(test_inline_tsit5),
       cmocka_unit_test(test_inline_vern65),  cmocka_unit_test(test_inline_dop853),
-      cmocka_unit_test(test_inline_no_heap), cmocka_unit_test(test_hermite2),
+      cmocka_unit_test(test_inline_no_heap),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -565,11 +565,45 @@ static int ripple(hb_solver *s) {
         (va < 0.0 && vb < 0.0 && aa > 0.0 && ab < 0.0))) {
     return 0;
   }
-  const double tm = locate(s, 3, s->ta, aa, s->tb, ab);
   double ym[2];
-  if (!(tm > s->ta && tm < s->tb) || state_at(s, tm, ym, NULL) != 0 ||
-      (va > 0.0 ? ym[1] > 0.0 : ym[1] < 0.0)) {
-    return 0;
+  int crossed = 0;
+  double tm = s->ta;
+  if (s->path != PATH_RK) {
+    /* GSL: every state_at is a re-step (16 rk4imp sub-steps for the implicit methods), so
+     * first try the extremum of the cubic Hermite interpolant of Rdot (from the step's ends,
+     * no RHS call) and one state_at there; the full search below only runs when that
+     * interpolant puts the extremum near or past 0.  Measured on stress scene 100 (Ogden,
+     * bsimp, 191 steps, 88 maxima): the full search alone doubled its RHS count. */
+    const double h = s->tb - s->ta;
+    double lo = 0.0, hi = 1.0;
+    for (int it = 0; it < 60; it++) { /* v'(theta) goes from h aa to h ab: bisect its sign */
+      const double th = 0.5 * (lo + hi);
+      const double dv = (6.0 * th * th - 6.0 * th) * (va - vb) +
+                        (3.0 * th * th - 4.0 * th + 1.0) * h * aa +
+                        (3.0 * th * th - 2.0 * th) * h * ab;
+      if ((dv < 0.0) == (aa < 0.0)) {
+        lo = th;
+      } else {
+        hi = th;
+      }
+    }
+    const double th = 0.5 * (lo + hi), t2 = th * th, t3 = t2 * th;
+    const double vh = (2.0 * t3 - 3.0 * t2 + 1.0) * va + (t3 - 2.0 * t2 + th) * h * aa +
+                      (-2.0 * t3 + 3.0 * t2) * vb + (t3 - t2) * h * ab;
+    tm = s->ta + th * h;
+    if (tm > s->ta && tm < s->tb && state_at(s, tm, ym, NULL) == 0) {
+      crossed = va > 0.0 ? ym[1] <= 0.0 : ym[1] >= 0.0;
+    }
+    if (!crossed && fabs(vh) > 0.25 * fmin(fabs(va), fabs(vb)) && (vh > 0.0) == (va > 0.0)) {
+      return 0; /* a shallow dip of Rdot, far from 0 */
+    }
+  }
+  if (!crossed) {
+    tm = locate(s, 3, s->ta, aa, s->tb, ab);
+    if (!(tm > s->ta && tm < s->tb) || state_at(s, tm, ym, NULL) != 0 ||
+        (va > 0.0 ? ym[1] > 0.0 : ym[1] < 0.0)) {
+      return 0;
+    }
   }
   if (r_extrema(s, s->ta, s->ya, tm, ym) != 0 || r_extrema(s, tm, ym, s->tb, s->yb) != 0) {
     return -1;

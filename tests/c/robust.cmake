@@ -14,7 +14,9 @@ if(TARGET hyperbubble_lib)
   add_test(NAME stress.smoke
            COMMAND hb_stress --seed ${HB_STRESS_SEED} --count 300 --budget-steps 400 --jobs 2
                    --tol-sample 30 --wall 180 --out ${CMAKE_CURRENT_BINARY_DIR}/stress_smoke.json)
-  set_tests_properties(stress.smoke PROPERTIES TIMEOUT 300 LABELS stress)
+  # scene 100 of the seed (Ogden, bsimp) alone takes ~35 CPU-s per run since the ripple rule finds
+  # its 88 maxima (56 before); the timeout only guards a hang (hb_stress has --wall per scene)
+  set_tests_properties(stress.smoke PROPERTIES TIMEOUT 900 LABELS stress)
 
   file(GLOB _hb_rb_regressions CONFIGURE_DEPENDS ${_hb_rb_stress}/regressions/*.toml)
   if(_hb_rb_regressions)

@@ -628,7 +628,7 @@ char *hb_sweep_point(const hb_sweep *sw, size_t index, int *ok) {
       } else {
         snprintf(note, sizeof note,
                  "solved by the generic runtime: the compiled kernel refused "
-                 "this point (%s)",
+                 "this point (%.400s)",
                  kerr);
         acc.sum = 0.0;
         acc.n = 0;

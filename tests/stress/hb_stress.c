@@ -330,7 +330,7 @@ static void run_one(const char *text, const char *path, int flags, res *o) {
                         : hb_scene_load(path, &scene, err, sizeof err);
   if (rc != 0) {
     o->outcome = OUT_REJECTED;
-    snprintf(o->msg, sizeof o->msg, "%s", err);
+    snprintf(o->msg, sizeof o->msg, "%.255s", err);
     if (rc != HB_E_SCENE || err[0] == '\0' || strstr(err, "is outside the domain") == NULL) {
       violate(o, V_REJECT, "load returned %d", rc);
     }
@@ -344,7 +344,7 @@ static void run_one(const char *text, const char *path, int flags, res *o) {
   hb_solver *sv = NULL;
   if (hb_solver_alloc(scene, rec, &sv, err, sizeof err) != 0) {
     violate(o, V_API, "hb_solver_alloc failed");
-    snprintf(o->msg, sizeof o->msg, "%s", err);
+    snprintf(o->msg, sizeof o->msg, "%.255s", err);
     hb_scene_free(scene);
     return;
   }

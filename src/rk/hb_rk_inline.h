@@ -50,6 +50,7 @@
 
 #define HB_RK_SAFETY 0.9
 #define HB_RK_NONFINITE_SHRINK 0.25
+#define HB_RK_STIFF_LIMIT 2.0 /* reject trials with h lambda above this many x* (see step) */
 #define HB_RK_LOG2_1EM4 (-13.287712379549449) /* log2(1e-4): Hairer's floor on err_prev */
 
 /* sc-scaled value, robust to sc == 0 (pure relative control of a zero component). */
@@ -168,9 +169,10 @@ typedef struct {
   double ybuf[3][HB_RK_DIM];                      /* y, y_prev, trial y (roles rotate) */
   double tmp[HB_RK_DIM];                          /* stage argument */
   double pbuf[HB_RK_MAX_DENSE_DEGREE][HB_RK_DIM]; /* dense-output coefficients, see dense */
+  double ystf[2 * HB_RK_DIM]; /* argument and raw value of stage s-1 (stiffness test) */
 #else
   size_t n;
-  double *kbuf, *ybuf, *tmp, *pbuf; /* caller-owned, see work_size */
+  double *kbuf, *ybuf, *tmp, *pbuf, *ystf; /* caller-owned, see work_size (ystf: 2 n) */
 #endif
   hb_rk_control ctl;
   double t, t_prev; /* current time and start of the last accepted step */
@@ -185,9 +187,9 @@ typedef struct {
 
 #ifndef HB_RK_DIM
 /* Doubles of workspace needed for dimension n (stage sets, 3 states, one stage argument, the
- * dense-output coefficients). */
+ * dense-output coefficients, the argument and value of stage s-1). */
 static inline size_t HB_RK__F(work_size)(const hb_rk_method *m, size_t n) {
-  return (2 * (size_t)m->stages_dense + 4 + (size_t)m->dense_degree) * n;
+  return (2 * (size_t)m->stages_dense + 6 + (size_t)m->dense_degree) * n;
 }
 
 static inline void HB_RK__F(attach)(HB_RK__S *s,
@@ -204,6 +206,7 @@ static inline void HB_RK__F(attach)(HB_RK__S *s,
   s->ybuf = work + 2 * (size_t)HB_RK__M(s)->stages_dense * n;
   s->tmp = s->ybuf + 3 * n;
   s->pbuf = s->tmp + n;
+  s->ystf = s->pbuf + (size_t)HB_RK__M(s)->dense_degree * n;
 }
 #endif
 
@@ -358,9 +361,11 @@ static inline double HB_RK__F(dsum)(const HB_RK__S *s, int set, const double *w,
 }
 
 /* One trial step of size h from (t, y) into the trial stage set and the trial state.
- * Returns 0 (error estimate in *err, possibly > 1 or +inf), > 0 if the RHS asked for a smaller
- * step or a value is not finite, < 0 if the RHS failed fatally. */
-static inline int HB_RK__F(attempt)(HB_RK__S *s, double h, double t_new, double *err) {
+ * Returns 0 (error estimate in *err, possibly > 1 or +inf; stiffness estimate h*lambda in
+ * *hlam, 0 if it cannot be formed), > 0 if the RHS asked for a smaller step or a value is not
+ * finite, < 0 if the RHS failed fatally. */
+static inline int HB_RK__F(attempt)(HB_RK__S *s, double h, double t_new, double *err,
+                                    double *hlam) {
   const hb_rk_method *m = HB_RK__M(s);
   const size_t n = HB_RK__N(s);
   const int S = m->stages, Sd = m->stages_dense;
@@ -381,6 +386,10 @@ static inline int HB_RK__F(attempt)(HB_RK__S *s, double h, double t_new, double 
     s->nrhs++;
     if (rc != 0)
       return rc;
+    if (i == S - 2) {
+      memcpy(s->ystf, tmp, n * sizeof(double));
+      memcpy(s->ystf + n, ki, n * sizeof(double));
+    }
     HB_RK__UNROLL_N
     for (size_t d = 0; d < n; ++d)
       ki[d] -= k1[d];
@@ -410,6 +419,30 @@ static inline int HB_RK__F(attempt)(HB_RK__S *s, double h, double t_new, double 
   }
   if (!isfinite(probe))
     return 1;
+  /* Stiffness, as in Hairer's DOPRI5/DOP853 (Solving ODEs II, §IV.2): stage s-1 and the FSAL
+   * stage s both sit at t + h (c = 1), at states Y and y_new, so
+   *   h lambda ~ h |f(y_new) - f(Y)| / |y_new - Y|,
+   * 0 when y_new = Y.  Both differences are taken between the values actually passed to and
+   * returned by the RHS: a difference formed from the stages' weights instead can lie below
+   * the rounding of y, where the quotient is noise (test_rk's fixed-step runs saw it).  The
+   * norm is the error test's (components over sc): in plain units the Jacobian of a collapse
+   * (R/R0 ~ 0.01, Rdot/U ~ 1e3) is far from normal and |J dy|/|dy| overstates its
+   * eigenvalues ~1e5-fold; scaled, its two off-diagonal entries balance (measured on
+   * examples/rayleigh_collapse_newtonian.toml: 10 needless rejections at the collapse). */
+  {
+    double num = 0.0, den = 0.0;
+    HB_RK__UNROLL_N
+    for (size_t d = 0; d < n; ++d) {
+      const double ay = fabs(y[d]), an = fabs(yn[d]);
+      const double sc = s->ctl.atol + s->ctl.rtol * (ay > an ? ay : an);
+      const double dk = hb_rk__scaled(fs[d] - s->ystf[n + d], sc);
+      const double dy = hb_rk__scaled(yn[d] - s->ystf[d], sc);
+      num += dk * dk;
+      den += dy * dy;
+    }
+    const double r = den > 0.0 ? h * sqrt(num / den) : 0.0;
+    *hlam = isfinite(r) ? r : 0.0;
+  }
   if (m->e3) {
     /* DOP853 (Hairer): err = err5^2 / sqrt(n (err5^2 + 0.01 err3^2)), behaves like h^8 */
     double deno = sum + 0.01 * sum3;
@@ -422,6 +455,41 @@ static inline int HB_RK__F(attempt)(HB_RK__S *s, double h, double t_new, double 
   if (isnan(*err))
     return 1;
   return 0;
+}
+
+/* h times the spectral radius of the Jacobian at the trial state (t_new, y_new), for a trial
+ * that the stiffness estimate of attempt() flags: the estimate is a norm ratio in one
+ * direction and overstates the eigenvalues of a non-normal Jacobian (an oscillating bubble,
+ * R/R0 ~ 1 and Rdot/U ~ 1e-2, read h lambda = 15 on steps of h omega < 1), so the flag is
+ * confirmed on the Jacobian itself: forward differences, n RHS calls, once per flagged trial,
+ * with increments sqrt(eps) max(|y_j|, 1) (the state is meant to be scaled, as the
+ * solver's is).  Eigenvalues in closed form for n = 2 (every bubble model); for other n
+ * the estimate is returned unchanged.  Returns the estimate if an RHS call fails. */
+static inline double HB_RK__F(hlam_jacobian)(HB_RK__S *s, double h, double t_new, double est) {
+  const hb_rk_method *m = HB_RK__M(s);
+  const size_t n = HB_RK__N(s);
+  if (n != 2)
+    return est;
+  const double *yn = HB_RK__Y(s, s->yn);
+  const double *fs = HB_RK__K(s, 1 - s->kc, m->stages - 1);
+  double J[2][2];
+  for (size_t j = 0; j < 2; ++j) {
+    memcpy(s->tmp, yn, n * sizeof(double));
+    const double ay = fabs(yn[j]);
+    const double dj = 1.4901161193847656e-08 * (ay > 1.0 ? ay : 1.0);
+    s->tmp[j] = yn[j] + dj;
+    const double dv = s->tmp[j] - yn[j]; /* the increment actually taken */
+    const int rc = HB_RK__CALL(s, t_new, s->tmp, s->ystf);
+    s->nrhs++;
+    if (rc != 0 || !isfinite(HB_RK__F(nonfinite_probe)(s->ystf, n)))
+      return est;
+    for (size_t i = 0; i < 2; ++i)
+      J[i][j] = (s->ystf[i] - fs[i]) / dv;
+  }
+  const double tr = J[0][0] + J[1][1], det = J[0][0] * J[1][1] - J[0][1] * J[1][0];
+  const double disc = 0.25 * tr * tr - det;
+  const double rho = disc >= 0.0 ? fabs(0.5 * tr) + sqrt(disc) : sqrt(fabs(det));
+  return isfinite(rho) ? h * rho : est;
 }
 
 /* Takes one accepted step towards t_end (see hb_rk_step in hb_rk.h). */
@@ -450,10 +518,34 @@ static inline int HB_RK__F(step)(HB_RK__S *s, double t_end) {
       if (hs < s->ctl.h_min || t_new == s->t)
         return nonfinite ? HB_RK_E_NONFINITE : HB_RK_E_STEP_UNDERFLOW;
     }
-    double err = 0.0;
-    const int rc = HB_RK__F(attempt)(s, hs, t_new, &err);
+    double err = 0.0, hlam = 0.0;
+    const int rc = HB_RK__F(attempt)(s, hs, t_new, &err, &hlam);
     if (rc < 0)
       return HB_RK_E_RHS_FATAL;
+    /* A step far beyond the stability boundary passes the error test when the state is near
+     * a rest point: the perturbation it amplifies is still below the tolerance at the end
+     * point, but the continuous extension (extra stages) and the next steps are not.  Stress
+     * scene 17653 (issue 6, docs/robustness.md): dop853 at h lambda ~ 4e3 on a bubble at
+     * rest, dense output 1.6e4 rtol off while both ends were R0.  A trial above
+     * HB_RK_STIFF_LIMIT x* is rejected and retried just below it, and no proposal goes above
+     * it; closer to the boundary the error test sees the growth itself.  The cheap estimate
+     * flags, the Jacobian decides (hlam_jacobian).  Measured on a stiff linear test (test_rk,
+     * eigenvalues -1 and -1e4, forced from rest): dense error 6e4 tol -> 4e-3 tol, steps
+     * 1574 -> 1585 (dop853); retrying at x* instead doubled the trials (878 rejections). */
+    const double hlam_max = HB_RK_STIFF_LIMIT * m->stab_real;
+    if (rc == 0 && err <= 1.0 && hlam > hlam_max)
+      hlam = HB_RK__F(hlam_jacobian)(s, hs, t_new, hlam);
+    else
+      hlam = 0.0; /* unconfirmed: no cap on the next proposal either */
+    if (rc == 0 && err <= 1.0 && hlam > hlam_max) {
+      s->nrejected++;
+      nrej++;
+      nonfinite = 0;
+      h = hs * HB_RK_SAFETY * hlam_max / hlam;
+      if (nrej >= HB_RK_MAX_CONSECUTIVE_REJECTIONS)
+        return HB_RK_E_REJECTIONS;
+      continue;
+    }
     if (rc == 0 && err <= 1.0) {
       /* PI control: h_new = h / fac, fac = err^alpha / err_prev^beta / safety, clamped */
       const double lerr = hb_rk__log2(err);
@@ -465,6 +557,8 @@ static inline int HB_RK__F(step)(HB_RK__S *s, double t_end) {
         hnew = hs; /* no growth right after a rejection */
       if (clipped && hnew < h && nrej == 0)
         hnew = h; /* the clip, not the error, made this step short */
+      if (hlam > 0.0 && hnew > HB_RK_SAFETY * hs * hlam_max / hlam)
+        hnew = HB_RK_SAFETY * hs * hlam_max / hlam; /* no proposal that the test above rejects */
       s->lfacold = err > 1e-4 ? lerr : HB_RK_LOG2_1EM4;
       const int old_prev = s->yp;
       s->yp = s->yc;

@@ -5,7 +5,9 @@
  *
  * Conventions, for every method: stage 1 is f(t, y); stage `stages` is the FSAL stage
  * f(t + h, y_new) with a_{s,j} = b_j; stages `stages`+1 .. `stages_dense` are extra stages of
- * the continuous extension, evaluated only when dense output is asked for.
+ * the continuous extension, evaluated only when dense output is asked for.  Stage `stages`-1 has
+ * c = 1 (checked by tableaux.py): with the FSAL stage it gives two values of f at t + h, whose
+ * difference estimates the stiffness h*lambda of a step (hb_rk_inline.h).
  */
 #ifndef HB_RK_METHOD_H
 #define HB_RK_METHOD_H
@@ -34,6 +36,7 @@ struct hb_rk_method {
   double beta;         /* PI controller: beta (Gustafsson; 0.2/(q+1), Hairer's 0.04 for q = 4) */
   double facmin;       /* smallest step-size ratio h_new / h */
   double facmax;       /* largest step-size ratio h_new / h */
+  double stab_real;    /* real stability boundary x*: |R(-x)| <= 1 on [0, x*] (tableaux.py) */
 };
 
 #endif /* HB_RK_METHOD_H */

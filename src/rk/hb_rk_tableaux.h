@@ -12,6 +12,7 @@
  *     bhat: largest order-5 residual (must be > 0): 8.1e-04
  *     dense b_i(theta): order 4: 0 (exact)
  *     dense b_i(1) = b_i: 0 (exact)
+ *     real stability boundary x* (|R(-x)| <= 1 on [0, x*]): 3.3e+00
  *   tsit5:
  *     row sums c_i = sum_j a_ij: 3.6e-84
  *     b: 17 conditions to order 5: 6.7e-83
@@ -20,6 +21,7 @@
  *     bhat: largest order-5 residual (must be > 0): 8.7e-04
  *     dense b_i(theta): order 4: 5.1e-17
  *     dense b_i(1) = b_i: 2.3e-17
+ *     real stability boundary x* (|R(-x)| <= 1 on [0, x*]): 3.5e+00
  *   vern65:
  *     row sums c_i = sum_j a_ij: 0 (exact)
  *     b: 37 conditions to order 6: 0 (exact)
@@ -28,6 +30,7 @@
  *     bhat: largest order-6 residual (must be > 0): 2.2e-03
  *     dense b_i(theta): order 6: 0 (exact)
  *     dense b_i(1) = b_i: 0 (exact)
+ *     real stability boundary x* (|R(-x)| <= 1 on [0, x*]): 4.9e+00
  *   dop853:
  *     row sums c_i = sum_j a_ij: 5.8e-29
  *     b: 200 conditions to order 8: 2.9e-29
@@ -38,6 +41,7 @@
  *     b3 (3rd-order estimator): largest order-4 residual (must be > 0): 2.5e-02
  *     dense b_i(theta): order 7: 3.1e-26
  *     dense b_i(1) = b_i: 0 (exact)
+ *     real stability boundary x* (|R(-x)| <= 1 on [0, x*]): 6.4e+00
  */
 /* clang-format off */
 #ifndef HB_RK_TABLEAUX_H
@@ -98,7 +102,8 @@ static const double hb_rk_dopri5_dense[28] = { /* b_i(theta) = sum_k d[i*4+k-1] 
 static const hb_rk_method hb_rk_method_dopri5 = {
     "dopri5", 5, 4, 4, 4, 7, 7, 4,
     hb_rk_dopri5_c, hb_rk_dopri5_a, hb_rk_dopri5_b, hb_rk_dopri5_bhat, hb_rk_dopri5_e, 0,
-    hb_rk_dopri5_dense, 0.04, 0.2, 10.0};
+    hb_rk_dopri5_dense, 0.04, 0.2, 10.0,
+    3.306};
 
 /* Tsitouras 5(4): order 5, embedded 4, dense output 4; 7 stages (6 new per step, FSAL) */
 /* Why hand-written rather than taken from GSL: GSL lacks it; same 6 RHS per step and dense
@@ -152,7 +157,8 @@ static const double hb_rk_tsit5_dense[28] = { /* b_i(theta) = sum_k d[i*4+k-1] t
 static const hb_rk_method hb_rk_method_tsit5 = {
     "tsit5", 5, 4, 4, 4, 7, 7, 4,
     hb_rk_tsit5_c, hb_rk_tsit5_a, hb_rk_tsit5_b, hb_rk_tsit5_bhat, hb_rk_tsit5_e, 0,
-    hb_rk_tsit5_dense, 0.04, 0.2, 10.0};
+    hb_rk_tsit5_dense, 0.04, 0.2, 10.0,
+    3.506};
 
 /* Verner 6(5) 'most efficient': order 6, embedded 5, dense output 6; 9 stages (8 new per step, FSAL), 3 extra for dense output */
 /* Why hand-written rather than taken from GSL: GSL has no 6(5) pair at all; the paper (Gaudron
@@ -247,7 +253,8 @@ static const double hb_rk_vern65_dense[72] = { /* b_i(theta) = sum_k d[i*6+k-1] 
 static const hb_rk_method hb_rk_method_vern65 = {
     "vern65", 6, 5, 6, 5, 9, 12, 6,
     hb_rk_vern65_c, hb_rk_vern65_a, hb_rk_vern65_b, hb_rk_vern65_bhat, hb_rk_vern65_e, 0,
-    hb_rk_vern65_dense, 0.033, 0.2, 10.0};
+    hb_rk_vern65_dense, 0.033, 0.2, 10.0,
+    4.855};
 
 /* Dormand-Prince 8(5,3): order 8, embedded 5, dense output 7; 13 stages (12 new per step, FSAL), 3 extra for dense output */
 /* Why hand-written rather than taken from GSL: GSL's rk8pd is Prince-Dormand 8(7)13M: 13 RHS
@@ -393,7 +400,8 @@ static const double hb_rk_dop853_dense[112] = { /* b_i(theta) = sum_k d[i*7+k-1]
 static const hb_rk_method hb_rk_method_dop853 = {
     "dop853", 8, 5, 7, 7, 13, 16, 7,
     hb_rk_dop853_c, hb_rk_dop853_a, hb_rk_dop853_b, hb_rk_dop853_bhat, hb_rk_dop853_e, hb_rk_dop853_e3,
-    hb_rk_dop853_dense, 0.025, 0.333, 6.0};
+    hb_rk_dop853_dense, 0.025, 0.333, 6.0,
+    6.393};
 
 #endif /* HB_RK_TABLEAUX_H */
 /* clang-format on */

@@ -486,6 +486,39 @@ def dop853():
 METHODS = [dopri5, tsit5, vern65, dop853]
 
 
+# --------------------------------------------------------------------------- stability
+def stability_real(m):
+    """Real stability boundary x* of the propagated method: |R(-x)| <= 1 on [0, x*], where
+    R(z) = 1 + sum_k z^k b^T A^(k-1) 1 is the stability polynomial (Hairer & Wanner II, IV.2).
+    Its coefficients are exact; x* is found by a scan and bisection of R(-x)^2 - 1 in exact
+    arithmetic, then rounded down to 3 decimals.  Used by the stiffness test of hb_rk_inline.h."""
+    s = m["stages"]
+    a = m["a"]
+    v = [F(1)] * s  # A^(k-1) 1
+    coef = [F(1)]
+    for _ in range(s):
+        coef.append(sum((m["b"][i] * v[i] for i in range(s)), F(0)))
+        v = [sum((a.get((i, j), F(0)) * v[j] for j in range(i)), F(0)) for i in range(s)]
+
+    def g(x):  # R(-x)^2 - 1
+        r, p = F(0), F(1)
+        for ck in coef:
+            r += ck * p
+            p *= -x
+        return r * r - 1
+
+    step = F(1, 100)
+    x = step
+    while g(x) <= 0:
+        x += step
+        assert x < 100, "no real stability boundary below 100"
+    lo, hi = x - step, x
+    for _ in range(40):
+        mid = (lo + hi) / 2
+        lo, hi = (mid, hi) if g(mid) <= 0 else (lo, mid)
+    return F(int(lo * 1000), 1000)
+
+
 # --------------------------------------------------------------------------- emitter
 def dbl(x):
     v = float(x)
@@ -555,7 +588,8 @@ def emit(methods, reports):
                  f"    \"{n}\", {m['order']}, {m['order_emb']}, {m['order_dense']}, "
                  f"{m['err_order']}, {s}, {sd}, {deg},\n"
                  f"    hb_rk_{n}_c, hb_rk_{n}_a, hb_rk_{n}_b, hb_rk_{n}_bhat, hb_rk_{n}_e, {e3},\n"
-                 f"    hb_rk_{n}_dense, {m['beta']}, {m['facmin']}, {m['facmax']}}};")
+                 f"    hb_rk_{n}_dense, {m['beta']}, {m['facmin']}, {m['facmax']},\n"
+                 f"    {float(m['stab_real'])!r}}};")
         L.append("")
     L.append("#endif /* HB_RK_TABLEAUX_H */")
     L.append("/* clang-format on */")
@@ -568,6 +602,11 @@ def main(argv):
     for mk in METHODS:
         m = mk()
         rep = check_method(m, trees)
+        # the stiffness test (hb_rk_inline.h) compares f at the two states of time t + h:
+        # stage s-1 and the FSAL stage s; it needs c_{s-1} = 1
+        assert m["c"][m["stages"] - 2] == 1, f"{m['name']}: c_(s-1) must be 1"
+        m["stab_real"] = stability_real(m)
+        rep.append(("real stability boundary x* (|R(-x)| <= 1 on [0, x*])", m["stab_real"]))
         methods.append(m)
         reports.append(rep)
         for what, v in rep:

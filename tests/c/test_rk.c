@@ -678,6 +678,66 @@ static void test_van_der_pol_stiff(void **state) {
   }
 }
 
+/* A stiff linear oscillator forced from rest: y'' + (1e4 + 1) y' + 1e4 y = A (t - 3)^2 for
+ * t > 3, 0 before; eigenvalues -1 and -1e4, so explicit steps longer than x* 1e-4 are
+ * unstable.  During the rest f = 0 and the steps grow to h_max = 0.5, 800 times past the
+ * boundary; where the forcing begins, such a step passed the error test (the perturbation it
+ * amplified was still below atol at its end) while its continuous extension was 6e4
+ * tolerances off (stress scene 17653, issue 6).  The exact solution is y = alpha tau^2 +
+ * beta tau + gamma + C1 e^-tau + C2 e^(-1e4 tau).  Asserted: the dense output at 7 points
+ * of every step is within 1 tolerance unit of it (a stable run reaches ~1e-2), and the
+ * stiffness rule costs few steps. */
+typedef struct {
+  double k, c, t0, A;
+} forced_rest;
+
+static int f_forced_rest(double t, const double *y, double *dy, void *vp) {
+  const forced_rest *p = vp;
+  const double tau = t - p->t0;
+  dy[0] = y[1];
+  dy[1] = -p->k * y[0] - p->c * y[1] + (tau > 0.0 ? p->A * tau * tau : 0.0);
+  return 0;
+}
+
+static double x_forced_rest(const forced_rest *p, double t) {
+  const double tau = t - p->t0, lam2 = p->k; /* roots -1 and -k (c = k + 1) */
+  if (tau <= 0.0)
+    return 0.0;
+  const double al = p->A / p->k, be = -2.0 * p->c * al / p->k, ga = -(2.0 * al + p->c * be) / p->k;
+  const double c2 = (be + ga) / (lam2 - 1.0), c1 = -ga - c2;
+  return al * tau * tau + be * tau + ga + c1 * exp(-tau) + c2 * exp(-lam2 * tau);
+}
+
+static void test_stiff_rest_dense(void **state) {
+  (void)state;
+  const forced_rest p = {1e4, 1e4 + 1.0, 3.0, 1e-6};
+  const double rtol = 1e-10, atol = 1e-12;
+  for (int mi = 0; mi < NMETHODS; ++mi) {
+    const hb_rk_method *m = hb_rk_method_find(method_names[mi]);
+    hb_rk *r = hb_rk_alloc(m, 2);
+    const double y0[2] = {0.0, 0.0};
+    hb_rk_control ctl = {rtol, atol, 0.0, 0.0, 0.5, 100000};
+    assert_int_equal(hb_rk_init(r, f_forced_rest, (void *)&p, 0.0, y0, &ctl), HB_RK_OK);
+    double worst = 0.0;
+    while (hb_rk_t(r) < 4.0) {
+      assert_int_equal(hb_rk_step(r, 4.0), HB_RK_OK);
+      const double ta = hb_rk_t_prev(r), tb = hb_rk_t(r);
+      for (int q = 1; q < 8; ++q) {
+        const double tq = ta + (tb - ta) * q / 8.0, ex = x_forced_rest(&p, tq);
+        double y[2];
+        assert_int_equal(hb_rk_dense(r, tq, y), HB_RK_OK);
+        worst = fmax(worst, fabs(y[0] - ex) / (atol + rtol * fabs(ex)));
+      }
+    }
+    print_message("%-7s forced from rest, stiff: %ld steps, %ld rejected, dense error %.2g tol\n",
+                  m->name, hb_rk_nsteps(r), hb_rk_nrejected(r), worst);
+    assert_true(worst <= 1.0);
+    /* a stable run needs (4 - 3) 1e4 / x* steps for the stiff second: 1.3 times that */
+    assert_true(hb_rk_nsteps(r) + hb_rk_nrejected(r) < 1.3 * 1e4 / m->stab_real + 200);
+    hb_rk_free(r);
+  }
+}
+
 /* RHS evaluations per accepted step: s - 1 (FSAL), plus the lazy dense stages once per step. */
 static void test_rhs_count(void **state) {
   (void)state;
@@ -717,6 +777,7 @@ int main(void) {
       cmocka_unit_test(test_max_steps_and_h_min),
       cmocka_unit_test(test_rhs_fatal),
       cmocka_unit_test(test_van_der_pol_stiff),
+      cmocka_unit_test(test_stiff_rest_dense),
       cmocka_unit_test(test_rhs_count),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

@@ -169,14 +169,6 @@ static int tool_flags(char *inc, size_t ni, char *libs, size_t nl) {
   return 0;
 }
 
-static int is_ours(const char *m) {
-  static const char *const ours[] = {"dopri5", "tsit5", "vern65", "dop853"};
-  for (size_t i = 0; i < 4; i++)
-    if (strcmp(m, ours[i]) == 0)
-      return 1;
-  return 0;
-}
-
 /* Resolve the scene, write its JSON, generate C (python3 -m derive.scene_rhs) and, unless only
  * the C is wanted (emit_c), compile it: an executable, or with `kernel` a sweep kernel
  * (hb_kernel.h: -DHBS_KERNEL -fPIC -shared, libhyperbubble's symbols from the host). */
@@ -198,8 +190,8 @@ static int compile_scene(const char *scene_path, char **sets, int nset, const ch
   }
   const hb_config *cfg = hb_scene_config(scene);
   if (method == NULL)
-    method = is_ours(cfg->method) ? cfg->method : "dop853";
-  if (!is_ours(method)) {
+    method = hb_cli_compiled_method(cfg->method) ? cfg->method : "dop853";
+  if (!hb_cli_compiled_method(method)) {
     fprintf(stderr, "hyperbubble compile: --method must be dopri5, tsit5, vern65 or dop853\n");
     hb_scene_free(scene);
     return 2;

@@ -14,20 +14,11 @@
 #include <string.h>
 
 #include "cli_sweep_kernel.h"
+#include "cli_tools.h"
 
 #ifdef HB_CLI_HAVE_COMPILE
 int hb_compile_kernel(const char *scene_path, char **sets, int nset, const char *free_keys,
                       const char *method, char *so_path, size_t so_len, int *cached);
-
-static int is_ours(const char *m) {
-  static const char *const ours[] = {"dopri5", "tsit5", "vern65", "dop853"};
-  for (size_t i = 0; i < sizeof ours / sizeof ours[0]; i++) {
-    if (strcmp(m, ours[i]) == 0) {
-      return 1;
-    }
-  }
-  return 0;
-}
 
 /* Keys the compiled solver reads at run time anyway (not --free; scene_rhs.py refuses them). */
 static int runtime_key(const char *k) {
@@ -62,7 +53,7 @@ int hb_sweep_kernel_open(hb_sweep *sw, void **handle, char *why, size_t whylen) 
   char method[32];
   snprintf(method, sizeof method, "%s", strcmp(m, "rk8pd") == 0 ? "dop853" : m);
   hb_scene_free(scene);
-  if (!is_ours(method)) {
+  if (!hb_cli_compiled_method(method)) {
     snprintf(why, whylen,
              "solve.method = %s has no compiled kernel (dopri5, tsit5, vern65, "
              "dop853 and rk8pd have)",

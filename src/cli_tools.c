@@ -108,3 +108,13 @@ int hb_cli_tools_pythonpath(const hb_cli_tools *t) {
   free(v);
   return rc;
 }
+
+int hb_cli_compiled_method(const char *method) {
+  static const char *const ours[] = {"dopri5", "tsit5", "vern65", "dop853"};
+  for (size_t i = 0; i < sizeof ours / sizeof ours[0]; i++) {
+    if (strcmp(method, ours[i]) == 0) {
+      return 1;
+    }
+  }
+  return 0;
+}

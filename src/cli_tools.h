@@ -27,4 +27,8 @@ int hb_cli_tools_find(hb_cli_tools *t, char *err, size_t errlen);
  * before).  Returns 0 or -1 (out of memory). */
 int hb_cli_tools_pythonpath(const hb_cli_tools *t);
 
+/* 1 if `method` is a stepper that `hyperbubble compile` can build in (the src/rk pairs:
+ * dopri5, tsit5, vern65, dop853), else 0.  Shared by compile and the sweep's kernels. */
+int hb_cli_compiled_method(const char *method);
+
 #endif

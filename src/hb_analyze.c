@@ -83,6 +83,30 @@ static int equilibrium(const hb_config *c, double p_after, double *L_out) {
   return 0;
 }
 
+int hb_equilibrium_stretch(const hb_config *c, double p_inf, double *L) {
+  gsl_error_handler_t *old = gsl_set_error_handler_off();
+  int rc = equilibrium(c, p_inf, L);
+  gsl_set_error_handler(old);
+  return rc;
+}
+
+/* Small oscillations about a state of rest L = R/R0 (F(L) = 0, F the balance above): with
+ * x = L + d, (2.17) at Rdot = 0 linearises to rho R0^2 L d'' + (4 mu/L) d' + K d = 0
+ * (at an L that is not a rest, the same K is the local stiffness; hb_solver.c uses both),
+ *   K = -dF/dL = 3k p_G0 L^(-3k-1) - 2S/(R0 L^2) + dE/dL(L),
+ * so omega^2 = K/(rho R0^2 L) and the viscous decay rate is beta = 2 mu/(rho R0^2 L^2)
+ * (2 nu/R0^2 of (3.4) at L = 1).  Keller–Miksis adds acoustic radiation damping
+ * (~ omega^2 R0/(2c)), which this leaves out: beta is a lower bound. */
+void hb_linear_oscillation(const hb_config *c, double L, double *omega2, double *beta) {
+  const double rho = c->density, R0 = c->radius, k = c->polytropic_exponent;
+  hb_elastic el;
+  c->model->elastic(L, c->params, &el);
+  const double K = 3.0 * k * c->gas_pressure * pow(L, -3.0 * k - 1.0) -
+                   2.0 * c->surface_tension / (R0 * L * L) + el.dE_dL;
+  *omega2 = K / (rho * R0 * R0 * L);
+  *beta = 2.0 * c->viscosity / (rho * R0 * R0 * L * L);
+}
+
 /* Wright omega: the w with w + ln w = z, i.e. W0(e^z); the "Wright function" of (3.10). */
 static double wright_omega(double z) {
   if (z < 500.0) {
@@ -122,9 +146,8 @@ int hb_analyze(const hb_scene *scene, hb_analysis *a, char *err, size_t errlen) 
 
   /* general linearisation of (2.17) at R0 with the scene's p_G0 and the model's dE/dL(1):
    * rho R0^2 omega^2 = 3k p_G0 - 2S/R0 + dE/dL(1)   (= (3.4) for the neo-Hookean 4 eta) */
-  hb_elastic el;
-  c->model->elastic(1.0, c->params, &el);
-  double w2 = (3.0 * k * c->gas_pressure - 2.0 * S / R0 + el.dE_dL) / (rho * R0 * R0);
+  double w2, beta;
+  hb_linear_oscillation(c, 1.0, &w2, &beta);
   a->omega2_at_R0 = w2;
   a->omega_natural_general = w2 > 0 ? sqrt(w2) : 0.0;
 

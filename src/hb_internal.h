@@ -45,6 +45,14 @@ double hb_forcing_step_end(hb_forcing *f, double t);
 int hb_table_read_csv(const char *path, size_t min_rows, double **t, double **p, size_t *n,
                       char *err, size_t errlen);
 
+/* hb_analyze.c: the stretch L = R/R0 of the state of rest under a constant p_inf (Pa), by
+ * the static balance (4.1) for the scene's model: 0, or -1 if none is found in its domain. */
+int hb_equilibrium_stretch(const hb_config *c, double p_inf, double *L);
+/* Linearisation of (2.17) about a state of rest L (or the local stiffness at any L):
+ * omega^2 (rad^2/s^2; <= 0: not a stable rest) and the viscous decay rate beta (1/s) of
+ * d'' + 2 beta d' + omega^2 d = 0. */
+void hb_linear_oscillation(const hb_config *c, double L, double *omega2, double *beta);
+
 /* hb_equations.c: dimensionless right-hand side. */
 enum { HB_RHS_OK = 0, HB_RHS_NONPOSITIVE = 1, HB_RHS_DOMAIN = 2, HB_RHS_NONFINITE = 3 };
 typedef struct hb_rhs_ctx {

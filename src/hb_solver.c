@@ -70,6 +70,7 @@ struct hb_solver {
   hb_event_kind pend_kind;
   double pend_t, pend_x;
   int started, stopped;
+  double nat_period; /* natural_stop(): damped period at the state of rest, 0: no limit */
 };
 
 /* ------------------------------------------------------------- helpers */
@@ -141,6 +142,95 @@ static const gsl_odeiv2_step_type *gsl_type_find(const char *name, int *implicit
   return NULL;
 }
 
+/* ------------------------------------------------------------- natural-period step limit */
+
+/* Issue 6, stress scenes 14709-14711 of seed 20261213 (and 921, 1578, 2911, 2962): an implicit
+ * method's error control lets a lightly damped bubble ring with steps of 1/4 of its period and
+ * more (bsimp crossed 2.6 periods in 10 steps), and a maximum and a minimum of R then lie
+ * between two step ends where Rdot has one sign, which neither the sign test of r_extrema()
+ * nor ripple() sees (1 maximum and 2 minima for rk8pd's 2 and 3).  So the implicit GSL methods
+ * (rk1imp, rk2imp, rk4imp, bsimp, msbdf) end a step from x = R/R0 by HB_NATURAL_STEP_FRACTION
+ * of the damped period 2 pi/omega_d, omega_d^2 = omega^2 - beta^2, of the linearisation of
+ * (2.17) (hb_linear_oscillation, hb_analyze.c, which gives hb_analyze's omega2_at_R0), where
+ *   - that oscillation is underdamped (omega^2 > beta^2), both about the state of rest under
+ *     the scene's p_inf (after the step for step forcing) and at x: an overdamped or unstable
+ *     rest, or none, sets no limit, so a stiff bubble that creeps to rest keeps its long
+ *     implicit steps (the reason to pick an implicit method);
+ *   - and the bubble oscillates freely by more than the tolerance that resolves an extremum
+ *     (r_extrema()), and fast enough to add extrema to those of the drift of its state of
+ *     rest under p_inf(t).  That rest moves at x_eq' = -p_inf'/K (K = rho R0^2 x omega^2, the
+ *     static balance's stiffness at x); the free oscillation about it, read off the step's
+ *     start, has the displacement d = -(x'' + 2 beta (x' - x_eq'))/omega^2 and the amplitude
+ *     A^2 = d^2 + ((x' - x_eq')/omega)^2, and it can turn x' only where omega A > |x_eq'|.  A
+ *     bubble at rest, and one that follows a slow drive quasi-statically, keep their long
+ *     steps (stress scene 1029: quadratic_kv driven at 1.8 kHz, 426 kHz natural, took 4x the
+ *     steps without the drift term, for no extremum more).
+ * The linear period is a heuristic: a large oscillation has another period.  The limit takes
+ * the longer of the periods at x and at the rest: the one at the rest alone bounds the whole
+ * approach of a collapse onto a stiff rest by that rest's short period (Gent near its locking
+ * stretch, step forcing, scene 1417: 6400 rk2imp steps where rk8pd takes 35); the one at x
+ * alone bounds a start far out on a stiffening model by its local stiffness (Fung at 3 R0,
+ * scene 885: 400 steps for 2e-11 s).  A large expansion, where the gas is soft, gets the rest's
+ * period (conservative); a violent collapse is shorter, and the error control resolves it.
+ * beta leaves out Keller-Miksis radiation damping (the limit may bind where that damping makes
+ * the bubble overdamped).  The explicit methods' error control resolves the oscillation
+ * without it (rk8pd: 21 steps, 2 maxima and 3 minima on scene 14711).
+ *
+ * The fraction, 1/8, is the harmonic drive's (hb_forcing.c).  The extrema of a linear
+ * oscillation are half a period apart, so 1/4 would hold at most one per step, but the
+ * oscillation is not linear: at 1/4, stress scene 1695 (mooney_rivlin, 27 MHz, rtol 6e-5) still
+ * lost a minimum that rk8pd and 1/8 find.  The shorter steps cost bsimp little: its long steps
+ * are expensive (extrapolation, and re-steps in 16 rk4imp sub-steps to locate events); scene
+ * 100 (Ogden, 88 periods) took 191 steps and 738267 RHS evaluations without the limit, 376 and
+ * 643390 at 1/4, 699 and 619840 at 1/8 (past its stress budget of 400 steps). */
+#define HB_NATURAL_STEP_FRACTION 0.125
+
+/* The damped period 2 pi/omega_d (dimensionless) of the linearisation at x, or INFINITY where
+ * it is not underdamped; *w2, *beta: omega^2 and beta (dimensionless). */
+static double damped_period(const hb_solver *s, double x, double *w2, double *beta) {
+  const double ts = s->rhs.tscale;
+  hb_linear_oscillation(s->cfg, x, w2, beta);
+  *w2 *= ts * ts; /* dimensionless, as x' = dx/dtau */
+  *beta *= ts;
+  const double wd2 = *w2 - *beta * *beta;
+  return wd2 > 0.0 && isfinite(wd2) ? 2.0 * M_PI / sqrt(wd2) : INFINITY;
+}
+
+/* At alloc: the damped period about the state of rest; 0 (no limit) where there is none. */
+static void natural_setup(hb_solver *s) {
+  const hb_config *c = s->cfg;
+  double L = 1.0, w2, beta;
+  double p_rest = c->ambient_pressure + (c->forcing == HB_FORCING_STEP ? c->amplitude : 0.0);
+  s->nat_period = 0.0;
+  if (hb_equilibrium_stretch(c, p_rest, &L) == 0) {
+    double T = damped_period(s, L, &w2, &beta);
+    s->nat_period = isfinite(T) ? T : 0.0;
+  }
+}
+
+/* The end of a step from ta under the limit, or INFINITY. */
+static double natural_stop(hb_solver *s) {
+  if (!(s->nat_period > 0.0)) {
+    return INFINITY;
+  }
+  const hb_config *c = s->cfg;
+  const double ts = s->rhs.tscale, x = s->ya[0];
+  double w2 = 0.0, beta = 0.0, p = 0.0, dp = 0.0;
+  const double T = damped_period(s, x, &w2, &beta);
+  if (!isfinite(T)) {
+    return INFINITY;
+  }
+  /* x_eq' = -p_inf'/K, K = rho R0^2 x omega^2 (Pa), in units of dx/dtau */
+  hb_forcing_eval(&s->forcing, s->ta * ts, &p, &dp);
+  const double v_eq = -dp * ts * ts * ts / (c->density * c->radius * c->radius * x * w2);
+  const double v = s->ya[1] - v_eq, d = (s->fa[1] + 2.0 * beta * v) / w2;
+  const double A = sqrt(d * d + v * v / w2), tol = c->rtol * fabs(x) + c->atol;
+  if (!(A > tol && sqrt(w2) * A > fabs(v_eq))) {
+    return INFINITY;
+  }
+  return s->ta + HB_NATURAL_STEP_FRACTION * fmax(T, s->nat_period);
+}
+
 /* ------------------------------------------------------------- alloc */
 
 int hb_solver_alloc(const hb_scene *scene, unsigned record, hb_solver **out, char *err,
@@ -182,6 +272,7 @@ int hb_solver_alloc(const hb_scene *scene, unsigned record, hb_solver **out, cha
     }
     if (implicit) {
       gsl_odeiv2_step_set_driver(s->restep, s->drv);
+      natural_setup(s);
     }
   } else {
 #ifdef HB_HAVE_RK
@@ -929,6 +1020,9 @@ static void advance_to(hb_solver *s, double tau_target) {
      * error control alone let steps cross a short pulse where R = R0 at both ends) */
     double tau_stop =
         fmin(tau_target, hb_forcing_step_end(&s->forcing, s->ta * c->tscale) / c->tscale);
+    /* the implicit GSL methods: a fraction of the natural period while the bubble rings
+     * (natural_stop(); issue 6, stress scenes 14709-14711) */
+    tau_stop = fmin(tau_stop, natural_stop(s));
     if (!(tau_stop > s->ta)) {
       tau_stop = tau_target; /* the limit is below the resolution of t */
     }

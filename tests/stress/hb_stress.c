@@ -66,7 +66,7 @@ enum {
   V_REJECT = 1u << 6,    /* a rejection the generator did not intend, or without message */
   V_API = 1u << 7,       /* an API call failed (alloc, write) */
   V_EXIT = 1u << 8,      /* the child exited non-zero (sanitizer report, leak) */
-  V_EXPECT = 1u << 9     /* --replay: not the status the regression scene expects */
+  V_EXPECT = 1u << 9     /* --replay: not the status (or extrema) the scene expects */
 };
 static const char *const V_NAMES[] = {
     "nonfinite",    "R_nonpositive",    "unnamed_failure",      "text_nan_inf",
@@ -81,7 +81,7 @@ typedef struct res {
   char vmsg[256]; /* what the first violation was */
   double R_min, R_max, R_min_first, mach;
   int has_min_first;
-  long n_minima, steps, rhs;
+  long n_minima, n_maxima, steps, rhs;
   double wall;
   /* tolerance proportionality */
   int tol, st2, st3;
@@ -287,6 +287,7 @@ static void check_summary(const hb_solver *sv, const hb_config *cfg, res *o) {
   o->has_min_first = u->has_min_first;
   o->mach = u->mach_max;
   o->n_minima = (long)u->n_minima;
+  o->n_maxima = (long)u->n_maxima;
   o->steps = u->steps;
   o->rhs = u->rhs_evals;
 }
@@ -782,17 +783,22 @@ static int usage(void) {
 }
 
 /* Regression scenes: each must satisfy every property and end with the status named
- * in its "# expect-status: NAME" line (or "rejected"). */
+ * in its "# expect-status: NAME" line (or "rejected"); a "# expect-extrema: MAXIMA MINIMA"
+ * line also asks for those counts of located extrema of R (n_maxima, n_minima). */
 static int replay(const opts *op, int n, char **paths) {
   int fails = 0;
   for (int i = 0; i < n; i++) {
     char want[64] = "";
+    long want_max = -1, want_min = -1;
     FILE *fp = fopen(paths[i], "r");
     if (fp != NULL) {
       char line[512];
       while (fgets(line, sizeof line, fp) != NULL) {
-        if (sscanf(line, "# expect-status: %63s", want) == 1) {
-          break;
+        long a = -1, b = -1;
+        if (sscanf(line, "# expect-status: %63s", want) != 1 &&
+            sscanf(line, "# expect-extrema: %ld %ld", &a, &b) == 2) {
+          want_max = a;
+          want_min = b;
         }
       }
       fclose(fp);
@@ -810,6 +816,11 @@ static int replay(const opts *op, int n, char **paths) {
                                                 : OUT_NAMES[o.outcome];
     if (want[0] != '\0' && strcmp(want, got) != 0) {
       violate(&o, V_EXPECT, "expected another status");
+    }
+    if (want_max >= 0 && o.outcome == OUT_RAN &&
+        (o.n_maxima != want_max || o.n_minima != want_min)) {
+      violate(&o, V_EXPECT, "%ld maxima and %ld minima of R, expected %ld and %ld", o.n_maxima,
+              o.n_minima, want_max, want_min);
     }
     int bad = o.viol != 0 || (o.outcome != OUT_RAN && o.outcome != OUT_REJECTED);
     printf("%s %s: %s%s%s%s\n", bad ? "FAIL" : "ok  ", paths[i], got, want[0] ? " (expected " : "",

@@ -18,6 +18,15 @@ if(TARGET hyperbubble_lib)
   # its 88 maxima (56 before); the timeout only guards a hang (hb_stress has --wall per scene)
   set_tests_properties(stress.smoke PROPERTIES TIMEOUT 900 LABELS stress)
 
+  add_executable(test_stress_gen ${CMAKE_CURRENT_LIST_DIR}/test_stress_gen.c
+                                 ${_hb_rb_stress}/hb_stress_gen.c)
+  target_link_libraries(test_stress_gen PRIVATE hyperbubble_lib ${CMOCKA_LIBRARIES} m)
+  target_include_directories(test_stress_gen PRIVATE ${CMOCKA_INCLUDE_DIR} ${_hb_rb_stress})
+  target_compile_options(test_stress_gen PRIVATE ${HB_WARNINGS})
+  set_target_properties(test_stress_gen PROPERTIES LINKER_LANGUAGE CXX)
+  add_test(NAME stress.generator COMMAND test_stress_gen)
+  set_tests_properties(stress.generator PROPERTIES TIMEOUT 120 LABELS stress)
+
   file(GLOB _hb_rb_regressions CONFIGURE_DEPENDS ${_hb_rb_stress}/regressions/*.toml)
   if(_hb_rb_regressions)
     add_test(NAME stress.regressions COMMAND hb_stress --replay ${_hb_rb_regressions})

@@ -20,11 +20,19 @@
 
 #define HB_PI 3.14159265358979323846
 
-uint64_t hb_rng_next(hb_rng *r) {
-  uint64_t z = (r->s += 0x9e3779b97f4a7c15ull);
+/* splitmix64's output function (Steele, Lea & Flood 2014): a bijection of 64-bit words. */
+static uint64_t mix64(uint64_t z) {
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
   return z ^ (z >> 31);
+}
+
+uint64_t hb_rng_next(hb_rng *r) {
+  return mix64(r->s += 0x9e3779b97f4a7c15ull);
+}
+
+uint64_t hb_rng_scene_state(uint64_t seed, long index) {
+  return mix64(seed * 0x2545f4914f6cdd1dull ^ mix64((uint64_t)index + 0x632be59bd9b4e019ull));
 }
 
 double hb_rng_uniform(hb_rng *r, double a, double b) {
@@ -114,7 +122,7 @@ static int write_csv(hb_rng *r, const char *path, double p0, double A, double t_
 
 int hb_stress_scene(uint64_t seed, long index, long max_steps, const char *dir, char *toml,
                     size_t n, hb_stress_meta *meta) {
-  hb_rng rng = {seed * 0x2545f4914f6cdd1dull + (uint64_t)index * 0x9e3779b97f4a7c15ull};
+  hb_rng rng = {hb_rng_scene_state(seed, index)};
   hb_rng *r = &rng;
   for (int i = 0; i < 4; i++) {
     (void)hb_rng_next(r);

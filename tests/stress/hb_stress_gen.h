@@ -30,6 +30,11 @@ typedef struct hb_rng {
   uint64_t s;
 } hb_rng;
 uint64_t hb_rng_next(hb_rng *r);
+/* The generator's state for scene `index` of `seed`: the index is hashed, so scenes i and
+ * i + 1 start from unrelated states.  (Until the fix the state was seed C + index gamma, and
+ * as each draw adds gamma, scene i + 1 drew what scene i drew one draw later: bench scenes
+ * 14709-14711 had three models but one R0, rtol and method.  test_stress_gen checks it.) */
+uint64_t hb_rng_scene_state(uint64_t seed, long index);
 double hb_rng_uniform(hb_rng *r, double a, double b);
 
 /* Write scene `index` of `seed` into toml[0..n) (NUL-terminated).  `dir` is where a

@@ -9,3 +9,4 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/c/sweep_kernel.cmake OPTIONAL) # sweeps' com
 include(${CMAKE_CURRENT_SOURCE_DIR}/c/robust.cmake OPTIONAL)    # stress suite, bad input
 include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz.cmake OPTIONAL)     # libFuzzer targets (HB_FUZZ)
 include(${CMAKE_CURRENT_SOURCE_DIR}/c/compile.cmake OPTIONAL)  # specialised solvers vs generic
+include(${CMAKE_CURRENT_SOURCE_DIR}/security/security.cmake)   # hostile input (docs/security.md)

@@ -1,0 +1,1 @@
+# tests/security/input.cmake: see security.cmake

@@ -1,0 +1,1 @@
+# tests/security/output.cmake: see security.cmake

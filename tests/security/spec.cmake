@@ -1,0 +1,1 @@
+# tests/security/spec.cmake: see security.cmake

@@ -16,6 +16,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "cli_output.h"
 #include "cli_tools.h"
 #include "hb_compile.h"
 #include "hyperbubble.h"
@@ -140,7 +141,8 @@ static int write_scene_json(const char *path, const char *scene_abs, const hb_co
     json_double(fp, g[i]);
   }
   fprintf(fp, "\n  }\n}\n");
-  return fclose(fp) == 0 ? 0 : -1;
+  int bad = ferror(fp) != 0;
+  return fclose(fp) == 0 && !bad ? 0 : -1;
 }
 
 /* The generated C's include flags and link line: the build tree's (HB_COMPILE_INCLUDES,
@@ -208,8 +210,13 @@ static int compile_scene(const char *scene_path, char **sets, int nset, const ch
     snprintf(jpath, sizeof jpath, "%s", emit_json);
   else
     snprintf(jpath, sizeof jpath, "%s.scene.json", emit != NULL ? emit : out);
-  int rc = 0;
-  if (write_scene_json(jpath, scene_abs, cfg, free_keys, method, sets, nset) != 0) {
+  /* none of the files written (NAME, NAME.c, NAME.scene.json) may be the scene or its table */
+  const hb_cli_file outs[] = {
+      {out, "-o"},
+      {emit_json != NULL ? NULL : cpath, emit ? "--emit-c" : "the generated C"},
+      {jpath, emit_json ? "--emit-json" : "the scene JSON"}};
+  int rc = hb_cli_check_scene_outputs("compile", scene_path, scene, outs, 3) != 0 ? 2 : 0;
+  if (rc == 0 && write_scene_json(jpath, scene_abs, cfg, free_keys, method, sets, nset) != 0) {
     fprintf(stderr, "hyperbubble compile: cannot write %s: %s\n", jpath, strerror(errno));
     rc = 2;
   }

@@ -6,6 +6,7 @@
 #include <gsl/gsl_errno.h>
 
 #include "cli.h"
+#include "cli_output.h"
 #include "hyperbubble.h"
 
 #ifdef HB_CLI_HAVE_COMPILE
@@ -59,9 +60,7 @@ int hb_cli_load_scene(const char *path, int nset, char **sets, hb_scene **out) {
   return 0;
 }
 
-int main(int argc, char **argv) {
-  /* the process is ours: GSL reports errors by return codes, never abort() */
-  gsl_set_error_handler_off();
+static int dispatch(int argc, char **argv) {
   if (argc < 2) {
     usage(stderr);
     return 2;
@@ -83,4 +82,12 @@ int main(int argc, char **argv) {
   fprintf(stderr, "hyperbubble: unknown command '%s'\n", argv[1]);
   usage(stderr);
   return 2;
+}
+
+int main(int argc, char **argv) {
+  /* the process is ours: GSL reports errors by return codes, never abort() */
+  gsl_set_error_handler_off();
+  /* what a command printed is only written once stdout is flushed: a full disk or a closed
+   * pipe must not pass for success */
+  return hb_out_finish_stdout(dispatch(argc, argv));
 }

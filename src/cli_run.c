@@ -9,28 +9,32 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "cli_output.h"
 #include "hyperbubble.h"
 
 #define MAX_SETS 64
 
 static void run_help(FILE *fp) {
-  fprintf(
-      fp,
-      "usage: hyperbubble run SCENE.toml [-o series.csv] [--summary summary.json]\n"
-      "                       [--set section.key=value ...] [--profiles profiles.csv]\n"
-      "                       [--plot run.png] [--repeat N]\n\n"
-      "Solves the scene (docs/scene-format.md) and writes the summary as JSON to\n"
-      "stdout, or to --summary FILE.  Options:\n"
-      "  -o FILE           time series CSV (t_s,R_m,Rdot_m_per_s,...): at output.times\n"
-      "                    or output.interval if the scene has them, else at every step\n"
-      "  --summary FILE    summary JSON to FILE instead of stdout\n"
-      "  --set K=V         override a scene key, e.g. --set forcing.amplitude=5e6\n"
-      "  --profiles FILE   radial stress/strain profiles at profiles.times (CSV)\n"
-      "  --plot FILE.png   R/R0 and Rdot/U against t/t* with the located extrema\n"
-      "                    (needs Python 3 with matplotlib: apt-get install python3-matplotlib)\n"
-      "  --repeat N        solve N times in this process; adds time_per_solve_s (minimum)\n"
-      "Exit status: 0 ok, 1 the run ended with a failure status (summary still written),\n"
-      "2 bad arguments or invalid scene.\n");
+  fprintf(fp,
+          "usage: hyperbubble run SCENE.toml [-o series.csv] [--summary summary.json]\n"
+          "                       [--set section.key=value ...] [--profiles profiles.csv]\n"
+          "                       [--plot run.png] [--repeat N]\n\n"
+          "Solves the scene (docs/scene-format.md) and writes the summary as JSON to\n"
+          "stdout, or to --summary FILE.  Options:\n"
+          "  -o FILE           time series CSV (t_s,R_m,Rdot_m_per_s,...): at output.times\n"
+          "                    or output.interval if the scene has them, else at every step\n"
+          "  --summary FILE    summary JSON to FILE instead of stdout\n"
+          "  --set K=V         override a scene key, e.g. --set forcing.amplitude=5e6\n"
+          "  --profiles FILE   radial stress/strain profiles at profiles.times (CSV)\n"
+          "  --plot FILE.png   R/R0 and Rdot/U against t/t* with the located extrema, written\n"
+          "                    to exactly FILE; its extension picks the format: .png .pdf .svg\n"
+          "                    .eps .ps (needs Python 3 with matplotlib:\n"
+          "                    apt-get install python3-matplotlib)\n"
+          "  --repeat N        solve N times in this process; adds time_per_solve_s (minimum)\n"
+          "No output may be the scene or the table it reads; each file is replaced only once it\n"
+          "is completely written (docs/scene-format.md, \"Output files\").\n"
+          "Exit status: 0 ok, 1 the run ended with a failure status (summary still written),\n"
+          "2 bad arguments, invalid scene or a file that could not be written.\n");
 }
 
 static double now_s(void) {
@@ -40,17 +44,21 @@ static double now_s(void) {
 }
 
 static int write_file(const char *path, const hb_solver *s, int (*fn)(const hb_solver *, FILE *)) {
-  FILE *fp = fopen(path, "w");
-  if (fp == NULL) {
-    fprintf(stderr, "hyperbubble: cannot write %s: %s\n", path, strerror(errno));
+  hb_out o;
+  if (hb_out_open(&o, path) != 0) {
     return 2;
   }
-  int rc = fn(s, fp);
-  if (fclose(fp) != 0 || rc != 0) {
-    fprintf(stderr, "hyperbubble: error writing %s\n", path);
+  fn(s, o.fp); /* a failed write sets the stream's error flag, which hb_out_close reports */
+  return hb_out_close(&o);
+}
+
+static int write_summary(const char *path, const hb_solver *s, double best) {
+  hb_out o;
+  if (hb_out_open(&o, path) != 0) {
     return 2;
   }
-  return 0;
+  hb_summary_write_json(s, o.fp, best);
+  return hb_out_close(&o);
 }
 
 static int write_events(const hb_solver *s, FILE *fp) {
@@ -73,8 +81,21 @@ static const char *plot_script(void) {
   return HB_PLOT_SCRIPT_INSTALL;
 }
 
+/* the plot script's inputs, in a private folder: nothing is written beside the plot */
+static int plot_inputs(char *dir, size_t n, char *events, size_t ne, char *series, size_t ns) {
+  const char *t = getenv("TMPDIR");
+  snprintf(dir, n, "%s/hyperbubble-plot.XXXXXX", t != NULL && *t ? t : "/tmp");
+  if (mkdtemp(dir) == NULL) {
+    fprintf(stderr, "hyperbubble: cannot create a temporary folder %s: %s\n", dir, strerror(errno));
+    return 2;
+  }
+  snprintf(events, ne, "%s/events.csv", dir);
+  snprintf(series, ns, "%s/series.csv", dir);
+  return 0;
+}
+
 static int plot(const hb_scene *scene, const hb_solver *s, const char *series_path,
-                const char *png) {
+                const char *events, const char *png) {
   const char *py = getenv("HB_PLOT_PYTHON");
   if (py == NULL || py[0] == '\0') {
     py = HB_PLOT_PYTHON;
@@ -85,9 +106,12 @@ static int plot(const hb_scene *scene, const hb_solver *s, const char *series_pa
                     "and reconfigure (or set HB_PLOT_PYTHON=/path/to/python3)\n");
     return 2;
   }
-  char events[4096];
-  snprintf(events, sizeof events, "%s.events.csv", png);
   if (write_file(events, s, write_events) != 0) {
+    return 2;
+  }
+  hb_out o;
+  const char *dot = strrchr(png, '.'); /* hb_cli_check_plot_path: there is one */
+  if (hb_out_reserve(&o, png, dot != NULL ? dot : ".png") != 0) {
     return 2;
   }
   char ts[64], r0[64], u[64];
@@ -99,14 +123,15 @@ static int plot(const hb_scene *scene, const hb_solver *s, const char *series_pa
   pid_t pid = fork();
   if (pid < 0) {
     fprintf(stderr, "hyperbubble: cannot start %s: %s\n", py, strerror(errno));
+    hb_out_discard(&o);
     return 2;
   }
   if (pid == 0) {
     char *args[] = {(char *)py,
                     (char *)script,
                     (char *)series_path,
-                    events,
-                    (char *)png,
+                    (char *)events,
+                    o.tmp,
                     ts,
                     r0,
                     u,
@@ -117,15 +142,15 @@ static int plot(const hb_scene *scene, const hb_solver *s, const char *series_pa
   }
   int wst = 0;
   waitpid(pid, &wst, 0);
-  remove(events);
   if (!WIFEXITED(wst) || WEXITSTATUS(wst) != 0) {
     fprintf(stderr,
             "hyperbubble: plotting failed (%s %s); if matplotlib is missing:\n"
             "  apt-get install python3-matplotlib\n",
             py, script);
+    hb_out_discard(&o);
     return 2;
   }
-  return 0;
+  return hb_out_commit(&o);
 }
 
 int hb_cli_run(int argc, char **argv) {
@@ -178,10 +203,23 @@ int hb_cli_run(int argc, char **argv) {
     run_help(stderr);
     return 2;
   }
+  if (png != NULL && hb_cli_check_plot_path("run", png) != 0) {
+    return 2;
+  }
   hb_scene *scene = NULL;
   int rc = hb_cli_load_scene(scene_path, nset, sets, &scene);
   if (rc != 0) {
     return rc;
+  }
+  const hb_cli_file outs[] = {{series, "-o"},
+                              {summary, "--summary"},
+                              {events, "--events"},
+                              {profiles, "--profiles"},
+                              {png, "--plot"}};
+  if (hb_cli_check_scene_outputs("run", scene_path, scene, outs, sizeof outs / sizeof outs[0]) !=
+      0) {
+    hb_scene_free(scene);
+    return 2;
   }
   if (profiles != NULL && hb_scene_config(scene)->n_profile_times == 0) {
     fprintf(stderr, "hyperbubble run: --profiles needs profiles.times in the scene\n");
@@ -217,15 +255,8 @@ int hb_cli_run(int argc, char **argv) {
   }
   int out = st == HB_STATUS_OK ? 0 : 1;
   if (summary != NULL) {
-    FILE *fp = fopen(summary, "w");
-    if (fp == NULL) {
-      fprintf(stderr, "hyperbubble: cannot write %s: %s\n", summary, strerror(errno));
+    if (write_summary(summary, solver, repeat > 1 ? best : -1.0) != 0) {
       out = 2;
-    } else {
-      hb_summary_write_json(solver, fp, repeat > 1 ? best : -1.0);
-      if (fclose(fp) != 0) {
-        out = 2;
-      }
     }
   } else {
     hb_summary_write_json(solver, stdout, repeat > 1 ? best : -1.0);
@@ -243,22 +274,24 @@ int hb_cli_run(int argc, char **argv) {
   if (profiles != NULL && write_file(profiles, solver, hb_profiles_write_csv) != 0) {
     out = 2;
   }
-  if (png != NULL) {
-    char tmp[4096];
+  char pdir[4096], pevents[4200], pseries[4200];
+  if (png != NULL &&
+      plot_inputs(pdir, sizeof pdir, pevents, sizeof pevents, pseries, sizeof pseries) != 0) {
+    out = 2;
+  } else if (png != NULL) {
+    /* the plot reads the series from the -o file when that was written, else from its own */
     const char *sp = series;
-    if (sp == NULL) {
-      snprintf(tmp, sizeof tmp, "%s.series.csv", png);
-      if (write_file(tmp, solver, hb_series_write_csv) != 0) {
-        out = 2;
-      }
-      sp = tmp;
+    int ok = 1;
+    if (sp == NULL || out == 2) {
+      ok = write_file(pseries, solver, hb_series_write_csv) == 0;
+      sp = pseries;
     }
-    if (plot(scene, solver, sp, png) != 0) {
+    if (!ok || plot(scene, solver, sp, pevents, png) != 0) {
       out = 2;
     }
-    if (series == NULL) {
-      remove(tmp);
-    }
+    remove(pseries);
+    remove(pevents);
+    rmdir(pdir);
   }
   hb_solver_free(solver);
   hb_scene_free(scene);

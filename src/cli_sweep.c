@@ -9,6 +9,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <signal.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -25,6 +26,7 @@
 #endif
 
 #include "cli.h"
+#include "cli_output.h"
 #include "cli_sweep_kernel.h"
 #include "hb_sweep.h"
 
@@ -38,7 +40,13 @@
 #define HB_PLOT_PYTHON ""
 #endif
 
-#define JOURNAL_MAGIC "# hyperbubble sweep journal 1 "
+/* Journal format 2: each row is followed by a tab and an FNV-1a 64 checksum of the sweep's
+ * fingerprint and the row (journal_check).  That detects accidental corruption (a torn or
+ * bit-flipped write, a file edited by hand, a row pasted from another sweep) but not a forger,
+ * who can recompute it: the journal is the user's own file, like the scene.  Format 1 had no
+ * checksums; such a journal is recomputed, with a note. */
+#define JOURNAL_MAGIC "# hyperbubble sweep journal 2 "
+#define JOURNAL_MAGIC_V1 "# hyperbubble sweep journal 1 "
 
 static volatile sig_atomic_t g_interrupted = 0; /* the CLI's own process state */
 
@@ -91,7 +99,21 @@ typedef struct journal {
   size_t plen, pcap;
   size_t prows;
   double last_flush;
+  char fp[17]; /* the sweep's fingerprint: enters every row's checksum */
 } journal;
+
+/* Checksum of a journal row (its text without the newline) of the sweep `fp`. */
+static void journal_check(const char *fp, const char *row, size_t len, char out[17]) {
+  uint64_t h = 14695981039346656037ull;
+  for (const char *p = fp; *p; p++) {
+    h = (h ^ (unsigned char)*p) * 1099511628211ull;
+  }
+  h = (h ^ 0xff) * 1099511628211ull;
+  for (size_t i = 0; i < len; i++) {
+    h = (h ^ (unsigned char)row[i]) * 1099511628211ull;
+  }
+  snprintf(out, 17, "%016llx", (unsigned long long)h);
+}
 
 static int write_all(int fd, const char *s, size_t n) {
   while (n > 0) {
@@ -123,10 +145,13 @@ static int journal_flush(journal *j) {
 }
 
 static int journal_add(journal *j, const char *row) {
-  size_t n = strlen(row);
-  if (j->plen + n + 1 > j->pcap) {
+  size_t n = strlen(row); /* '\n'-terminated: stored as ROW\tCHECKSUM\n */
+  if (n == 0 || row[n - 1] != '\n') {
+    return -1;
+  }
+  if (j->plen + n + 18 > j->pcap) {
     size_t cap = j->pcap == 0 ? 65536 : j->pcap;
-    while (cap < j->plen + n + 1) {
+    while (cap < j->plen + n + 18) {
       cap *= 2;
     }
     char *p = realloc(j->pending, cap);
@@ -136,8 +161,12 @@ static int journal_add(journal *j, const char *row) {
     j->pending = p;
     j->pcap = cap;
   }
-  memcpy(j->pending + j->plen, row, n);
-  j->plen += n;
+  memcpy(j->pending + j->plen, row, n - 1);
+  j->plen += n - 1;
+  j->pending[j->plen++] = '\t';
+  journal_check(j->fp, row, n - 1, j->pending + j->plen);
+  j->plen += 16;
+  j->pending[j->plen++] = '\n';
   j->prows++;
   /* one fsync per batch: at most every 0.5 s, or per 256 rows */
   if (j->prows >= 256 || now_s() - j->last_flush > 0.5) {
@@ -176,20 +205,91 @@ static char *read_file(const char *path, size_t *len) {
   return s;
 }
 
-/* Read the rows of a journal into rows[] (those not yet known); returns the byte length of its
- * valid prefix (a torn last line is dropped), or -1 if it belongs to another sweep. */
+/* 1 if a journal line (without its newline) is a row of this sweep: its checksum matches, its
+ * index is on the grid, it starts with exactly the axis values the grid gives that index and
+ * has the right number of fields.  *idx is its index. */
+static int journal_row_ok(const hb_sweep *sw, const char *fp, const char *line, size_t ll,
+                          size_t expect_fields, size_t *idx) {
+  const char *tab = NULL;
+  for (size_t k = ll; k-- > 0;) {
+    if (line[k] == '\t') {
+      tab = line + k;
+      break;
+    }
+  }
+  if (tab == NULL || (size_t)(line + ll - tab) != 17) {
+    return 0;
+  }
+  size_t rl = (size_t)(tab - line);
+  char sum[17];
+  journal_check(fp, line, rl, sum);
+  if (memcmp(sum, tab + 1, 16) != 0) {
+    return 0;
+  }
+  *idx = hb_sweep_row_index(line, rl);
+  if (*idx == (size_t)-1 || *idx >= sw->npoints) {
+    return 0;
+  }
+  /* the axis values are a function of the index: compare the text the grid writes */
+  size_t coords[HB_SWEEP_MAX_AXES];
+  hb_sweep_coords(sw, *idx, coords);
+  char head[32];
+  size_t off = (size_t)snprintf(head, sizeof head, "%zu,", *idx);
+  if (off > rl || memcmp(line, head, off) != 0) {
+    return 0;
+  }
+  for (size_t a = 0; a < sw->naxes; a++) {
+    const char *v = sw->axes[a].text[coords[a]];
+    size_t vl = strlen(v);
+    if (off + vl + 1 > rl || memcmp(line + off, v, vl) != 0 || line[off + vl] != ',') {
+      return 0;
+    }
+    off += vl + 1;
+  }
+  /* a complete row has the right number of fields outside the quoted message */
+  size_t commas = 0;
+  int inq = 0;
+  for (size_t k = 0; k < rl; k++) {
+    if (line[k] == '"') {
+      inq = !inq;
+    } else if (line[k] == ',' && !inq) {
+      commas++;
+    }
+  }
+  return !inq && commas + 1 == expect_fields;
+}
+
+/* Read the rows of a journal into rows[] ('\n'-terminated, without their checksums); returns
+ * the byte length of its valid prefix (a torn last line is dropped), 0 for a journal of format
+ * 1 (*old = 1: every point is recomputed), or -1 if it belongs to another sweep.  A row that
+ * fails journal_row_ok, and every row of an index that has two different rows, is not loaded
+ * (recomputed) and counted in *ncorrupt. */
 static long journal_load(const char *path, const char *magic_line, const hb_sweep *sw,
-                         size_t expect_fields, char **rows, size_t *nloaded) {
+                         const char *fp, size_t expect_fields, char **rows, size_t *nloaded,
+                         size_t *ncorrupt, int *old) {
   size_t len = 0;
   char *s = read_file(path, &len);
   *nloaded = 0;
+  *ncorrupt = 0;
+  *old = 0;
   if (s == NULL) {
     return 0;
   }
   size_t ml = strlen(magic_line);
+  if (len >= strlen(JOURNAL_MAGIC_V1) &&
+      memcmp(s, JOURNAL_MAGIC_V1, strlen(JOURNAL_MAGIC_V1)) == 0) {
+    free(s);
+    *old = 1;
+    return 0;
+  }
   if (len < ml || memcmp(s, magic_line, ml) != 0) {
     free(s);
     return len == 0 ? 0 : -1;
+  }
+  unsigned char *dup = calloc(sw->npoints, 1); /* an index with two different rows */
+  if (dup == NULL) {
+    free(s);
+    return -1;
   }
   size_t pos = ml;
   while (pos < len) {
@@ -197,32 +297,34 @@ static long journal_load(const char *path, const char *magic_line, const hb_swee
     if (nl == NULL) {
       break; /* torn by the kill */
     }
-    size_t ll = (size_t)(nl - (s + pos)) + 1;
-    size_t idx = hb_sweep_row_index(s + pos, ll);
-    /* a complete row has the right number of fields outside the quoted message */
-    size_t commas = 0;
-    int inq = 0;
-    for (size_t k = 0; k < ll; k++) {
-      char ch = s[pos + k];
-      if (ch == '"') {
-        inq = !inq;
-      } else if (ch == ',' && !inq) {
-        commas++;
+    size_t ll = (size_t)(nl - (s + pos));
+    size_t idx = 0;
+    if (!journal_row_ok(sw, fp, s + pos, ll, expect_fields, &idx) || dup[idx]) {
+      (*ncorrupt)++;
+      pos += ll + 1;
+      continue;
+    }
+    size_t rl = ll - 17;
+    if (rows[idx] != NULL) {
+      if (strlen(rows[idx]) != rl + 1 || memcmp(rows[idx], s + pos, rl) != 0) {
+        dup[idx] = 1; /* which one is right is unknown: recompute the point */
+        free(rows[idx]);
+        rows[idx] = NULL;
+        (*nloaded)--;
+        *ncorrupt += 2;
       }
-    }
-    if (idx == (size_t)-1 || idx >= sw->npoints || commas + 1 != expect_fields) {
-      break;
-    }
-    if (rows[idx] == NULL) {
-      rows[idx] = malloc(ll + 1);
+    } else {
+      rows[idx] = malloc(rl + 2);
       if (rows[idx] != NULL) {
-        memcpy(rows[idx], s + pos, ll);
-        rows[idx][ll] = '\0';
+        memcpy(rows[idx], s + pos, rl);
+        rows[idx][rl] = '\n';
+        rows[idx][rl + 1] = '\0';
         (*nloaded)++;
       }
     }
-    pos += ll;
+    pos += ll + 1;
   }
+  free(dup);
   free(s);
   return (long)pos;
 }
@@ -298,6 +400,11 @@ static int plot(const hb_sweep *sw, const char *csv, const char *png) {
     return 2;
   }
   const char *script = plot_script();
+  hb_out o;
+  const char *dot = strrchr(png, '.'); /* hb_cli_check_plot_path: there is one */
+  if (hb_out_reserve(&o, png, dot != NULL ? dot : ".png") != 0) {
+    return 2;
+  }
   /* axes as KEY|SCALE|UNIT; the measure as COLUMN|UNIT */
   char axes[HB_SWEEP_MAX_AXES][256];
   char measure[128];
@@ -306,7 +413,7 @@ static int plot(const hb_sweep *sw, const char *csv, const char *png) {
   args[na++] = (char *)py;
   args[na++] = (char *)script;
   args[na++] = (char *)csv;
-  args[na++] = (char *)png;
+  args[na++] = o.tmp;
   snprintf(measure, sizeof measure, "%s|%s", hb_measure_column(sw->measures[0]),
            hb_measure_unit(sw->measures[0]));
   args[na++] = measure;
@@ -323,6 +430,7 @@ static int plot(const hb_sweep *sw, const char *csv, const char *png) {
   pid_t pid = fork();
   if (pid < 0) {
     fprintf(stderr, "hyperbubble sweep: cannot start %s: %s\n", py, strerror(errno));
+    hb_out_discard(&o);
     return 2;
   }
   if (pid == 0) {
@@ -336,9 +444,10 @@ static int plot(const hb_sweep *sw, const char *csv, const char *png) {
             "hyperbubble sweep: plotting failed (%s %s); if matplotlib is missing:\n"
             "  apt-get install python3-matplotlib\n",
             py, script);
+    hb_out_discard(&o);
     return 2;
   }
-  return 0;
+  return hb_out_commit(&o);
 }
 
 /* ---------------------------------------------------------------- run */
@@ -404,26 +513,43 @@ static int compute(const hb_sweep *sw, const size_t *todo, size_t ntodo, char **
 }
 
 static int write_csv(const char *path, const char *header, char **rows, size_t n) {
-  char tmp[4200];
-  snprintf(tmp, sizeof tmp, "%s.tmp", path);
-  FILE *fp = fopen(tmp, "wb");
-  if (fp == NULL) {
-    fprintf(stderr, "hyperbubble sweep: cannot write %s: %s\n", tmp, strerror(errno));
+  hb_out o; /* a temporary renamed over a regular file; a FIFO or device written in place */
+  if (hb_out_open(&o, path) != 0) {
     return 2;
   }
-  fputs(header, fp);
+  fputs(header, o.fp);
   for (size_t i = 0; i < n; i++) {
-    fputs(rows[i], fp);
+    fputs(rows[i], o.fp);
   }
-  int bad = ferror(fp);
-  bad |= fflush(fp) != 0;
-  bad |= fsync(fileno(fp)) != 0;
-  bad |= fclose(fp) != 0;
-  if (bad || rename(tmp, path) != 0) {
-    fprintf(stderr, "hyperbubble sweep: error writing %s\n", path);
+  return hb_out_close(&o);
+}
+
+/* Before any work: the plot's extension, and no output (the CSV, its journal, the plot) that
+ * is the scene, the table it reads (after the --set overrides) or another output. */
+static int check_outputs(const hb_sweep *sw, const char *out, const char *png, int nranks,
+                         int rank) {
+  if (png != NULL && hb_cli_check_plot_path("sweep", png) != 0) {
     return 2;
   }
-  return 0;
+  char jpath[4300];
+  if (nranks > 1) {
+    snprintf(jpath, sizeof jpath, "%s.partial.%d", out, rank);
+  } else {
+    snprintf(jpath, sizeof jpath, "%s.partial", out);
+  }
+  hb_scene *sc = NULL;
+  if (hb_scene_load(sw->scene_path, &sc, NULL, 0) != 0) {
+    sc = NULL;
+  }
+  for (size_t i = 0; sc != NULL && i < sw->nset; i++) {
+    if (hb_scene_set(sc, sw->sets[i], NULL, 0) != 0) {
+      break; /* hb_sweep_finish reported it */
+    }
+  }
+  const hb_cli_file outs[] = {{out, "-o"}, {jpath, "the journal"}, {png, "--plot"}};
+  int rc = hb_cli_check_scene_outputs("sweep", sw->scene_path, sc, outs, 3);
+  hb_scene_free(sc);
+  return rc;
 }
 
 static int count_failed(char **rows, size_t n, size_t nmeasures, size_t naxes) {
@@ -521,6 +647,10 @@ int hb_cli_sweep(int argc, char **argv) {
   }
   if (rc == 0) {
     rc = hb_sweep_finish(&sw, err, sizeof err);
+  }
+  if (rc == 0 && check_outputs(&sw, out, png, nranks, rank) != 0) {
+    hb_sweep_free(&sw);
+    HB_EXIT(2);
   }
   if (rc != 0) {
     if (rank == 0) {
@@ -646,9 +776,23 @@ int hb_cli_sweep(int argc, char **argv) {
     }
   }
   hb_sweep_fingerprint(&sw, fp);
+  memcpy(j.fp, fp, sizeof j.fp);
   snprintf(magic, sizeof magic, "%s%s np=%d\n", JOURNAL_MAGIC, fp, nranks);
+  size_t ncorrupt = 0;
   if (status == 0 && resume) {
-    valid = journal_load(jpath, magic, &sw, expect_fields, rows, &nloaded);
+    int old = 0;
+    valid = journal_load(jpath, magic, &sw, fp, expect_fields, rows, &nloaded, &ncorrupt, &old);
+    if (old) {
+      fprintf(stderr,
+              "hyperbubble sweep: %s was written by an older hyperbubble (no row checksums): "
+              "its points are recomputed\n",
+              jpath);
+    } else if (ncorrupt > 0) {
+      fprintf(stderr,
+              "hyperbubble sweep: %zu row%s of %s failed the check (checksum, grid values or a "
+              "duplicate index): recomputed\n",
+              ncorrupt, ncorrupt == 1 ? "" : "s", jpath);
+    }
     if (valid < 0) {
       fprintf(stderr,
               "hyperbubble sweep: %s belongs to a different sweep (scene, --set, --vary, "
@@ -658,9 +802,21 @@ int hb_cli_sweep(int argc, char **argv) {
       status = 2;
     }
   }
+  if (status == 0 && ncorrupt > 0) {
+    valid = 0; /* rewrite the journal with the rows that passed */
+  }
   if (status == 0 &&
       (ftruncate(j.fd, valid) != 0 || lseek(j.fd, 0, SEEK_END) < 0 ||
        (valid == 0 && (write_all(j.fd, magic, strlen(magic)) != 0 || fsync(j.fd) != 0)))) {
+    fprintf(stderr, "hyperbubble sweep: cannot write %s: %s\n", jpath, strerror(errno));
+    status = 2;
+  }
+  for (size_t i = 0; status == 0 && ncorrupt > 0 && i < sw.npoints; i++) {
+    if (rows[i] != NULL && journal_add(&j, rows[i]) != 0) {
+      status = 2;
+    }
+  }
+  if (status == 0 && ncorrupt > 0 && journal_flush(&j) != 0) {
     fprintf(stderr, "hyperbubble sweep: cannot write %s: %s\n", jpath, strerror(errno));
     status = 2;
   }

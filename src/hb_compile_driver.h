@@ -10,6 +10,7 @@
  *        [--check-rhs N]
  */
 #define _POSIX_C_SOURCE 200809L
+#include <errno.h>
 #include <float.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -459,6 +460,27 @@ static int hbs_parse_axis(const char *spec, hbs_map_job *J, int k) {
              : -1;
 }
 
+/* Close an output (fp may be stdout, which is only flushed): 0, or 2 with "cannot write PATH:
+ * reason" on stderr, as the hyperbubble CLI reports it. */
+static int hbs_close_out(FILE *fp, const char *argv0, const char *path) {
+  errno = 0;
+  int bad = fflush(fp) != 0;
+  int err = errno;
+  bad |= ferror(fp) != 0;
+  if (fp != stdout) {
+    errno = 0;
+    if (fclose(fp) != 0 && !bad) {
+      bad = 1;
+      err = errno;
+    }
+  }
+  if (bad) {
+    fprintf(stderr, "%s: cannot write %s: %s\n", argv0, path, strerror(err ? err : EIO));
+    return 2;
+  }
+  return 0;
+}
+
 static int hbs_map(const char *path, char **sets, int nset, const char *axes[2], const char *out,
                    int nthreads, const hbs_method *m, int probe) {
   hbs_map_job base;
@@ -489,8 +511,12 @@ static int hbs_map(const char *path, char **sets, int nset, const char *axes[2],
   for (int t = 0; t < nthreads; t++)
     pthread_join(th[t], NULL);
   const double wall = hbs_now() - t0;
-  int nbad = 0;
+  int nbad = 0, wrc = 0;
   FILE *fp = out ? fopen(out, "w") : NULL;
+  if (out != NULL && fp == NULL) {
+    fprintf(stderr, "hbs: cannot write %s: %s\n", out, strerror(errno));
+    wrc = 2;
+  }
   if (fp)
     fprintf(fp, "%s,%s,amplitude,status\n", base.key[0], base.key[1]);
   for (int idx = 0; idx < total; idx++) {
@@ -504,14 +530,14 @@ static int hbs_map(const char *path, char **sets, int nset, const char *axes[2],
                   pow(base.hi[1] / base.lo[1], base.n[1] > 1 ? (double)j / (base.n[1] - 1) : 0.0),
               base.amp[idx], base.status[idx]);
   }
-  if (fp)
-    fclose(fp);
+  if (fp && hbs_close_out(fp, "hbs", out) != 0)
+    wrc = 2;
   printf(
       "{\"points\": %d, \"failed\": %d, \"threads\": %d, \"wall_s\": %.6g, \"method\": \"%s\"}\n",
       total, nbad, nthreads, wall, m->name);
   free(base.amp);
   free(base.status);
-  return nbad ? 1 : 0;
+  return wrc ? wrc : nbad ? 1 : 0;
 }
 
 int main(int argc, char **argv) {
@@ -568,8 +594,11 @@ int main(int argc, char **argv) {
     fprintf(stderr, "%s: unknown method %s (dopri5 tsit5 vern65 dop853)\n", argv[0], method);
     return 2;
   }
-  if (axes[1] != NULL)
-    return hbs_map(scene_path, sets, nset, axes, map_out, nthreads, m, probe);
+  if (axes[1] != NULL) {
+    int mrc = hbs_map(scene_path, sets, nset, axes, map_out, nthreads, m, probe);
+    int orc = hbs_close_out(stdout, argv[0], "standard output");
+    return orc ? orc : mrc;
+  }
   char err[1024];
   hb_scene *scene = NULL;
   if (hb_scene_load(scene_path, &scene, err, sizeof err) != 0) {
@@ -620,11 +649,11 @@ int main(int argc, char **argv) {
     }
     FILE *fp = summary != NULL ? fopen(summary, "w") : stdout;
     if (fp == NULL) {
-      fprintf(stderr, "%s: cannot write %s\n", argv[0], summary);
+      fprintf(stderr, "%s: cannot write %s: %s\n", argv[0], summary, strerror(errno));
       rc = 2;
     } else {
       hbs_write_json(fp, scene, &u.sum, m->name, repeat > 1 ? best : -1.0);
-      if (fp != stdout && fclose(fp) != 0)
+      if (fp != stdout && hbs_close_out(fp, argv[0], summary) != 0)
         rc = 2;
     }
     if (rc == 0 && u.sum.status != HB_STATUS_OK) {
@@ -635,6 +664,8 @@ int main(int argc, char **argv) {
   }
   hb_forcing_free(&forcing);
   hb_scene_free(scene);
+  if (hbs_close_out(stdout, argv[0], "standard output") != 0)
+    rc = 2;
   return rc;
 }
 #else  /* HBS_KERNEL */

@@ -20,6 +20,7 @@ struct hb_scene {
   char method[32];
   double *out_times, *prof_times, *tab_t, *tab_p;
   int tab_interp; /* 0 steffen, 1 akima, 2 cspline */
+  char *tab_file; /* forcing.file as opened (relative to the scene's folder), or NULL */
 };
 
 /* hb_scene.c */

@@ -6,6 +6,7 @@ Called by `hyperbubble run --plot FILE.png` as
 Needs matplotlib (Debian: apt-get install python3-matplotlib).
 """
 import csv
+import os
 import sys
 
 
@@ -47,9 +48,16 @@ def main(argv):
     for a in (a1, a2):
         a.grid(alpha=0.3)
     fig.tight_layout()
-    fig.savefig(out, dpi=120)
+    # exactly the path given, in the format its extension names (the CLI checked it):
+    # matplotlib would otherwise append ".png" to a name without a known extension
+    fmt = os.path.splitext(out)[1][1:].lower() or "png"
+    fig.savefig(out, dpi=120, format=fmt)
     return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv))
+    try:
+        sys.exit(main(sys.argv))
+    except (OSError, ValueError, KeyError) as e:  # a message, never a traceback
+        sys.stderr.write("%s: %s\n" % (os.path.basename(sys.argv[0]), e))
+        sys.exit(1)

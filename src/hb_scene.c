@@ -562,14 +562,13 @@ static int resolve(ctx *c) {
     if (path == NULL) {
       return HB_E_NOMEM;
     }
+    s->tab_file = path; /* kept: the CLI refuses to write over an input */
     char msg[400];
     size_t n = 0;
     if (hb_table_read_csv(path, (size_t)interp_min_rows(s->tab_interp), &s->tab_t, &s->tab_p, &n,
                           msg, sizeof msg) != 0) {
-      free(path);
       return fail_at(c, c->slot[F_FILE], "%s", msg);
     }
-    free(path);
     if (s->tab_t[0] > 0.0 || s->tab_t[n - 1] < cfg->t_end) {
       return fail_at(c, c->slot[F_FILE], "the table covers [%g, %g] s but the run needs [0, %g] s",
                      s->tab_t[0], s->tab_t[n - 1], cfg->t_end);
@@ -708,7 +707,9 @@ static void free_resolved(hb_scene *s) {
   free(s->prof_times);
   free(s->tab_t);
   free(s->tab_p);
+  free(s->tab_file);
   s->out_times = s->prof_times = s->tab_t = s->tab_p = NULL;
+  s->tab_file = NULL;
 }
 
 int hb_scene_resolve(hb_scene *s, char *err, size_t errlen) {
@@ -977,6 +978,9 @@ const hb_config *hb_scene_config(const hb_scene *s) {
 }
 const char *hb_scene_name(const hb_scene *s) {
   return s->name;
+}
+const char *hb_scene_table_file(const hb_scene *s) {
+  return s->tab_file;
 }
 const char *hb_scene_sha256(const hb_scene *s) {
   return s->sha256;

@@ -7,6 +7,7 @@ SCALE is lin, log or list.  Points whose value is empty (failed or undefined) ar
 (grey in a map).  Needs matplotlib (Debian: apt-get install python3-matplotlib).
 """
 import csv
+import os
 import math
 import sys
 
@@ -112,9 +113,16 @@ def main(argv):
         fig.colorbar(m, ax=ax, label=label(col, munit))
     ax.set_title(path, fontsize=8)
     fig.tight_layout()
-    fig.savefig(out, dpi=130)
+    # exactly the path given, in the format its extension names (the CLI checked it):
+    # matplotlib would otherwise append ".png" to a name without a known extension
+    fmt = os.path.splitext(out)[1][1:].lower() or "png"
+    fig.savefig(out, dpi=130, format=fmt)
     return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv))
+    try:
+        sys.exit(main(sys.argv))
+    except (OSError, ValueError, KeyError) as e:  # a message, never a traceback
+        sys.stderr.write("%s: %s\n" % (os.path.basename(sys.argv[0]), e))
+        sys.exit(1)

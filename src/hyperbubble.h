@@ -150,6 +150,8 @@ const hb_config *hb_scene_config(const hb_scene *scene);
 /* Scene label (the file path) and SHA-256 of the scene file's bytes (hex). */
 const char *hb_scene_name(const hb_scene *scene);
 const char *hb_scene_sha256(const hb_scene *scene);
+/* The table a `table` forcing reads (forcing.file, as opened), or NULL for other forcings. */
+const char *hb_scene_table_file(const hb_scene *scene);
 
 /* Overrides applied with hb_scene_set, in order ("key=value"). */
 size_t hb_scene_override_count(const hb_scene *scene);

@@ -40,7 +40,7 @@ if(TARGET hb_models)
   target_link_libraries(hyperbubble_lib PUBLIC GSL::gsl tomlplusplus::tomlplusplus m)
 
   set(HB_CLI_SOURCES ${_hb_rt_dir}/cli_main.c ${_hb_rt_dir}/cli_run.c ${_hb_rt_dir}/cli_analyze.c
-                     ${_hb_rt_dir}/cli_tools.c)
+                     ${_hb_rt_dir}/cli_tools.c ${_hb_rt_dir}/cli_output.c)
   if(EXISTS ${_hb_rt_dir}/cli_models.c)
     list(APPEND HB_CLI_SOURCES ${_hb_rt_dir}/cli_models.c)
   endif()

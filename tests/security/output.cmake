@@ -2,7 +2,7 @@
 # input, never replaces a FIFO, symlink or device, a failed write is reported and leaves no
 # partial file, --plot writes exactly the path given, --resume recomputes corrupt journal rows.
 if(TARGET hyperbubble)
-  foreach(_hb_case special same_file write_fail plot journal)
+  foreach(_hb_case special same_file write_fail compiled plot journal)
     add_test(NAME security.output_${_hb_case}
              COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/output_test.sh ${_hb_case}
                      $<TARGET_FILE:hyperbubble> ${PROJECT_SOURCE_DIR})

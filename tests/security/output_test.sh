@@ -140,11 +140,16 @@ same_file) # item 5: no output may be an input
     "$hb" sweep M.csv.partial "${SMALL[@]}" -o M.csv
   cmp -s M.csv.partial M.orig || fail "sweep: the journal overwrote the scene"
   [ -e M.csv ] && fail "sweep wrote M.csv although it refused"
-  expect_refusal "sweep S.toml -o S.toml --plot S.toml" S.toml "same file" -- \
-    "$hb" sweep S.toml "${SMALL[@]}" -o map.csv --plot S.toml
-  unchanged "sweep --plot"
-  expect_refusal "run S.toml --plot T.toml" T.toml "same file" -- \
-    "$hb" run T.toml --plot T.toml
+  # a scene whose name has a plot extension
+  cp S.toml R.svg
+  expect_refusal "sweep R.svg --plot R.svg" R.svg "same file" -- \
+    "$hb" sweep R.svg "${SMALL[@]}" -o map.csv --plot R.svg
+  cmp -s R.svg S.orig || fail "sweep --plot overwrote the scene"
+  expect_refusal "run R.svg --plot R.svg" R.svg "same file" -- "$hb" run R.svg --plot R.svg
+  cmp -s R.svg S.orig || fail "run --plot overwrote the scene"
+  ln -s waveforms/tensile_pulse.csv tab.png
+  expect_refusal "run T.toml --plot LINK to its table" tab.png "same file" -- \
+    "$hb" run T.toml --plot tab.png
   unchanged "run --plot"
   # two outputs on one file
   expect_refusal "run -o x.csv --events x.csv" x.csv "same file" -- \
@@ -229,6 +234,27 @@ write_fail) # item 6: a failed write is reported, exit non-zero, no partial file
   "$hb" run S.toml -o series.csv --summary sum.json || fail "benign: run -o series.csv"
   [ -s series.csv ] && grep -q '"status": "ok"' sum.json || fail "benign run: outputs"
   ok "benign run -o series.csv --summary sum.json"
+  ;;
+
+compiled) # item 6 for a solver built by `hyperbubble compile`: the same checks
+  [ -w /dev/full ] || { echo "skip: no writable /dev/full"; exit 0; }
+  "$hb" compile --help >/dev/null 2>&1 || { echo "skip: no compile command"; exit 0; }
+  export HB_KERNEL_CACHE=$work/cache
+  "$hb" compile S.toml -o solver 2>err.txt || { cat err.txt >&2; fail "benign: compile S.toml -o solver"; }
+  ./solver >sum.json || fail "benign: ./solver > sum.json"
+  grep -q '"status": "ok"' sum.json || fail "benign: ./solver wrote no summary"
+  ./solver --summary s2.json && [ -s s2.json ] || fail "benign: ./solver --summary s2.json"
+  ok "benign compiled solver: summary to stdout and to --summary"
+  ./solver >/dev/full 2>err.txt
+  rc=$?
+  [ "$rc" -eq 2 ] && grep -q "cannot write standard output: No space left on device" err.txt ||
+    { cat err.txt >&2; fail "./solver > /dev/full: exit $rc"; }
+  ok "./solver > /dev/full: $(cat err.txt)"
+  ./solver --summary /dev/full 2>err.txt
+  rc=$?
+  [ "$rc" -eq 2 ] && grep -q "cannot write /dev/full: No space left on device" err.txt ||
+    { cat err.txt >&2; fail "./solver --summary /dev/full: exit $rc"; }
+  ok "./solver --summary /dev/full: $(cat err.txt)"
   ;;
 
 plot) # item 7: --plot writes exactly the path given, or fails
@@ -323,6 +349,14 @@ journal) # item 8: --resume recomputes journal rows that are corrupt, never merg
   edit_row 5 d
   sed -i "1a $line" map.csv.partial
   attack "renumbered row"
+  # a journal of format 1 (no checksums, as older versions wrote): recomputed, with a note
+  interrupt
+  sed -i -E '1s/journal 2/journal 1/; 2,$ s/\t[0-9a-f]{16}$//' map.csv.partial
+  edit_row 2 's/^([^,]*,[^,]*,[^,]*,[^,]*,)[0-9]/\19/'
+  "$hb" sweep S.toml "${SLOW[@]}" -o map.csv --resume 2>err.txt || { cat err.txt >&2; fail "old journal: resume"; }
+  cmp -s ref.csv map.csv || fail "old journal: its edited row reached the CSV"
+  grep -q "older hyperbubble" err.txt || { cat err.txt >&2; fail "old journal: no note"; }
+  ok "journal of format 1: $(grep older err.txt)"
   ;;
 
 *)

@@ -145,9 +145,23 @@ mpi_kill_resume() { # $1 = mpiexec, $2 = hyperbubble-mpi
     && fail "journals of another sweep were accepted"
   # a copy with one journaled row per rank marked: the resume must keep journaled rows, not redo them
   mkdir -p marked && cp map.csv.partial.0 map.csv.partial.1 marked/ || fail "copy"
+  # (each journal row ends in a tab and its checksum, FNV-1a 64 of the fingerprint, 0xff and the
+  # row: the mark is sealed with a new one, or the resume would rightly recompute the row)
   for k in 0 1; do
-    sed -i '2s/,""$/,"from the journal"/' "marked/map.csv.partial.$k"
-    sed -n 2p "marked/map.csv.partial.$k" | grep -q '"from the journal"$' || fail "cannot mark journal $k"
+    python3 - "marked/map.csv.partial.$k" <<'PY' || fail "cannot mark journal $k"
+import sys
+path = sys.argv[1]
+lines = open(path, "rb").read().split(b"\n")
+fp = lines[0].split()[5]
+row = lines[1].rsplit(b"\t", 1)[0]
+assert row.endswith(b',""')
+row = row[:-3] + b',"from the journal"'
+h = 14695981039346656037
+for c in fp + b"\xff" + row:
+    h = ((h ^ c) * 1099511628211) % (1 << 64)
+lines[1] = row + b"\t" + b"%016x" % h
+open(path, "wb").write(b"\n".join(lines))
+PY
   done
   timeout 300 "${MPIRUN[@]}" "${MPI_SLOW[@]}" -o map.csv --resume 2>resume.err || { cat resume.err; fail "resume under mpirun -np 2"; }
   cat resume.err

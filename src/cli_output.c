@@ -53,7 +53,13 @@ static int resolve(const char *path, char *target, int *in_place) {
       errno = EISDIR;
       return -1;
     }
-    if (!S_ISREG(st.st_mode)) {
+    struct stat fd1, fd2;
+    int is_std =
+        (fstat(STDOUT_FILENO, &fd1) == 0 && fd1.st_dev == st.st_dev && fd1.st_ino == st.st_ino) ||
+        (fstat(STDERR_FILENO, &fd2) == 0 && fd2.st_dev == st.st_dev && fd2.st_ino == st.st_ino);
+    if (!S_ISREG(st.st_mode) || is_std) {
+      /* nothing to replace; or the file our stdout/stderr already writes to (-o /dev/stdout
+       * > FILE), which a rename would unlink from under them */
       *in_place = 1;
       return copy_str(target, PATH_MAX, path);
     }

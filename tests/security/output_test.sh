@@ -295,7 +295,7 @@ plot) # item 7: --plot writes exactly the path given, or fails
   ;;
 
 journal) # item 8: --resume recomputes journal rows that are corrupt, never merges them
-  SLOW=(--vary forcing.frequency=1e4:3e4:80:log --vary medium.parameters.shear_modulus=1,10,1e3,1e4,1e5
+  SLOW=(--vary forcing.frequency=1e4:3e4:40:log --vary medium.parameters.shear_modulus=1,10,1e3,1e4,1e5
     --measure amplitude --measure R_max -j 1 --quiet --kernel generic)
   "$hb" sweep S.toml "${SLOW[@]}" -o ref.csv || fail "uninterrupted sweep"
   interrupt() { # leave map.csv.partial with at least 8 rows

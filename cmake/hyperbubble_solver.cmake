@@ -28,7 +28,8 @@ function(_hb_link_flag out target)
 endfunction()
 
 function(hb_setup_compile_cli target)
-  target_sources(${target} PRIVATE ${_hb_solver_root}/src/cli_compile.c)
+  target_sources(${target} PRIVATE ${_hb_solver_root}/src/cli_compile.c
+                                   ${_hb_solver_root}/src/cli_spawn.c)
   string(REPLACE ";" " " _warn "${HB_WARNINGS}")
   if(HB_SANITIZE)
     # the generated solvers link the sanitised libhyperbubble: they need the runtime too
@@ -62,7 +63,7 @@ function(hb_setup_compile_cli target)
   # What the generated C includes: hb_compile.h, hb_compile_driver.h and theirs, the steppers,
   # the models' E(L) headers (shipped and HB_MODEL_DIRS ones), in one directory.
   set(_hdrs "")
-  foreach(_h hb_compile.h hb_compile_driver.h hb_compile_loop.h hb_kernel.h hb_internal.h
+  foreach(_h hb_compile.h hb_compile_driver.h hb_compile_loop.h hb_kernel.h hb_internal.h hb_json.h
              hb_toml.h hyperbubble.h hb_model.h hb_model_support.h)
     list(APPEND _hdrs ${_hb_solver_root}/src/${_h})
   endforeach()

@@ -16,8 +16,10 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "cli_spawn.h"
 #include "cli_tools.h"
 #include "hb_compile.h"
+#include "hb_json.h"
 #include "hyperbubble.h"
 
 #ifndef HB_PYTHON_EXE
@@ -64,23 +66,6 @@ static void compile_help(FILE *fp) {
           "  --emit-json F  only write the resolved scene (input of derive/scene_rhs.py)\n");
 }
 
-static void shell_quote(char *out, size_t n, const char *s) {
-  size_t k = 0;
-  if (k + 1 < n)
-    out[k++] = '\'';
-  for (; *s && k + 5 < n; s++) {
-    if (*s == '\'') {
-      memcpy(out + k, "'\\''", 4);
-      k += 4;
-    } else {
-      out[k++] = *s;
-    }
-  }
-  if (k + 1 < n)
-    out[k++] = '\'';
-  out[k] = '\0';
-}
-
 static void json_double(FILE *fp, double x) {
   if (isfinite(x))
     fprintf(fp, "%.17g", x);
@@ -107,32 +92,44 @@ static int write_scene_json(const char *path, const char *scene_abs, const hb_co
   FILE *fp = fopen(path, "w");
   if (fp == NULL)
     return -1;
-  fprintf(fp, "{\n  \"scene\": \"%s\",\n  \"model\": \"%s\",\n", scene_abs, cfg->model->name);
-  fprintf(fp, "  \"equation\": \"%s\",\n  \"forcing\": \"%s\",\n  \"method\": \"%s\",\n",
-          cfg->equation == HB_EQ_KELLER_MIKSIS ? "keller_miksis" : "rayleigh_plesset",
-          ftypes[cfg->forcing], method);
+  /* every string through hb_json_write_string: the scene's path, --free and --set are the
+   * user's and may hold quotes, backslashes or control characters */
+  fprintf(fp, "{\n  \"scene\": ");
+  hb_json_write_string(fp, scene_abs);
+  fprintf(fp, ",\n  \"model\": ");
+  hb_json_write_string(fp, cfg->model->name);
+  fprintf(fp, ",\n  \"equation\": ");
+  hb_json_write_string(fp,
+                       cfg->equation == HB_EQ_KELLER_MIKSIS ? "keller_miksis" : "rayleigh_plesset");
+  fprintf(fp, ",\n  \"forcing\": ");
+  hb_json_write_string(fp, ftypes[cfg->forcing]);
+  fprintf(fp, ",\n  \"method\": ");
+  hb_json_write_string(fp, method);
+  fprintf(fp, ",\n");
   fprintf(fp, "  \"elastic_zero\": %s,\n  \"params\": [", zero ? "true" : "false");
   for (int i = 0; i < cfg->model->n_params; i++) {
     fprintf(fp, "%s", i ? ", " : "");
     json_double(fp, cfg->params[i]);
   }
   fprintf(fp, "],\n  \"param_names\": [");
-  for (int i = 0; i < cfg->model->n_params; i++)
-    fprintf(fp, "%s\"%s\"", i ? ", " : "", cfg->model->params[i].name);
+  for (int i = 0; i < cfg->model->n_params; i++) {
+    fprintf(fp, "%s", i ? ", " : "");
+    hb_json_write_string(fp, cfg->model->params[i].name);
+  }
   fprintf(fp, "],\n  \"free\": [");
   int nf = 0;
   if (free_keys != NULL) {
     char buf[1024];
     snprintf(buf, sizeof buf, "%s", free_keys);
-    for (char *tok = strtok(buf, ","); tok != NULL; tok = strtok(NULL, ","))
-      fprintf(fp, "%s\"%s\"", nf++ ? ", " : "", tok);
+    for (char *tok = strtok(buf, ","); tok != NULL; tok = strtok(NULL, ",")) {
+      fprintf(fp, "%s", nf++ ? ", " : "");
+      hb_json_write_string(fp, tok);
+    }
   }
   fprintf(fp, "],\n  \"sets\": [");
   for (int i = 0; i < nset; i++) {
-    fprintf(fp, "%s\"", i ? ", " : "");
-    for (const char *c = sets[i]; *c; c++)
-      fprintf(fp, (*c == '"' || *c == '\\') ? "\\%c" : "%c", *c);
-    fprintf(fp, "\"");
+    fprintf(fp, "%s", i ? ", " : "");
+    hb_json_write_string(fp, sets[i]);
   }
   fprintf(fp, "],\n  \"groups\": {");
   for (int i = 0; i < HB_CS_N_GROUPS; i++) {
@@ -140,31 +137,49 @@ static int write_scene_json(const char *path, const char *scene_abs, const hb_co
     json_double(fp, g[i]);
   }
   fprintf(fp, "\n  }\n}\n");
-  return fclose(fp) == 0 ? 0 : -1;
+  int bad = ferror(fp);
+  return fclose(fp) == 0 && !bad ? 0 : -1;
 }
 
 /* The generated C's include flags and link line: the build tree's (HB_COMPILE_INCLUDES,
  * HB_COMPILE_LIBS) or the installation's; PYTHONPATH then finds the matching derive/. */
-static int tool_flags(char *inc, size_t ni, char *libs, size_t nl) {
+static int tool_flags(hb_argv *inc, hb_argv *libs) {
   hb_cli_tools t;
   char err[2 * PATH_MAX + 128];
   if (hb_cli_tools_find(&t, err, sizeof err) != 0) {
     fprintf(stderr, "hyperbubble compile: %s\n", err);
     return -1;
   }
-  if (t.build_tree) {
-    snprintf(inc, ni, "%s", HB_COMPILE_INCLUDES);
-    snprintf(libs, nl, "%s", HB_COMPILE_LIBS);
-  } else {
-    char q[PATH_MAX + 16];
-    shell_quote(q, sizeof q, t.include_dir);
-    snprintf(inc, ni, "-I%s", q);
-    shell_quote(q, sizeof q, t.library);
-    snprintf(libs, nl, "%s %s", q, HB_INSTALL_LIBS);
+  if (t.build_tree) { /* configure-time flags: blank-separated words */
+    hb_argv_add_words(inc, HB_COMPILE_INCLUDES);
+    hb_argv_add_words(libs, HB_COMPILE_LIBS);
+  } else { /* the installation's paths: one argument each, whatever they hold */
+    char flag[PATH_MAX + 4];
+    snprintf(flag, sizeof flag, "-I%s", t.include_dir);
+    hb_argv_add(inc, flag);
+    hb_argv_add(libs, t.library);
+    hb_argv_add_words(libs, HB_INSTALL_LIBS);
   }
   if (hb_cli_tools_pythonpath(&t) != 0) {
     fprintf(stderr, "hyperbubble compile: cannot set PYTHONPATH\n");
     return -1;
+  }
+  return 0;
+}
+
+/* Run one step of the build (no shell: cli_spawn.h).  0, 2 with "what: COMMAND" on stderr,
+ * or 128 + SIG when interrupted (the partial outputs removed). */
+static int run_step(const hb_argv *cmd, const char *const *partial, const char *what) {
+  int rc = hb_cli_spawn(cmd, partial);
+  if (rc > 128) {
+    fprintf(stderr, "hyperbubble compile: interrupted\n");
+    return rc;
+  }
+  if (rc != 0) {
+    char text[8 * PATH_MAX];
+    hb_argv_text(cmd, text, sizeof text);
+    fprintf(stderr, "hyperbubble compile: %s: %s\n", what, text);
+    return 2;
   }
   return 0;
 }
@@ -216,34 +231,39 @@ static int compile_scene(const char *scene_path, char **sets, int nset, const ch
   hb_scene_free(scene);
   if (rc != 0 || emit_json != NULL)
     return rc;
-  char inc[2 * PATH_MAX], libs[2 * PATH_MAX];
-  if (tool_flags(inc, sizeof inc, libs, sizeof libs) != 0)
-    return 2;
+  hb_argv inc = {0}, libs = {0}, cmd = {0};
+  rc = tool_flags(&inc, &libs) != 0 ? 2 : 0;
   const char *py = getenv("HB_PYTHON");
-  char qj[PATH_MAX + 16], qc[PATH_MAX + 16], qo[PATH_MAX + 16], cmd[8 * PATH_MAX];
-  shell_quote(qj, sizeof qj, jpath);
-  shell_quote(qc, sizeof qc, cpath);
-  snprintf(cmd, sizeof cmd, "%s -m derive.scene_rhs %s -o %s", py && *py ? py : HB_PYTHON_EXE, qj,
-           qc);
-  if (system(cmd) != 0) {
-    fprintf(stderr, "hyperbubble compile: code generation failed: %s\n", cmd);
-    return 2;
+  hb_argv_add_words(&cmd, py && *py ? py : HB_PYTHON_EXE);
+  hb_argv_add(&cmd, "-m");
+  hb_argv_add(&cmd, "derive.scene_rhs");
+  hb_argv_add(&cmd, jpath);
+  hb_argv_add(&cmd, "-o");
+  hb_argv_add(&cmd, cpath);
+  /* what an interruption leaves half-written: the step's output */
+  const char *gen_partial[] = {cpath, NULL}, *cc_partial[] = {out, NULL};
+  if (rc == 0)
+    rc = run_step(&cmd, gen_partial, "code generation failed");
+  if (rc == 0 && emit == NULL) {
+    const char *cc = getenv("CC");
+    hb_argv_free(&cmd);
+    hb_argv_add_words(&cmd, cc && *cc ? cc : HB_COMPILE_CC);
+    hb_argv_add_words(&cmd, HB_COMPILE_CFLAGS);
+    if (kernel)
+      hb_argv_add_words(&cmd, HB_KERNEL_CFLAGS);
+    for (size_t i = 0; i < inc.n; i++)
+      hb_argv_add(&cmd, inc.v[i]);
+    hb_argv_add(&cmd, cpath);
+    hb_argv_add(&cmd, "-o");
+    hb_argv_add(&cmd, out);
+    for (size_t i = 0; !kernel && i < libs.n; i++)
+      hb_argv_add(&cmd, libs.v[i]);
+    rc = run_step(&cmd, cc_partial, "compiling failed");
   }
-  if (emit != NULL)
-    return 0;
-  const char *cc = getenv("CC");
-  shell_quote(qo, sizeof qo, out);
-  if (kernel)
-    snprintf(cmd, sizeof cmd, "%s %s %s %s %s -o %s", cc && *cc ? cc : HB_COMPILE_CC,
-             HB_COMPILE_CFLAGS, HB_KERNEL_CFLAGS, inc, qc, qo);
-  else
-    snprintf(cmd, sizeof cmd, "%s %s %s %s -o %s %s", cc && *cc ? cc : HB_COMPILE_CC,
-             HB_COMPILE_CFLAGS, inc, qc, qo, libs);
-  if (system(cmd) != 0) {
-    fprintf(stderr, "hyperbubble compile: compiling failed: %s\n", cmd);
-    return 2;
-  }
-  return 0;
+  hb_argv_free(&cmd);
+  hb_argv_free(&inc);
+  hb_argv_free(&libs);
+  return rc;
 }
 
 int hb_cli_compile(int argc, char **argv) {
@@ -345,18 +365,28 @@ int hb_compile_kernel(const char *scene_path, char **sets, int nset, const char 
   int rc = compile_scene(scene_path, sets, nset, free_keys, method, NULL, cpath, NULL, 1);
   /* the cache key: the preprocessed kernel (scene constants, every header it includes) and the
    * compiler command, so that a changed generator, header or flag never reuses a stale .so */
-  char q1[PATH_MAX + 96], q2[PATH_MAX + 96], cmd[8 * PATH_MAX], flags[4 * PATH_MAX];
-  char inc[2 * PATH_MAX], libs[2 * PATH_MAX];
-  if (rc == 0 && tool_flags(inc, sizeof inc, libs, sizeof libs) != 0)
+  hb_argv inc = {0}, libs = {0}, flags = {0}, cmd = {0};
+  if (rc == 0 && tool_flags(&inc, &libs) != 0)
     rc = 2;
   const char *cc = getenv("CC");
-  snprintf(flags, sizeof flags, "%s %s %s %s", cc && *cc ? cc : HB_COMPILE_CC, HB_COMPILE_CFLAGS,
-           HB_KERNEL_CFLAGS, rc == 0 ? inc : "");
-  shell_quote(q1, sizeof q1, cpath);
-  shell_quote(q2, sizeof q2, ipath);
+  hb_argv_add_words(&flags, cc && *cc ? cc : HB_COMPILE_CC);
+  hb_argv_add_words(&flags, HB_COMPILE_CFLAGS);
+  hb_argv_add_words(&flags, HB_KERNEL_CFLAGS);
+  for (size_t i = 0; i < inc.n; i++)
+    hb_argv_add(&flags, inc.v[i]);
+  char flags_text[8 * PATH_MAX];
+  hb_argv_text(&flags, flags_text, sizeof flags_text);
+  const char *ipartial[] = {ipath, NULL}, *opartial[] = {opath, NULL};
   if (rc == 0) {
-    snprintf(cmd, sizeof cmd, "%s -E -P %s -o %s", flags, q1, q2);
-    rc = system(cmd) == 0 ? 0 : 2;
+    for (size_t i = 0; i < flags.n; i++)
+      hb_argv_add(&cmd, flags.v[i]);
+    hb_argv_add(&cmd, "-E");
+    hb_argv_add(&cmd, "-P");
+    hb_argv_add(&cmd, cpath);
+    hb_argv_add(&cmd, "-o");
+    hb_argv_add(&cmd, ipath);
+    rc = run_step(&cmd, ipartial, "preprocessing the sweep kernel failed");
+    hb_argv_free(&cmd);
   }
   unsigned char *text = NULL;
   size_t len = 0;
@@ -365,10 +395,10 @@ int hb_compile_kernel(const char *scene_path, char **sets, int nset, const char 
     fseek(fp, 0, SEEK_END);
     long n = ftell(fp);
     fseek(fp, 0, SEEK_SET);
-    size_t fl = strlen(flags);
+    size_t fl = strlen(flags_text);
     text = n >= 0 ? malloc((size_t)n + fl + 1) : NULL;
     if (text != NULL && fread(text, 1, (size_t)n, fp) == (size_t)n) {
-      memcpy(text + n, flags, fl);
+      memcpy(text + n, flags_text, fl);
       len = (size_t)n + fl;
     }
     fclose(fp);
@@ -383,15 +413,24 @@ int hb_compile_kernel(const char *scene_path, char **sets, int nset, const char 
     if (access(so_path, R_OK) == 0) {
       *cached = 1;
     } else {
-      shell_quote(q2, sizeof q2, opath);
-      snprintf(cmd, sizeof cmd, "%s %s -o %s", flags, q1, q2);
-      if (system(cmd) != 0 || rename(opath, so_path) != 0) {
-        fprintf(stderr, "hyperbubble compile: compiling the sweep kernel failed: %s\n", cmd);
+      for (size_t i = 0; i < flags.n; i++)
+        hb_argv_add(&cmd, flags.v[i]);
+      hb_argv_add(&cmd, cpath);
+      hb_argv_add(&cmd, "-o");
+      hb_argv_add(&cmd, opath);
+      rc = run_step(&cmd, opartial, "compiling the sweep kernel failed");
+      if (rc == 0 && rename(opath, so_path) != 0) {
+        fprintf(stderr, "hyperbubble compile: cannot move the sweep kernel to %s: %s\n", so_path,
+                strerror(errno));
         rc = 2;
       }
     }
   }
   free(text);
+  hb_argv_free(&cmd);
+  hb_argv_free(&flags);
+  hb_argv_free(&inc);
+  hb_argv_free(&libs);
   rm_tree_shallow(tmp);
   return rc;
 }

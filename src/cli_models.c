@@ -10,6 +10,7 @@
 
 #include "cli.h"
 #include "cli_tools.h"
+#include "hb_json.h"
 #include "hb_registry.h"
 
 #ifndef HB_PYTHON_EXE
@@ -25,18 +26,7 @@ static void json_number(FILE *fp, double v) {
 }
 
 static void json_string(FILE *fp, const char *s) {
-  fputc('"', fp);
-  for (; *s; s++) {
-    unsigned char c = (unsigned char)*s;
-    if (c == '"' || c == '\\') {
-      fprintf(fp, "\\%c", c);
-    } else if (c < 0x20) {
-      fprintf(fp, "\\u%04x", c);
-    } else {
-      fputc(c, fp);
-    }
-  }
-  fputc('"', fp);
+  (void)hb_json_write_string(fp, s); /* a failed write shows in ferror(fp) */
 }
 
 static int models_usage(FILE *fp) {

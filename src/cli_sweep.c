@@ -615,8 +615,18 @@ int hb_cli_sweep(int argc, char **argv) {
   if (strcmp(kernel_mode, "generic") != 0 && (status == 0 || nranks > 1)) {
     char why[4200] = "";
     int loaded = 0;
+    int krc = 0;
     if (rank == 0) {
-      loaded = hb_sweep_kernel_open(&sw, &kernel_handle, why, sizeof why) == 0;
+      krc = hb_sweep_kernel_open(&sw, &kernel_handle, why, sizeof why);
+      loaded = krc == 0;
+    }
+    if (krc > 128) { /* Ctrl-C while compiling: stop, leaving no journal this run began */
+      struct stat jst;
+      if (j.fd >= 0 && fstat(j.fd, &jst) == 0 && jst.st_size == 0) {
+        remove(jpath);
+      }
+      fprintf(stderr, "hyperbubble sweep: %s\n", why);
+      status = krc;
     }
 #ifdef HB_SWEEP_MPI
     MPI_Bcast(&loaded, 1, MPI_INT, 0, MPI_COMM_WORLD);
@@ -632,7 +642,9 @@ int hb_cli_sweep(int argc, char **argv) {
     }
     loaded = all;
 #endif
-    if (rank == 0 && !loaded && strcmp(kernel_mode, "compiled") == 0) {
+    if (krc > 128) {
+      /* reported above */
+    } else if (rank == 0 && !loaded && strcmp(kernel_mode, "compiled") == 0) {
       fprintf(stderr, "hyperbubble sweep: --kernel compiled: no compiled kernel: %s\n", why);
     } else if (rank == 0 && !quiet) {
       if (loaded) {
@@ -641,7 +653,7 @@ int hb_cli_sweep(int argc, char **argv) {
         fprintf(stderr, "hyperbubble sweep: generic runtime (%s)\n", why);
       }
     }
-    if (!loaded && strcmp(kernel_mode, "compiled") == 0) {
+    if (!loaded && strcmp(kernel_mode, "compiled") == 0 && krc <= 128) {
       status = 2;
     }
   }

@@ -78,8 +78,13 @@ int hb_sweep_kernel_open(hb_sweep *sw, void **handle, char *why, size_t whylen) 
   }
   char so[4096];
   int cached = 0;
-  if (hb_compile_kernel(sw->scene_path, sw->sets, (int)sw->nset, nf ? free_keys : NULL, method, so,
-                        sizeof so, &cached) != 0) {
+  int crc = hb_compile_kernel(sw->scene_path, sw->sets, (int)sw->nset, nf ? free_keys : NULL,
+                              method, so, sizeof so, &cached);
+  if (crc > 128) {
+    snprintf(why, whylen, "interrupted while building the kernel");
+    return crc;
+  }
+  if (crc != 0) {
     snprintf(why, whylen, "compiling the scene with --free %s failed (see above)",
              nf ? free_keys : "(none)");
     return 1;

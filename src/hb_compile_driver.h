@@ -20,6 +20,7 @@
 
 #include <gsl/gsl_errno.h>
 
+#include "hb_json.h"
 #include "hb_kernel.h"
 #include "hb_rk.h"
 
@@ -197,16 +198,7 @@ static void hbs_json_num(FILE *fp, const char *key, double x) {
 }
 
 static void hbs_json_str(FILE *fp, const char *s) {
-  fputc('"', fp);
-  for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
-    if (*p == '"' || *p == '\\')
-      fprintf(fp, "\\%c", *p);
-    else if (*p < 0x20)
-      fprintf(fp, "\\u%04x", *p);
-    else
-      fputc(*p, fp);
-  }
-  fputc('"', fp);
+  (void)hb_json_write_string(fp, s); /* libhyperbubble's, as `hyperbubble run` writes them */
 }
 
 static void hbs_write_json(FILE *fp, const hb_scene *sc, const hb_summary *u, const char *method,

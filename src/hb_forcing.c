@@ -12,7 +12,10 @@
 
 #include <gsl/gsl_interp.h>
 
+#include "hb_file.h"
 #include "hb_internal.h"
+
+#define HB_TABLE_MAX_BYTES ((size_t)256 << 20) /* 256 MiB: millions of rows */
 
 int hb_forcing_init(hb_forcing *f, const hb_config *cfg, int interp_kind) {
   f->cfg = cfg;
@@ -208,9 +211,13 @@ int hb_table_read_csv(const char *path, size_t min_rows, double **tout, double *
                       char *err, size_t errlen) {
   *tout = *pout = NULL;
   *n = 0;
-  FILE *fp = fopen(path, "r");
+  int refused = 0;
+  FILE *fp = hb_file_open_capped(path, HB_TABLE_MAX_BYTES, "waveform table", &refused, err, errlen);
   if (fp == NULL) {
-    snprintf(err, errlen, "cannot open waveform %s: %s", path, strerror(errno));
+    int e = errno;
+    if (!refused) {
+      snprintf(err, errlen, "cannot open waveform %s: %s", path, strerror(e));
+    }
     return -1;
   }
   size_t cap = 256, rows = 0;

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "hb_internal.h"
+#include "hb_json.h"
 
 const hb_config *hb_solver_config_(const hb_solver *s);
 const hb_scene *hb_solver_scene_(const hb_solver *s);
@@ -20,17 +21,7 @@ static void json_num(FILE *fp, const char *key, double x, int last) {
 }
 
 static void json_str_body(FILE *fp, const char *s) {
-  fputc('"', fp);
-  for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
-    if (*p == '"' || *p == '\\') {
-      fprintf(fp, "\\%c", *p);
-    } else if (*p < 0x20) {
-      fprintf(fp, "\\u%04x", *p);
-    } else {
-      fputc(*p, fp);
-    }
-  }
-  fputc('"', fp);
+  (void)hb_json_write_string(fp, s); /* a failed write shows in ferror(fp) */
 }
 
 static void json_str(FILE *fp, const char *key, const char *s, int last) {

@@ -15,11 +15,17 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "hb_file.h"
 #include "hb_internal.h"
 #include "hb_registry.h"
 
 #define HB_SCENE_MAX_BYTES (1u << 20) /* a scene is a few hundred bytes */
 #define HB_MAX_OUTPUT_TIMES 10000000u
+/* solve.max_steps: the solver counts trial steps up to 20 * max_steps in a long */
+#define HB_MAX_STEPS_LIMIT 1000000000000LL
+/* t_end in units of R0/sqrt(p0/rho): beyond this no step can resolve the bubble (with
+ * max_steps <= 1e12 the run could not reach it anyway) and t loses its last digits */
+#define HB_MAX_TIME_SCALES 1e12
 
 typedef enum { K_NUM, K_INT, K_STR, K_NUMS, K_NUM_OR_WORD } key_kind;
 
@@ -508,6 +514,11 @@ static int resolve(ctx *c) {
       return fail_at(c, c->slot[S_CYCLES], "needs a forcing with a frequency");
     }
     cfg->t_end = c->slot[S_CYCLES]->num / cfg->frequency;
+    if (!isfinite(cfg->t_end)) {
+      return fail_at(c, c->slot[S_CYCLES],
+                     "%g cycles at forcing.frequency = %g Hz give t_end = %g s, not a finite time",
+                     c->slot[S_CYCLES]->num, cfg->frequency, cfg->t_end);
+    }
   }
   cfg->rtol = HB_DEFAULT_RTOL;
   cfg->atol = HB_DEFAULT_ATOL;
@@ -520,8 +531,9 @@ static int resolve(ctx *c) {
   num(c, S_HMIN, &cfg->h_min);
   cfg->max_steps = HB_DEFAULT_MAX_STEPS;
   if (has(c, S_MAXSTEPS)) {
-    if (c->slot[S_MAXSTEPS]->ival < 1) {
-      return fail_at(c, c->slot[S_MAXSTEPS], "must be >= 1");
+    if (c->slot[S_MAXSTEPS]->ival < 1 || c->slot[S_MAXSTEPS]->ival > HB_MAX_STEPS_LIMIT) {
+      return fail_at(c, c->slot[S_MAXSTEPS], "must be in [1, %lld], got %lld", HB_MAX_STEPS_LIMIT,
+                     c->slot[S_MAXSTEPS]->ival);
     }
     cfg->max_steps = (long)c->slot[S_MAXSTEPS]->ival;
   }
@@ -571,7 +583,9 @@ static int resolve(ctx *c) {
     }
     free(path);
     if (s->tab_t[0] > 0.0 || s->tab_t[n - 1] < cfg->t_end) {
-      return fail_at(c, c->slot[F_FILE], "the table covers [%g, %g] s but the run needs [0, %g] s",
+      /* all digits: a table ending one ulp short must not read as covering the run */
+      return fail_at(c, c->slot[F_FILE],
+                     "the table covers [%.17g, %.17g] s but the run needs [0, %.17g] s",
                      s->tab_t[0], s->tab_t[n - 1], cfg->t_end);
     }
     cfg->table_length = n;
@@ -639,6 +653,18 @@ static int resolve(ctx *c) {
     }
   }
 
+  {
+    /* R0/sqrt(p0/rho), the solver's time scale (hb_scene_time_scale) */
+    double tscale = R0 / sqrt(p0 / cfg->density);
+    if (!(cfg->t_end <= HB_MAX_TIME_SCALES * tscale)) {
+      const hb_tv *tv = has(c, S_TEND) ? c->slot[S_TEND] : c->slot[S_CYCLES];
+      return fail_at(c, tv,
+                     "t_end = %g s is %.3g time scales R0/sqrt(p0/rho) = %.3g s; at most %.0e "
+                     "can be solved",
+                     cfg->t_end, cfg->t_end / tscale, tscale, HB_MAX_TIME_SCALES);
+    }
+  }
+
   /* 7. output and profiles */
   if (has(c, O_TIMES) && has(c, O_INTERVAL)) {
     return fail_at(c, c->slot[O_INTERVAL],
@@ -649,6 +675,10 @@ static int resolve(ctx *c) {
       (rc = check_range(c, O_INTERVAL, R_POS)) || (rc = check_range(c, O_EMIT, R_POS)) ||
       (rc = check_range(c, P_RMAX, R_POS))) {
     return rc;
+  }
+  if (has(c, O_TIMES) && c->slot[O_TIMES]->n_arr == 0) {
+    return fail_at(c, c->slot[O_TIMES],
+                   "must not be empty (leave 'output.times' out for the solver's own steps)");
   }
   if (has(c, O_TIMES)) {
     size_t n = c->slot[O_TIMES]->n_arr;
@@ -793,12 +823,14 @@ int hb_scene_load(const char *path, hb_scene **out, char *err, size_t errlen) {
   if (path == NULL) {
     return HB_E_ARG;
   }
-  FILE *fp = fopen(path, "rb");
+  char ferr[512];
+  int refused = 0;
+  FILE *fp = hb_file_open_capped(path, HB_SCENE_MAX_BYTES, "scene", &refused, ferr, sizeof ferr);
   if (fp == NULL) {
     if (err != NULL && errlen > 0) {
-      snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+      snprintf(err, errlen, "%s", ferr);
     }
-    return HB_E_IO;
+    return refused ? HB_E_SCENE : HB_E_IO;
   }
   char *buf = malloc(HB_SCENE_MAX_BYTES + 1);
   if (buf == NULL) {
@@ -806,12 +838,12 @@ int hb_scene_load(const char *path, hb_scene **out, char *err, size_t errlen) {
     return HB_E_NOMEM;
   }
   size_t len = fread(buf, 1, HB_SCENE_MAX_BYTES + 1, fp);
-  int rerr = ferror(fp);
+  int rerr = ferror(fp) ? errno : 0;
   fclose(fp);
   if (rerr) {
     free(buf);
     if (err != NULL && errlen > 0) {
-      snprintf(err, errlen, "%s: read error", path);
+      snprintf(err, errlen, "%s: read error: %s", path, strerror(rerr));
     }
     return HB_E_IO;
   }
@@ -860,6 +892,21 @@ static void trim(char *p) {
 int hb_scene_set(hb_scene *s, const char *assignment, char *err, size_t errlen) {
   if (s == NULL || assignment == NULL) {
     return HB_E_ARG;
+  }
+  /* one --set sets one value: a newline would start a new TOML line that the value parser
+   * drops silently (a tab is plain whitespace) */
+  for (const unsigned char *q = (const unsigned char *)assignment; *q; q++) {
+    if ((*q < 0x20 && *q != '\t') || *q == 0x7F) {
+      size_t at = (size_t)(q - (const unsigned char *)assignment);
+      size_t kl = strcspn(assignment, "=");
+      if (err != NULL && errlen > 0) {
+        snprintf(err, errlen,
+                 "--set %.*s: contains a control character (0x%02x at offset %zu: a newline?); "
+                 "one --set sets one value",
+                 (int)(kl < at ? kl : at), assignment, (unsigned)*q, at);
+      }
+      return HB_E_SCENE;
+    }
   }
   const char *eq = strchr(assignment, '=');
   if (eq == NULL || eq == assignment) {

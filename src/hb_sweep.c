@@ -322,11 +322,18 @@ int hb_sweep_finish(hb_sweep *sw, char *err, size_t errlen) {
   snprintf(sw->scene_sha256, sizeof sw->scene_sha256, "%s", hb_scene_sha256(scene));
   /* every varied key must be settable on the base scene (catches a misspelt key up front; a
    * value out of range is reported per point instead) */
+  int model_varies = 0;
+  for (size_t a = 0; a < sw->naxes; a++) {
+    model_varies |= strcmp(sw->axes[a].key, "medium.model") == 0;
+  }
   for (size_t a = 0; rc == HB_OK && a < sw->naxes; a++) {
     char buf[512];
     char e2[512];
     snprintf(buf, sizeof buf, "%s=%s", sw->axes[a].key, sw->axes[a].text[0]);
-    if (hb_scene_set(scene, buf, e2, sizeof e2) != HB_OK && strstr(e2, "unknown key") != NULL) {
+    /* a parameter the model lacks is a misspelling too, unless the model itself varies */
+    if (hb_scene_set(scene, buf, e2, sizeof e2) != HB_OK &&
+        (strstr(e2, "unknown key") != NULL ||
+         (!model_varies && strstr(e2, "has no parameter") != NULL))) {
       set_err(err, errlen, "--vary %s: %s", sw->axes[a].key, e2);
       rc = HB_E_ARG;
     }

@@ -287,6 +287,18 @@ static int check_times(ctx *c, int k, double t_end) {
 
 /* ------------------------------------------------------------- resolve */
 
+/* x in the fewest %g digits (6 to 17) that read back as x: "2e-07", yet every digit that
+ * tells two neighbouring doubles apart */
+static const char *shortest_g(char buf[32], double x) {
+  for (int prec = 6; prec <= 17; prec++) {
+    snprintf(buf, 32, "%.*g", prec, x);
+    if (strtod(buf, NULL) == x) {
+      break;
+    }
+  }
+  return buf;
+}
+
 static int interp_min_rows(int kind) {
   return kind == 1 ? 5 : 3;
 }
@@ -532,8 +544,8 @@ static int resolve(ctx *c) {
   cfg->max_steps = HB_DEFAULT_MAX_STEPS;
   if (has(c, S_MAXSTEPS)) {
     if (c->slot[S_MAXSTEPS]->ival < 1 || c->slot[S_MAXSTEPS]->ival > HB_MAX_STEPS_LIMIT) {
-      return fail_at(c, c->slot[S_MAXSTEPS], "must be in [1, %lld], got %lld", HB_MAX_STEPS_LIMIT,
-                     c->slot[S_MAXSTEPS]->ival);
+      return fail_at(c, c->slot[S_MAXSTEPS], "must be >= 1 and <= %lld, got %lld",
+                     HB_MAX_STEPS_LIMIT, c->slot[S_MAXSTEPS]->ival);
     }
     cfg->max_steps = (long)c->slot[S_MAXSTEPS]->ival;
   }
@@ -583,10 +595,11 @@ static int resolve(ctx *c) {
     }
     free(path);
     if (s->tab_t[0] > 0.0 || s->tab_t[n - 1] < cfg->t_end) {
-      /* all digits: a table ending one ulp short must not read as covering the run */
-      return fail_at(c, c->slot[F_FILE],
-                     "the table covers [%.17g, %.17g] s but the run needs [0, %.17g] s",
-                     s->tab_t[0], s->tab_t[n - 1], cfg->t_end);
+      /* exact digits: a table ending one ulp short must not read as covering the run */
+      char a[32], b[32], e[32];
+      return fail_at(c, c->slot[F_FILE], "the table covers [%s, %s] s but the run needs [0, %s] s",
+                     shortest_g(a, s->tab_t[0]), shortest_g(b, s->tab_t[n - 1]),
+                     shortest_g(e, cfg->t_end));
     }
     cfg->table_length = n;
     cfg->table_t = s->tab_t;

@@ -243,7 +243,7 @@ class IntegerRanges(Case):
         path = self.write("s.toml", SCENE)
         for v in ("4611686018427387904", "9223372036854775807", "1000000000001", "0", "-5"):
             r = run("run", path, "--set", f"solve.max_steps={v}")
-            self.refused(r, "--set solve.max_steps", "must be in [1, 1000000000000]")
+            self.refused(r, "--set solve.max_steps", "must be >= 1 and <= 1000000000000")
         r = run("run", self.write("f.toml", SCENE + "max_steps = 4611686018427387904\n"))
         self.refused(r, "key 'solve.max_steps'")
 

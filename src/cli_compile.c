@@ -215,14 +215,18 @@ static int compile_scene(const char *scene_path, char **sets, int nset, const ch
   if (realpath(scene_path, scene_abs) == NULL)
     snprintf(scene_abs, sizeof scene_abs, "%s", scene_path);
   char cpath[PATH_MAX], jpath[PATH_MAX];
+  /* the C and JSON files are positional arguments of cc and python3: "./" keeps a name such
+   * as -fplugin=x from being read as an option */
+  const char *name = emit != NULL ? emit : out != NULL ? out : "";
+  const char *dot = name[0] == '-' ? "./" : "";
   if (emit != NULL)
-    snprintf(cpath, sizeof cpath, "%s", emit);
+    snprintf(cpath, sizeof cpath, "%s%s", dot, emit);
   else
-    snprintf(cpath, sizeof cpath, "%s.c", out);
+    snprintf(cpath, sizeof cpath, "%s%s.c", dot, name);
   if (emit_json != NULL)
     snprintf(jpath, sizeof jpath, "%s", emit_json);
   else
-    snprintf(jpath, sizeof jpath, "%s.scene.json", emit != NULL ? emit : out);
+    snprintf(jpath, sizeof jpath, "%s%s.scene.json", dot, name);
   int rc = 0;
   if (write_scene_json(jpath, scene_abs, cfg, free_keys, method, sets, nset) != 0) {
     fprintf(stderr, "hyperbubble compile: cannot write %s: %s\n", jpath, strerror(errno));

@@ -626,7 +626,7 @@ int hb_cli_sweep(int argc, char **argv) {
         remove(jpath);
       }
       fprintf(stderr, "hyperbubble sweep: %s\n", why);
-      status = krc;
+      status = 130; /* as for a signal during the points (docs/design.md, "signals") */
     }
 #ifdef HB_SWEEP_MPI
     MPI_Bcast(&loaded, 1, MPI_INT, 0, MPI_COMM_WORLD);

@@ -10,6 +10,7 @@
 #include <gsl/gsl_sf_lambert.h>
 
 #include "hb_internal.h"
+#include "hb_json.h"
 
 typedef struct eq_ctx {
   const hb_config *cfg;
@@ -203,7 +204,9 @@ static void jn(FILE *fp, const char *key, double x, int has, const char *end) {
 
 int hb_analysis_write_json(const hb_scene *scene, const hb_analysis *a, FILE *fp) {
   const hb_config *c = hb_scene_config(scene);
-  fprintf(fp, "{\n  \"model\": \"%s\",\n", c->model->name);
+  fprintf(fp, "{\n  \"model\": ");
+  hb_json_write_string(fp, c->model->name);
+  fprintf(fp, ",\n");
   jn(fp, "shear_modulus_Pa", a->shear_modulus, 1, ",");
   jn(fp, "natural_frequency_Hz", a->f_natural, a->omega_natural > 0, ",");
   jn(fp, "peak_frequency_Hz", a->f_peak, a->omega_peak > 0, ",");
@@ -219,6 +222,8 @@ int hb_analysis_write_json(const hb_scene *scene, const hb_analysis *a, FILE *fp
           a->blake_lhs, a->blake_rhs_derived, a->blake_rhs_printed);
   jn(fp, "equilibrium_radius_after_step_m", a->R_eq_after, a->has_equilibrium_after, ",");
   jn(fp, "collapse_radius_estimate_3_10_m", a->R_min_estimate, a->has_collapse_estimate, ",");
-  fprintf(fp, "  \"note\": \"%s\"\n}\n", a->note);
+  fprintf(fp, "  \"note\": ");
+  hb_json_write_string(fp, a->note);
+  fprintf(fp, "\n}\n");
   return ferror(fp) ? HB_E_IO : 0;
 }

@@ -338,13 +338,18 @@ class ScenePathJson(Case):
                 self.assertEqual(doc["provenance"]["scene"], p)
 
     def test_invalid_utf8_is_replaced(self):
-        p = self.scene_in(b"bad\xff\xc0\xafutf8".decode("utf-8", "surrogateescape"))
+        # a stray byte, an overlong '/', a surrogate, a code point above U+10FFFF, then a
+        # valid 4-byte character that must pass through
+        name = b"bad\xff\xc0\xaf\xed\xa0\x80\xf4\x90\x80\x80ok\xf0\x9f\x98\x80"
+        p = self.scene_in(name.decode("utf-8", "surrogateescape"))
         summ = os.path.join(self.tmp, "summary.json")
         self.ok(run("run", p, "--summary", summ))
         with open(summ, "rb") as f:
             raw = f.read()
         doc = json.loads(raw.decode("utf-8"))  # strict: the file is valid UTF-8
-        self.assertTrue(doc["provenance"]["scene"].endswith("bad\ufffd\ufffd\ufffdutf8/s.toml"), doc["provenance"]["scene"])
+        want = name.decode("utf-8", "replace") + "/s.toml"
+        self.assertEqual(want.count("\ufffd"), 10)
+        self.assertTrue(doc["provenance"]["scene"].endswith(want), doc["provenance"]["scene"])
 
     def test_scene_json_round_trips(self):
         for name in (JSON_DIR, 'q"uote', "nl\nline", SHELL_DIR):
@@ -390,6 +395,13 @@ class NoShell(Case):
         self.assertTrue(os.path.exists(os.path.join(d, "k.c")))
         for m in ("MARK", "MARK2", "MARK3"):
             self.assertFalse(os.path.exists(os.path.join(self.tmp, m)), m)
+
+    def test_dash_names_are_not_options(self):
+        """an output name starting with '-' is a file, not an option of python3 or cc"""
+        scene = self.write("s.toml", SCENE)
+        r = run("compile", scene, "--emit-c", "-fplugin=bogus.c", cwd=self.tmp, timeout=120)
+        self.ok(r)
+        self.assertTrue(os.path.exists(os.path.join(self.tmp, "-fplugin=bogus.c")))
 
 
 SLOW_PY = """#!/bin/sh

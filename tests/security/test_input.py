@@ -276,6 +276,7 @@ class SmallGaps(Case):
         r = run("run", path, "--set", "solve.t_end=1e300")
         self.refused(r, "--set solve.t_end", "time scales")
         self.assertNotIn("step size", r.stderr)
+        self.ok(run("run", path, "--set", "solve.t_end=1e-5"))
 
     def test_table_one_ulp_short(self):
         self.write("w.csv", "t,p\n0,1e5\n3e-6,1e5\n6e-6,1e5\n9.9999999999999991e-06,1e5\n")
@@ -287,6 +288,8 @@ class SmallGaps(Case):
         self.assertNotEqual(m.group(2), m.group(3), "the two ends must print differently")
         self.assertEqual(float(m.group(2)), 9.9999999999999991e-06)
         self.assertEqual(float(m.group(3)), 1e-5)
+        self.write("w.csv", "t,p\n0,1e5\n3e-6,1e5\n6e-6,1e5\n1e-05,1e5\n")  # benign twin
+        self.ok(run("run", path))
 
     def test_empty_output_times(self):
         path = self.write("s.toml", SCENE + "\n[output]\ntimes = []\n")

@@ -317,13 +317,9 @@ static char *join_path(const char *dir, const char *file) {
   return p;
 }
 
-static int resolve(ctx *c) {
+/* 1. every key known, every type right */
+static int resolve_keys(ctx *c) {
   hb_scene *s = c->s;
-  hb_config *cfg = &s->cfg;
-  const hb_tv *params_tv[HB_MODEL_MAX_PARAMS] = {NULL};
-  int rc;
-
-  /* 1. every key known, every type right */
   for (size_t i = 0; i < s->n_vals; i++) {
     const hb_tv *v = &s->vals[i];
     int k = -1;
@@ -377,8 +373,11 @@ static int resolve(ctx *c) {
     }
     c->slot[k] = v;
   }
+  return 0;
+}
 
-  /* 2. required keys */
+/* 2. required keys and the schema version */
+static int resolve_required(ctx *c) {
   static const int required[] = {SCHEMA, M_MODEL, M_DENSITY, B_RADIUS, B_K, F_TYPE};
   for (size_t i = 0; i < sizeof required / sizeof required[0]; i++) {
     if (!has(c, required[i])) {
@@ -389,8 +388,14 @@ static int resolve(ctx *c) {
     return fail_at(c, c->slot[SCHEMA], "unsupported scene schema %lld (this build reads 1)",
                    c->slot[SCHEMA]->ival);
   }
+  return 0;
+}
 
-  /* 3. medium */
+/* 3. medium: model, density, sound speed, viscosity, surface tension, model parameters */
+static int resolve_medium(ctx *c) {
+  hb_scene *s = c->s;
+  hb_config *cfg = &s->cfg;
+  int rc;
   memset(cfg, 0, sizeof *cfg);
   cfg->model = hb_model_find(c->slot[M_MODEL]->str);
   if (cfg->model == NULL) {
@@ -442,11 +447,14 @@ static int resolve(ctx *c) {
                      pi->min_value, pi->max_value, pi->name);
     }
     cfg->params[j] = v->num;
-    params_tv[j] = v;
   }
-  (void)params_tv;
+  return 0;
+}
 
-  /* 4. forcing */
+/* 4. forcing: type, the keys it uses, their ranges */
+static int resolve_forcing(ctx *c) {
+  hb_config *cfg = &c->s->cfg;
+  int rc;
   const char *ft = c->slot[F_TYPE]->str;
   int fi = -1;
   for (size_t i = 0; i < sizeof FORCINGS / sizeof FORCINGS[0]; i++) {
@@ -491,8 +499,15 @@ static int resolve(ctx *c) {
     return fail_at(c, c->slot[F_POWER], "must be >= 1 so that dp/dt is continuous, got %g",
                    cfg->power);
   }
+  return 0;
+}
 
-  /* 5. solve (t_end is needed to check the table and output times) */
+/* 5. solve: equation, t_end, tolerances, step limits, method (t_end is needed by the table and
+ * output times) */
+static int resolve_solve(ctx *c) {
+  hb_scene *s = c->s;
+  hb_config *cfg = &s->cfg;
+  int rc;
   cfg->equation = HB_EQ_KELLER_MIKSIS;
   if (has(c, S_EQ)) {
     const char *e = c->slot[S_EQ]->str;
@@ -565,8 +580,13 @@ static int resolve(ctx *c) {
     snprintf(s->method, sizeof s->method, "%s", m);
   }
   cfg->method = s->method;
+  return 0;
+}
 
-  /* table forcing: read and validate the CSV now, so that nothing runs on a bad file */
+/* table forcing: read and validate the CSV now, so that nothing runs on a bad file */
+static int resolve_table(ctx *c) {
+  hb_scene *s = c->s;
+  hb_config *cfg = &s->cfg;
   if (cfg->forcing == HB_FORCING_TABLE) {
     s->tab_interp = 0;
     if (has(c, F_INTERP)) {
@@ -604,8 +624,13 @@ static int resolve(ctx *c) {
     cfg->table_t = s->tab_t;
     cfg->table_p = s->tab_p;
   }
+  return 0;
+}
 
-  /* 6. bubble */
+/* 6. bubble: radii, gas, vapour, initial velocity, model domain, time range */
+static int resolve_bubble(ctx *c) {
+  hb_config *cfg = &c->s->cfg;
+  int rc;
   if ((rc = check_range(c, B_RADIUS, R_POS)) || (rc = check_range(c, B_RINIT, R_POS)) ||
       (rc = check_range(c, B_VINIT, R_FINITE)) || (rc = check_range(c, B_REQ, R_POS)) ||
       (rc = check_range(c, B_K, R_POS)) || (rc = check_range(c, B_PV, R_NONNEG)) ||
@@ -676,8 +701,14 @@ static int resolve(ctx *c) {
                      cfg->t_end, cfg->t_end / tscale, tscale, HB_MAX_TIME_SCALES);
     }
   }
+  return 0;
+}
 
-  /* 7. output and profiles */
+/* 7. output and profiles */
+static int resolve_output(ctx *c) {
+  hb_scene *s = c->s;
+  hb_config *cfg = &s->cfg;
+  int rc;
   if (has(c, O_TIMES) && has(c, O_INTERVAL)) {
     return fail_at(c, c->slot[O_INTERVAL],
                    "give at most one of 'output.times' and "
@@ -741,6 +772,18 @@ static int resolve(ctx *c) {
     memcpy(s->prof_times, c->slot[P_TIMES]->arr, n * sizeof(double));
     cfg->n_profile_times = n;
     cfg->profile_times = s->prof_times;
+  }
+  return 0;
+}
+
+/* Validate the parsed values and fill s->cfg, stage by stage; the first failure is reported
+ * (fail_at) and ends the resolution. */
+static int resolve(ctx *c) {
+  int rc;
+  if ((rc = resolve_keys(c)) || (rc = resolve_required(c)) || (rc = resolve_medium(c)) ||
+      (rc = resolve_forcing(c)) || (rc = resolve_solve(c)) || (rc = resolve_table(c)) ||
+      (rc = resolve_bubble(c)) || (rc = resolve_output(c))) {
+    return rc;
   }
   return 0;
 }

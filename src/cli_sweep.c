@@ -570,135 +570,94 @@ static int count_failed(char **rows, size_t n, size_t nmeasures, size_t naxes) {
   return (int)nf;
 }
 
-int hb_cli_sweep(int argc, char **argv) {
-  int rank = 0, nranks = 1;
-#ifdef HB_SWEEP_MPI
-  int mpi_inited = 0;
-  MPI_Initialized(&mpi_inited);
-  if (!mpi_inited) {
-    MPI_Init(&argc, &argv);
-  }
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &nranks);
-#define HB_EXIT(code)                                                                              \
-  do {                                                                                             \
-    MPI_Finalize();                                                                                \
-    return (code);                                                                                 \
-  } while (0)
-#else
-#define HB_EXIT(code) return (code)
-#endif
+/* What one sweep invocation holds between its stages (hb_cli_sweep). */
+typedef struct sweep_cli {
   hb_sweep sw;
-  hb_sweep_init(&sw);
-  const char *out = NULL, *png = NULL;
-  int resume = 0, quiet = 0;
-  const char *kernel_mode = "auto";
-  long threads = 0;
-  char err[1024];
+  const char *out, *png, *kernel_mode;
+  int resume, quiet, rank, nranks;
+  long threads;
+  void *kernel_handle;
+  char *header;
+  char **rows; /* rows[i]: the CSV text of point i, or NULL while it is to be computed */
+  size_t *todo;
+  size_t expect_fields;
+  /* journal: OUT.partial, or OUT.partial.RANK under MPI (resume with the same -np) */
+  journal j;
+  char jpath[4300], magic[128], fp[17];
+  size_t nloaded, ncorrupt;
+  long valid;
+  int created;
+} sweep_cli;
+
+/* Stage 1: the command line.  0: go on; 1: --help was printed; 2: err holds the reason. */
+static int sweep_parse_args(sweep_cli *c, int argc, char **argv, char *err, size_t errlen) {
   int rc = 0;
   for (int i = 1; i < argc && rc == 0; i++) {
     const char *a = argv[i];
     int more = i + 1 < argc;
     if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
-      if (rank == 0) {
+      if (c->rank == 0) {
         sweep_help(stdout);
       }
-      hb_sweep_free(&sw);
-      HB_EXIT(0);
+      return 1;
     } else if (strcmp(a, "--vary") == 0 && more) {
-      rc = hb_sweep_add_axis(&sw, argv[++i], err, sizeof err);
+      rc = hb_sweep_add_axis(&c->sw, argv[++i], err, errlen);
     } else if (strcmp(a, "--measure") == 0 && more) {
-      rc = hb_sweep_add_measure(&sw, argv[++i], err, sizeof err);
+      rc = hb_sweep_add_measure(&c->sw, argv[++i], err, errlen);
     } else if (strcmp(a, "--set") == 0 && more) {
-      rc = hb_sweep_add_set(&sw, argv[++i], err, sizeof err);
+      rc = hb_sweep_add_set(&c->sw, argv[++i], err, errlen);
     } else if (strcmp(a, "-o") == 0 && more) {
-      out = argv[++i];
+      c->out = argv[++i];
     } else if (strcmp(a, "--plot") == 0 && more) {
-      png = argv[++i];
+      c->png = argv[++i];
     } else if (strcmp(a, "--resume") == 0) {
-      resume = 1;
+      c->resume = 1;
     } else if (strcmp(a, "--quiet") == 0) {
-      quiet = 1;
+      c->quiet = 1;
     } else if (strcmp(a, "--kernel") == 0 && more) {
-      kernel_mode = argv[++i];
-      if (strcmp(kernel_mode, "auto") != 0 && strcmp(kernel_mode, "compiled") != 0 &&
-          strcmp(kernel_mode, "generic") != 0) {
-        snprintf(err, sizeof err, "--kernel %s: expected auto, compiled or generic", kernel_mode);
+      c->kernel_mode = argv[++i];
+      if (strcmp(c->kernel_mode, "auto") != 0 && strcmp(c->kernel_mode, "compiled") != 0 &&
+          strcmp(c->kernel_mode, "generic") != 0) {
+        snprintf(err, errlen, "--kernel %s: expected auto, compiled or generic", c->kernel_mode);
         rc = 2;
       }
     } else if (strcmp(a, "-j") == 0 && more) {
       char *end;
-      threads = strtol(argv[++i], &end, 10);
-      if (*end != '\0' || threads < 1 || threads > 4096) {
-        snprintf(err, sizeof err, "-j needs a positive integer");
+      c->threads = strtol(argv[++i], &end, 10);
+      if (*end != '\0' || c->threads < 1 || c->threads > 4096) {
+        snprintf(err, errlen, "-j needs a positive integer");
         rc = 2;
       }
     } else if (a[0] == '-' && a[1] != '\0') {
-      snprintf(err, sizeof err, "unknown option or missing value: %s", a);
+      snprintf(err, errlen, "unknown option or missing value: %s", a);
       rc = 2;
-    } else if (sw.scene_path[0] == '\0' && strlen(a) < sizeof sw.scene_path) {
-      snprintf(sw.scene_path, sizeof sw.scene_path, "%s", a);
+    } else if (c->sw.scene_path[0] == '\0' && strlen(a) < sizeof c->sw.scene_path) {
+      snprintf(c->sw.scene_path, sizeof c->sw.scene_path, "%s", a);
     } else {
-      snprintf(err, sizeof err, "more than one scene: %s", a);
+      snprintf(err, errlen, "more than one scene: %s", a);
       rc = 2;
     }
   }
-  if (rc == 0 && out == NULL) {
-    snprintf(err, sizeof err, "-o FILE.csv is required");
+  if (rc == 0 && c->out == NULL) {
+    snprintf(err, errlen, "-o FILE.csv is required");
     rc = 2;
   }
   if (rc == 0) {
-    rc = hb_sweep_finish(&sw, err, sizeof err);
+    rc = hb_sweep_finish(&c->sw, err, errlen);
   }
-  if (rc == 0 && check_outputs(&sw, out, png, nranks, rank) != 0) {
-    hb_sweep_free(&sw);
-    HB_EXIT(2);
-  }
-  if (rc != 0) {
-    if (rank == 0) {
-      fprintf(stderr, "hyperbubble sweep: %s\n", err);
-      if (argc <= 1) {
-        sweep_help(stderr);
-      }
-    }
-    hb_sweep_free(&sw);
-    HB_EXIT(2);
-  }
-#ifdef _OPENMP
-  if (threads > 0) {
-    omp_set_num_threads((int)threads);
-  }
-#else
-  (void)threads;
-#endif
+  return rc != 0 ? 2 : 0;
+}
 
-  void *kernel_handle = NULL;
-  char *header = hb_sweep_header(&sw);
-  char **rows = calloc(sw.npoints, sizeof *rows);
-  size_t *todo = malloc(sw.npoints * sizeof *todo);
-  if (header == NULL || rows == NULL || todo == NULL) {
-    fprintf(stderr, "hyperbubble sweep: out of memory for %zu points\n", sw.npoints);
-    free(header);
-    free(rows);
-    free(todo);
-    hb_sweep_kernel_close(&sw, kernel_handle);
-    hb_sweep_free(&sw);
-    HB_EXIT(2);
-  }
-  size_t expect_fields = 1 + sw.naxes + sw.nmeasures + 2;
-
-  /* journal: OUT.partial, or OUT.partial.RANK under MPI (resume with the same -np) */
-  char jpath[4300], magic[128], fp[17];
+/* Stage 2: the journal file, opened and locked (not yet read).  Returns the exit status so far. */
+static int sweep_open_journal(sweep_cli *c) {
+  const char *out = c->out;
+  int rank = c->rank, nranks = c->nranks, status = 0;
   if (nranks > 1) {
-    snprintf(jpath, sizeof jpath, "%s.partial.%d", out, rank);
+    snprintf(c->jpath, sizeof c->jpath, "%s.partial.%d", out, rank);
   } else {
-    snprintf(jpath, sizeof jpath, "%s.partial", out);
+    snprintf(c->jpath, sizeof c->jpath, "%s.partial", out);
   }
-  int status = 0;
-  size_t nloaded = 0;
-  long valid = 0;
   struct stat stbuf;
-  journal j = {.fd = -1, .last_flush = now_s()};
   /* a journal written with another rank count (OUT.partial under MPI, OUT.partial.0 without,
    * OUT.partial.NRANKS with fewer ranks) is not this run's: refuse rather than redo its points
    * and leave it behind */
@@ -709,9 +668,7 @@ int hb_cli_sweep(int argc, char **argv) {
     snprintf(other, sizeof other, "%s.partial.%d", out, nranks);
     foreign = stat(other, &stbuf) == 0;
   }
-#ifdef HB_SWEEP_MPI
-  int created = stat(jpath, &stbuf) != 0;
-#endif
+  c->created = stat(c->jpath, &stbuf) != 0;
   if (foreign) {
     if (rank == 0) {
       fprintf(stderr,
@@ -720,11 +677,11 @@ int hb_cli_sweep(int argc, char **argv) {
               other);
     }
     status = 2;
-  } else if (!resume && stat(jpath, &stbuf) == 0) {
+  } else if (!c->resume && !c->created) {
     fprintf(stderr,
             "hyperbubble sweep: %s exists (an interrupted sweep): rerun with --resume, or "
             "remove it to start over\n",
-            jpath);
+            c->jpath);
     status = 2;
   } else {
     /* one writer per journal: a second sweep on the same output (or a rank of a killed
@@ -733,81 +690,94 @@ int hb_cli_sweep(int argc, char **argv) {
     memset(&lk, 0, sizeof lk);
     lk.l_type = F_WRLCK;
     lk.l_whence = SEEK_SET;
-    j.fd = open(jpath, O_RDWR | O_CREAT, 0644);
-    if (j.fd < 0) {
-      fprintf(stderr, "hyperbubble sweep: cannot write %s: %s\n", jpath, strerror(errno));
+    c->j.fd = open(c->jpath, O_RDWR | O_CREAT, 0644);
+    if (c->j.fd < 0) {
+      fprintf(stderr, "hyperbubble sweep: cannot write %s: %s\n", c->jpath, strerror(errno));
       status = 2;
-    } else if (fcntl(j.fd, F_SETLK, &lk) != 0) {
-      fprintf(stderr, "hyperbubble sweep: %s is in use by another running sweep\n", jpath);
+    } else if (fcntl(c->j.fd, F_SETLK, &lk) != 0) {
+      fprintf(stderr, "hyperbubble sweep: %s is in use by another running sweep\n", c->jpath);
       status = 2;
     }
   }
-  /* the compiled kernel: built by rank 0 (into the cache), then loaded by every rank; all
-   * ranks use it or none does, so that the CSV is the serial one */
-  if (strcmp(kernel_mode, "generic") != 0 && (status == 0 || nranks > 1)) {
-    char why[4200] = "";
-    int loaded = 0;
-    int krc = 0;
-    if (rank == 0) {
-      krc = hb_sweep_kernel_open(&sw, &kernel_handle, why, sizeof why);
-      loaded = krc == 0;
+  return status;
+}
+
+/* Stage 3: the compiled kernel, built by rank 0 (into the cache), then loaded by every rank; all
+ * ranks use it or none does, so that the CSV is the serial one.  Returns the exit status. */
+static int sweep_open_kernel(sweep_cli *c, int status) {
+  int rank = c->rank, nranks = c->nranks;
+  if (strcmp(c->kernel_mode, "generic") == 0 || !(status == 0 || nranks > 1)) {
+    return status;
+  }
+  char why[4200] = "";
+  int loaded = 0;
+  int krc = 0;
+  if (rank == 0) {
+    krc = hb_sweep_kernel_open(&c->sw, &c->kernel_handle, why, sizeof why);
+    loaded = krc == 0;
+  }
+  if (krc > 128) { /* Ctrl-C while compiling: stop, leaving no journal this run began */
+    struct stat jst;
+    if (c->j.fd >= 0 && fstat(c->j.fd, &jst) == 0 && jst.st_size == 0) {
+      remove(c->jpath);
     }
-    if (krc > 128) { /* Ctrl-C while compiling: stop, leaving no journal this run began */
-      struct stat jst;
-      if (j.fd >= 0 && fstat(j.fd, &jst) == 0 && jst.st_size == 0) {
-        remove(jpath);
-      }
-      fprintf(stderr, "hyperbubble sweep: %s\n", why);
-      status = 130; /* as for a signal during the points (docs/design.md, "signals") */
-    }
+    fprintf(stderr, "hyperbubble sweep: %s\n", why);
+    status = 130; /* as for a signal during the points (docs/design.md, "signals") */
+  }
 #ifdef HB_SWEEP_MPI
-    MPI_Bcast(&loaded, 1, MPI_INT, 0, MPI_COMM_WORLD);
-    if (rank != 0 && loaded) {
-      loaded = hb_sweep_kernel_open(&sw, &kernel_handle, why, sizeof why) == 0;
-    }
-    int all = loaded;
-    MPI_Allreduce(&loaded, &all, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
-    if (loaded && !all) {
-      hb_sweep_kernel_close(&sw, kernel_handle);
-      kernel_handle = NULL;
-      snprintf(why, sizeof why, "another rank could not load the kernel");
-    }
-    loaded = all;
+  MPI_Bcast(&loaded, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  if (rank != 0 && loaded) {
+    loaded = hb_sweep_kernel_open(&c->sw, &c->kernel_handle, why, sizeof why) == 0;
+  }
+  int all = loaded;
+  MPI_Allreduce(&loaded, &all, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+  if (loaded && !all) {
+    hb_sweep_kernel_close(&c->sw, c->kernel_handle);
+    c->kernel_handle = NULL;
+    snprintf(why, sizeof why, "another rank could not load the kernel");
+  }
+  loaded = all;
 #endif
-    if (krc > 128) {
-      /* reported above */
-    } else if (rank == 0 && !loaded && strcmp(kernel_mode, "compiled") == 0) {
-      fprintf(stderr, "hyperbubble sweep: --kernel compiled: no compiled kernel: %s\n", why);
-    } else if (rank == 0 && !quiet) {
-      if (loaded) {
-        fprintf(stderr, "hyperbubble sweep: compiled kernel for %s (%s)\n", sw.kernel_id, why);
-      } else {
-        fprintf(stderr, "hyperbubble sweep: generic runtime (%s)\n", why);
-      }
-    }
-    if (!loaded && strcmp(kernel_mode, "compiled") == 0 && krc <= 128) {
-      status = 2;
+  if (krc > 128) {
+    /* reported above */
+  } else if (rank == 0 && !loaded && strcmp(c->kernel_mode, "compiled") == 0) {
+    fprintf(stderr, "hyperbubble sweep: --kernel compiled: no compiled kernel: %s\n", why);
+  } else if (rank == 0 && !c->quiet) {
+    if (loaded) {
+      fprintf(stderr, "hyperbubble sweep: compiled kernel for %s (%s)\n", c->sw.kernel_id, why);
+    } else {
+      fprintf(stderr, "hyperbubble sweep: generic runtime (%s)\n", why);
     }
   }
-  hb_sweep_fingerprint(&sw, fp);
-  memcpy(j.fp, fp, sizeof j.fp);
-  snprintf(magic, sizeof magic, "%s%s np=%d\n", JOURNAL_MAGIC, fp, nranks);
-  size_t ncorrupt = 0;
-  if (status == 0 && resume) {
+  if (!loaded && strcmp(c->kernel_mode, "compiled") == 0 && krc <= 128) {
+    status = 2;
+  }
+  return status;
+}
+
+/* Stage 4: with --resume, the journal's rows that pass the checks go into rows[]; the journal
+ * is then (re)started with its first line.  Returns the exit status. */
+static int sweep_load_journal(sweep_cli *c, int status) {
+  const char *jpath = c->jpath;
+  hb_sweep_fingerprint(&c->sw, c->fp);
+  memcpy(c->j.fp, c->fp, sizeof c->j.fp);
+  snprintf(c->magic, sizeof c->magic, "%s%s np=%d\n", JOURNAL_MAGIC, c->fp, c->nranks);
+  if (status == 0 && c->resume) {
     int old = 0;
-    valid = journal_load(jpath, magic, &sw, fp, expect_fields, rows, &nloaded, &ncorrupt, &old);
+    c->valid = journal_load(jpath, c->magic, &c->sw, c->fp, c->expect_fields, c->rows, &c->nloaded,
+                            &c->ncorrupt, &old);
     if (old) {
       fprintf(stderr,
               "hyperbubble sweep: %s was written by an older hyperbubble (no row checksums): "
               "its points are recomputed\n",
               jpath);
-    } else if (ncorrupt > 0) {
+    } else if (c->ncorrupt > 0) {
       fprintf(stderr,
               "hyperbubble sweep: %zu row%s of %s failed the check (checksum, grid values or a "
               "duplicate index): recomputed\n",
-              ncorrupt, ncorrupt == 1 ? "" : "s", jpath);
+              c->ncorrupt, c->ncorrupt == 1 ? "" : "s", jpath);
     }
-    if (valid < 0) {
+    if (c->valid < 0) {
       fprintf(stderr,
               "hyperbubble sweep: %s belongs to a different sweep (scene, --set, --vary, "
               "--measure, version or solver differ: a compiled kernel vs the generic runtime, "
@@ -816,21 +786,21 @@ int hb_cli_sweep(int argc, char **argv) {
       status = 2;
     }
   }
-  if (status == 0 && ncorrupt > 0) {
-    valid = 0; /* rewrite the journal with the rows that passed */
+  if (status == 0 && c->ncorrupt > 0) {
+    c->valid = 0; /* rewrite the journal with the rows that passed */
   }
-  if (status == 0 &&
-      (ftruncate(j.fd, valid) != 0 || lseek(j.fd, 0, SEEK_END) < 0 ||
-       (valid == 0 && (write_all(j.fd, magic, strlen(magic)) != 0 || fsync(j.fd) != 0)))) {
+  if (status == 0 && (ftruncate(c->j.fd, c->valid) != 0 || lseek(c->j.fd, 0, SEEK_END) < 0 ||
+                      (c->valid == 0 && (write_all(c->j.fd, c->magic, strlen(c->magic)) != 0 ||
+                                         fsync(c->j.fd) != 0)))) {
     fprintf(stderr, "hyperbubble sweep: cannot write %s: %s\n", jpath, strerror(errno));
     status = 2;
   }
-  for (size_t i = 0; status == 0 && ncorrupt > 0 && i < sw.npoints; i++) {
-    if (rows[i] != NULL && journal_add(&j, rows[i]) != 0) {
+  for (size_t i = 0; status == 0 && c->ncorrupt > 0 && i < c->sw.npoints; i++) {
+    if (c->rows[i] != NULL && journal_add(&c->j, c->rows[i]) != 0) {
       status = 2;
     }
   }
-  if (status == 0 && ncorrupt > 0 && journal_flush(&j) != 0) {
+  if (status == 0 && c->ncorrupt > 0 && journal_flush(&c->j) != 0) {
     fprintf(stderr, "hyperbubble sweep: cannot write %s: %s\n", jpath, strerror(errno));
     status = 2;
   }
@@ -841,19 +811,25 @@ int hb_cli_sweep(int argc, char **argv) {
   MPI_Allreduce(&start_bad, &start_bad_all, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
   if (start_bad_all && status == 0) {
     status = 2;
-    if (created && valid == 0) {
-      close(j.fd);
-      j.fd = -1;
+    if (c->created && c->valid == 0) {
+      close(c->j.fd);
+      c->j.fd = -1;
       remove(jpath);
     }
   }
 #endif
+  return status;
+}
+
+/* Stage 5: this rank's points that are still to do, solved and journaled.  Returns the exit
+ * status (130 when interrupted). */
+static int sweep_compute(sweep_cli *c, int status) {
   size_t ntodo = 0, mine = 0;
-  for (size_t i = 0; i < sw.npoints; i++) {
-    if ((int)(i % (size_t)nranks) == rank) {
+  for (size_t i = 0; i < c->sw.npoints; i++) {
+    if ((int)(i % (size_t)c->nranks) == c->rank) {
       mine++;
-      if (rows[i] == NULL) {
-        todo[ntodo++] = i;
+      if (c->rows[i] == NULL) {
+        c->todo[ntodo++] = i;
       }
     }
   }
@@ -864,35 +840,42 @@ int hb_cli_sweep(int argc, char **argv) {
     sa.sa_handler = on_signal;
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
-    int show = !quiet && rank == 0 && isatty(STDERR_FILENO);
-    unsigned long long counts[2] = {nloaded, mine}, total[2] = {nloaded, mine};
+    int show = !c->quiet && c->rank == 0 && isatty(STDERR_FILENO);
+    unsigned long long counts[2] = {c->nloaded, mine}, total[2] = {c->nloaded, mine};
 #ifdef HB_SWEEP_MPI
     MPI_Reduce(counts, total, 2, MPI_UNSIGNED_LONG_LONG, MPI_SUM, 0, MPI_COMM_WORLD);
 #endif
     (void)counts;
-    if (resume && rank == 0 && !quiet) {
+    if (c->resume && c->rank == 0 && !c->quiet) {
       fprintf(stderr, "hyperbubble sweep: resuming: %llu of %llu points from %s%s\n", total[0],
-              total[1], nranks > 1 ? out : jpath, nranks > 1 ? ".partial.*" : "");
+              total[1], c->nranks > 1 ? c->out : c->jpath, c->nranks > 1 ? ".partial.*" : "");
     }
-    status = compute(&sw, todo, ntodo, rows, &j, show, mine - ntodo, mine, &nfail);
+    status = compute(&c->sw, c->todo, ntodo, c->rows, &c->j, show, mine - ntodo, mine, &nfail);
     if (status != 0) {
-      fprintf(stderr, "hyperbubble sweep: cannot write %s: %s\n", jpath, strerror(errno));
+      fprintf(stderr, "hyperbubble sweep: cannot write %s: %s\n", c->jpath, strerror(errno));
     }
   }
-  if (j.fd >= 0) {
-    close(j.fd);
+  (void)nfail;
+  if (c->j.fd >= 0) {
+    close(c->j.fd);
+    c->j.fd = -1;
   }
-  free(j.pending);
   if (status == 0 && g_interrupted) {
     fprintf(stderr,
             "hyperbubble sweep: interrupted; the completed points are in %s; rerun with "
             "--resume to finish\n",
-            jpath);
+            c->jpath);
     status = 130;
   }
+  return status;
+}
 
 #ifdef HB_SWEEP_MPI
-  /* merge: every rank sends its rows to rank 0 (all-or-nothing: a failed rank stops all) */
+/* Stage 6 (MPI): every rank sends its rows to rank 0 (all-or-nothing: a failed rank stops all).
+ * Returns the exit status. */
+static int sweep_gather(sweep_cli *c, int status) {
+  int rank = c->rank, nranks = c->nranks;
+  char **rows = c->rows;
   int any_bad = status != 0, bad_all = 0;
   MPI_Allreduce(&any_bad, &bad_all, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
   if (bad_all && status == 0) {
@@ -900,12 +883,12 @@ int hb_cli_sweep(int argc, char **argv) {
   }
   if (!bad_all && nranks > 1) {
     size_t blen = 0;
-    for (size_t i = (size_t)rank; i < sw.npoints; i += (size_t)nranks) {
+    for (size_t i = (size_t)rank; i < c->sw.npoints; i += (size_t)nranks) {
       blen += strlen(rows[i]);
     }
     char *buf = malloc(blen + 1);
     size_t off = 0;
-    for (size_t i = (size_t)rank; buf != NULL && i < sw.npoints; i += (size_t)nranks) {
+    for (size_t i = (size_t)rank; buf != NULL && i < c->sw.npoints; i += (size_t)nranks) {
       size_t l = strlen(rows[i]);
       memcpy(buf + off, rows[i], l);
       off += l;
@@ -926,7 +909,7 @@ int hb_cli_sweep(int argc, char **argv) {
           char *nl = strchr(p, '\n');
           size_t ll = (size_t)(nl - p) + 1;
           size_t idx = hb_sweep_row_index(p, ll);
-          if (idx < sw.npoints && rows[idx] == NULL) {
+          if (idx < c->sw.npoints && rows[idx] == NULL) {
             rows[idx] = malloc(ll + 1);
             memcpy(rows[idx], p, ll);
             rows[idx][ll] = '\0';
@@ -941,10 +924,18 @@ int hb_cli_sweep(int argc, char **argv) {
     }
     free(buf);
   }
+  return status;
+}
 #endif
 
+/* Stage 7: rank 0 writes the CSV (and the plot); the journal goes once the CSV is complete.
+ * Returns the exit status: 1 if any point failed. */
+static int sweep_write(sweep_cli *c, int status) {
+  int rank = c->rank;
+  char **rows = c->rows;
+  const hb_sweep *sw = &c->sw;
   if (status == 0 && rank == 0) {
-    for (size_t i = 0; i < sw.npoints; i++) {
+    for (size_t i = 0; i < sw->npoints; i++) {
       if (rows[i] == NULL) {
         fprintf(stderr, "hyperbubble sweep: internal error: point %zu missing\n", i);
         status = 2;
@@ -952,18 +943,18 @@ int hb_cli_sweep(int argc, char **argv) {
       }
     }
     if (status == 0) {
-      status = write_csv(out, header, rows, sw.npoints);
+      status = write_csv(c->out, c->header, rows, sw->npoints);
     }
     if (status == 0) {
-      int failed = count_failed(rows, sw.npoints, sw.nmeasures, sw.naxes);
+      int failed = count_failed(rows, sw->npoints, sw->nmeasures, sw->naxes);
       if (failed > 0) {
         fprintf(stderr, "hyperbubble sweep: %d of %zu points failed (see their status)\n", failed,
-                sw.npoints);
+                sw->npoints);
       }
-      if (png != NULL && sw.naxes <= 2 && plot(&sw, out, png) != 0) {
+      if (c->png != NULL && sw->naxes <= 2 && plot(sw, c->out, c->png) != 0) {
         status = 2;
-      } else if (png != NULL && sw.naxes > 2) {
-        fprintf(stderr, "hyperbubble sweep: --plot draws 1 or 2 varied keys, not %zu\n", sw.naxes);
+      } else if (c->png != NULL && sw->naxes > 2) {
+        fprintf(stderr, "hyperbubble sweep: --plot draws 1 or 2 varied keys, not %zu\n", sw->naxes);
         status = 2;
       }
       if (status == 0 && failed > 0) {
@@ -975,22 +966,99 @@ int hb_cli_sweep(int argc, char **argv) {
   int wrote = status == 0 || status == 1;
   MPI_Bcast(&wrote, 1, MPI_INT, 0, MPI_COMM_WORLD);
   if (wrote) {
-    remove(jpath); /* the CSV is complete: the journal is no longer needed */
+    remove(c->jpath); /* the CSV is complete: the journal is no longer needed */
   }
   MPI_Bcast(&status, 1, MPI_INT, 0, MPI_COMM_WORLD);
 #else
   if (status == 0 || status == 1) {
-    remove(jpath);
+    remove(c->jpath);
   }
 #endif
-  (void)nfail;
-  for (size_t i = 0; i < sw.npoints; i++) {
-    free(rows[i]);
+  return status;
+}
+
+int hb_cli_sweep(int argc, char **argv) {
+  int rank = 0, nranks = 1;
+#ifdef HB_SWEEP_MPI
+  int mpi_inited = 0;
+  MPI_Initialized(&mpi_inited);
+  if (!mpi_inited) {
+    MPI_Init(&argc, &argv);
   }
-  free(rows);
-  free(todo);
-  free(header);
-  hb_sweep_kernel_close(&sw, kernel_handle);
-  hb_sweep_free(&sw);
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &nranks);
+#define HB_EXIT(code)                                                                              \
+  do {                                                                                             \
+    MPI_Finalize();                                                                                \
+    return (code);                                                                                 \
+  } while (0)
+#else
+#define HB_EXIT(code) return (code)
+#endif
+  sweep_cli c;
+  memset(&c, 0, sizeof c);
+  hb_sweep_init(&c.sw);
+  c.kernel_mode = "auto";
+  c.rank = rank;
+  c.nranks = nranks;
+  c.j.fd = -1;
+  char err[1024];
+  int rc = sweep_parse_args(&c, argc, argv, err, sizeof err);
+  if (rc == 1) {
+    hb_sweep_free(&c.sw);
+    HB_EXIT(0);
+  }
+  if (rc == 0 && check_outputs(&c.sw, c.out, c.png, nranks, rank) != 0) {
+    hb_sweep_free(&c.sw);
+    HB_EXIT(2);
+  }
+  if (rc != 0) {
+    if (rank == 0) {
+      fprintf(stderr, "hyperbubble sweep: %s\n", err);
+      if (argc <= 1) {
+        sweep_help(stderr);
+      }
+    }
+    hb_sweep_free(&c.sw);
+    HB_EXIT(2);
+  }
+#ifdef _OPENMP
+  if (c.threads > 0) {
+    omp_set_num_threads((int)c.threads);
+  }
+#endif
+
+  c.header = hb_sweep_header(&c.sw);
+  c.rows = calloc(c.sw.npoints, sizeof *c.rows);
+  c.todo = malloc(c.sw.npoints * sizeof *c.todo);
+  if (c.header == NULL || c.rows == NULL || c.todo == NULL) {
+    fprintf(stderr, "hyperbubble sweep: out of memory for %zu points\n", c.sw.npoints);
+    free(c.header);
+    free(c.rows);
+    free(c.todo);
+    hb_sweep_free(&c.sw);
+    HB_EXIT(2);
+  }
+  c.expect_fields = 1 + c.sw.naxes + c.sw.nmeasures + 2;
+  c.j.last_flush = now_s();
+
+  int status = sweep_open_journal(&c);
+  status = sweep_open_kernel(&c, status);
+  status = sweep_load_journal(&c, status);
+  status = sweep_compute(&c, status);
+  free(c.j.pending);
+#ifdef HB_SWEEP_MPI
+  status = sweep_gather(&c, status);
+#endif
+  status = sweep_write(&c, status);
+
+  for (size_t i = 0; i < c.sw.npoints; i++) {
+    free(c.rows[i]);
+  }
+  free(c.rows);
+  free(c.todo);
+  free(c.header);
+  hb_sweep_kernel_close(&c.sw, c.kernel_handle);
+  hb_sweep_free(&c.sw);
   HB_EXIT(status);
 }

@@ -85,10 +85,7 @@ static int equilibrium(const hb_config *c, double p_after, double *L_out) {
 }
 
 int hb_equilibrium_stretch(const hb_config *c, double p_inf, double *L) {
-  gsl_error_handler_t *old = gsl_set_error_handler_off();
-  int rc = equilibrium(c, p_inf, L);
-  gsl_set_error_handler(old);
-  return rc;
+  return equilibrium(c, p_inf, L); /* GSL's handler is the host's (hyperbubble.h) */
 }
 
 /* Small oscillations about a state of rest L = R/R0 (F(L) = 0, F the balance above): with
@@ -127,7 +124,6 @@ static double wright_omega(double z) {
 int hb_analyze(const hb_scene *scene, hb_analysis *a, char *err, size_t errlen) {
   const hb_config *c = hb_scene_config(scene);
   memset(a, 0, sizeof *a);
-  gsl_error_handler_t *old = gsl_set_error_handler_off();
   const double rho = c->density, R0 = c->radius, k = c->polytropic_exponent;
   const double S = c->surface_tension, p0 = c->ambient_pressure, pv = c->vapour_pressure;
   const double nu = c->viscosity / rho;
@@ -188,7 +184,6 @@ int hb_analyze(const hb_scene *scene, hb_analysis *a, char *err, size_t errlen) 
                "(3.10) assumes isothermal gas (k = 1); the scene has k = %g", k);
     }
   }
-  gsl_set_error_handler(old);
   (void)err;
   (void)errlen;
   return 0;

@@ -908,12 +908,6 @@ static int step_rk(hb_solver *s, double tau_stop) {
 }
 #endif
 
-static int uses_gsl_error_handler(const hb_solver *s) {
-  return s->path == PATH_GSL_EVOLVE ||
-         (s->path == PATH_GSL && s->gsl_type != gsl_odeiv2_step_rk8pd &&
-          s->gsl_type != gsl_odeiv2_step_rkf45 && s->gsl_type != gsl_odeiv2_step_rkck);
-}
-
 /* Summary fields that depend on the last state. */
 static void finish(hb_solver *s) {
   const hb_config *cfg = s->cfg;
@@ -1064,20 +1058,13 @@ static void advance_to(hb_solver *s, double tau_target) {
   }
 }
 
+/* GSL's error handler is process-wide state: the library never sets it (switching it off and on
+ * around a call races with other threads' solves); every GSL return code is checked here, and the
+ * host switches the handler off once (hyperbubble.h). */
 hb_status hb_solver_run(hb_solver *s) {
-  gsl_error_handler_t *old_handler = NULL;
-  int handler_saved = uses_gsl_error_handler(s);
-  if (handler_saved) {
-    /* implicit GSL steppers may call the (process-wide) GSL error handler:
-     * off while we run, restored afterwards */
-    old_handler = gsl_set_error_handler_off();
-  }
   begin(s);
   advance_to(s, s->tau_end);
   finish(s);
-  if (handler_saved) {
-    gsl_set_error_handler(old_handler);
-  }
   return s->sum.status;
 }
 
@@ -1091,20 +1078,12 @@ hb_status hb_solver_advance(hb_solver *s, double t) {
   if (!s->started) {
     begin(s);
   }
-  gsl_error_handler_t *old_handler = NULL;
-  int handler_saved = uses_gsl_error_handler(s);
-  if (handler_saved) {
-    old_handler = gsl_set_error_handler_off();
-  }
   double tau = fmin(t / s->rhs.tscale, s->tau_end);
   if (t >= s->cfg->t_end) {
     tau = s->tau_end;
   }
   advance_to(s, tau);
   finish(s);
-  if (handler_saved) {
-    gsl_set_error_handler(old_handler);
-  }
   return s->sum.status;
 }
 

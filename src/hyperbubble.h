@@ -26,6 +26,12 @@
  *
  * Units: SI everywhere in this API (m, s, m/s, Pa, kg/m^3, N/m, Pa s).
  * Thread safety: distinct objects may be used from distinct threads.
+ *
+ * GSL's error handler: the library never changes it (it is process-wide, so switching it around
+ * a call would race with other threads) and checks every GSL return code itself.  GSL's default
+ * handler aborts the process on an error that the library would report as a status: call
+ * gsl_set_error_handler_off() once at start-up, before any thread solves (the CLI, the compiled
+ * solvers and examples/embed do), or install a handler of your own that returns.
  */
 #ifndef HYPERBUBBLE_H
 #define HYPERBUBBLE_H

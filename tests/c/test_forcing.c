@@ -12,6 +12,7 @@
 
 #include <cmocka.h>
 #include <gsl/gsl_math.h>
+#include <gsl/gsl_errno.h>
 
 #include "test_runtime_util.h"
 
@@ -244,6 +245,7 @@ static void test_harmonic_not_stepped_over(void **state) {
 }
 
 int main(void) {
+  gsl_set_error_handler_off(); /* the library leaves GSL's handler to its host */
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_step),
       cmocka_unit_test(test_harmonic),

@@ -9,6 +9,7 @@
 
 #include <cmocka.h>
 #include <gsl/gsl_sf_gamma.h>
+#include <gsl/gsl_errno.h>
 
 #include "hb_internal.h"
 #include "hb_registry.h"
@@ -498,6 +499,7 @@ static void test_host_driven_advance(void **state) {
 }
 
 int main(void) {
+  gsl_set_error_handler_off(); /* the library leaves GSL's handler to its host */
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_rayleigh_collapse_time),
       cmocka_unit_test(test_energy_integral),

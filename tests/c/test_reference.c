@@ -16,6 +16,7 @@
 #include <stdint.h>
 
 #include <cmocka.h>
+#include <gsl/gsl_errno.h>
 
 #include "test_runtime_util.h"
 
@@ -138,6 +139,7 @@ static void test_every_method(void **state) {
 }
 
 int main(void) {
+  gsl_set_error_handler_off(); /* the library leaves GSL's handler to its host */
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_reference_digits),
       cmocka_unit_test(test_defaults_reproduce_reference),

@@ -11,6 +11,7 @@
 #include <stdint.h>
 
 #include <cmocka.h>
+#include <gsl/gsl_errno.h>
 
 #include "test_runtime_util.h"
 
@@ -260,6 +261,7 @@ static void test_files(void **state) {
 }
 
 int main(void) {
+  gsl_set_error_handler_off(); /* the library leaves GSL's handler to its host */
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_base_is_valid),
       cmocka_unit_test(test_errors_name_file_line_key),

@@ -46,6 +46,7 @@
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
+#include <gsl/gsl_errno.h>
 
 #include "hb_registry.h"
 #include "hb_stress_gen.h"
@@ -834,6 +835,7 @@ static int replay(const opts *op, int n, char **paths) {
 }
 
 int main(int argc, char **argv) {
+  gsl_set_error_handler_off(); /* the library leaves GSL's handler to its host */
   long known[16];
   int n_known = 0;
   opts op = {1, 10000, 5000, 0, 0, 2, 60, NULL};

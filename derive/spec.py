@@ -14,13 +14,17 @@ from __future__ import annotations
 
 import hashlib
 import math
+import os
 import re
+import stat
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import sympy as sp
-from sympy.parsing.sympy_parser import parse_expr, standard_transformations
+
+from . import expr
+from .expr import FUNCTIONS, identifier_problem
 
 LAW_KEYS = ("strain_energy", "stretch_energy", "stress_difference")
 TOP_KEYS = {"name", "description", "reference", "linear_shear_modulus", "parameters", "oracle",
@@ -37,11 +41,6 @@ LAW_VARIABLES = {
 }
 RESERVED = {"I1", "I2", "l1", "l2", "l3", "lam", "L", "pi", "E"}
 
-# Functions a spec expression may call.  Anything else is an unknown name.
-FUNCTIONS = {
-    "exp": sp.exp, "log": sp.log, "sqrt": sp.sqrt, "sin": sp.sin, "cos": sp.cos,
-    "tanh": sp.tanh, "sinh": sp.sinh, "cosh": sp.cosh, "atan": sp.atan, "Abs": sp.Abs,
-}
 _EXPR_CHARS = re.compile(r"^[A-Za-z0-9_+\-*/^().,\s<>=]*$")
 _NAME = re.compile(r"^[a-z][a-z0-9_]*$")
 _IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
@@ -97,81 +96,19 @@ def _symbol(name: str) -> sp.Symbol:
 
 
 def parse_expression(path: Path, key: str, text: object, allowed: dict[str, sp.Basic]) -> sp.Expr:
-    """Parse `text` into a sympy expression using only the names in `allowed` and FUNCTIONS."""
-    if not isinstance(text, str):
-        raise _err(path, key, f"expected a string holding an expression, got {type(text).__name__}")
-    if not text.strip():
-        raise _err(path, key, "expected an expression, got an empty string")
-    if len(text) > 4000:
-        raise _err(path, key, "expression longer than 4000 characters")
-    if not _EXPR_CHARS.match(text) or any(t in text for t in ("__", "lambda", ";")):
+    """Parse `text` into a sympy expression using only the names in `allowed` and FUNCTIONS
+    (derive/expr.py: a syntax tree checked against a whitelist, never evaluated as Python)."""
+    if isinstance(text, str) and len(text) <= expr.MAX_LENGTH and (
+            not _EXPR_CHARS.match(text) or any(t in text for t in ("__", "lambda", ";"))):
         raise _err(path, key, f"expression has characters other than names, numbers and "
                               f"+ - * / ^ ( ) , : {text!r}")
-    for ident in _IDENT.findall(text):
-        if re.fullmatch(r"[eE]\d*", ident):
-            continue  # exponent part of a number such as 1e5 is tokenised with the digits
-        if ident not in allowed and ident not in FUNCTIONS:
-            names = ", ".join(sorted(allowed))
-            raise _err(path, key, f"unknown symbol '{ident}' in {text!r}; expected one of: {names}"
-                                  f" (and functions {', '.join(sorted(FUNCTIONS))})")
-    local = dict(allowed)
-    local.update(FUNCTIONS)
-    _check_magnitudes(path, key, text, local)
     try:
-        expr = parse_expr(text.replace("^", "**"), local_dict=local, global_dict={"Integer": sp.Integer,
-                          "Float": sp.Float, "Rational": sp.Rational, "Symbol": sp.Symbol},
-                          transformations=standard_transformations, evaluate=True)
-    except Exception as exc:  # sympy raises many types for bad syntax
-        raise _err(path, key, f"could not parse expression {text!r}: {type(exc).__name__}: {exc}") from None
-    if not isinstance(expr, sp.Expr):
-        raise _err(path, key, f"expected an arithmetic expression, got {text!r}")
-    if expr.has(sp.zoo, sp.oo, -sp.oo, sp.nan):
-        raise _err(path, key, f"expression is not finite (a division by zero or log(0)?): {text!r}")
-    expr = sp.nsimplify(expr, rational=True) if expr.has(sp.Float) else expr
-    extra = {str(s) for s in expr.free_symbols} - set(allowed)
-    if extra:
-        raise _err(path, key, f"unknown symbol(s) {sorted(extra)} in {text!r}")
-    return expr
+        return expr.parse(text, allowed)
+    except expr.ExprError as exc:
+        raise _err(path, key, str(exc)) from None
 
 
-MAX_EXPONENT = 64   # largest numeric exponent of a non-constant base (degree limit)
-
-
-def _check_magnitudes(path: Path, key: str, text: str, local: dict) -> None:
-    """Reject, before anything is evaluated exactly, numeric powers whose value is out of double
-    range (9**9**9 would otherwise be computed to 370 million digits) and polynomial degrees
-    above MAX_EXPONENT ((I1 - 3)**1000000 would be expanded term by term)."""
-    try:
-        tree = parse_expr(text.replace("^", "**"), local_dict=local, global_dict={"Integer": sp.Integer,
-                          "Float": sp.Float, "Rational": sp.Rational, "Symbol": sp.Symbol,
-                          "Add": sp.Add, "Mul": sp.Mul, "Pow": sp.Pow},
-                          transformations=standard_transformations, evaluate=False)
-    except Exception:
-        return  # syntax errors are reported by the evaluating parse, with its message
-    if not isinstance(tree, sp.Basic):
-        return
-    for node in sp.postorder_traversal(tree):
-        if isinstance(node, sp.Number) and node != 0 and not (1e-300 < abs(float(node)) < 1e300):
-            raise _err(path, key, f"the number {sp.N(node, 3)} is outside double range in {text!r}")
-        if not isinstance(node, sp.Pow):
-            continue
-        base, exp = node.args
-        if exp.free_symbols:
-            continue
-        try:
-            e = float(sp.N(exp, 15))
-        except (TypeError, ValueError, OverflowError):
-            raise _err(path, key, f"exponent {exp} is not a finite number in {text!r}") from None
-        if not base.free_symbols:
-            try:
-                b = abs(float(sp.N(base, 15)))
-            except (TypeError, ValueError, OverflowError):
-                raise _err(path, key, f"number {base} out of range in {text!r}") from None
-            if b not in (0.0, 1.0) and abs(e * math.log10(b)) > 300:
-                raise _err(path, key, f"the number {base}**{exp} is outside double range in {text!r}")
-        elif abs(e) > MAX_EXPONENT:
-            raise _err(path, key, f"exponent {exp} is larger than {MAX_EXPONENT} in {text!r}; "
-                                  f"expected a polynomial degree of at most {MAX_EXPONENT}")
+MAX_EXPONENT = expr.MAX_EXPONENT
 
 
 def _number(path: Path, key: str, value: object) -> float:
@@ -214,11 +151,19 @@ def _parameters(path: Path, raw: object) -> list[Parameter]:
         if not _NAME.match(name) or name in RESERVED:
             raise _err(path, f"{where}.name", f"expected a lower-case identifier not in "
                                               f"{sorted(RESERVED)}, got {name!r}")
+        why = identifier_problem(name)
+        if why:
+            raise _err(path, f"{where}.name", f"parameter name {name!r} becomes a C and Python "
+                                              f"identifier in the generated code: {why}")
         symbol = entry.get("symbol", name)
         if not isinstance(symbol, str) or not _IDENT.fullmatch(symbol) or symbol in RESERVED \
                 or symbol in FUNCTIONS:
             raise _err(path, f"{where}.symbol", f"expected an identifier not in {sorted(RESERVED)}, "
                                                 f"got {symbol!r}")
+        why = identifier_problem(symbol)
+        if why:
+            raise _err(path, f"{where}.symbol", f"symbol {symbol!r} of parameter '{name}' becomes a C "
+                                                f"and Python identifier in the generated code: {why}")
         if "unit" not in entry:
             raise _err(path, f"{where}.unit", f"parameter '{name}' has no unit; expected an SI unit "
                                               f"string such as \"Pa\", or \"1\" if dimensionless")
@@ -245,21 +190,96 @@ def _parameters(path: Path, raw: object) -> list[Parameter]:
     return out
 
 
+MAX_SPEC_BYTES = 1 << 20   # a spec is a few hundred bytes; 1 MiB leaves room for comments
+MAX_NESTING = 64           # tables, arrays and dotted keys
+
+
+def read_spec_bytes(path: Path) -> bytes:
+    """The bytes of a spec file, refusing directories and anything over MAX_SPEC_BYTES before
+    it is read whole (`verify /dev/zero` would otherwise read until memory runs out)."""
+    try:
+        with open(path, "rb") as fp:
+            st = os.fstat(fp.fileno())
+            if stat.S_ISDIR(st.st_mode):
+                raise SpecError(f"{path}: is a directory; expected a TOML spec file")
+            if stat.S_ISREG(st.st_mode) and st.st_size > MAX_SPEC_BYTES:
+                raise SpecError(f"{path}: file of {st.st_size} bytes is larger than the limit of "
+                                f"{MAX_SPEC_BYTES} bytes (1 MiB) for a spec")
+            raw = fp.read(MAX_SPEC_BYTES + 1)
+    except IsADirectoryError:
+        raise SpecError(f"{path}: is a directory; expected a TOML spec file") from None
+    except OSError as exc:
+        raise SpecError(f"{path}: cannot read spec file: {exc.strerror or exc}") from None
+    if len(raw) > MAX_SPEC_BYTES:
+        raise SpecError(f"{path}: larger than the limit of {MAX_SPEC_BYTES} bytes (1 MiB) for a spec")
+    return raw
+
+
+def toml_nesting(text: str) -> tuple[int, int]:
+    """(deepest nesting, its line) of TOML text: open brackets and braces plus the dots of the
+    current dotted key, outside strings and comments.  Iterative, so that a hostile file cannot
+    exhaust the recursion of tomllib (or of this check) before it is refused."""
+    depth = dots = best = 0
+    best_line = line = 1
+    i, n = 0, len(text)
+    while i < n:
+        ch = text[i]
+        if ch == "\n":
+            line += 1
+            dots = 0
+        elif ch == "#":
+            j = text.find("\n", i)
+            i = n if j < 0 else j
+            continue
+        elif ch in "\"'":
+            q3 = text.startswith(ch * 3, i)
+            delim = ch * 3 if q3 else ch
+            j = i + len(delim)
+            while j < n:
+                if ch == '"' and text[j] == "\\":
+                    j += 2
+                    continue
+                if text.startswith(delim, j):
+                    break
+                if text[j] == "\n":
+                    if not q3:
+                        break      # an unterminated string: tomllib reports it
+                    line += 1
+                j += 1
+            i = j + len(delim)
+            continue
+        elif ch in "[{":
+            depth += 1
+        elif ch in "]}":
+            depth = max(0, depth - 1)
+        elif ch in "=,":
+            dots = 0
+        elif ch == ".":
+            dots += 1
+        if depth + dots > best:
+            best, best_line = depth + dots, line
+        i += 1
+    return best, best_line
+
+
 def load_spec(path: str | Path) -> ModelSpec:
     """Read and validate one spec file."""
     path = Path(path)
-    try:
-        raw = path.read_bytes()
-    except OSError as exc:
-        raise SpecError(f"{path}: cannot read spec file: {exc.strerror}") from None
+    raw = read_spec_bytes(path)
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError:
         raise SpecError(f"{path}: not a UTF-8 text file; expected a TOML spec") from None
+    depth, line = toml_nesting(text)
+    if depth > MAX_NESTING:
+        raise SpecError(f"{path}:{line}: tables, arrays or dotted keys nested deeper than "
+                        f"{MAX_NESTING} levels; expected a flat spec (see docs/models.md)")
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise SpecError(f"{path}: TOML syntax error: {exc}") from None
+    except RecursionError:  # not reached below MAX_NESTING; no traceback may reach a user
+        raise SpecError(f"{path}: nested too deeply to parse") from None
     for k in data:
         if k not in TOP_KEYS:
             raise _err(path, k, f"unknown key; expected one of {sorted(TOP_KEYS)}")

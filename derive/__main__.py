@@ -18,6 +18,7 @@ import os
 import sys
 from pathlib import Path
 
+from .cescape import c_comment_text
 from .elastic import derive_elastic
 from .emit import Built, emit_header, emit_registry, reference_csv, write_if_changed
 from .mechanics import derive_mechanics
@@ -171,7 +172,7 @@ def cmd_generate(args) -> int:
                  f"generator hyperbubble-derive {__import__('derive').__version__}",
                  f"sympy {sympy.__version__}"]
         for b in builts:
-            lines.append(f"spec {b.spec_rel} sha256 {b.spec.sha256}")
+            lines.append(f"spec {c_comment_text(b.spec_rel)} sha256 {b.spec.sha256}")
         write_if_changed(Path(args.manifest), "\n".join(lines) + "\n")
     for b in builts:
         r = b.report

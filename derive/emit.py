@@ -16,6 +16,7 @@ from . import __version__
 from .cprinter import HbCPrinter, c_body
 from .elastic import NEAR, NEAR_NODES, QUADRATURE, ElasticTerm, gauss_legendre
 from .mechanics import I1_of_lam, I2_of_lam, I1s, I2s, L, Mechanics, lam
+from .cescape import c_comment_text, c_string_literal
 from .spec import ModelSpec
 from .verify import Report
 
@@ -32,8 +33,7 @@ class Built:
 
 
 def c_string(s: str) -> str:
-    out = s.replace("\\", "\\\\").replace('"', '\\"')
-    return '"' + "".join(ch if 32 <= ord(ch) < 127 else f"\\x{ord(ch):02x}\"\"" for ch in out) + '"'
+    return c_string_literal(s)
 
 
 def c_double(v: float) -> str:
@@ -46,8 +46,8 @@ def c_double(v: float) -> str:
 
 
 def ascii_comment(s: str) -> str:
-    s = s.replace("*/", "* /")
-    return s
+    """Text for a C comment (derive/cescape.py: no */, /*, trigraph, newline or non-ASCII)."""
+    return c_comment_text(s)
 
 
 def banner(b: Built, what: str) -> str:
@@ -76,7 +76,7 @@ def _params_decl(spec: ModelSpec, used: set) -> str:
     out = []
     for i, prm in enumerate(spec.parameters):
         if prm.symbol in used:
-            out.append(f"  const double {prm.symbol} = p[{i}]; /* {prm.name}, {prm.unit} */")
+            out.append(f"  const double {prm.symbol} = p[{i}]; /* {prm.name}, {ascii_comment(prm.unit)} */")
     return "\n".join(out)
 
 
@@ -213,9 +213,9 @@ extern const hb_model hb_model_{s.name};
 
 def emit_registry(builts: list[Built], table: str, what: str) -> str:
     names = [b.spec.name for b in builts]
-    lines = ["/*", f" * GENERATED FILE - DO NOT EDIT. {what}",
+    lines = ["/*", f" * GENERATED FILE - DO NOT EDIT. {ascii_comment(what)}",
              f" * Generator: hyperbubble derive {__version__} (python3 -m derive)",
-             " * Models: " + (", ".join(names) if names else "(none)"), " */",
+             " * Models: " + ascii_comment(", ".join(names) if names else "(none)"), " */",
              '#include "hb_registry.h"', ""]
     for b in builts:
         lines.append(f'#include "hb_model_{b.spec.name}.h"')
@@ -260,7 +260,7 @@ def reference_csv(b: Built) -> str:
     """mpmath reference values at the verification stretches, parameters at their defaults."""
     import mpmath
     head = [f"# GENERATED FILE - DO NOT EDIT. mpmath reference values for model '{b.spec.name}'",
-            f"# spec {b.spec_rel} sha256 {b.spec.sha256}",
+            f"# spec {c_comment_text(b.spec_rel)} sha256 {b.spec.sha256}",
             "# parameters: " + ", ".join(f"{p.name}={p.default!r}" for p in b.spec.parameters),
             f"# eta={float(b.spec.shear_modulus.subs(b.spec.defaults()))!r}",
             "L,E,dE_dL,d2E_dL2"]

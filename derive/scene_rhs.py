@@ -33,6 +33,7 @@ import sys
 
 import sympy as sp
 
+from derive.cescape import c_comment_text, c_string_literal
 from derive.cprinter import HbCPrinter, cse_block
 
 GENERATOR = "hyperbubble derive scene_rhs 0.1.0 (python3 -m derive.scene_rhs)"
@@ -318,8 +319,9 @@ class _Emitter:
 
     def decls(self) -> str:
         s, pfx = self.s, self.pfx
-        out = [f"/* scene: {s['scene']}\n * model {s['model']}, {s['equation']}, forcing {s['forcing']}; "
-               f"free: {', '.join(s.get('free', [])) or 'none'} */"]
+        cm = c_comment_text
+        out = [f"/* scene: {cm(s['scene'])}\n * model {cm(s['model'])}, {cm(s['equation'])}, forcing "
+               f"{cm(s['forcing'])}; free: {cm(', '.join(s.get('free', [])) or 'none')} */"]
         for name in GROUPS:
             if name in self.consts:
                 out.append(f"static const double {pfx}c_{name} = {_c_double(self.consts[name])};")
@@ -336,7 +338,7 @@ class _Emitter:
         fv = ", ".join(_c_double(float(s["groups"][g])) for g in folded) or "0.0"
         fp = [i for i in range(len(s["params"])) if i not in self.free_params]
         fpi = ", ".join(str(i) for i in fp) or "-1"
-        free = ", ".join(json.dumps(k) for k in s.get("free", []))
+        free = ", ".join(c_string_literal(k) for k in s.get("free", []))
         return "\n".join([
             f"static const int {pfx}folded_idx[] = {{{fi}}};",
             f"static const double {pfx}folded_val[] = {{{fv}}};",
@@ -344,18 +346,18 @@ class _Emitter:
             f"static const int {pfx}folded_param_idx[] = {{{fpi}}};",
             f"static const int {pfx}n_folded_params = {len(fp)};",
             f"static const char *const {pfx}free_keys[] = {{{free + ', ' if free else ''}NULL}};",
-            f"static const char {pfx}model_name[] = {json.dumps(s['model'])};",
-            f"static const char {pfx}equation[] = {json.dumps(s['equation'])};",
-            f"static const char {pfx}forcing[] = {json.dumps(s['forcing'])};",
-            f"static const char {pfx}scene_path[] = {json.dumps(s['scene'])};",
-            f"static const char {pfx}default_method[] = {json.dumps(s.get('method', 'dop853'))};",
+            f"static const char {pfx}model_name[] = {c_string_literal(s['model'])};",
+            f"static const char {pfx}equation[] = {c_string_literal(s['equation'])};",
+            f"static const char {pfx}forcing[] = {c_string_literal(s['forcing'])};",
+            f"static const char {pfx}scene_path[] = {c_string_literal(s['scene'])};",
+            f"static const char {pfx}default_method[] = {c_string_literal(s.get('method', 'dop853'))};",
         ]) + "\n"
 
 
 def _banner(inputs: list[str], what: str) -> str:
     return ("/*\n * GENERATED FILE - DO NOT EDIT. " + what + "\n"
             f" * Generator: {GENERATOR}, sympy {sp.__version__}\n"
-            " * Input:     " + ", ".join(inputs) + "\n"
+            " * Input:     " + c_comment_text(", ".join(inputs)) + "\n"
             " * Equation:  src/hb_equations.c (RP 2.17 / KM 2.19-2.20 with errata), groups src/hb_compile.h\n"
             " * Regenerate: hyperbubble compile SCENE.toml -o NAME (or hyperbubble_add_solver)\n */\n")
 
@@ -386,7 +388,7 @@ def emit_check(scenes: list[tuple[str, dict]]) -> str:
         parts += ["\n", e.decls(), rhs]
         label = f"{s['model']} {s['equation']} {s['forcing']} " + " ".join(s.get("sets", []))
         sets = "\n".join(s.get("sets", []))
-        table.append(f"  {{{json.dumps(label)}, {json.dumps(s['scene'])}, {json.dumps(sets)}, hbs{i}_rhs}},")
+        table.append(f"  {{{c_string_literal(label)}, {c_string_literal(s['scene'])}, {c_string_literal(sets)}, hbs{i}_rhs}},")
     parts.append("\ntypedef struct {\n  const char *label, *scene, *sets; /* sets: --set assignments, one a line */\n"
                  "  hb_cs_rhs_fn rhs;\n} hb_cs_variant;\n"
                  "static const hb_cs_variant hb_cs_variants[] = {\n" + "\n".join(table) + "\n};\n"
@@ -394,10 +396,59 @@ def emit_check(scenes: list[tuple[str, dict]]) -> str:
     return "".join(parts)
 
 
+MAX_SCENE_JSON_BYTES = 1 << 20
+_MODEL_NAME = re.compile(r"[a-z][a-z0-9_]*\Z")
+
+
 def _load(path: str) -> dict:
-    with open(path, encoding="utf-8") as fp:
-        s = json.load(fp)
-    s["groups"] = {k: (math.inf if v is None else float(v)) for k, v in s["groups"].items()}
+    """The resolved scene `hyperbubble compile` wrote, checked field by field: every value that
+    reaches the C is a name of the right form, a string (escaped when emitted) or a number."""
+    try:
+        with open(path, "rb") as fp:
+            raw = fp.read(MAX_SCENE_JSON_BYTES + 1)
+    except OSError as exc:
+        raise SceneError(f"{path}: cannot read: {exc.strerror or exc}") from None
+    if len(raw) > MAX_SCENE_JSON_BYTES:
+        raise SceneError(f"{path}: larger than {MAX_SCENE_JSON_BYTES} bytes")
+    try:
+        s = json.loads(raw.decode("utf-8"))
+    except UnicodeDecodeError:
+        raise SceneError(f"{path}: not UTF-8 text") from None
+    except (json.JSONDecodeError, RecursionError) as exc:
+        raise SceneError(f"{path}: not valid JSON ({getattr(exc, 'msg', type(exc).__name__)}; a "
+                         f"--free or --set value with a quote or a control character?)") from None
+    if not isinstance(s, dict):
+        raise SceneError(f"{path}: expected a JSON object")
+
+    def need(key, kind, what):
+        if not isinstance(s.get(key), kind) or isinstance(s.get(key), bool) and kind is not bool:
+            raise SceneError(f"{path}: key '{key}': expected {what}")
+        return s[key]
+    for key in ("scene", "equation", "forcing"):
+        need(key, str, "a string")
+    if not _MODEL_NAME.match(need("model", str, "a model name")):
+        raise SceneError(f"{path}: key 'model': expected a model name (lower-case identifier), "
+                         f"got {s['model']!r}")
+    if "method" in s:
+        need("method", str, "a string")
+    need("elastic_zero", bool, "true or false")
+    for key in ("free", "sets", "param_names"):
+        if key in s or key == "param_names":
+            if not isinstance(s.get(key), list) or not all(isinstance(k, str) for k in s[key]):
+                raise SceneError(f"{path}: key '{key}': expected an array of strings")
+    params = need("params", list, "an array of numbers")
+    if not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in params):
+        raise SceneError(f"{path}: key 'params': expected an array of numbers")
+    groups = need("groups", dict, "an object of numbers")
+    missing = [g for g in GROUPS if g not in groups]
+    if missing:
+        raise SceneError(f"{path}: key 'groups': missing {', '.join(missing)}")
+    out = {}
+    for k, v in groups.items():
+        if v is not None and (isinstance(v, bool) or not isinstance(v, (int, float))):
+            raise SceneError(f"{path}: key 'groups.{k}': expected a number or null")
+        out[k] = math.inf if v is None else float(v)
+    s["groups"] = out
     return s
 
 
@@ -417,8 +468,12 @@ def main(argv: list[str] | None = None) -> int:
     except SceneError as exc:
         print(f"scene_rhs: {exc}", file=sys.stderr)
         return 2
-    with open(a.output, "w", encoding="utf-8") as fp:
-        fp.write(text)
+    try:
+        with open(a.output, "w", encoding="utf-8") as fp:
+            fp.write(text)
+    except OSError as exc:
+        print(f"scene_rhs: cannot write {a.output}: {exc.strerror or exc}", file=sys.stderr)
+        return 2
     return 0
 
 

@@ -14,10 +14,12 @@ from __future__ import annotations
 import argparse
 import concurrent.futures
 import hashlib
+import math
 import os
 import sys
 from pathlib import Path
 
+from .budget import BudgetError
 from .cescape import c_comment_text
 from .elastic import derive_elastic
 from .emit import Built, emit_header, emit_registry, reference_csv, write_if_changed
@@ -50,16 +52,28 @@ def rel_to(path: Path, root: Path | None) -> str:
 
 def build_one(path: Path, root: Path | None, params: dict | None = None) -> Built:
     spec = load_spec(path)
-    mech = derive_mechanics(spec)
-    term = derive_elastic(spec, mech)
+    try:
+        return _build(spec, path, root, params)
+    except BudgetError as exc:
+        raise SpecError(f"{path}: key '{spec.law}': {exc}, for the law {spec.law} = "
+                        f"{spec.law_expr}") from None
+
+
+def _build(spec, path: Path, root: Path | None, params: dict | None) -> Built:
     values = None
     if params:
-        values = []
         names = {p.name: p for p in spec.parameters}
         for k in params:
             if k not in names:
                 raise SpecError(f"{path}: --set {k}: unknown parameter; expected one of {sorted(names)}")
+        for i, p in enumerate(spec.parameters):
+            v = params.get(p.name, p.default)
+            if not (math.isfinite(v) and p.lo <= v <= p.hi):
+                raise SpecError(f"{path}: --set {p.name}={v!r}: expected a finite number in the "
+                                f"range [{p.lo!r}, {p.hi!r}] of parameters[{i}] ('{p.name}')")
         values = [params.get(p.name, p.default) for p in spec.parameters]
+    mech = derive_mechanics(spec)
+    term = derive_elastic(spec, mech)
     report = verify(spec, mech, term, values)
     bad = [c for c in report.checks if c.name.startswith("closed form vs mpmath") and not c.passed]
     if term.method == "closed_form" and bad and not term.E_rational:
@@ -81,6 +95,8 @@ def print_report(b: Built, out=sys.stdout) -> None:
         print(f"  E(L)    {b.term.E}", file=out)
     for c in r.checks:
         print(f"  {'PASS' if c.passed else 'FAIL'}  {c.name}: {c.value}", file=out)
+        if c.detail and not c.passed:
+            print(f"        {c.detail}", file=out)
     print(f"  {'OK' if r.passed else 'FAILED'}: {sum(c.passed for c in r.checks)}/{len(r.checks)} checks passed", file=out)
 
 
@@ -90,7 +106,7 @@ def cmd_verify(args) -> int:
         k, _, v = kv.partition("=")
         try:
             params[k] = float(v)
-        except ValueError:
+        except (ValueError, OverflowError):
             print(f"derive verify: --set {kv}: expected NAME=NUMBER", file=sys.stderr)
             return 2
     try:
@@ -141,7 +157,8 @@ def cmd_generate(args) -> int:
         if not b.report.passed:
             failed = [c for c in b.report.checks if not c.passed]
             errors.append(f"{b.spec_rel}: model '{b.spec.name}' failed verification: " +
-                          "; ".join(f"{c.name}: {c.value}" for c in failed))
+                          "; ".join(f"{c.name}: {c.value}" + (f" ({c.detail})" if c.detail else "")
+                                    for c in failed))
     if errors:
         for e in errors:
             print(f"error: {e}", file=sys.stderr)

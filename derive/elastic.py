@@ -28,6 +28,7 @@ from dataclasses import dataclass
 import mpmath
 import sympy as sp
 
+from .budget import integrate_allowed
 from .mechanics import L, Mechanics, lam
 from .spec import ModelSpec
 
@@ -88,6 +89,8 @@ def try_antiderivative(g: sp.Expr, timeout: int = INTEGRATE_TIMEOUT_S) -> tuple[
         E = laurent_antiderivative(g)
         if E is not None:
             return E, ""
+        if not integrate_allowed(g, lam):
+            return None, "sympy integrate is not tried for trigonometric, hyperbolic, Abs, Min or Max terms"
         F = sp.integrate(g, lam)
         if F.has(sp.Integral) or F.has(sp.RootSum) or F.has(sp.Piecewise) or F.has(sp.RootOf):
             return None, "sympy returned no elementary antiderivative"

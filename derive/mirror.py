@@ -12,6 +12,7 @@ import math
 
 import sympy as sp
 
+from .budget import QUAD_MAX_PANELS, BudgetError
 from .cprinter import py_body
 from .elastic import NEAR, NEAR_NODES, QUADRATURE, ElasticTerm, gauss_legendre
 from .mechanics import L
@@ -42,16 +43,23 @@ def gl_log_panel(g, a, h, p, nodes):
     return s * h
 
 
-def quad_log(g, Lv, p, nodes, panel, rtol, max_depth):
+def quad_log(g, Lv, p, nodes, panel, rtol, max_depth, max_panels=None):
+    """hb_quad_log; with max_panels, BudgetError once more panels than that are evaluated (the
+    C has no such bound: verify.py refuses a model whose quadrature would need it)."""
     s_end = math.log(Lv)
     if not s_end != 0.0:
         return 0.0
     n_p = max(1, math.ceil(abs(s_end) / panel))
     hp = s_end / n_p
     total = 0.0
+    panels = 0
     for k in range(n_p):
         stack = [(k * hp, hp, gl_log_panel(g, k * hp, hp, p, nodes), 0)]
         while stack:
+            panels += 3
+            if max_panels is not None and panels > max_panels:
+                raise BudgetError(f"the quadrature of E(L) at L = {Lv:.6g} needs more than "
+                                  f"{max_panels} panels (the integrand oscillates or is not smooth)")
             a, h, whole, d = stack.pop()
             left = gl_log_panel(g, a, 0.5 * h, p, nodes)
             right = gl_log_panel(g, a + 0.5 * h, 0.5 * h, p, nodes)
@@ -115,4 +123,5 @@ class Mirror:
                 return h * gl_sum(self.g, 1.0, h, p, self.near_nodes)
             return self._E(x, p)
         q = QUADRATURE
-        return quad_log(self.g, x, p, self.quad_nodes, q["panel"], q["rtol"], q["max_depth"])
+        return quad_log(self.g, x, p, self.quad_nodes, q["panel"], q["rtol"], q["max_depth"],
+                        QUAD_MAX_PANELS)

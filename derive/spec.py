@@ -23,7 +23,7 @@ from pathlib import Path
 
 import sympy as sp
 
-from . import expr
+from . import budget, expr
 from .expr import FUNCTIONS, identifier_problem
 
 LAW_KEYS = ("strain_energy", "stretch_energy", "stress_difference")
@@ -301,6 +301,10 @@ def load_spec(path: str | Path) -> ModelSpec:
     law = laws[0]
     variables = {v: _symbol(v) for v in LAW_VARIABLES[law]}
     law_expr = parse_expression(path, law, data[law], {**psyms, **variables})
+    try:
+        budget.check_law(law_expr, set(variables.values()))
+    except budget.BudgetError as exc:
+        raise _err(path, law, f"{exc}: {data[law]!r}") from None
 
     if "linear_shear_modulus" not in data:
         raise _err(path, "linear_shear_modulus", "missing; expected an expression of the parameters "

@@ -167,7 +167,11 @@ def verify(spec: ModelSpec, mech: Mechanics, term: ElasticTerm, params: list[flo
     rep.add("stress-free reference: (T_tt - T_rr)(1) = 0", D1 == 0, f"{D1}")
     if mech.reference_energy is not None:
         W0 = sp.simplify(mech.reference_energy)
-        rep.add("zero energy at reference: W(I1=3, I2=3) = 0", W0 == 0, f"{W0}")
+        at = "W(I1=3, I2=3)" if spec.law == "strain_energy" else "W(l1=1, l2=1, l3=1)"
+        hint = "" if W0 == 0 else (
+            f"{spec.path}: key '{spec.law}': W must vanish at the reference state, and {at} = {W0}; "
+            f"a constant does not change the stress, so subtract it: use W - ({W0})")
+        rep.add("zero energy at reference: W(I1=3, I2=3) = 0", W0 == 0, f"{W0}", hint)
 
     # 2. integrand identity for invariant laws
     if spec.law == "strain_energy":

@@ -227,8 +227,14 @@ def parse(text: object, names: dict[str, sp.Basic]) -> sp.Expr:
     _depth_ok(tree)
     try:
         expr = _Builder(src.strip(), names).build(tree)
+    except ExprError:
+        raise
     except RecursionError:   # not reached with MAX_DEPTH; kept so that no traceback can escape
         raise ExprError(f"expression nested too deeply: {text!r}") from None
+    except (ValueError, TypeError, ArithmeticError, AttributeError, NotImplementedError) as exc:
+        # sympy refusing an operation, e.g. Min(1/0, 8): "The argument 'zoo' is not comparable"
+        raise ExprError(f"expression is not finite or not real (a division by zero?): {text!r} "
+                        f"({type(exc).__name__}: {exc})") from None
     if not isinstance(expr, sp.Expr):
         raise ExprError(f"expected an arithmetic expression, got {text!r}")
     if expr.has(sp.zoo, sp.oo, -sp.oo, sp.nan):

@@ -3,7 +3,7 @@
 # the emitted C, nesting and size limits, the symbolic work budget, parameter values.  One ctest
 # per module, named security.spec_<topic>, run like tests/python.cmake's (own interpreter,
 # source root as working directory and PYTHONPATH).
-set(HB_SECURITY_SPEC_TESTS exec escape limits budget)
+set(HB_SECURITY_SPEC_TESTS exec escape limits budget parser_fuzz)
 foreach(_t IN LISTS HB_SECURITY_SPEC_TESTS)
   add_test(NAME security.spec_${_t}
            COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_SOURCE_DIR} PYTHONDONTWRITEBYTECODE=1

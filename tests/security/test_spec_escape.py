@@ -312,5 +312,35 @@ class EmittedSolver(TempDir):
                 self.assertNotIn("Traceback", p.stderr)
 
 
+@unittest.skipUnless(os.environ.get("HB_BIN"), "HB_BIN (the built hyperbubble) not set")
+class CompileCli(TempDir):
+    """`hyperbubble compile` with --free/--set values holding a quote, a backslash or a newline:
+    exit status 2 and a message, never a Python traceback; a plain --free still generates C."""
+
+    def compile(self, *args):
+        scene = ROOT / "examples" / "fig4_neo_hookean.toml"
+        p = subprocess.run([os.environ["HB_BIN"], "compile", str(scene), "-o", str(self.tmp / "s"),
+                            "--emit-c", str(self.tmp / "s.c"), *args], capture_output=True,
+                           text=True, timeout=120, cwd=self.tmp,
+                           env=dict(os.environ, PYTHONPATH=str(ROOT)))
+        return p.returncode, p.stderr
+
+    def test_quote_backslash_newline(self):
+        for args in (["--free", 'forcing.frequency"x'], ["--free", "forcing.frequency\\"],
+                     ["--free", "forcing.frequency\nx"], ["--set", 'medium.viscosity=0.01 "'],
+                     ["--set", "medium.viscosity=0.01\n[x]"]):
+            with self.subTest(args):
+                rc, err = self.compile(*args)
+                self.assertEqual(rc, 2, err)
+                self.assertNotIn("Traceback", err)
+                self.assertTrue(err.strip(), "no message")
+                self.assertNotIn("No module named", err)
+
+    def test_benign_free(self):
+        rc, err = self.compile("--free", "forcing.frequency")
+        self.assertEqual(rc, 0, err)
+        self.assertIn("hbs_rhs", (self.tmp / "s.c").read_text())
+
+
 if __name__ == "__main__":
     unittest.main()

@@ -280,13 +280,15 @@ UNDERFLOW TLOSS PLOSS HUGE MAXFLOAT matherr exception
 """.split())
 
 # Names of the standard C library and the predefined macros of GCC/Clang in GNU modes that an
-# emitted header or solver can see (<stddef.h>, <stdio.h> of the driver, <errno.h>, ...).
+# emitted header or solver can see (<stddef.h>, <stdio.h> of the driver, <errno.h>, ...), and
+# the rest of sympy's C99 reserved words (its printer would rename such a symbol, so that the
+# declaration and its uses would disagree).
 C_LIBRARY_NAMES = frozenset("""
 NULL EOF errno assert offsetof size_t ptrdiff_t wchar_t max_align_t nullptr_t FILE stdin stdout
 stderr printf fprintf sprintf snprintf puts fputs putchar fopen fclose fflush fread fwrite
 malloc calloc realloc free abort exit atexit system getenv strlen strcmp strcpy memcpy memset
 main EDOM ERANGE EILSEQ BUFSIZ RAND_MAX EXIT_SUCCESS EXIT_FAILURE CHAR_BIT INT_MAX DBL_MAX
-DBL_MIN DBL_EPSILON unix linux i386 complex imaginary I
+DBL_MIN DBL_EPSILON unix linux i386 complex imaginary I entry
 """.split())
 
 # Identifiers the generator itself writes into the functions that declare parameters

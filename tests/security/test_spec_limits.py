@@ -132,6 +132,14 @@ class Names(TempDir):
                     load_spec(spec)
                 self.assertIn(f"{spec}: key 'parameters[0].name'", str(cm.exception))
 
+    def test_words_the_printers_would_rename(self):
+        from sympy.printing.c import C99CodePrinter
+        from sympy.printing.pycode import PythonCodePrinter
+
+        from derive.expr import identifier_problem
+        for w in sorted(C99CodePrinter().reserved_words | PythonCodePrinter().reserved_words):
+            self.assertIsNotNone(identifier_problem(w), w)
+
     def test_benign_names(self):
         for sym in ("mu", "eta", "G", "alpha", "Jm", "c1", "lm", "mu_1", "k2"):
             with self.subTest(sym):

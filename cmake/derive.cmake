@@ -50,15 +50,23 @@ add_custom_command(
 add_custom_target(hb_derive_shipped ALL DEPENDS ${HB_DERIVED}/shipped/stamp)
 
 # User models: generated into the build tree at build time (an empty registry when there are none).
+# The stamp is the rule's output (the registry and headers are rewritten only when their text
+# changes, so they cannot serve as outputs), and derive keeps each verified derivation in
+# user-cache/ keyed by the spec's content: a build with no spec changed runs nothing, a touched
+# spec is a hash check, an edited spec is the only one derived again.
 set(HB_USER_REGISTRY ${HB_DERIVED}/user/hb_registry_user.c)
+set(HB_USER_STAMP ${HB_DERIVED}/user-cache/stamp)
 add_custom_command(
-  OUTPUT ${HB_USER_REGISTRY}
+  OUTPUT ${HB_USER_STAMP}
+  BYPRODUCTS ${HB_USER_REGISTRY}
   COMMAND ${_derive} generate --out ${HB_DERIVED}/user --table hb_registry_user
-          --registry ${HB_USER_REGISTRY} ${_reserve} ${HB_USER_SPECS}
+          --registry ${HB_USER_REGISTRY} --cache ${HB_DERIVED}/user-cache --stamp ${HB_USER_STAMP}
+          ${_reserve} ${HB_USER_SPECS}
   DEPENDS ${HB_USER_SPECS} ${HB_GENERATOR_FILES}
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-  COMMENT "derive: deriving and verifying user models from HB_MODEL_DIRS"
+  COMMENT "derive: user models from HB_MODEL_DIRS (only specs that changed are derived again)"
   VERBATIM)
+add_custom_target(hb_derive_user DEPENDS ${HB_USER_STAMP})
 
 # The one command that rewrites generated/ and docs/models.md.
 add_custom_target(regenerate
@@ -81,4 +89,5 @@ target_include_directories(hb_models PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/hyperbubble>)
 target_compile_options(hb_models PRIVATE ${HB_WARNINGS})
 set_target_properties(hb_models PROPERTIES POSITION_INDEPENDENT_CODE ON)
+add_dependencies(hb_models hb_derive_user)
 target_link_libraries(hb_models PUBLIC m)

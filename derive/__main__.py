@@ -114,6 +114,49 @@ def _build_task(args):
         return None, f"{path}: derivation failed: {type(exc).__name__}: {exc}"
 
 
+class _DeriveCache:
+    """Verified derivations kept in the build tree, one file per spec, keyed by the sha256 of the
+    spec's bytes, its path as written into banners, every generator file and the sympy/mpmath
+    versions: a build re-derives only the specs whose key changed (a touched, unedited spec is
+    a hash away from its cached result).  Entries of specs no longer given are removed."""
+
+    def __init__(self, folder: Path, root: Path | None):
+        import mpmath
+        import pickle
+        import sympy
+        self.folder, self.root, self.pickle = folder, root, pickle
+        h = hashlib.sha256(f"{sys.version} sympy {sympy.__version__} mpmath {mpmath.__version__}".encode())
+        for f in sorted(Path(__file__).resolve().parent.glob("*.py")):
+            h.update(f.name.encode() + b"\0" + f.read_bytes())
+        self.generator = h.hexdigest()
+
+    def path(self, spec: Path) -> Path:
+        h = hashlib.sha256(self.generator.encode())
+        h.update(rel_to(spec, self.root).encode() + b"\0" + spec.read_bytes())
+        return self.folder / f"{spec.stem}-{h.hexdigest()[:32]}.pickle"
+
+    def load(self, spec: Path):
+        try:
+            with open(self.path(spec), "rb") as fh:
+                return self.pickle.load(fh), None
+        except Exception:  # absent, truncated or from another Python: derive it again
+            return None
+
+    def store(self, files: list[Path], results) -> None:
+        self.folder.mkdir(parents=True, exist_ok=True)
+        keep = set()
+        for f, (b, err) in zip(files, results):
+            p = self.path(f)
+            keep.add(p.name)
+            if b is not None and b.report.passed and not p.exists():
+                tmp = p.with_suffix(".tmp")
+                tmp.write_bytes(self.pickle.dumps(b))
+                os.replace(tmp, p)
+        for old in self.folder.glob("*.pickle"):
+            if old.name not in keep:
+                old.unlink()
+
+
 def cmd_generate(args) -> int:
     root = Path(args.root) if args.root else None
     try:
@@ -123,11 +166,18 @@ def cmd_generate(args) -> int:
         return 2
     jobs = int(os.environ.get("HB_DERIVE_JOBS", "0")) or (os.cpu_count() or 1)
     tasks = [(str(f), str(root) if root else "") for f in files]
-    if jobs > 1 and len(tasks) > 1:
-        with concurrent.futures.ProcessPoolExecutor(max_workers=min(jobs, len(tasks))) as ex:
-            results = list(ex.map(_build_task, tasks))
+    cache = _DeriveCache(Path(args.cache), root) if args.cache else None
+    results = [cache.load(f) if cache else None for f in files]
+    todo = [t for t, r in zip(tasks, results) if r is None]
+    if jobs > 1 and len(todo) > 1:
+        with concurrent.futures.ProcessPoolExecutor(max_workers=min(jobs, len(todo))) as ex:
+            fresh = iter(list(ex.map(_build_task, todo)))
     else:
-        results = [_build_task(t) for t in tasks]
+        fresh = iter([_build_task(t) for t in todo])
+    cached = {i for i, r in enumerate(results) if r is not None}
+    results = [r if r is not None else next(fresh) for r in results]
+    if cache:
+        cache.store(files, results)
     errors = [e for _, e in results if e]
     builts = [b for b, _ in results if b is not None]
     names: dict[str, str] = {}
@@ -173,8 +223,12 @@ def cmd_generate(args) -> int:
         for b in builts:
             lines.append(f"spec {b.spec_rel} sha256 {b.spec.sha256}")
         write_if_changed(Path(args.manifest), "\n".join(lines) + "\n")
+    reused = {id(results[i][0]) for i in cached}
     for b in builts:
         r = b.report
+        if id(b) in reused:
+            print(f"derive: {b.spec.name:14s} unchanged   (spec and generator as cached; not re-derived)")
+            continue
         print(f"derive: {b.spec.name:14s} {b.term.method:11s} max err E {r.max_err_E:.1e}, dE/dL {r.max_err_dE:.1e}")
     if args.stamp:
         write_if_changed(Path(args.stamp), hashlib.sha256("".join(sorted(str(w) for w in written)).encode()).hexdigest() + "\n")
@@ -205,6 +259,7 @@ def main(argv=None) -> int:
     g.add_argument("--manifest")
     g.add_argument("--root")
     g.add_argument("--stamp")
+    g.add_argument("--cache", help="folder of cached derivations: re-derive only specs that changed")
     g.add_argument("--reserve", action="append")
     li = sub.add_parser("list", help="list model names")
     li.add_argument("specs", nargs="+")

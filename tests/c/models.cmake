@@ -14,7 +14,8 @@ add_test(NAME derive.fresh
          COMMAND ${HB_PYTHON} ${_hb_mt}/../check_fresh.py ${HB_DERIVED}/shipped ${PROJECT_SOURCE_DIR})
 set_tests_properties(derive.fresh PROPERTIES LABELS derive SKIP_RETURN_CODE 77)
 
-# A spec in a user directory becomes a model after a rebuild, with no other edit.
+# A spec in a user directory becomes a model after a rebuild, with no other edit; rebuilds
+# derive only the specs whose content changed.
 add_test(NAME models.user_dir
          COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_BINARY_DIR}/user_dir_test
                  -DPYTHON=${HB_PYTHON} -P ${_hb_mt}/user_dir_test.cmake)
@@ -23,7 +24,8 @@ set_tests_properties(models.user_dir PROPERTIES LABELS models TIMEOUT 900)
 # The paper's errata, each proved symbolically (docs/errata.md).
 add_test(NAME derive.errata COMMAND ${HB_PYTHON} -m unittest -v tests.python.test_errata
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(derive.errata PROPERTIES LABELS derive ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}")
+set_tests_properties(derive.errata PROPERTIES LABELS derive
+  ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR};HB_CLI=$<TARGET_FILE:hyperbubble>")
 
 # The CLI's model commands: numbers fixed by the closed forms.
 if(TARGET hyperbubble)

@@ -6,11 +6,37 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <cmocka.h>
 
 #include "hb_rk.h"
+
+/* Heap calls made by this program and the static libraries it links are counted: the test
+ * binary is linked with -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc (tests/c/rk.cmake), so
+ * every such call lands here first.  cmocka is a shared library and is not counted. */
+void *__real_malloc(size_t n);
+void *__real_calloc(size_t k, size_t n);
+void *__real_realloc(void *p, size_t n);
+void *__wrap_malloc(size_t n);
+void *__wrap_calloc(size_t k, size_t n);
+void *__wrap_realloc(void *p, size_t n);
+
+static long heap_calls; /* test-only counter; the template must leave it unchanged */
+
+void *__wrap_malloc(size_t n) {
+  heap_calls++;
+  return __real_malloc(n);
+}
+void *__wrap_calloc(size_t k, size_t n) {
+  heap_calls++;
+  return __real_calloc(k, n);
+}
+void *__wrap_realloc(void *p, size_t n) {
+  heap_calls++;
+  return __real_realloc(p, n);
+}
 
 /* Van der Pol, mu = 5 (non-stiff enough for explicit methods, with sharp turns that make the
  * controller reject steps, so that the rejection path is compared too). */
@@ -121,19 +147,37 @@ static void test_inline_no_heap(void **state) {
   vdp_params prm = {1.0};
   const double y0[2] = {2.0, 0.0};
   const hb_rk_control ctl = {1e-6, 1e-8, 0.0, 0.0, 0.0, 10};
+  const long before = heap_calls;
   assert_int_equal(dp5_init(&s, &prm, 0.0, y0, &ctl), HB_RK_OK);
   int rc, k = 0;
   while ((rc = dp5_step(&s, 100.0)) == HB_RK_OK)
     k++;
+  double yd[2];
+  assert_int_equal(dp5_dense(&s, 0.5 * (s.t_prev + s.t), yd), HB_RK_OK);
+  assert_int_equal(heap_calls - before, 0);
   assert_int_equal(rc, HB_RK_E_MAX_STEPS);
   assert_int_equal(k, 10);
+}
+
+/* The counter is live: the library stepper allocates its workspace, and that is seen.  Without
+ * this, a broken --wrap (or a compiler that bypasses it) would make no_heap pass vacuously. */
+static void test_heap_counter_sees_allocation(void **state) {
+  (void)state;
+  const long before = heap_calls;
+  hb_rk *r = hb_rk_alloc(hb_rk_method_find("dopri5"), 2);
+  assert_non_null(r);
+  assert_true(heap_calls - before > 0);
+  hb_rk_free(r);
+  void *volatile p = malloc(16); /* and a direct call from this file */
+  assert_true(heap_calls - before > 1);
+  free(p);
 }
 
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_inline_dopri5),  cmocka_unit_test(test_inline_tsit5),
       cmocka_unit_test(test_inline_vern65),  cmocka_unit_test(test_inline_dop853),
-      cmocka_unit_test(test_inline_no_heap),
+      cmocka_unit_test(test_inline_no_heap), cmocka_unit_test(test_heap_counter_sees_allocation),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

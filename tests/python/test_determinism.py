@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import functools
 import hashlib
+import json
 import os
 import re
 import shutil
@@ -43,6 +44,33 @@ def fresh_build(name: str, closed: bool = True, copy: int = 0, check: bool = Tru
     return Built(spec, mech, term, rep, rel)
 
 
+# Run in a child process: derive from scratch and print the emitted texts as JSON.
+_CHILD = """
+import json, sys
+from derive.emit import emit_header, emit_registry, reference_csv
+from tests.python.test_determinism import fresh_build
+out = {}
+for name, closed, check in (("neo_hookean", True, True), ("mooney_rivlin", True, True),
+                            ("ogden", False, False)):
+    b = fresh_build(name, closed=closed, check=check)
+    out[name + ".h"] = emit_header(b)
+    out[name + ".csv"] = reference_csv(b) if check else ""
+    out[name + ".registry.c"] = emit_registry([b], "t", "x")
+json.dump(out, sys.stdout)
+"""
+
+
+def derive_in_child(hash_seed: str) -> dict:
+    """The emitted texts of a derivation in a fresh interpreter (no sympy cache, no lru_cache
+    shared with this process), with its own string-hash seed so set/dict order may differ."""
+    env = dict(os.environ, PYTHONPATH=str(ROOT), PYTHONHASHSEED=hash_seed, PYTHONDONTWRITEBYTECODE="1")
+    r = subprocess.run([sys.executable, "-c", _CHILD], cwd=ROOT, env=env, capture_output=True,
+                       text=True, timeout=600)
+    if r.returncode != 0:
+        raise AssertionError(f"derivation in a child process failed:\n{r.stderr}")
+    return json.loads(r.stdout)
+
+
 class Determinism(TempDirCase):
     @classmethod
     def setUpClass(cls):
@@ -51,12 +79,16 @@ class Determinism(TempDirCase):
         cls.ogden = fresh_build("ogden", closed=False, check=False)  # quadrature, singular g
 
     def test_byte_identical(self):
-        for a, b in (self.nh, self.mr):
-            with self.subTest(a.spec.name):
-                self.assertEqual(emit_header(a), emit_header(b))
-                self.assertEqual(reference_csv(a), reference_csv(b))
-                self.assertEqual(emit_registry([a], "t", "x"), emit_registry([b], "t", "x"))
-        self.assertEqual(emit_header(self.ogden), emit_header(self.ogden))
+        # Two independent derivations, each in its own process, emit the same bytes.
+        a, b = derive_in_child("1"), derive_in_child("2")
+        self.assertEqual(sorted(a), sorted(b))
+        self.assertIn("ogden.h", a)
+        for k in a:
+            with self.subTest(k):
+                self.assertEqual(a[k], b[k])
+        # and the same as this process's derivation
+        self.assertEqual(a["neo_hookean.h"], emit_header(self.nh[0]))
+        self.assertEqual(a["ogden.h"], emit_header(self.ogden))
 
     def test_matches_committed(self):
         manifest = (ROOT / "generated" / "MANIFEST").read_text()

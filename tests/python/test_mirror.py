@@ -10,6 +10,7 @@ quadrature of g).  Also: the Gauss–Legendre rules the C uses.
 from __future__ import annotations
 
 import math
+import re
 import unittest
 from fractions import Fraction
 
@@ -21,7 +22,7 @@ from derive.elastic import NEAR_NODES, QUADRATURE, Reference, gauss_legendre
 from derive.mirror import Mirror
 from derive.verify import domain_edge, domain_ok, reference_E_table, stretches
 
-from ._support import MODEL_NAMES, build, defaults_subs, fast_reference
+from ._support import MODEL_NAMES, QUADRATURE_MODELS, ROOT, build, defaults_subs, fast_reference
 
 BOUND = 1e-13
 U = 2.0**-53
@@ -190,8 +191,36 @@ class GaussLegendre(unittest.TestCase):
             self.assertAlmostEqual(x + y, 1.0, delta=1e-15)
             self.assertAlmostEqual(w, v, delta=1e-16)
 
-    def test_deterministic(self):
-        self.assertEqual(gauss_legendre(NEAR_NODES), gauss_legendre(NEAR_NODES))
+    def test_independent_golub_welsch(self):
+        # Newton on P_n (gauss_legendre) against a second algorithm: the eigenvalues of the Jacobi
+        # matrix of the Legendre recurrence and the squared first components of its eigenvectors
+        # (Golub & Welsch 1969), both at 40 digits, then rounded to double.  They must agree to the
+        # last bit but one.
+        for n in (NEAR_NODES, QUADRATURE["nodes"]):
+            with self.subTest(n=n), mpmath.workdps(40):
+                J = mpmath.zeros(n, n)
+                for k in range(1, n):
+                    J[k, k - 1] = J[k - 1, k] = k / mpmath.sqrt(4 * k * k - 1)
+                vals, vecs = mpmath.eigsy(J)
+                ref = sorted((float((1 - vals[i]) / 2), float(vecs[0, i]**2)) for i in range(n))
+                for (x, w), (xr, wr) in zip(gauss_legendre(n), ref):
+                    self.assertLessEqual(abs(x - xr), 2 * U * max(xr, 1e-300), (x, xr))
+                    self.assertLessEqual(abs(w - wr), 2 * U * wr, (w, wr))
+
+    def test_committed_C_uses_these_rules(self):
+        # The node/weight tables of the committed quadrature headers are exactly these doubles.
+        table = re.compile(r"static const double hb_(\w+)_(near|quad)_([xw])\[(\d+)\] = \{([^}]*)\};")
+        for name in QUADRATURE_MODELS:
+            seen = set()
+            text = (ROOT / "generated" / f"hb_model_{name}.h").read_text()
+            for model, which, xw, n, body in table.findall(text):
+                nodes = gauss_legendre(int(n))
+                want = [x for x, _ in nodes] if xw == "x" else [w for _, w in nodes]
+                with self.subTest(f"{model} {which} {xw}"):
+                    self.assertEqual(int(n), NEAR_NODES if which == "near" else QUADRATURE["nodes"])
+                    self.assertEqual([float(v) for v in body.split(",")], want)
+                seen.add((which, xw))
+            self.assertLessEqual({("quad", "x"), ("quad", "w")}, seen, name)
 
 
 if __name__ == "__main__":

@@ -18,5 +18,5 @@ if(TARGET hyperbubble AND EXISTS ${PROJECT_SOURCE_DIR}/src/cli_compile.c)
       PYTHONPATH=${PROJECT_SOURCE_DIR} PYTHONDONTWRITEBYTECODE=1
       ${HB_PYTHON} -m unittest -v tests.compile.test_compile
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(compile.specialised PROPERTIES LABELS "compile" TIMEOUT 900)
+  set_tests_properties(compile.specialised PROPERTIES LABELS "compile;extended" TIMEOUT 900)
 endif()

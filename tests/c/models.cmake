@@ -19,7 +19,7 @@ set_tests_properties(derive.fresh PROPERTIES LABELS derive SKIP_RETURN_CODE 77)
 add_test(NAME models.user_dir
          COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_BINARY_DIR}/user_dir_test
                  -DPYTHON=${HB_PYTHON} -P ${_hb_mt}/user_dir_test.cmake)
-set_tests_properties(models.user_dir PROPERTIES LABELS models TIMEOUT 900)
+set_tests_properties(models.user_dir PROPERTIES LABELS "models;extended" TIMEOUT 900)
 
 # The paper's errata, each proved symbolically (docs/errata.md).
 add_test(NAME derive.errata COMMAND ${HB_PYTHON} -m unittest -v tests.python.test_errata

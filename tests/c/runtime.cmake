@@ -57,3 +57,14 @@ if(TARGET hyperbubble_lib AND EXISTS ${_hb_rt_root}/src/cli_compile.c)
                    -DPYTHON=${HB_PYTHON} -P ${_hb_rt_tests}/runtime_installed_tools.cmake)
   set_tests_properties(runtime.installed_tools PROPERTIES TIMEOUT 600 LABELS runtime)
 endif()
+
+# tools/bootstrap (the README commands' first step) names exactly what a bare Debian lacks: a dry
+# run with two packages reported absent prints the apt-get line for them (nothing is installed).
+find_program(HB_DPKG_QUERY dpkg-query)
+if(HB_DPKG_QUERY)
+  add_test(NAME runtime.bootstrap
+           COMMAND ${CMAKE_COMMAND} -E env "HB_BOOTSTRAP_MISSING=libgsl-dev python3-sympy" HB_BOOTSTRAP_DRY_RUN=1
+                   sh ${PROJECT_SOURCE_DIR}/tools/bootstrap --tests)
+  set_tests_properties(runtime.bootstrap PROPERTIES TIMEOUT 60 LABELS runtime
+    PASS_REGULAR_EXPRESSION "apt-get install -y libgsl-dev python3-sympy")
+endif()

@@ -47,7 +47,7 @@ if(TARGET hyperbubble)
              COMMAND bash ${_hb_sw_test} mpi_kill $<TARGET_FILE:hyperbubble> ${PROJECT_SOURCE_DIR}
                      ${CMAKE_CURRENT_BINARY_DIR}/sweep_mpi_kill ${MPIEXEC_EXECUTABLE}
                      $<TARGET_FILE:hyperbubble-mpi>)
-    set_tests_properties(sweep.mpi_kill PROPERTIES TIMEOUT 600 LABELS sweep)
+    set_tests_properties(sweep.mpi_kill PROPERTIES TIMEOUT 600 LABELS "sweep;extended")
     # 2-rank journals resumed by 1 process or 3 ranks must be refused and leave nothing behind
     # (before the fix in cli_sweep.c a 1-process --resume ignored OUT.partial.RANK and
     # recomputed every point, and a refused -np 3 left OUT.partial.2 behind).
@@ -55,7 +55,7 @@ if(TARGET hyperbubble)
              COMMAND bash ${_hb_sw_test} mpi_np $<TARGET_FILE:hyperbubble> ${PROJECT_SOURCE_DIR}
                      ${CMAKE_CURRENT_BINARY_DIR}/sweep_mpi_np ${MPIEXEC_EXECUTABLE}
                      $<TARGET_FILE:hyperbubble-mpi>)
-    set_tests_properties(sweep.mpi_np PROPERTIES TIMEOUT 600 LABELS sweep)
+    set_tests_properties(sweep.mpi_np PROPERTIES TIMEOUT 600 LABELS "sweep;extended")
   endif()
 endif()
 

@@ -65,7 +65,7 @@ if(TARGET hyperbubble AND HB_PLOT_PYTHON)
   add_test(NAME sweep.figures_coarse
            COMMAND bash ${_hb_sw_test} figures $<TARGET_FILE:hyperbubble> ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/sweep_figures "${HB_PLOT_PYTHON}")
-  set_tests_properties(sweep.figures_coarse PROPERTIES TIMEOUT 600 LABELS sweep)
+  set_tests_properties(sweep.figures_coarse PROPERTIES TIMEOUT 600 LABELS "sweep;extended")
 endif()
 
 # The tests above that sweep build their kernels into the build tree's cache, as the ones

@@ -7,7 +7,7 @@ if(TARGET hyperbubble AND HB_PYTHON)
   add_test(NAME sweep.kernel
            COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/../sweep/kernel_test.sh $<TARGET_FILE:hyperbubble>
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_kernel)
-  set_tests_properties(sweep.kernel PROPERTIES TIMEOUT 600 LABELS sweep)
+  set_tests_properties(sweep.kernel PROPERTIES TIMEOUT 600 LABELS "sweep;extended")
   # a maximum-minimum pair of R inside one step, runtime and kernel (fails before 29f8abf: 34
   # maxima at rtol 1e-7, 36 at 1e-12, instead of 37)
   add_test(NAME events.ripple

@@ -47,14 +47,12 @@ def fresh_build(name: str, closed: bool = True, copy: int = 0, check: bool = Tru
 # Run in a child process: derive from scratch and print the emitted texts as JSON.
 _CHILD = """
 import json, sys
-from derive.emit import emit_header, emit_registry, reference_csv
+from derive.emit import emit_header, emit_registry
 from tests.python.test_determinism import fresh_build
 out = {}
-for name, closed, check in (("neo_hookean", True, True), ("mooney_rivlin", True, True),
-                            ("ogden", False, False)):
-    b = fresh_build(name, closed=closed, check=check)
+for name, closed in (("neo_hookean", True), ("mooney_rivlin", True), ("ogden", False)):
+    b = fresh_build(name, closed=closed, check=False)
     out[name + ".h"] = emit_header(b)
-    out[name + ".csv"] = reference_csv(b) if check else ""
     out[name + ".registry.c"] = emit_registry([b], "t", "x")
 json.dump(out, sys.stdout)
 """
@@ -79,7 +77,8 @@ class Determinism(TempDirCase):
         cls.ogden = fresh_build("ogden", closed=False, check=False)  # quadrature, singular g
 
     def test_byte_identical(self):
-        # Two independent derivations, each in its own process, emit the same bytes.
+        # Two independent derivations, each in its own process, emit the same bytes (verify() is
+        # skipped there: its numbers only fill the banner; test_cli_generate_twice covers them).
         a, b = derive_in_child("1"), derive_in_child("2")
         self.assertEqual(sorted(a), sorted(b))
         self.assertIn("ogden.h", a)
@@ -87,7 +86,7 @@ class Determinism(TempDirCase):
             with self.subTest(k):
                 self.assertEqual(a[k], b[k])
         # and the same as this process's derivation
-        self.assertEqual(a["neo_hookean.h"], emit_header(self.nh[0]))
+        self.assertEqual(a["neo_hookean.h"], emit_header(fresh_build("neo_hookean", check=False)))
         self.assertEqual(a["ogden.h"], emit_header(self.ogden))
 
     def test_matches_committed(self):

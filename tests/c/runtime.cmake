@@ -55,7 +55,7 @@ if(TARGET hyperbubble_lib AND EXISTS ${_hb_rt_root}/src/cli_compile.c)
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${_hb_rt_root}
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/installed_tools_test -DCONFIG=$<CONFIG>
                    -DPYTHON=${HB_PYTHON} -P ${_hb_rt_tests}/runtime_installed_tools.cmake)
-  set_tests_properties(runtime.installed_tools PROPERTIES TIMEOUT 600 LABELS runtime)
+  set_tests_properties(runtime.installed_tools PROPERTIES TIMEOUT 600 LABELS "runtime;extended")
 endif()
 
 # tools/bootstrap (the README commands' first step) names exactly what a bare Debian lacks: a dry

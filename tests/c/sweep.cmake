@@ -12,7 +12,7 @@ if(TARGET hyperbubble)
   add_test(NAME sweep.plot
            COMMAND bash ${_hb_sw_test} plot $<TARGET_FILE:hyperbubble> ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/sweep_plot "${HB_PLOT_PYTHON}")
-  set_tests_properties(sweep.plot PROPERTIES TIMEOUT 300 LABELS sweep)
+  set_tests_properties(sweep.plot PROPERTIES TIMEOUT 300 LABELS "sweep;extended")
   # The sweep, series and events CSVs read with pandas.read_csv's defaults (skipped, exit 77,
   # without pandas: Debian's python3-pandas installs for /usr/bin/python3, not for the first
   # python3 on PATH, so look for it as python.cmake does for matplotlib), and checked against

@@ -72,8 +72,8 @@ def derive_in_child(hash_seed: str) -> dict:
 class Determinism(TempDirCase):
     @classmethod
     def setUpClass(cls):
-        cls.nh = [fresh_build("neo_hookean", copy=k) for k in (0, 1)]
-        cls.mr = [fresh_build("mooney_rivlin", copy=k) for k in (0, 1)]
+        cls.nh = [fresh_build("neo_hookean")]      # one in-process derivation each: the repeat
+        cls.mr = [fresh_build("mooney_rivlin")]    # derivations run in child processes below
         cls.ogden = fresh_build("ogden", closed=False, check=False)  # quadrature, singular g
 
     def test_byte_identical(self):

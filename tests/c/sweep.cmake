@@ -12,7 +12,7 @@ if(TARGET hyperbubble)
   add_test(NAME sweep.plot
            COMMAND bash ${_hb_sw_test} plot $<TARGET_FILE:hyperbubble> ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/sweep_plot "${HB_PLOT_PYTHON}")
-  set_tests_properties(sweep.plot PROPERTIES TIMEOUT 300 LABELS sweep)
+  set_tests_properties(sweep.plot PROPERTIES TIMEOUT 300 LABELS "sweep;extended")
   # The sweep, series and events CSVs read with pandas.read_csv's defaults (skipped, exit 77,
   # without pandas: Debian's python3-pandas installs for /usr/bin/python3, not for the first
   # python3 on PATH, so look for it as python.cmake does for matplotlib), and checked against
@@ -47,7 +47,7 @@ if(TARGET hyperbubble)
              COMMAND bash ${_hb_sw_test} mpi_kill $<TARGET_FILE:hyperbubble> ${PROJECT_SOURCE_DIR}
                      ${CMAKE_CURRENT_BINARY_DIR}/sweep_mpi_kill ${MPIEXEC_EXECUTABLE}
                      $<TARGET_FILE:hyperbubble-mpi>)
-    set_tests_properties(sweep.mpi_kill PROPERTIES TIMEOUT 600 LABELS sweep)
+    set_tests_properties(sweep.mpi_kill PROPERTIES TIMEOUT 600 LABELS "sweep;extended")
     # 2-rank journals resumed by 1 process or 3 ranks must be refused and leave nothing behind
     # (before the fix in cli_sweep.c a 1-process --resume ignored OUT.partial.RANK and
     # recomputed every point, and a refused -np 3 left OUT.partial.2 behind).
@@ -55,7 +55,7 @@ if(TARGET hyperbubble)
              COMMAND bash ${_hb_sw_test} mpi_np $<TARGET_FILE:hyperbubble> ${PROJECT_SOURCE_DIR}
                      ${CMAKE_CURRENT_BINARY_DIR}/sweep_mpi_np ${MPIEXEC_EXECUTABLE}
                      $<TARGET_FILE:hyperbubble-mpi>)
-    set_tests_properties(sweep.mpi_np PROPERTIES TIMEOUT 600 LABELS sweep)
+    set_tests_properties(sweep.mpi_np PROPERTIES TIMEOUT 600 LABELS "sweep;extended")
   endif()
 endif()
 
@@ -65,7 +65,7 @@ if(TARGET hyperbubble AND HB_PLOT_PYTHON)
   add_test(NAME sweep.figures_coarse
            COMMAND bash ${_hb_sw_test} figures $<TARGET_FILE:hyperbubble> ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/sweep_figures "${HB_PLOT_PYTHON}")
-  set_tests_properties(sweep.figures_coarse PROPERTIES TIMEOUT 600 LABELS sweep)
+  set_tests_properties(sweep.figures_coarse PROPERTIES TIMEOUT 600 LABELS "sweep;extended")
 endif()
 
 # The tests above that sweep build their kernels into the build tree's cache, as the ones

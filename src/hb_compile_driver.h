@@ -21,6 +21,7 @@
 
 #include <gsl/gsl_errno.h>
 
+#include "hb_events.h"
 #include "hb_json.h"
 #include "hb_kernel.h"
 #include "hb_rk.h"
@@ -28,147 +29,77 @@
 typedef struct hbs_run {
   const hb_config *cfg;
   hb_cs_params *F;
-  double R0, U, tscale, tau_end, hmin_user;
-  double ta, ya[2], fa[2], tb, yb[2], fb[2];
-  double x_ref;
-  int has_pending;
-  hb_event_kind pend_kind;
-  double pend_t, pend_x;
+  hb_ev ev; /* the accepted step, pending extremum and summary (hb_events.h) */
+  double tau_end, hmin_user;
+  long steps;     /* accepted */
   long extra_rhs; /* RHS calls outside the stepper (initial state, R-ddot on the dense output) */
   double *max_t, *max_R; /* optional (--map): located maxima, caller-owned, cap_max entries */
   size_t n_max, cap_max;
-  int probe; /* extra dense samples per step for extrema of R (0: as the runtime) */
   hb_kernel_event_fn on_event; /* optional (kernel): every located extremum */
   void *ev_ctx;
   int stopped;
-  hb_summary sum;
 } hbs_run;
 
-static void hbs_warn(hb_summary *s, const char *msg) {
-  if (s->n_warnings < HB_MAX_WARNINGS)
-    snprintf(s->warnings[s->n_warnings++], sizeof s->warnings[0], "%s", msg);
-}
-
-static const char *hbs_fail_reason(int why) {
-  switch (why) {
-  case HB_RHS_DOMAIN:
-    return "the stretch R/R0 left the model's domain";
-  case HB_RHS_NONFINITE:
-    return "the state or its derivative became non-finite";
-  case HB_RHS_NONPOSITIVE:
-    return "trial steps kept reaching R <= 0";
-  default:
-    return "the error test kept failing";
-  }
-}
-
-static void hbs_track(hbs_run *u, const double y[2]) {
-  hb_summary *m = &u->sum;
-  double R = y[0] * u->R0, V = fabs(y[1]) * u->U;
-  if (R < m->R_min)
-    m->R_min = R;
-  if (R > m->R_max)
-    m->R_max = R;
-  if (V > m->Rdot_max_abs)
-    m->Rdot_max_abs = V;
-}
-
-static void hbs_add_event(hbs_run *u, hb_event_kind kind, double tau, double x) {
-  hb_summary *m = &u->sum;
-  double R = x * u->R0, t = tau * u->tscale;
+/* every confirmed extremum: to the kernel's host, and the maxima for --map */
+static int hbs_sink(void *ctx, hb_event_kind kind, double t, double R) {
+  hbs_run *u = ctx;
   if (u->on_event != NULL)
     u->on_event(u->ev_ctx, kind, t, R);
-  if (kind == HB_EVENT_MIN) {
-    m->n_minima++;
-    if (!m->has_min_first) {
-      m->has_min_first = 1;
-      m->R_min_first = R;
-      m->t_min_first = t;
-    }
-  } else {
-    m->n_maxima++;
-    if (u->n_max < u->cap_max) {
-      u->max_t[u->n_max] = t;
-      u->max_R[u->n_max++] = R;
-    }
+  if (kind == HB_EVENT_MAX && u->n_max < u->cap_max) {
+    u->max_t[u->n_max] = t;
+    u->max_R[u->n_max++] = R;
   }
-  if (R < m->R_min)
-    m->R_min = R;
-  if (R > m->R_max)
-    m->R_max = R;
+  return 0;
 }
 
 static void hbs_begin(hbs_run *u) {
   const hb_config *cfg = u->cfg;
-  hb_summary *m = &u->sum;
-  memset(m, 0, sizeof *m);
-  m->status = HB_STATUS_OK;
+  hb_summary *m = &u->ev.sum;
+  u->ev.sink = hbs_sink;
+  u->ev.sink_ctx = u;
+  hb_ev_begin(&u->ev, cfg);
   u->stopped = 0;
+  u->steps = 0;
   u->extra_rhs = 0;
   u->n_max = 0;
   u->F->last_fail = HB_RHS_OK;
-  u->tau_end = cfg->t_end / u->tscale;
-  u->hmin_user = cfg->h_min / u->tscale;
-  u->ta = 0.0;
-  u->ya[0] = cfg->initial_radius / u->R0;
-  u->ya[1] = cfg->initial_velocity / u->U;
-  u->x_ref = u->ya[0];
-  u->has_pending = 0;
-  m->R_min = m->R_max = cfg->initial_radius;
-  m->Rdot_max_abs = fabs(cfg->initial_velocity);
+  u->tau_end = cfg->t_end / u->ev.tscale;
+  u->hmin_user = cfg->h_min / u->ev.tscale;
   u->extra_rhs++;
-  if (hbs_rhs(0.0, u->ya, u->fa, u->F) != 0) {
+  if (hbs_rhs(0.0, u->ev.ya, u->ev.fa, u->F) != 0) {
     int why = u->F->last_fail;
-    m->status = why == HB_RHS_DOMAIN      ? HB_STATUS_LEFT_MODEL_DOMAIN
-                : why == HB_RHS_NONFINITE ? HB_STATUS_NONFINITE
-                                          : HB_STATUS_STEP_SIZE_UNDERFLOW;
+    m->status = hb_ev_fail_status(why);
     snprintf(m->message, sizeof m->message, "the initial state is invalid: %s",
-             hbs_fail_reason(why));
+             hb_ev_fail_reason(why));
     u->stopped = 1;
     return;
   }
-  u->tb = u->ta;
-  memcpy(u->yb, u->ya, sizeof u->ya);
-  memcpy(u->fb, u->fa, sizeof u->fa);
+  u->ev.tb = u->ev.ta;
+  memcpy(u->ev.yb, u->ev.ya, sizeof u->ev.ya);
+  memcpy(u->ev.fb, u->ev.fa, sizeof u->ev.fa);
 }
 
 static void hbs_step_failed(hbs_run *u, int rc, double tau) {
-  hb_summary *m = &u->sum;
+  hb_summary *m = &u->ev.sum;
   const int why = u->F->last_fail;
   hb_status st = HB_STATUS_STEPPER_FAILURE;
   if (rc == HB_RK_E_MAX_STEPS) {
     st = HB_STATUS_MAX_STEPS;
   } else if (rc == HB_RK_E_STEP_UNDERFLOW || rc == HB_RK_E_NONFINITE || rc == HB_RK_E_REJECTIONS) {
-    st = why == HB_RHS_DOMAIN      ? HB_STATUS_LEFT_MODEL_DOMAIN
-         : why == HB_RHS_NONFINITE ? HB_STATUS_NONFINITE
-                                   : HB_STATUS_STEP_SIZE_UNDERFLOW;
+    st = hb_ev_fail_status(why);
     if (rc == HB_RK_E_NONFINITE && why == HB_RHS_OK)
       st = HB_STATUS_NONFINITE;
   }
   m->status = st;
   snprintf(m->message, sizeof m->message, "%s at t = %.9g s (%s)", hb_rk_strerror(rc),
-           tau * u->tscale, hbs_fail_reason(why));
+           tau * u->ev.tscale, hb_ev_fail_reason(why));
 }
 
-static void hbs_finish(hbs_run *u, long steps, long rejected, long nrhs) {
-  const hb_config *cfg = u->cfg;
-  hb_summary *m = &u->sum;
-  m->steps = steps;
-  m->rejected_steps = rejected;
-  m->rhs_evals = nrhs + u->extra_rhs;
-  m->R_final = u->ya[0] * u->R0;
-  m->t_final = u->ta * u->tscale;
-  m->mach_max = isfinite(cfg->sound_speed) ? m->Rdot_max_abs / cfg->sound_speed : 0.0;
-  m->n_warnings = 0;
-  if (cfg->equation == HB_EQ_KELLER_MIKSIS && m->mach_max > 1.0) {
-    hbs_warn(m, "max |Rdot|/c exceeds 1: Keller-Miksis is outside its validity");
-  } else if (cfg->equation == HB_EQ_RAYLEIGH_PLESSET && isfinite(cfg->sound_speed) &&
-             m->mach_max > 0.3) {
-    hbs_warn(m, "max |Rdot|/c exceeds 0.3: compressibility matters; consider keller_miksis");
-  }
-  if (m->status == HB_STATUS_OK && m->n_minima == 0 && m->n_maxima == 0 && steps > 0 &&
-      fabs(m->R_max - m->R_min) > 1e-6 * cfg->radius)
-    hbs_warn(m, "no extremum of R for t > 0 within t_end");
+/* the forcing's time scale bounds every step (hb_forcing_step_end) */
+static double hbs_step_end(const hbs_run *u) {
+  if (u->F->forcing == NULL)
+    return INFINITY;
+  return hb_forcing_step_end(u->F->forcing, u->ev.ta * u->ev.tscale) / u->ev.tscale;
 }
 
 #define HBS_M dopri5
@@ -402,13 +333,13 @@ static void *hbs_map_worker(void *vp) {
     memset(&u, 0, sizeof u);
     u.cfg = cfg;
     u.F = &F;
-    u.R0 = cfg->radius;
-    u.U = hb_scene_velocity_scale(scene);
-    u.tscale = hb_scene_time_scale(scene);
+    u.ev.R0 = cfg->radius;
+    u.ev.U = hb_scene_velocity_scale(scene);
+    u.ev.tscale = hb_scene_time_scale(scene);
     u.max_t = mt;
     u.max_R = mr;
     u.cap_max = 8192;
-    u.probe = J->probe;
+    u.ev.isolate_all = J->probe > 0;
     J->m->run(&u);
     /* per forcing period of the latter half, the largest located maximum; their mean */
     double binmax[64];
@@ -431,7 +362,7 @@ static void *hbs_map_worker(void *vp) {
       }
     }
     J->amp[idx] = cnt ? acc / cnt : 0.0;
-    J->status[idx] = (int)u.sum.status;
+    J->status[idx] = (int)u.ev.sum.status;
     hb_forcing_free(&forcing);
   }
   hb_scene_free(scene);
@@ -628,9 +559,9 @@ int main(int argc, char **argv) {
     memset(&u, 0, sizeof u);
     u.cfg = cfg;
     u.F = &F;
-    u.R0 = cfg->radius;
-    u.U = hb_scene_velocity_scale(scene);
-    u.tscale = hb_scene_time_scale(scene);
+    u.ev.R0 = cfg->radius;
+    u.ev.U = hb_scene_velocity_scale(scene);
+    u.ev.tscale = hb_scene_time_scale(scene);
     double best = -1.0;
     for (long r = 0; r < repeat; r++) {
       const double t0 = hbs_now();
@@ -644,13 +575,13 @@ int main(int argc, char **argv) {
       fprintf(stderr, "%s: cannot write %s: %s\n", argv[0], summary, strerror(errno));
       rc = 2;
     } else {
-      hbs_write_json(fp, scene, &u.sum, m->name, repeat > 1 ? best : -1.0);
+      hbs_write_json(fp, scene, &u.ev.sum, m->name, repeat > 1 ? best : -1.0);
       if (fp != stdout && hbs_close_out(fp, argv[0], summary) != 0)
         rc = 2;
     }
-    if (rc == 0 && u.sum.status != HB_STATUS_OK) {
-      fprintf(stderr, "%s: run ended with status %s: %s\n", argv[0], hb_status_name(u.sum.status),
-              u.sum.message);
+    if (rc == 0 && u.ev.sum.status != HB_STATUS_OK) {
+      fprintf(stderr, "%s: run ended with status %s: %s\n", argv[0], hb_status_name(u.ev.sum.status),
+              u.ev.sum.message);
       rc = 1;
     }
   }
@@ -710,13 +641,13 @@ int hb_kernel_solve(const hb_scene *scene, hb_kernel_event_fn on_event, void *ct
   memset(&u, 0, sizeof u);
   u.cfg = cfg;
   u.F = &F;
-  u.R0 = cfg->radius;
-  u.U = hb_scene_velocity_scale(scene);
-  u.tscale = hb_scene_time_scale(scene);
+  u.ev.R0 = cfg->radius;
+  u.ev.U = hb_scene_velocity_scale(scene);
+  u.ev.tscale = hb_scene_time_scale(scene);
   u.on_event = on_event;
   u.ev_ctx = ctx;
   m->run(&u);
-  *sum = u.sum;
+  *sum = u.ev.sum;
   hb_forcing_free(&forcing);
   return HB_KERNEL_SOLVED;
 }

@@ -27,9 +27,11 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
 
+#include "hb_events.h"
 #include "hb_internal.h"
 #ifdef HB_HAVE_RK
 #include "hb_rk.h"
+#include "hb_rk_method.h"
 #endif
 
 typedef enum { PATH_GSL, PATH_GSL_EVOLVE, PATH_RK } step_path;
@@ -43,18 +45,15 @@ struct hb_solver {
   gsl_odeiv2_system sys;
   step_path path;
   const gsl_odeiv2_step_type *gsl_type;
-  gsl_odeiv2_driver *drv;  /* owns step, control, evolve */
-  gsl_odeiv2_step *restep; /* separate explicit stepper for partial steps */
-  int restep_sub;          /* sub-steps per re-step */
+  gsl_odeiv2_driver *drv;        /* owns step, control, evolve */
+  gsl_odeiv2_step *restep;       /* explicit methods: a partial step of their own type */
+  gsl_odeiv2_driver *restep_drv; /* implicit methods: error-controlled rk4imp re-steps */
 #ifdef HB_HAVE_RK
   const hb_rk_method *rk_method;
   hb_rk *rk;
 #endif
-  /* current accepted step [ta, tb] (dimensionless) */
-  double ta, ya[2], fa[2];
-  double tb, yb[2], fb[2];
+  hb_ev ev; /* the accepted step [ta, tb] (dimensionless), pending extremum, summary */
   long steps, rejected;
-  hb_summary sum;
   /* records */
   hb_sample *series;
   size_t n_series, cap_series;
@@ -65,21 +64,11 @@ struct hb_solver {
   size_t next_out, next_prof;
   /* run state */
   double h, hmin_user, tau_end;
-  double x_ref;    /* R/R0 at the last extremum (or t = 0) */
-  int has_pending; /* an extremum located but not yet resolved */
-  hb_event_kind pend_kind;
-  double pend_t, pend_x;
   int started, stopped;
   double nat_period; /* natural_stop(): damped period at the state of rest, 0: no limit */
 };
 
 /* ------------------------------------------------------------- helpers */
-
-static void warn(hb_summary *s, const char *msg) {
-  if (s->n_warnings < HB_MAX_WARNINGS) {
-    snprintf(s->warnings[s->n_warnings++], sizeof s->warnings[0], "%s", msg);
-  }
-}
 
 static int grow(void **p, size_t *cap, size_t n, size_t size) {
   if (n < *cap) {
@@ -214,21 +203,21 @@ static double natural_stop(hb_solver *s) {
     return INFINITY;
   }
   const hb_config *c = s->cfg;
-  const double ts = s->rhs.tscale, x = s->ya[0];
+  const double ts = s->rhs.tscale, x = s->ev.ya[0];
   double w2 = 0.0, beta = 0.0, p = 0.0, dp = 0.0;
   const double T = damped_period(s, x, &w2, &beta);
   if (!isfinite(T)) {
     return INFINITY;
   }
   /* x_eq' = -p_inf'/K, K = rho R0^2 x omega^2 (Pa), in units of dx/dtau */
-  hb_forcing_eval(&s->forcing, s->ta * ts, &p, &dp);
+  hb_forcing_eval(&s->forcing, s->ev.ta * ts, &p, &dp);
   const double v_eq = -dp * ts * ts * ts / (c->density * c->radius * c->radius * x * w2);
-  const double v = s->ya[1] - v_eq, d = (s->fa[1] + 2.0 * beta * v) / w2;
+  const double v = s->ev.ya[1] - v_eq, d = (s->ev.fa[1] + 2.0 * beta * v) / w2;
   const double A = sqrt(d * d + v * v / w2), tol = c->rtol * fabs(x) + c->atol;
   if (!(A > tol && sqrt(w2) * A > fabs(v_eq))) {
     return INFINITY;
   }
-  return s->ta + HB_NATURAL_STEP_FRACTION * fmax(T, s->nat_period);
+  return s->ev.ta + HB_NATURAL_STEP_FRACTION * fmax(T, s->nat_period);
 }
 
 /* ------------------------------------------------------------- alloc */
@@ -262,16 +251,21 @@ int hb_solver_alloc(const hb_scene *scene, unsigned record, hb_solver **out, cha
     s->path = implicit == 2 ? PATH_GSL_EVOLVE : PATH_GSL;
     s->drv = gsl_odeiv2_driver_alloc_standard_new(&s->sys, s->gsl_type, 1e-6, s->cfg->atol,
                                                   s->cfg->rtol, 1.0, 0.0);
-    /* implicit steps are long where the problem is stiff: an explicit re-step is
-     * unstable there, so they are re-stepped by the A-stable rk4imp */
-    s->restep = gsl_odeiv2_step_alloc(implicit ? gsl_odeiv2_step_rk4imp : s->gsl_type, 2);
-    s->restep_sub = implicit ? 16 : 1;
-    if (s->drv == NULL || s->restep == NULL) {
+    /* partial steps of an accepted step (state_inside) */
+    if (implicit) {
+      s->restep_drv = gsl_odeiv2_driver_alloc_y_new(&s->sys, gsl_odeiv2_step_rk4imp, 1e-6,
+                                                    s->cfg->atol, s->cfg->rtol);
+      if (s->restep_drv != NULL) {
+        gsl_odeiv2_driver_set_nmax(s->restep_drv, 100000);
+      }
+    } else {
+      s->restep = gsl_odeiv2_step_alloc(s->gsl_type, 2);
+    }
+    if (s->drv == NULL || (s->restep == NULL && s->restep_drv == NULL)) {
       hb_solver_free(s);
       return HB_E_NOMEM;
     }
     if (implicit) {
-      gsl_odeiv2_step_set_driver(s->restep, s->drv);
       natural_setup(s);
     }
   } else {
@@ -319,7 +313,7 @@ int hb_solver_alloc(const hb_scene *scene, unsigned record, hb_solver **out, cha
       p->p = p->r + 6 * np;
     }
   }
-  s->sum.status = HB_STATUS_NOT_RUN;
+  s->ev.sum.status = HB_STATUS_NOT_RUN;
   *out = s;
   return 0;
 }
@@ -333,6 +327,9 @@ void hb_solver_free(hb_solver *s) {
   }
   if (s->restep != NULL) {
     gsl_odeiv2_step_free(s->restep);
+  }
+  if (s->restep_drv != NULL) {
+    gsl_odeiv2_driver_free(s->restep_drv);
   }
 #ifdef HB_HAVE_RK
   if (s->rk != NULL) {
@@ -353,23 +350,9 @@ void hb_solver_free(hb_solver *s) {
 
 /* ------------------------------------------------------------- continuous solution */
 
-/* State (and, if f != NULL, its derivative) at tq in [ta, tb] of the last
- * accepted step.  Returns 0 or an HB_RHS_* code. */
-static int state_at(hb_solver *s, double tq, double y[2], double f[2]) {
-  if (tq <= s->ta) {
-    memcpy(y, s->ya, sizeof s->ya);
-    if (f != NULL) {
-      memcpy(f, s->fa, sizeof s->fa);
-    }
-    return 0;
-  }
-  if (tq >= s->tb) {
-    memcpy(y, s->yb, sizeof s->yb);
-    if (f != NULL) {
-      memcpy(f, s->fb, sizeof s->fb);
-    }
-    return 0;
-  }
+/* The state (and, if f != NULL, its derivative) at tq strictly inside the last accepted
+ * step, for hb_loop_inline.h.  Returns 0 or an HB_RHS_* code. */
+static int state_inside(hb_solver *s, double tq, double y[2], double f[2]) {
   int st;
 #ifdef HB_HAVE_RK
   if (s->path == PATH_RK) {
@@ -380,98 +363,42 @@ static int state_at(hb_solver *s, double tq, double y[2], double f[2]) {
     return f != NULL ? hb_rhs(tq, y, f, &s->rhs) : 0;
   }
 #endif
-  /* GSL: re-step from the step's start.  Explicit methods re-step with their own
-   * type (one partial step is at least as accurate as the accepted one); the
-   * implicit ones take long steps, so rk4imp re-steps them in 16 sub-steps. */
-  double yerr[2], fin[2] = {s->fa[0], s->fa[1]}, fo[2] = {0.0, 0.0};
-  memcpy(y, s->ya, sizeof s->ya);
-  gsl_odeiv2_step_reset(s->restep);
-  int nsub = s->restep_sub;
-  double h = (tq - s->ta) / nsub, t = s->ta;
-  for (int k = 0; k < nsub; k++) {
-    int last = k == nsub - 1;
-    st = gsl_odeiv2_step_apply(s->restep, t, last ? tq - t : h, y, yerr, fin,
-                               (f != NULL || !last) ? fo : NULL, &s->sys);
-    if (st != GSL_SUCCESS) {
-      return st > 0 ? st : HB_RHS_NONFINITE;
+  memcpy(y, s->ev.ya, sizeof s->ev.ya);
+  if (s->restep_drv != NULL) {
+    /* implicit methods take long steps where the problem is stiff, where an explicit re-step
+     * is unstable: the A-stable rk4imp re-steps them from the step's start under its own
+     * error control with the run's tolerances (a fixed number of sub-steps has no bound on
+     * the error of the located events; stress scenes 82669, 92814 lost extrema so) */
+    double t = s->ev.ta;
+    gsl_odeiv2_driver_reset_hstart(s->restep_drv, (tq - t) / 16.0);
+    st = gsl_odeiv2_driver_apply(s->restep_drv, &t, tq, y);
+    if (st != GSL_SUCCESS || !isfinite(y[0]) || !isfinite(y[1])) {
+      return st > 0 && st <= HB_RHS_NONFINITE ? st : HB_RHS_NONFINITE;
     }
-    t += h;
-    fin[0] = fo[0];
-    fin[1] = fo[1];
+    return f != NULL ? hb_rhs(tq, y, f, &s->rhs) : 0;
   }
-  if (f != NULL) {
-    f[0] = fo[0];
-    f[1] = fo[1];
+  /* explicit GSL methods re-step with their own type: one partial step is at least as
+   * accurate as the accepted one */
+  double yerr[2], fin[2] = {s->ev.fa[0], s->ev.fa[1]};
+  gsl_odeiv2_step_reset(s->restep);
+  st = gsl_odeiv2_step_apply(s->restep, s->ev.ta, tq - s->ev.ta, y, yerr, fin, f, &s->sys);
+  if (st != GSL_SUCCESS) {
+    return st > 0 ? st : HB_RHS_NONFINITE;
   }
   return 0;
 }
 
-/* g(t) = component `comp` of y (0, 1) or of f (2 + j) on the continuous solution. */
-static double g_eval(hb_solver *s, int comp, double t, int *ok) {
-  double y[2] = {0.0, 0.0}, f[2] = {0.0, 0.0};
-  if (state_at(s, t, y, comp >= 2 ? f : NULL) != 0) {
-    *ok = 0;
-    return 0.0;
+static int dense_degree(const hb_solver *s) {
+#ifdef HB_HAVE_RK
+  if (s->path == PATH_RK) {
+    return s->rk_method->dense_degree;
   }
-  return comp >= 2 ? f[comp - 2] : y[comp];
-}
-
-/* Anderson–Björck bracketing root of g on [a, b] with g(a) g(b) < 0. */
-static double locate(hb_solver *s, int comp, double a, double ga, double b, double gb) {
-  int side = 0;
-  for (int it = 0; it < 80; it++) {
-    double tol = 2.0 * DBL_EPSILON * fmax(fabs(a), fabs(b));
-    if (fabs(b - a) <= tol) {
-      break;
-    }
-    double c = (a * gb - b * ga) / (gb - ga);
-    if (!(c > fmin(a, b) && c < fmax(a, b)) || side == 2) {
-      c = 0.5 * (a + b);
-    }
-    int ok = 1;
-    double gc = g_eval(s, comp, c, &ok);
-    if (!ok) {
-      break;
-    }
-    if (gc == 0.0) {
-      return c;
-    }
-    if ((gc > 0) == (gb > 0)) {
-      double m = 1.0 - gc / gb;
-      b = c;
-      gb = gc;
-      if (side == -1) {
-        ga *= m > 0 ? m : 0.5;
-      }
-      side = -1;
-    } else {
-      double m = 1.0 - gc / ga;
-      a = c;
-      ga = gc;
-      if (side == 1) {
-        gb *= m > 0 ? m : 0.5;
-      }
-      side = 1;
-    }
-  }
-  return fabs(ga) < fabs(gb) ? a : b;
+#endif
+  (void)s;
+  return 0;
 }
 
 /* ------------------------------------------------------------- records */
-
-static void track(hb_solver *s, const double y[2]) {
-  hb_summary *u = &s->sum;
-  double R = y[0] * s->rhs.R0, V = fabs(y[1]) * s->rhs.U;
-  if (R < u->R_min) {
-    u->R_min = R;
-  }
-  if (R > u->R_max) {
-    u->R_max = R;
-  }
-  if (V > u->Rdot_max_abs) {
-    u->Rdot_max_abs = V;
-  }
-}
 
 static int add_sample(hb_solver *s, double tau, const double y[2], const double f[2]) {
   if (grow((void **)&s->series, &s->cap_series, s->n_series, sizeof *s->series) != 0) {
@@ -539,6 +466,8 @@ static void fill_profile(hb_solver *s, hb_profile *p, double tau, const double y
   }
 }
 
+static int rt_state_at(hb_solver *s, double tq, double y[2], double f[2]);
+
 /* Outputs requested at times in (ta, tb]; the first call (ta = tb = 0) takes t = 0. */
 static int outputs_in_step(hb_solver *s) {
   const hb_config *cfg = s->cfg;
@@ -546,13 +475,13 @@ static int outputs_in_step(hb_solver *s) {
   double y[2], f[2];
   if (s->record & HB_RECORD_SERIES) {
     if (cfg->n_output_times == 0) {
-      if (add_sample(s, s->tb, s->yb, s->fb) != 0) {
+      if (add_sample(s, s->ev.tb, s->ev.yb, s->ev.fb) != 0) {
         return -1;
       }
     } else {
-      while (s->next_out < cfg->n_output_times && cfg->output_times[s->next_out] / ts <= s->tb) {
+      while (s->next_out < cfg->n_output_times && cfg->output_times[s->next_out] / ts <= s->ev.tb) {
         double tq = cfg->output_times[s->next_out] / ts;
-        if (state_at(s, tq, y, f) != 0) {
+        if (rt_state_at(s, tq, y, f) != 0) {
           return -2; /* the solution inside the step could not be evaluated */
         }
         if (add_sample(s, tq, y, f) != 0) {
@@ -563,9 +492,10 @@ static int outputs_in_step(hb_solver *s) {
     }
   }
   if ((s->record & HB_RECORD_PROFILES) && s->profiles != NULL) {
-    while (s->next_prof < cfg->n_profile_times && cfg->profile_times[s->next_prof] / ts <= s->tb) {
+    while (s->next_prof < cfg->n_profile_times &&
+           cfg->profile_times[s->next_prof] / ts <= s->ev.tb) {
       double tq = cfg->profile_times[s->next_prof] / ts;
-      if (state_at(s, tq, y, f) != 0) {
+      if (rt_state_at(s, tq, y, f) != 0) {
         return -2;
       }
       fill_profile(s, &s->profiles[s->next_prof], tq, y, f);
@@ -576,185 +506,13 @@ static int outputs_in_step(hb_solver *s) {
   return 0;
 }
 
-static int add_event(hb_solver *s, hb_event_kind kind, double tau, double x) {
-  hb_summary *u = &s->sum;
-  double R = x * s->rhs.R0, t = tau * s->rhs.tscale;
-  if (kind == HB_EVENT_MIN) {
-    u->n_minima++;
-    if (!u->has_min_first) {
-      u->has_min_first = 1;
-      u->R_min_first = R;
-      u->t_min_first = t;
-    }
-  } else {
-    u->n_maxima++;
-  }
-  if (R < u->R_min) {
-    u->R_min = R;
-  }
-  if (R > u->R_max) {
-    u->R_max = R;
-  }
-  if (s->record & HB_RECORD_EVENTS) {
-    if (grow((void **)&s->events, &s->cap_events, s->n_events, sizeof *s->events) != 0) {
-      return -1;
-    }
-    s->events[s->n_events++] = (hb_event){kind, t, R};
-  }
-  return 0;
-}
-
-/* Extrema of R on [ta, tb] (the accepted step, or a piece of it, see ripple()).  An extremum
- * counts once it is resolved: R must differ from the previous extremum (or R(0)) by more than
- * the solver's tolerance on R/R0, and R must then move away from it by as much.  Near a state
- * of rest Rdot flickers around 0 at rounding level; those sign changes are never confirmed, and
- * the end-point checks keep them from costing root finding. */
-static int r_extrema(hb_solver *s, double ta, const double ya[2], double tb, const double yb[2]) {
-  const double va = ya[1], vb = yb[1];
-  const double x_ref = s->has_pending ? s->pend_x : s->x_ref;
-  const double tol = s->cfg->rtol * fabs(x_ref) + s->cfg->atol + 4.0 * DBL_EPSILON * fabs(x_ref);
-  if (s->has_pending && fabs(yb[0] - s->pend_x) > tol) {
-    s->has_pending = 0;
-    s->x_ref = s->pend_x;
-    if (add_event(s, s->pend_kind, s->pend_t, s->pend_x) != 0) {
-      return -1;
-    }
-  }
-  /* extremum of R: Rdot changes sign (t = 0 itself excluded: va == 0 there is the start) */
-  if (((va < 0.0 && vb >= 0.0) || (va > 0.0 && vb <= 0.0)) &&
-      fmax(fabs(ya[0] - x_ref), fabs(yb[0] - x_ref)) > tol) {
-    double tr = vb == 0.0 ? tb : locate(s, 1, ta, va, tb, vb);
-    double y[2];
-    if (state_at(s, tr, y, NULL) == 0 && fabs(y[0] - s->x_ref) > tol) {
-      s->has_pending = 1;
-      s->pend_kind = va < 0.0 ? HB_EVENT_MIN : HB_EVENT_MAX;
-      s->pend_t = tr;
-      s->pend_x = y[0];
-      if (fabs(yb[0] - y[0]) > tol) { /* already resolved within this piece */
-        s->has_pending = 0;
-        s->x_ref = y[0];
-        if (add_event(s, s->pend_kind, tr, y[0]) != 0) {
-          return -1;
-        }
-      }
-    }
-  }
-  return 0;
-}
-
-/* A maximum and a minimum of R inside one step (a ripple): Rdot keeps its sign at both ends but
- * has an interior extremum that moves it towards 0 (Rddot changes sign against Rdot).  The
- * extremum of Rdot is located; if Rdot has crossed 0 there, the step is split at it and each
- * half has one sign change.  Without this a loose tolerance, or even rtol = 1e-12, steps over
- * such pairs: on a 50 x 50 fig. 4 map, one point lost a maximum at rtol 1e-12 and the amplitude
- * of §3.2 moved by 0.0058; at rtol 1e-7 by 0.035 (docs/figures.md).  Such steps are rare: in a
- * plain oscillation the extrema of Rdot are its peaks, away from 0.  Returns 1 if it split,
- * 0 if not, -1 on no memory.  hb_compile_loop.h has the same rule. */
-static int ripple(hb_solver *s) {
-  const double va = s->ya[1], vb = s->yb[1], aa = s->fa[1], ab = s->fb[1];
-  if (!((va > 0.0 && vb > 0.0 && aa < 0.0 && ab > 0.0) ||
-        (va < 0.0 && vb < 0.0 && aa > 0.0 && ab < 0.0))) {
-    return 0;
-  }
-  double ym[2];
-  int crossed = 0;
-  double tm = s->ta;
-  if (s->path != PATH_RK) {
-    /* GSL: every state_at is a re-step (16 rk4imp sub-steps for the implicit methods), so
-     * first try the extremum of the cubic Hermite interpolant of Rdot (from the step's ends,
-     * no RHS call) and one state_at there; the full search below only runs when that
-     * interpolant puts the extremum near or past 0.  Measured on stress scene 100 (Ogden,
-     * bsimp, 191 steps, 88 maxima): the full search alone doubled its RHS count. */
-    const double h = s->tb - s->ta;
-    double lo = 0.0, hi = 1.0;
-    for (int it = 0; it < 60; it++) { /* v'(theta) goes from h aa to h ab: bisect its sign */
-      const double th = 0.5 * (lo + hi);
-      const double dv = (6.0 * th * th - 6.0 * th) * (va - vb) +
-                        (3.0 * th * th - 4.0 * th + 1.0) * h * aa +
-                        (3.0 * th * th - 2.0 * th) * h * ab;
-      if ((dv < 0.0) == (aa < 0.0)) {
-        lo = th;
-      } else {
-        hi = th;
-      }
-    }
-    const double th = 0.5 * (lo + hi), t2 = th * th, t3 = t2 * th;
-    const double vh = (2.0 * t3 - 3.0 * t2 + 1.0) * va + (t3 - 2.0 * t2 + th) * h * aa +
-                      (-2.0 * t3 + 3.0 * t2) * vb + (t3 - t2) * h * ab;
-    tm = s->ta + th * h;
-    if (tm > s->ta && tm < s->tb && state_at(s, tm, ym, NULL) == 0) {
-      crossed = va > 0.0 ? ym[1] <= 0.0 : ym[1] >= 0.0;
-    }
-    if (!crossed && fabs(vh) > 0.25 * fmin(fabs(va), fabs(vb)) && (vh > 0.0) == (va > 0.0)) {
-      return 0; /* a shallow dip of Rdot, far from 0 */
-    }
-  }
-  if (!crossed) {
-    tm = locate(s, 3, s->ta, aa, s->tb, ab);
-    if (!(tm > s->ta && tm < s->tb) || state_at(s, tm, ym, NULL) != 0 ||
-        (va > 0.0 ? ym[1] > 0.0 : ym[1] < 0.0)) {
-      return 0;
-    }
-  }
-  if (r_extrema(s, s->ta, s->ya, tm, ym) != 0 || r_extrema(s, tm, ym, s->tb, s->yb) != 0) {
-    return -1;
-  }
-  return 1;
-}
-
-/* Events within the accepted step [ta, tb]. */
-static int events_in_step(hb_solver *s) {
-  double va = s->ya[1], vb = s->yb[1];
-  int split = ripple(s);
-  if (split < 0 || (split == 0 && r_extrema(s, s->ta, s->ya, s->tb, s->yb) != 0)) {
-    return -1;
-  }
-  /* extremum of Rdot: Rddot changes sign; only worth locating when it may raise
-   * max |Rdot| (the error control keeps the interior within a step close to the ends) */
-  double aa = s->fa[1], ab = s->fb[1];
-  double vmax = s->sum.Rdot_max_abs / s->rhs.U;
-  if (((aa < 0.0 && ab > 0.0) || (aa > 0.0 && ab < 0.0)) &&
-      fmax(fabs(va), fabs(vb)) >= 0.5 * vmax) {
-    double tr = locate(s, 3, s->ta, aa, s->tb, ab);
-    double y[2];
-    if (state_at(s, tr, y, NULL) == 0) {
-      track(s, y);
-    }
-  }
-  return 0;
-}
-
 /* ------------------------------------------------------------- stepping */
-
-static hb_status fail_status(int why) {
-  switch (why) {
-  case HB_RHS_DOMAIN:
-    return HB_STATUS_LEFT_MODEL_DOMAIN;
-  case HB_RHS_NONFINITE:
-    return HB_STATUS_NONFINITE;
-  default:
-    return HB_STATUS_STEP_SIZE_UNDERFLOW;
-  }
-}
-
-static const char *fail_reason(int why) {
-  switch (why) {
-  case HB_RHS_DOMAIN:
-    return "the stretch R/R0 left the model's domain";
-  case HB_RHS_NONFINITE:
-    return "the state or its derivative became non-finite";
-  case HB_RHS_NONPOSITIVE:
-    return "trial steps kept reaching R <= 0";
-  default:
-    return "the error test kept failing";
-  }
-}
 
 /* The last accepted state lies on an edge of the model's domain (1e-6 relative).
  * Where dE/dL diverges there (Gent at I1 - 3 = J_m), the steps shrink to underflow
  * on the edge without a trial crossing it: that is the strain leaving the domain. */
 static int at_domain_edge(const hb_solver *s) {
-  double x = s->ya[0];
+  double x = s->ev.ya[0];
   return fabs(x - s->rhs.L_min) <= 1e-6 * x || fabs(s->rhs.L_max - x) <= 1e-6 * x;
 }
 
@@ -771,11 +529,11 @@ static int step_gsl(hb_solver *s, double tau_stop, double tau_end, double *h, do
   int why = -1;
   long domain0 = s->rhs.n_domain; /* trials of this step that left the domain */
   for (;;) {
-    double hmin = fmax(hmin_user, 4.0 * DBL_EPSILON * fmax(fabs(s->ta), 1e-6 * tau_end));
+    double hmin = fmax(hmin_user, 4.0 * DBL_EPSILON * fmax(fabs(s->ev.ta), 1e-6 * tau_end));
     double hh = *h, tnew;
     int clipped = 0;
-    if (s->ta + hh >= tau_stop) {
-      hh = tau_stop - s->ta;
+    if (s->ev.ta + hh >= tau_stop) {
+      hh = tau_stop - s->ev.ta;
       clipped = 1;
     }
     if (hh < hmin && !clipped) {
@@ -784,27 +542,27 @@ static int step_gsl(hb_solver *s, double tau_stop, double tau_end, double *h, do
       if (s->rhs.n_domain > domain0 || at_domain_edge(s)) {
         why = HB_RHS_DOMAIN;
       }
-      s->sum.status = fail_status(why);
-      snprintf(s->sum.message, sizeof s->sum.message,
+      s->ev.sum.status = hb_ev_fail_status(why);
+      snprintf(s->ev.sum.message, sizeof s->ev.sum.message,
                "step size %.3g s fell below the minimum %.3g s at t = %.9g s, R/R0 = %.9g: %s",
-               hh * s->rhs.tscale, hmin * s->rhs.tscale, s->ta * s->rhs.tscale, s->ya[0],
-               fail_reason(why));
+               hh * s->rhs.tscale, hmin * s->rhs.tscale, s->ev.ta * s->rhs.tscale, s->ev.ya[0],
+               hb_ev_fail_reason(why));
       if (why == HB_RHS_DOMAIN) {
-        size_t n = strlen(s->sum.message);
-        snprintf(s->sum.message + n, sizeof s->sum.message - n, " (%.6g, %.6g)", s->rhs.L_min,
+        size_t n = strlen(s->ev.sum.message);
+        snprintf(s->ev.sum.message + n, sizeof s->ev.sum.message - n, " (%.6g, %.6g)", s->rhs.L_min,
                  s->rhs.L_max);
       }
       return 1;
     }
     if (s->steps + s->rejected >= 20 * s->cfg->max_steps) {
-      s->sum.status = HB_STATUS_MAX_STEPS;
-      snprintf(s->sum.message, sizeof s->sum.message,
+      s->ev.sum.status = HB_STATUS_MAX_STEPS;
+      snprintf(s->ev.sum.message, sizeof s->ev.sum.message,
                "%ld trial steps (%ld rejected) without reaching t_end", s->steps + s->rejected,
                s->rejected);
       return 1;
     }
-    double y[2] = {s->ya[0], s->ya[1]}, yerr[2], fin[2] = {s->fa[0], s->fa[1]}, fout[2];
-    int rc = gsl_odeiv2_step_apply(st, s->ta, hh, y, yerr, fin, fout, &s->sys);
+    double y[2] = {s->ev.ya[0], s->ev.ya[1]}, yerr[2], fin[2] = {s->ev.fa[0], s->ev.fa[1]}, fout[2];
+    int rc = gsl_odeiv2_step_apply(st, s->ev.ta, hh, y, yerr, fin, fout, &s->sys);
     if (rc != GSL_SUCCESS || !finite2(y) || !finite2(yerr) || !finite2(fout) || !(y[0] > 0.0)) {
       why = rc > 0 ? s->rhs.last_fail : (!(y[0] > 0.0) ? HB_RHS_NONPOSITIVE : HB_RHS_NONFINITE);
       s->rejected++;
@@ -820,10 +578,10 @@ static int step_gsl(hb_solver *s, double tau_stop, double tau_end, double *h, do
       *h = hnew;
       continue;
     }
-    tnew = clipped ? tau_stop : s->ta + hh;
-    s->tb = tnew;
-    memcpy(s->yb, y, sizeof y);
-    memcpy(s->fb, fout, sizeof fout);
+    tnew = clipped ? tau_stop : s->ev.ta + hh;
+    s->ev.tb = tnew;
+    memcpy(s->ev.yb, y, sizeof y);
+    memcpy(s->ev.fb, fout, sizeof fout);
     /* a clipped step (t_end, or the forcing's step limit) must not shrink the proposal */
     *h = clipped ? fmax(*h, hnew) : hnew;
     return 0;
@@ -834,29 +592,29 @@ static int step_gsl(hb_solver *s, double tau_stop, double tau_end, double *h, do
 static int step_gsl_evolve(hb_solver *s, double tau_stop, double tau_end, double *h,
                            double hmin_user) {
   for (;;) {
-    double hmin = fmax(hmin_user, 4.0 * DBL_EPSILON * fmax(fabs(s->ta), 1e-6 * tau_end));
+    double hmin = fmax(hmin_user, 4.0 * DBL_EPSILON * fmax(fabs(s->ev.ta), 1e-6 * tau_end));
     if (*h < hmin) {
-      s->sum.status = fail_status(s->rhs.last_fail);
-      snprintf(s->sum.message, sizeof s->sum.message,
-               "step size fell below the minimum at t = %.9g s: %s", s->ta * s->rhs.tscale,
-               fail_reason(s->rhs.last_fail));
+      s->ev.sum.status = hb_ev_fail_status(s->rhs.last_fail);
+      snprintf(s->ev.sum.message, sizeof s->ev.sum.message,
+               "step size fell below the minimum at t = %.9g s: %s", s->ev.ta * s->rhs.tscale,
+               hb_ev_fail_reason(s->rhs.last_fail));
       return 1;
     }
     if (s->steps + s->rejected >= 20 * s->cfg->max_steps) {
-      s->sum.status = HB_STATUS_MAX_STEPS;
-      snprintf(s->sum.message, sizeof s->sum.message, "too many trial steps");
+      s->ev.sum.status = HB_STATUS_MAX_STEPS;
+      snprintf(s->ev.sum.message, sizeof s->ev.sum.message, "too many trial steps");
       return 1;
     }
-    double t = s->ta, y[2] = {s->ya[0], s->ya[1]};
+    double t = s->ev.ta, y[2] = {s->ev.ya[0], s->ev.ya[1]};
     size_t failed0 = s->drv->e->failed_steps;
     int rc = gsl_odeiv2_evolve_apply(s->drv->e, s->drv->c, s->drv->s, &s->sys, &t, tau_stop, h, y);
     s->rejected += (long)(s->drv->e->failed_steps - failed0);
     double f[2];
     if (rc == GSL_SUCCESS && finite2(y) && y[0] > 0.0 && hb_rhs(t, y, f, &s->rhs) == 0 &&
-        t > s->ta) {
-      s->tb = t;
-      memcpy(s->yb, y, sizeof y);
-      memcpy(s->fb, f, sizeof f);
+        t > s->ev.ta) {
+      s->ev.tb = t;
+      memcpy(s->ev.yb, y, sizeof y);
+      memcpy(s->ev.fb, f, sizeof f);
       return 0;
     }
     s->rejected++;
@@ -890,20 +648,21 @@ static int step_rk(hb_solver *s, double tau_stop) {
         st = HB_STATUS_LEFT_MODEL_DOMAIN;
       }
     }
-    s->sum.status = st;
-    snprintf(s->sum.message, sizeof s->sum.message, "%s at t = %.9g s (%s)", hb_rk_strerror(rc),
-             hb_rk_t(s->rk) * s->rhs.tscale,
-             fail_reason(st == HB_STATUS_LEFT_MODEL_DOMAIN ? HB_RHS_DOMAIN : s->rhs.last_fail));
+    s->ev.sum.status = st;
+    snprintf(
+        s->ev.sum.message, sizeof s->ev.sum.message, "%s at t = %.9g s (%s)", hb_rk_strerror(rc),
+        hb_rk_t(s->rk) * s->rhs.tscale,
+        hb_ev_fail_reason(st == HB_STATUS_LEFT_MODEL_DOMAIN ? HB_RHS_DOMAIN : s->rhs.last_fail));
     if (st == HB_STATUS_LEFT_MODEL_DOMAIN) {
-      size_t n = strlen(s->sum.message);
-      snprintf(s->sum.message + n, sizeof s->sum.message - n, ", R/R0 = %.9g, domain (%.6g, %.6g)",
-               s->ya[0], s->rhs.L_min, s->rhs.L_max);
+      size_t n = strlen(s->ev.sum.message);
+      snprintf(s->ev.sum.message + n, sizeof s->ev.sum.message - n,
+               ", R/R0 = %.9g, domain (%.6g, %.6g)", s->ev.ya[0], s->rhs.L_min, s->rhs.L_max);
     }
     return 1;
   }
-  s->tb = hb_rk_t(s->rk);
-  memcpy(s->yb, hb_rk_y(s->rk), sizeof s->yb);
-  memcpy(s->fb, hb_rk_dydt(s->rk), sizeof s->fb);
+  s->ev.tb = hb_rk_t(s->rk);
+  memcpy(s->ev.yb, hb_rk_y(s->rk), sizeof s->ev.yb);
+  memcpy(s->ev.fb, hb_rk_dydt(s->rk), sizeof s->ev.fb);
   return 0;
 }
 #endif
@@ -914,43 +673,75 @@ static int uses_gsl_error_handler(const hb_solver *s) {
           s->gsl_type != gsl_odeiv2_step_rkf45 && s->gsl_type != gsl_odeiv2_step_rkck);
 }
 
+/* One accepted step with the solver's stepper, ending by tau_stop: 0, or 1 (status set). */
+static int step_any(hb_solver *s, double tau_stop) {
+  switch (s->path) {
+  case PATH_GSL:
+    return step_gsl(s, tau_stop, s->tau_end, &s->h, s->hmin_user);
+  case PATH_GSL_EVOLVE:
+    return step_gsl_evolve(s, tau_stop, s->tau_end, &s->h, s->hmin_user);
+  default:
+#ifdef HB_HAVE_RK
+    return step_rk(s, tau_stop);
+#else
+    return 1;
+#endif
+  }
+}
+
+/* The latest end of a step from ta: the forcing's time scale and, for the implicit GSL
+ * methods, a fraction of the natural period while the bubble rings (natural_stop()). */
+static double step_end(hb_solver *s) {
+  const double ts = s->rhs.tscale;
+  return fmin(hb_forcing_step_end(&s->forcing, s->ev.ta * ts) / ts, natural_stop(s));
+}
+
+/* the step loop and the event layer (hb_loop_inline.h), as in every specialised solver */
+#define HB_LOOP_PREFIX rt_
+#define HB_LOOP_CTX hb_solver
+#define HB_LOOP_STATE_AT(c, t, y, f) state_inside((c), (t), (y), (f))
+#define HB_LOOP_DENSE_DEGREE(c) dense_degree(c)
+#define HB_LOOP_STEP(c, tau_stop) step_any((c), (tau_stop))
+#define HB_LOOP_STEP_END(c) step_end(c)
+#define HB_LOOP_AFTER_STEP(c) outputs_in_step(c)
+#define HB_LOOP_ACCEPTED(c) ((c)->steps)
+#include "hb_loop_inline.h"
+
+/* The located extrema, when they are recorded. */
+static int record_event(void *ctx, hb_event_kind kind, double t, double R) {
+  hb_solver *s = ctx;
+  if (!(s->record & HB_RECORD_EVENTS)) {
+    return 0;
+  }
+  if (grow((void **)&s->events, &s->cap_events, s->n_events, sizeof *s->events) != 0) {
+    return -1;
+  }
+  s->events[s->n_events++] = (hb_event){kind, t, R};
+  return 0;
+}
+
 /* Summary fields that depend on the last state. */
 static void finish(hb_solver *s) {
-  const hb_config *cfg = s->cfg;
-  hb_rhs_ctx *c = &s->rhs;
-  hb_summary *u = &s->sum;
 #ifdef HB_HAVE_RK
   if (s->path == PATH_RK) {
     s->steps = hb_rk_nsteps(s->rk);
     s->rejected = hb_rk_nrejected(s->rk);
   }
 #endif
-  u->steps = s->steps;
-  u->rejected_steps = s->rejected;
-  u->rhs_evals = c->nrhs;
-  u->R_final = s->ya[0] * c->R0;
-  u->t_final = s->ta * c->tscale;
-  u->mach_max = isfinite(cfg->sound_speed) ? u->Rdot_max_abs / cfg->sound_speed : 0.0;
-  u->n_warnings = 0;
-  if (cfg->equation == HB_EQ_KELLER_MIKSIS && u->mach_max > 1.0) {
-    warn(u, "max |Rdot|/c exceeds 1: Keller-Miksis is outside its validity");
-  } else if (cfg->equation == HB_EQ_RAYLEIGH_PLESSET && isfinite(cfg->sound_speed) &&
-             u->mach_max > 0.3) {
-    warn(u, "max |Rdot|/c exceeds 0.3: compressibility matters; consider keller_miksis");
-  }
-  if (u->status == HB_STATUS_OK && u->n_minima == 0 && u->n_maxima == 0 && s->steps > 0 &&
-      fabs(u->R_max - u->R_min) > 1e-6 * cfg->radius) {
-    warn(u, "no extremum of R for t > 0 within t_end");
-  }
+  hb_ev_finish(&s->ev, s->cfg, s->steps, s->rejected, s->rhs.nrhs);
 }
 
 /* Initial state, t = 0 outputs; s->stopped on failure. */
 static void begin(hb_solver *s) {
   const hb_config *cfg = s->cfg;
   hb_rhs_ctx *c = &s->rhs;
-  hb_summary *u = &s->sum;
-  memset(u, 0, sizeof *u);
-  u->status = HB_STATUS_OK;
+  hb_summary *u = &s->ev.sum;
+  s->ev.R0 = c->R0;
+  s->ev.U = c->U;
+  s->ev.tscale = c->tscale;
+  s->ev.sink = record_event;
+  s->ev.sink_ctx = s;
+  hb_ev_begin(&s->ev, cfg);
   s->n_series = s->n_events = s->n_profiles = 0;
   s->next_out = s->next_prof = 0;
   s->steps = s->rejected = 0;
@@ -961,23 +752,16 @@ static void begin(hb_solver *s) {
   s->tau_end = cfg->t_end / c->tscale;
   s->hmin_user = cfg->h_min / c->tscale;
   s->h = cfg->h_init > 0.0 ? cfg->h_init / c->tscale : 1e-4 * fmin(s->tau_end, 1.0);
-  s->ta = 0.0;
-  s->ya[0] = cfg->initial_radius / c->R0;
-  s->ya[1] = cfg->initial_velocity / c->U;
-  s->x_ref = s->ya[0];
-  s->has_pending = 0;
-  u->R_min = u->R_max = cfg->initial_radius;
-  u->Rdot_max_abs = fabs(cfg->initial_velocity);
-  if (hb_rhs(0.0, s->ya, s->fa, c) != 0) {
-    u->status = fail_status(c->last_fail);
+  if (hb_rhs(0.0, s->ev.ya, s->ev.fa, c) != 0) {
+    u->status = hb_ev_fail_status(c->last_fail);
     snprintf(u->message, sizeof u->message, "the initial state is invalid: %s",
-             fail_reason(c->last_fail));
+             hb_ev_fail_reason(c->last_fail));
     s->stopped = 1;
     return;
   }
-  s->tb = s->ta;
-  memcpy(s->yb, s->ya, sizeof s->ya);
-  memcpy(s->fb, s->fa, sizeof s->fa);
+  s->ev.tb = s->ev.ta;
+  memcpy(s->ev.yb, s->ev.ya, sizeof s->ev.ya);
+  memcpy(s->ev.fb, s->ev.fa, sizeof s->ev.fa);
   if (s->path == PATH_GSL || s->path == PATH_GSL_EVOLVE) {
     gsl_odeiv2_driver_reset(s->drv);
   }
@@ -986,7 +770,7 @@ static void begin(hb_solver *s) {
     /* a minimum step so that a stalling run ends (the GSL path uses a few ulps of t) */
     double hmin = fmax(s->hmin_user, 4.0 * DBL_EPSILON * s->tau_end);
     hb_rk_control rc = {cfg->rtol, cfg->atol, cfg->h_init / c->tscale, hmin, 0.0, cfg->max_steps};
-    int st = hb_rk_init(s->rk, rk_rhs, c, 0.0, s->ya, &rc);
+    int st = hb_rk_init(s->rk, rk_rhs, c, 0.0, s->ev.ya, &rc);
     if (st != HB_RK_OK) {
       u->status = HB_STATUS_STEPPER_FAILURE;
       snprintf(u->message, sizeof u->message, "%s", hb_rk_strerror(st));
@@ -1004,63 +788,8 @@ static void begin(hb_solver *s) {
 
 /* Accepted steps until tau_target (<= tau_end) or a failure. */
 static void advance_to(hb_solver *s, double tau_target) {
-  const hb_config *cfg = s->cfg;
-  hb_rhs_ctx *c = &s->rhs;
-  hb_summary *u = &s->sum;
-  while (!s->stopped && s->ta < tau_target) {
-    if (s->steps >= cfg->max_steps) {
-      u->status = HB_STATUS_MAX_STEPS;
-      snprintf(u->message, sizeof u->message,
-               "solve.max_steps = %ld accepted steps reached at t = %.9g s", cfg->max_steps,
-               s->ta * c->tscale);
-      s->stopped = 1;
-      break;
-    }
-    /* the forcing's time scale bounds every step, whatever the stepper (issue 6: the
-     * error control alone let steps cross a short pulse where R = R0 at both ends) */
-    double tau_stop =
-        fmin(tau_target, hb_forcing_step_end(&s->forcing, s->ta * c->tscale) / c->tscale);
-    /* the implicit GSL methods: a fraction of the natural period while the bubble rings
-     * (natural_stop(); issue 6, stress scenes 14709-14711) */
-    tau_stop = fmin(tau_stop, natural_stop(s));
-    if (!(tau_stop > s->ta)) {
-      tau_stop = tau_target; /* the limit is below the resolution of t */
-    }
-    int stop;
-    switch (s->path) {
-    case PATH_GSL:
-      stop = step_gsl(s, tau_stop, tau_target, &s->h, s->hmin_user);
-      break;
-    case PATH_GSL_EVOLVE:
-      stop = step_gsl_evolve(s, tau_stop, tau_target, &s->h, s->hmin_user);
-      break;
-    default:
-#ifdef HB_HAVE_RK
-      stop = step_rk(s, tau_stop);
-#else
-      stop = 1;
-#endif
-      break;
-    }
-    if (stop) {
-      s->stopped = 1;
-      break;
-    }
-    s->steps++;
-    track(s, s->yb);
-    int rec = events_in_step(s);
-    rec = rec != 0 ? rec : outputs_in_step(s);
-    if (rec != 0) {
-      u->status = HB_STATUS_STEPPER_FAILURE;
-      snprintf(u->message, sizeof u->message, "%s",
-               rec == -2 ? "the solution inside an accepted step could not be evaluated for "
-                           "the output times (the re-step failed)"
-                         : "out of memory while recording");
-      s->stopped = 1;
-    }
-    s->ta = s->tb;
-    memcpy(s->ya, s->yb, sizeof s->ya);
-    memcpy(s->fa, s->fb, sizeof s->fa);
+  if (!s->stopped && rt_advance(s, tau_target, s->cfg->max_steps) != 0) {
+    s->stopped = 1;
   }
 }
 
@@ -1078,13 +807,13 @@ hb_status hb_solver_run(hb_solver *s) {
   if (handler_saved) {
     gsl_set_error_handler(old_handler);
   }
-  return s->sum.status;
+  return s->ev.sum.status;
 }
 
 hb_status hb_solver_start(hb_solver *s) {
   begin(s);
   finish(s);
-  return s->sum.status;
+  return s->ev.sum.status;
 }
 
 hb_status hb_solver_advance(hb_solver *s, double t) {
@@ -1105,13 +834,13 @@ hb_status hb_solver_advance(hb_solver *s, double t) {
   if (handler_saved) {
     gsl_set_error_handler(old_handler);
   }
-  return s->sum.status;
+  return s->ev.sum.status;
 }
 
 void hb_solver_state(const hb_solver *s, double *t, double *R, double *Rdot) {
-  *t = s->ta * s->rhs.tscale;
-  *R = s->ya[0] * s->rhs.R0;
-  *Rdot = s->ya[1] * s->rhs.U;
+  *t = s->ev.ta * s->rhs.tscale;
+  *R = s->ev.ya[0] * s->rhs.R0;
+  *Rdot = s->ev.ya[1] * s->rhs.U;
 }
 
 void hb_solver_set_forcing(hb_solver *s, hb_pinf_fn fn, void *ctx) {
@@ -1120,7 +849,7 @@ void hb_solver_set_forcing(hb_solver *s, hb_pinf_fn fn, void *ctx) {
 }
 
 const hb_summary *hb_solver_summary(const hb_solver *s) {
-  return &s->sum;
+  return &s->ev.sum;
 }
 size_t hb_solver_series_length(const hb_solver *s) {
   return s->n_series;

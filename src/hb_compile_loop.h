@@ -12,6 +12,95 @@
 #ifndef HBS_RHS
 #define HBS_RHS(t, y, dy, p) hbs_rhs((t), (y), (dy), (p))
 #endif
+#ifndef HB_COMPILE_LOOP_ONCE
+#define HB_COMPILE_LOOP_ONCE
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "hb_compile.h"
+#include "hb_events.h"
+#include "hb_kernel.h"
+#include "hb_rk.h"
+
+typedef struct hbs_run {
+  const hb_config *cfg;
+  hb_cs_params *F;
+  hb_ev ev; /* the accepted step, pending extremum and summary (hb_events.h) */
+  double tau_end, hmin_user;
+  long steps;     /* accepted */
+  long extra_rhs; /* RHS calls outside the stepper (initial state, R-ddot on the dense output) */
+  double *max_t, *max_R; /* optional (--map): located maxima, caller-owned, cap_max entries */
+  size_t n_max, cap_max;
+  hb_kernel_event_fn on_event; /* optional (kernel): every located extremum */
+  void *ev_ctx;
+  int stopped;
+} hbs_run;
+
+/* every confirmed extremum: to the kernel's host, and the maxima for --map */
+static int hbs_sink(void *ctx, hb_event_kind kind, double t, double R) {
+  hbs_run *u = ctx;
+  if (u->on_event != NULL)
+    u->on_event(u->ev_ctx, kind, t, R);
+  if (kind == HB_EVENT_MAX && u->n_max < u->cap_max) {
+    u->max_t[u->n_max] = t;
+    u->max_R[u->n_max++] = R;
+  }
+  return 0;
+}
+
+static void hbs_begin(hbs_run *u) {
+  const hb_config *cfg = u->cfg;
+  hb_summary *m = &u->ev.sum;
+  u->ev.sink = hbs_sink;
+  u->ev.sink_ctx = u;
+  hb_ev_begin(&u->ev, cfg);
+  u->stopped = 0;
+  u->steps = 0;
+  u->extra_rhs = 0;
+  u->n_max = 0;
+  u->F->last_fail = HB_RHS_OK;
+  u->tau_end = cfg->t_end / u->ev.tscale;
+  u->hmin_user = cfg->h_min / u->ev.tscale;
+  u->extra_rhs++;
+  if (HBS_RHS(0.0, u->ev.ya, u->ev.fa, u->F) != 0) {
+    int why = u->F->last_fail;
+    m->status = hb_ev_fail_status(why);
+    snprintf(m->message, sizeof m->message, "the initial state is invalid: %s",
+             hb_ev_fail_reason(why));
+    u->stopped = 1;
+    return;
+  }
+  u->ev.tb = u->ev.ta;
+  memcpy(u->ev.yb, u->ev.ya, sizeof u->ev.ya);
+  memcpy(u->ev.fb, u->ev.fa, sizeof u->ev.fa);
+}
+
+static void hbs_step_failed(hbs_run *u, int rc, double tau) {
+  hb_summary *m = &u->ev.sum;
+  const int why = u->F->last_fail;
+  hb_status st = HB_STATUS_STEPPER_FAILURE;
+  if (rc == HB_RK_E_MAX_STEPS) {
+    st = HB_STATUS_MAX_STEPS;
+  } else if (rc == HB_RK_E_STEP_UNDERFLOW || rc == HB_RK_E_NONFINITE || rc == HB_RK_E_REJECTIONS) {
+    st = hb_ev_fail_status(why);
+    if (rc == HB_RK_E_NONFINITE && why == HB_RHS_OK)
+      st = HB_STATUS_NONFINITE;
+  }
+  m->status = st;
+  snprintf(m->message, sizeof m->message, "%s at t = %.9g s (%s)", hb_rk_strerror(rc),
+           tau * u->ev.tscale, hb_ev_fail_reason(why));
+}
+
+/* the forcing's time scale bounds every step (hb_forcing_step_end) */
+static double hbs_step_end(const hbs_run *u) {
+  if (u->F->forcing == NULL)
+    return INFINITY;
+  return hb_forcing_step_end(u->F->forcing, u->ev.ta * u->ev.tscale) / u->ev.tscale;
+}
+
+#endif /* HB_COMPILE_LOOP_ONCE */
+
 #define HBS__CAT2(a, b) a##b
 #define HBS__CAT(a, b) HBS__CAT2(a, b)
 #define HBS__F(name) HBS__CAT(HBS__CAT(hbs_, HBS_M), HBS__CAT(_, name))

@@ -131,10 +131,6 @@ int hb_poly_roots01(const double *c, int deg, double *roots) {
   for (int i = 0; i + 1 < nk; i++) {
     double a = knots[i], b = knots[i + 1];
     double pa = horner(c, deg, a), pb = horner(c, deg, b);
-    if (pa == 0.0 && a > 0.0 && (nr == 0 || roots[nr - 1] != a)) {
-      roots[nr++] = a;
-      continue;
-    }
     if (!((pa < 0.0 && pb > 0.0) || (pa > 0.0 && pb < 0.0))) {
       continue;
     }

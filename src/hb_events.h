@@ -62,7 +62,8 @@ void hb_ev_finish(hb_ev *e, const hb_config *cfg, long steps, long rejected, lon
 
 /* The real roots in the open interval (0, 1) of p(x) = sum_k c[k] x^k (deg <= 12), ascending,
  * at most deg of them: each is isolated between consecutive roots of p' (recursively) and
- * refined by bisection.  A root of even multiplicity (p touches 0) is not reported. */
+ * refined by bisection.  A multiple root (where p' vanishes too) is not reported: where p
+ * changes sign there, the sign test of the pieces around it still sees it. */
 int hb_poly_roots01(const double *c, int deg, double *roots);
 
 /* The roots in (0, 1) of c0 + c1 x + c2 x^2, ascending (closed form: on every step). */

@@ -23,7 +23,7 @@ function(hb_runtime_test name)
   set_tests_properties(runtime.${name} PROPERTIES TIMEOUT 600 LABELS runtime)
 endfunction()
 
-foreach(_t test_scene test_forcing test_physics test_reference)
+foreach(_t test_scene test_forcing test_physics test_reference test_loop)
   if(EXISTS ${_hb_rt_tests}/${_t}.c)
     hb_runtime_test(${_t})
   endif()

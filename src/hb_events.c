@@ -96,6 +96,26 @@ void hb_ev_finish(hb_ev *e, const hb_config *cfg, long steps, long rejected, lon
   }
 }
 
+void hb_amplitude_init(hb_amplitude *a, const hb_config *cfg) {
+  a->t_half = 0.5 * cfg->t_end;
+  a->R0 = cfg->radius;
+  a->sum = 0.0;
+  a->n = 0;
+}
+
+void hb_amplitude_add(void *ctx, hb_event_kind kind, double t, double R) {
+  hb_amplitude *a = ctx;
+  if (kind == HB_EVENT_MAX && t >= a->t_half) {
+    a->sum += (R - a->R0) / a->R0;
+    a->n++;
+  }
+}
+
+int hb_amplitude_value(const hb_amplitude *a, double *v) {
+  *v = a->n > 0 ? a->sum / (double)a->n : 0.0;
+  return a->n > 0;
+}
+
 /* ------------------------------------------------------------- polynomial roots on (0, 1) */
 
 static double horner(const double *c, int deg, double x) {

@@ -60,6 +60,18 @@ int hb_ev_add(hb_ev *e, hb_event_kind kind, double tau, double x);
 /* Summary fields that depend on the last state, and the warnings. */
 void hb_ev_finish(hb_ev *e, const hb_config *cfg, long steps, long rejected, long nrhs);
 
+/* The amplitude of `--measure amplitude` (sweeps, and a compiled solver's --map): the mean of
+ * (R_max,i - R0)/R0 over the maxima i located in the latter half of the run, t >= t_end/2. */
+typedef struct hb_amplitude {
+  double t_half, R0, sum;
+  size_t n;
+} hb_amplitude;
+void hb_amplitude_init(hb_amplitude *a, const hb_config *cfg);
+/* an event sink (hb_kernel_event_fn's signature): ctx is the hb_amplitude */
+void hb_amplitude_add(void *ctx, hb_event_kind kind, double t, double R);
+/* 1 and *v, or 0 when no maximum fell in the latter half (*v = 0) */
+int hb_amplitude_value(const hb_amplitude *a, double *v);
+
 /* The real roots in the open interval (0, 1) of p(x) = sum_k c[k] x^k (deg <= 12), ascending,
  * at most deg of them: each is isolated between consecutive roots of p' (recursively) and
  * refined by bisection.  A multiple root (where p' vanishes too) is not reported: where p

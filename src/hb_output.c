@@ -30,10 +30,9 @@ static void json_str(FILE *fp, const char *key, const char *s, int last) {
   fprintf(fp, "%s\n", last ? "" : ",");
 }
 
-int hb_summary_write_json(const hb_solver *solver, FILE *fp, double time_per_solve_s) {
-  const hb_summary *u = hb_solver_summary(solver);
-  const hb_scene *sc = hb_solver_scene_(solver);
-  const hb_config *cfg = hb_solver_config_(solver);
+int hb_summary_write_json_data(FILE *fp, const hb_scene *sc, const hb_summary *u,
+                               const char *method, int specialised, double time_per_solve_s) {
+  const hb_config *cfg = hb_scene_config(sc);
   fprintf(fp, "{\n");
   json_num(fp, "R_min_first", u->has_min_first ? u->R_min_first : NAN, 0);
   json_num(fp, "t_min_first", u->has_min_first ? u->t_min_first : NAN, 0);
@@ -75,9 +74,17 @@ int hb_summary_write_json(const hb_solver *solver, FILE *fp, double time_per_sol
   json_str_body(fp, cfg->model->spec_sha256 != NULL ? cfg->model->spec_sha256 : "");
   fprintf(fp, ",\n    \"equation\": \"%s\",\n    \"method\": ",
           cfg->equation == HB_EQ_KELLER_MIKSIS ? "keller_miksis" : "rayleigh_plesset");
-  json_str_body(fp, cfg->method);
+  json_str_body(fp, method != NULL ? method : cfg->method);
+  if (specialised) {
+    fprintf(fp, ",\n    \"specialised\": true");
+  }
   fprintf(fp, ",\n    \"rtol\": %.17g,\n    \"atol\": %.17g\n  }\n}\n", cfg->rtol, cfg->atol);
   return ferror(fp) ? HB_E_IO : 0;
+}
+
+int hb_summary_write_json(const hb_solver *solver, FILE *fp, double time_per_solve_s) {
+  return hb_summary_write_json_data(fp, hb_solver_scene_(solver), hb_solver_summary(solver), NULL,
+                                    0, time_per_solve_s);
 }
 
 int hb_series_write_csv(const hb_solver *solver, FILE *fp) {

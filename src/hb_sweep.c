@@ -9,6 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "hb_events.h"
+
 #define HB_SWEEP_MAX_POINTS 100000000u
 
 static void set_err(char *err, size_t errlen, const char *fmt, ...) {
@@ -473,19 +475,6 @@ size_t hb_sweep_row_index(const char *row, size_t len) {
 
 /* §3.2: the mean of (R_max,i - R_eq)/R_eq over the located maxima in the latter half of the
  * run (R_eq = R0), accumulated event by event (from the solver's list or a kernel's calls). */
-typedef struct amp_acc {
-  double t_half, R0, sum;
-  size_t n;
-} amp_acc;
-
-static void amp_add(void *vp, hb_event_kind kind, double t, double R) {
-  amp_acc *a = vp;
-  if (kind == HB_EVENT_MAX && t >= a->t_half) {
-    a->sum += (R - a->R0) / a->R0;
-    a->n++;
-  }
-}
-
 static void add_note(char *note, size_t notelen, const char *text) {
   size_t n = strlen(note);
   if (n + 1 < notelen) {
@@ -515,8 +504,9 @@ static void analysis_measure(hb_measure_kind m, const hb_analysis *an, double *v
 
 /* The measures of a solved point; returns its status name. */
 static const char *solved_point(const hb_sweep *sw, const hb_summary *sm, const hb_config *c,
-                                const amp_acc *acc, const hb_analysis *an, char *err, size_t errlen,
-                                char *note, size_t notelen, double *values, int *have, int *ok) {
+                                const hb_amplitude *acc, const hb_analysis *an, char *err,
+                                size_t errlen, char *note, size_t notelen, double *values,
+                                int *have, int *ok) {
   snprintf(err, errlen, "%s", sm->status == HB_STATUS_OK ? "" : sm->message);
   if (sm->status != HB_STATUS_OK) {
     return hb_status_name(sm->status);
@@ -527,8 +517,7 @@ static const char *solved_point(const hb_sweep *sw, const hb_summary *sm, const 
     int h = 1;
     switch (sw->measures[m]) {
     case HB_M_AMPLITUDE:
-      h = acc->n > 0;
-      v = h ? acc->sum / (double)acc->n : 0.0;
+      h = hb_amplitude_value(acc, &v);
       if (!h) {
         add_note(note, notelen, "amplitude: no maximum in the latter half of the run");
       }
@@ -623,13 +612,14 @@ char *hb_sweep_point(const hb_sweep *sw, size_t index, int *ok) {
     }
   } else {
     const hb_config *c = hb_scene_config(scene);
-    amp_acc acc = {0.5 * c->t_end, c->radius, 0.0, 0};
+    hb_amplitude acc;
+    hb_amplitude_init(&acc, c);
     hb_summary ksum;
     const hb_summary *sm = NULL;
     int krc = -1;
     if (sw->kernel != NULL) {
       char kerr[512] = "";
-      krc = sw->kernel(scene, amp_add, &acc, &ksum, kerr, sizeof kerr);
+      krc = sw->kernel(scene, hb_amplitude_add, &acc, &ksum, kerr, sizeof kerr);
       if (krc == HB_KERNEL_SOLVED) {
         sm = &ksum;
       } else {
@@ -649,7 +639,7 @@ char *hb_sweep_point(const hb_sweep *sw, size_t index, int *ok) {
         sm = hb_solver_summary(solver);
         const hb_event *e = hb_solver_events(solver);
         for (size_t i = 0, ne = hb_solver_event_count(solver); i < ne; i++) {
-          amp_add(&acc, e[i].kind, e[i].t, e[i].R);
+          hb_amplitude_add(&acc, e[i].kind, e[i].t, e[i].R);
         }
       }
       status =

@@ -260,6 +260,10 @@ const hb_profile *hb_solver_profiles(const hb_solver *solver);
 /* Write the summary as JSON (keys in docs/scene-format.md).  A negative
  * time_per_solve_s leaves that key out.  Returns 0 or HB_E_IO. */
 int hb_summary_write_json(const hb_solver *solver, FILE *fp, double time_per_solve_s);
+/* The same JSON from data: a summary of `scene` solved with `method` (NULL: the scene's),
+ * by a specialised solver if `specialised` (provenance "specialised": true). */
+int hb_summary_write_json_data(FILE *fp, const hb_scene *scene, const hb_summary *summary,
+                               const char *method, int specialised, double time_per_solve_s);
 
 /* Write the series / profiles as CSV with a units header.  0 or HB_E_IO. */
 int hb_series_write_csv(const hb_solver *solver, FILE *fp);

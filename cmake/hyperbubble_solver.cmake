@@ -60,12 +60,12 @@ function(hb_setup_compile_cli target)
     HB_REL_COMPILE_INCDIR="${_rel_inc}" HB_REL_LIBRARY="${_rel_lib}"
     HB_INSTALL_LIBS="${_libs}-lstdc++ -lm")
 
-  # What the generated C includes: hb_compile.h, hb_compile_driver.h and theirs, the steppers,
+  # What the generated C includes: hb_specialised.h, hb_compile_driver.h and theirs (never
+  # hb_internal.h: runtime internals are not installed), the steppers,
   # the models' E(L) headers (shipped and HB_MODEL_DIRS ones), in one directory.
   set(_hdrs "")
-  foreach(_h hb_compile.h hb_compile_driver.h hb_compile_loop.h hb_loop_inline.h hb_events.h hb_compiled.h
-             hb_kernel.h hb_internal.h hb_json.h
-             hb_toml.h hyperbubble.h hb_model.h hb_model_support.h)
+  foreach(_h hb_specialised.h hb_compile_driver.h hb_compile_loop.h hb_loop_inline.h hb_events.h
+             hb_compiled.h hb_kernel.h hyperbubble.h hb_model.h hb_model_support.h)
     list(APPEND _hdrs ${_hb_solver_root}/src/${_h})
   endforeach()
   install(FILES ${_hdrs} DESTINATION ${HB_INSTALL_COMPILE_INCDIR})
@@ -102,7 +102,7 @@ function(hyperbubble_add_solver name scene)
     set(_lib hyperbubble::hyperbubble)
   endif()
   list(GET _inc 0 _hdir)
-  foreach(_h hb_compile.h hb_compile_driver.h hb_compile_loop.h hb_loop_inline.h hb_events.h
+  foreach(_h hb_specialised.h hb_compile_driver.h hb_compile_loop.h hb_loop_inline.h hb_events.h
              hb_compiled.h)
     list(APPEND _deps ${_hdir}/${_h})
   endforeach()

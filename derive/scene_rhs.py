@@ -365,7 +365,7 @@ def emit_solver(scene: dict, json_name: str) -> str:
     rhs = e.build()
     return (_banner([json_name], "Specialised solver for one scene.")
             + "#define _POSIX_C_SOURCE 200809L\n#include <math.h>\n#include <stddef.h>\n\n"
-            + "#include \"hb_compile.h\"\n"
+            + "#include \"hb_specialised.h\"\n"
             + f"#include \"hb_model_{scene['model']}.h\"\n\n"
             + (SINCOS_C + "\n" if "hbs_sincos_(" in rhs else "")
             + e.decls() + "\n" + e.meta() + "\n" + rhs

@@ -278,27 +278,26 @@ static int run_scene(const hb_compiled_solver *S, const char *argv0, hb_scene *s
   char err[1024];
   const hb_config *cfg = hb_scene_config(scene);
   if (check > 0 || time_n > 0) {
-    hb_forcing forcing;
-    if (hb_forcing_init(&forcing, cfg, scene->tab_interp) != 0) {
+    hb_forcing *forcing = NULL;
+    if (hb_cs_forcing_open(scene, &forcing) != 0) {
       fprintf(stderr, "%s: the forcing could not be set up\n", argv0);
       return 2;
     }
     hb_cs_params F;
-    hb_cs_params_fill(&F, cfg, &forcing);
+    hb_cs_params_fill(&F, cfg, forcing);
     int rc = S->check_scene(cfg, F.g, err, sizeof err);
     if (rc != 0) {
       fprintf(stderr, "%s: %s\n", argv0, err);
     } else if (time_n > 0) {
-      rc = time_rhs(S, cfg, &forcing, &F, time_n);
+      rc = time_rhs(S, cfg, forcing, &F, time_n);
     } else {
       int n_ok = 0, n_mis = 0;
-      double worst =
-          hb_cs_compare_rhs(cfg, &forcing, S->rhs, &F, (int)check, 12345u, &n_ok, &n_mis);
+      double worst = hb_cs_compare_rhs(cfg, forcing, S->rhs, &F, (int)check, 12345u, &n_ok, &n_mis);
       printf("{\"states\": %ld, \"accepted\": %d, \"mismatched\": %d, \"worst_ulps\": %.3g}\n",
              check, n_ok, n_mis, worst);
       rc = (worst <= 16.0 && n_mis == 0 && n_ok > 0) ? 0 : 1;
     }
-    hb_forcing_free(&forcing);
+    hb_cs_forcing_close(forcing);
     return rc;
   }
   hb_summary sum;

@@ -6,7 +6,8 @@
  * uses): `hyperbubble compile` writes them to the resolved-scene JSON that derive/scene_rhs.py
  * folds into C; a compiled solver recomputes them from the scene it loads (after --set) and
  * uses the free ones at run time and checks the folded ones (a --set of a folded key is an
- * error, not a silently ignored override).  Not installed; internal to the build tree.
+ * error, not a silently ignored override).  What generated code sees is hb_specialised.h; this
+ * header adds the build tree's tools (the RHS equality test).  Not installed.
  */
 #ifndef HB_COMPILE_H
 #define HB_COMPILE_H
@@ -15,84 +16,7 @@
 #include <string.h>
 
 #include "hb_internal.h"
-
-/* Groups of the dimensionless RHS (docs/design.md, "Specialised solvers").  The order is
- * the order of HB_CS_GROUP_NAMES and of the generator's group table. */
-enum {
-  HB_CS_INV_C,   /* U/c, 0 for Rayleigh–Plesset or c = inf */
-  HB_CS_MU_H,    /* mu/(rho U R0) */
-  HB_CS_S_H,     /* S/(p0 R0) */
-  HB_CS_PV_H,    /* p_v/p0 */
-  HB_CS_PG_H,    /* p_G0/p0 */
-  HB_CS_K3,      /* 3k */
-  HB_CS_INV_P0,  /* 1/p0, Pa^-1 (scales E and dE/dL) */
-  HB_CS_PSTEP_H, /* (p0 + A)/p0: step forcing */
-  HB_CS_SA_H,    /* sign A/p0: harmonic forcing */
-  HB_CS_W,       /* 2 pi f, rad/s: harmonic forcing (the argument is formed as the runtime's) */
-  HB_CS_TSCALE,  /* t_s = R0/U, s */
-  HB_CS_PHASE,   /* phi, rad */
-  HB_CS_SAW_H,   /* sign A w t_s / p0 (dp_inf/dt, harmonic; t_s = R0/U) */
-  HB_CS_L_MIN,   /* model domain (L_min, L_max) */
-  HB_CS_L_MAX,
-  HB_CS_N_GROUPS
-};
-
-#define HB_CS_GROUP_NAMES                                                                          \
-  {                                                                                                \
-    "inv_c", "mu_h", "S_h", "pv_h", "pG_h", "k3", "inv_p0", "pstep_h", "sA_h", "w", "tscale",      \
-        "phase", "sAw_h", "L_min", "L_max"                                                         \
-  }
-
-/* Run-time parameters of a specialised RHS: the free groups and model parameters, the
- * forcing for types that are not specialised, and the reason of the last refusal. */
-typedef struct hb_cs_params {
-  double g[HB_CS_N_GROUPS];
-  double model[HB_MODEL_MAX_PARAMS];
-  hb_forcing *forcing; /* gaussian, histotripsy, table: the runtime's p_inf(t) */
-  double tscale;       /* s, t = tau t* */
-  double p0;           /* Pa */
-  int last_fail;       /* HB_RHS_* of the last refused state */
-} hb_cs_params;
-
-/* The groups of `cfg`, from the runtime's own set-up (identical numbers). */
-static inline void hb_cs_groups(const hb_config *cfg, double g[HB_CS_N_GROUPS]) {
-  hb_rhs_ctx c;
-  hb_rhs_setup(&c, cfg, NULL);
-  memset(g, 0, sizeof(double) * HB_CS_N_GROUPS);
-  g[HB_CS_INV_C] = c.inv_c;
-  g[HB_CS_MU_H] = c.mu_h;
-  g[HB_CS_S_H] = c.S_h;
-  g[HB_CS_PV_H] = c.pv_h;
-  g[HB_CS_PG_H] = c.pG_h;
-  g[HB_CS_K3] = c.k3;
-  g[HB_CS_INV_P0] = 1.0 / c.p0;
-  g[HB_CS_PSTEP_H] = (cfg->ambient_pressure + cfg->amplitude) / c.p0;
-  const double w = 2.0 * M_PI * cfg->frequency;
-  g[HB_CS_SA_H] = cfg->sign * cfg->amplitude / c.p0;
-  g[HB_CS_W] = w;
-  g[HB_CS_TSCALE] = c.tscale;
-  g[HB_CS_PHASE] = cfg->phase;
-  g[HB_CS_SAW_H] = cfg->sign * cfg->amplitude * w * c.tscale / c.p0;
-  g[HB_CS_L_MIN] = c.L_min;
-  g[HB_CS_L_MAX] = c.L_max;
-}
-
-/* A refused state: remember why (for the run's status), ask for a smaller step. */
-static inline int hb_cs_fail(hb_cs_params *F, int why) {
-  F->last_fail = why;
-  return why;
-}
-
-/* Fill the run-time parameters of a specialised RHS from a loaded scene. */
-static inline void hb_cs_params_fill(hb_cs_params *F, const hb_config *cfg, hb_forcing *forcing) {
-  memset(F, 0, sizeof *F);
-  hb_cs_groups(cfg, F->g);
-  for (int i = 0; i < HB_MODEL_MAX_PARAMS; i++)
-    F->model[i] = cfg->params[i];
-  F->forcing = forcing;
-  F->tscale = F->g[HB_CS_TSCALE];
-  F->p0 = cfg->ambient_pressure;
-}
+#include "hb_specialised.h"
 
 typedef int (*hb_cs_rhs_fn)(double tau, const double *y, double *dy, void *params);
 

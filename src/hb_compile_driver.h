@@ -89,15 +89,15 @@ static int hbs_solve(const hb_scene *scene, const char *method, long repeat, dou
     if (strcmp(method, hbs_methods[i].name) == 0)
       m = &hbs_methods[i];
   const hb_config *cfg = hb_scene_config(scene);
-  hb_forcing forcing;
-  if (m == NULL || hb_forcing_init(&forcing, cfg, scene->tab_interp) != 0) {
+  hb_forcing *forcing = NULL;
+  if (m == NULL || hb_cs_forcing_open(scene, &forcing) != 0) {
     snprintf(err, errlen, "%s", m == NULL ? "unknown method" : "the forcing could not be set up");
     return HB_KERNEL_SETUP;
   }
   hb_cs_params F;
-  hb_cs_params_fill(&F, cfg, &forcing);
+  hb_cs_params_fill(&F, cfg, forcing);
   if (hbs_check_scene(cfg, F.g, err, errlen) != 0) {
-    hb_forcing_free(&forcing);
+    hb_cs_forcing_close(forcing);
     return HB_KERNEL_MISMATCH;
   }
   hbs_run u;
@@ -121,7 +121,7 @@ static int hbs_solve(const hb_scene *scene, const char *method, long repeat, dou
   if (best_s != NULL)
     *best_s = best;
   *sum = u.ev.sum;
-  hb_forcing_free(&forcing);
+  hb_cs_forcing_close(forcing);
   return HB_KERNEL_SOLVED;
 }
 

@@ -18,7 +18,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "hb_compile.h"
+#include "hb_specialised.h"
 #include "hb_events.h"
 #include "hb_kernel.h"
 #include "hb_rk.h"

@@ -6,6 +6,7 @@
 #include <gsl/gsl_math.h> /* M_PI in strict C11 */
 
 #include "hb_toml.h"
+#include "hb_specialised.h" /* HB_RHS_* codes, the opaque forcing of specialised code */
 #include "hyperbubble.h"
 
 struct hb_scene {
@@ -55,7 +56,6 @@ int hb_equilibrium_stretch(const hb_config *c, double p_inf, double *L);
 void hb_linear_oscillation(const hb_config *c, double L, double *omega2, double *beta);
 
 /* hb_equations.c: dimensionless right-hand side. */
-enum { HB_RHS_OK = 0, HB_RHS_NONPOSITIVE = 1, HB_RHS_DOMAIN = 2, HB_RHS_NONFINITE = 3 };
 typedef struct hb_rhs_ctx {
   const hb_model *model;
   const double *params;

@@ -201,7 +201,7 @@ static int HB_LOOP__F(split_points)(HB_LOOP_CTX *c, double *cut) {
   /* the dense output's Rdot through its values at the Chebyshev–Lobatto points */
   double th[13], v[13], p[13], dp[12];
   for (int k = 0; k <= deg; k++) {
-    th[k] = 0.5 * (1.0 - cos(M_PI * k / deg));
+    th[k] = 0.5 * (1.0 - cos(3.14159265358979323846 * k / deg)); /* pi */
     double y[2];
     if (k == 0) {
       v[k] = va;

@@ -7,7 +7,7 @@ set(_hb_rt_dir ${CMAKE_CURRENT_LIST_DIR})
 set(HB_RUNTIME_SOURCES
   ${_hb_rt_dir}/hb_scene.c ${_hb_rt_dir}/hb_forcing.c ${_hb_rt_dir}/hb_equations.c
   ${_hb_rt_dir}/hb_solver.c ${_hb_rt_dir}/hb_events.c ${_hb_rt_dir}/hb_output.c
-  ${_hb_rt_dir}/compiled_main.c ${_hb_rt_dir}/hb_analyze.c
+  ${_hb_rt_dir}/compiled_main.c ${_hb_rt_dir}/hb_specialised.c ${_hb_rt_dir}/hb_analyze.c
   ${_hb_rt_dir}/hb_sha256.c ${_hb_rt_dir}/hb_json.c ${_hb_rt_dir}/hb_file.c
   ${_hb_rt_dir}/hb_toml.cpp)
 

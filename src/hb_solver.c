@@ -137,10 +137,11 @@ static const gsl_odeiv2_step_type *gsl_type_find(const char *name, int *implicit
  * method's error control lets a lightly damped bubble ring with steps of 1/4 of its period and
  * more (bsimp crossed 2.6 periods in 10 steps), and a maximum and a minimum of R then lie
  * between two step ends where Rdot has one sign, which neither the sign test of r_extrema()
- * nor ripple() sees (1 maximum and 2 minima for rk8pd's 2 and 3).  So the implicit GSL methods
- * (rk1imp, rk2imp, rk4imp, bsimp, msbdf) end a step from x = R/R0 by HB_NATURAL_STEP_FRACTION
- * of the damped period 2 pi/omega_d, omega_d^2 = omega^2 - beta^2, of the linearisation of
- * (2.17) (hb_linear_oscillation, hb_analyze.c, which gives hb_analyze's omega2_at_R0), where
+ * nor the ripple split (hb_loop_inline.h) sees (1 maximum and 2 minima for rk8pd's 2 and 3).  So
+ * the implicit GSL methods (rk1imp, rk2imp, rk4imp, bsimp, msbdf) end a step from x = R/R0 by
+ * HB_NATURAL_STEP_FRACTION of the damped period 2 pi/omega_d, omega_d^2 = omega^2 - beta^2, of the
+ * linearisation of (2.17) (hb_linear_oscillation, hb_analyze.c, which gives hb_analyze's
+ * omega2_at_R0), where
  *   - that oscillation is underdamped (omega^2 > beta^2), both about the state of rest under
  *     the scene's p_inf (after the step for step forcing) and at x: an overdamped or unstable
  *     rest, or none, sets no limit, so a stiff bubble that creeps to rest keeps its long

@@ -4,11 +4,13 @@
 #include "cli_output.h"
 
 #include <errno.h>
+#include <stdio.h>
 #include <fcntl.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 static int cannot_write(const char *path, int err) {
@@ -421,4 +423,29 @@ int hb_cli_check_plot_path(const char *cmd, const char *path) {
           ".ps (the format is taken from it)\n",
           cmd, path);
   return 2;
+}
+
+int hb_out_plot(hb_out *o, const char *who, char *const args[]) {
+  fflush(NULL);
+  pid_t pid = fork();
+  if (pid < 0) {
+    fprintf(stderr, "%s: cannot start %s: %s\n", who, args[0], strerror(errno));
+    hb_out_discard(o);
+    return 2;
+  }
+  if (pid == 0) {
+    execv(args[0], args);
+    _exit(127);
+  }
+  int wst = 0;
+  waitpid(pid, &wst, 0);
+  if (!WIFEXITED(wst) || WEXITSTATUS(wst) != 0) {
+    fprintf(stderr,
+            "%s: plotting failed (%s %s); if matplotlib is missing:\n"
+            "  apt-get install python3-matplotlib\n",
+            who, args[0], args[1]);
+    hb_out_discard(o);
+    return 2;
+  }
+  return hb_out_commit(o);
 }

@@ -42,6 +42,11 @@ int hb_out_reserve(hb_out *o, const char *path, const char *suffix);
 /* Put the reserved temporary in place (rename, or copy into a FIFO/device).  It must hold at
  * least one byte.  0, or 2 with the message printed; the temporary is removed either way. */
 int hb_out_commit(hb_out *o);
+/* Run a plotting script into the reserved temporary: args[0] (an absolute path to Python),
+ * args[1] the script, the rest its arguments (one of them o->tmp), NULL-terminated.  Commits
+ * the plot when the script exits 0; otherwise prints "WHO: plotting failed ..." with the
+ * matplotlib hint and discards it.  0, or 2. */
+int hb_out_plot(hb_out *o, const char *who, char *const args[]);
 
 /* At exit: flush and close standard output.  Returns rc, or 2 (message printed) when a write
  * to standard output failed. */

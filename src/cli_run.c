@@ -119,38 +119,17 @@ static int plot(const hb_scene *scene, const hb_solver *s, const char *series_pa
   snprintf(r0, sizeof r0, "%.17g", hb_scene_config(scene)->radius);
   snprintf(u, sizeof u, "%.17g", hb_scene_velocity_scale(scene));
   const char *script = plot_script();
-  fflush(NULL);
-  pid_t pid = fork();
-  if (pid < 0) {
-    fprintf(stderr, "hyperbubble: cannot start %s: %s\n", py, strerror(errno));
-    hb_out_discard(&o);
-    return 2;
-  }
-  if (pid == 0) {
-    char *args[] = {(char *)py,
-                    (char *)script,
-                    (char *)series_path,
-                    (char *)events,
-                    o.tmp,
-                    ts,
-                    r0,
-                    u,
-                    (char *)hb_scene_name(scene),
-                    NULL};
-    execv(py, args);
-    _exit(127);
-  }
-  int wst = 0;
-  waitpid(pid, &wst, 0);
-  if (!WIFEXITED(wst) || WEXITSTATUS(wst) != 0) {
-    fprintf(stderr,
-            "hyperbubble: plotting failed (%s %s); if matplotlib is missing:\n"
-            "  apt-get install python3-matplotlib\n",
-            py, script);
-    hb_out_discard(&o);
-    return 2;
-  }
-  return hb_out_commit(&o);
+  char *args[] = {(char *)py,
+                  (char *)script,
+                  (char *)series_path,
+                  (char *)events,
+                  o.tmp,
+                  ts,
+                  r0,
+                  u,
+                  (char *)hb_scene_name(scene),
+                  NULL};
+  return hb_out_plot(&o, "hyperbubble", args);
 }
 
 int hb_cli_run(int argc, char **argv) {

@@ -428,28 +428,7 @@ static int plot(const hb_sweep *sw, const char *csv, const char *png) {
     args[na++] = axes[a];
   }
   args[na] = NULL;
-  fflush(NULL);
-  pid_t pid = fork();
-  if (pid < 0) {
-    fprintf(stderr, "hyperbubble sweep: cannot start %s: %s\n", py, strerror(errno));
-    hb_out_discard(&o);
-    return 2;
-  }
-  if (pid == 0) {
-    execv(py, args);
-    _exit(127);
-  }
-  int wst = 0;
-  waitpid(pid, &wst, 0);
-  if (!WIFEXITED(wst) || WEXITSTATUS(wst) != 0) {
-    fprintf(stderr,
-            "hyperbubble sweep: plotting failed (%s %s); if matplotlib is missing:\n"
-            "  apt-get install python3-matplotlib\n",
-            py, script);
-    hb_out_discard(&o);
-    return 2;
-  }
-  return hb_out_commit(&o);
+  return hb_out_plot(&o, "hyperbubble sweep", args);
 }
 
 /* ---------------------------------------------------------------- run */

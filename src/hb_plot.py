@@ -6,8 +6,9 @@ Called by `hyperbubble run --plot FILE.png` as
 Needs matplotlib (Debian: apt-get install python3-matplotlib).
 """
 import csv
-import os
 import sys
+
+import hb_plot_common  # sibling module (src/, or PREFIX/share/hyperbubble/)
 
 
 def read(path):
@@ -47,17 +48,9 @@ def main(argv):
         a1.legend(fontsize=8)
     for a in (a1, a2):
         a.grid(alpha=0.3)
-    fig.tight_layout()
-    # exactly the path given, in the format its extension names (the CLI checked it):
-    # matplotlib would otherwise append ".png" to a name without a known extension
-    fmt = os.path.splitext(out)[1][1:].lower() or "png"
-    fig.savefig(out, dpi=120, format=fmt)
+    hb_plot_common.save(fig, out, 120)
     return 0
 
 
 if __name__ == "__main__":
-    try:
-        sys.exit(main(sys.argv))
-    except (OSError, ValueError, KeyError) as e:  # a message, never a traceback
-        sys.stderr.write("%s: %s\n" % (os.path.basename(sys.argv[0]), e))
-        sys.exit(1)
+    hb_plot_common.run(main)

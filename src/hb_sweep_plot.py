@@ -7,9 +7,10 @@ SCALE is lin, log or list.  Points whose value is empty (failed or undefined) ar
 (grey in a map).  Needs matplotlib (Debian: apt-get install python3-matplotlib).
 """
 import csv
-import os
 import math
 import sys
+
+import hb_plot_common  # sibling module (src/, or PREFIX/share/hyperbubble/)
 
 LABELS = {
     "forcing.frequency": "driving frequency f",
@@ -112,17 +113,9 @@ def main(argv):
         ax.set_ylabel(label(k1, u1))
         fig.colorbar(m, ax=ax, label=label(col, munit))
     ax.set_title(path, fontsize=8)
-    fig.tight_layout()
-    # exactly the path given, in the format its extension names (the CLI checked it):
-    # matplotlib would otherwise append ".png" to a name without a known extension
-    fmt = os.path.splitext(out)[1][1:].lower() or "png"
-    fig.savefig(out, dpi=130, format=fmt)
+    hb_plot_common.save(fig, out, 130)
     return 0
 
 
 if __name__ == "__main__":
-    try:
-        sys.exit(main(sys.argv))
-    except (OSError, ValueError, KeyError) as e:  # a message, never a traceback
-        sys.stderr.write("%s: %s\n" % (os.path.basename(sys.argv[0]), e))
-        sys.exit(1)
+    hb_plot_common.run(main)

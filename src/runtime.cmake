@@ -83,6 +83,7 @@ if(TARGET hb_models)
   install(FILES ${_hb_rt_dir}/hyperbubble.h ${_hb_rt_dir}/hb_model.h ${_hb_rt_dir}/hb_registry.h
           DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hyperbubble)
   install(PROGRAMS ${_hb_rt_dir}/hb_plot.py DESTINATION ${CMAKE_INSTALL_DATADIR}/hyperbubble)
+  install(FILES ${_hb_rt_dir}/hb_plot_common.py DESTINATION ${CMAKE_INSTALL_DATADIR}/hyperbubble)
   install(DIRECTORY ${_hb_rt_dir}/../derive DESTINATION ${HB_INSTALL_PYTHONDIR}
           FILES_MATCHING PATTERN "*.py" PATTERN "*.toml" PATTERN "__pycache__" EXCLUDE)
   install(EXPORT hyperbubbleTargets NAMESPACE hyperbubble:: DESTINATION ${HB_INSTALL_CMAKEDIR})

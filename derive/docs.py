@@ -62,6 +62,11 @@ def models_markdown(builts) -> str:
             "`stretch_energy` (in `l1`, `l2`, `l3`) or `stress_difference` (in `lam`), then one",
             "`[[parameters]]` table per parameter (`name`, optional `symbol`, `unit`, `default`,",
             "`range = [min, max]`, `description`), and optionally `[oracle]` (`E` in `L`, `source`) and",
-            "`[domain]` (`constraint = \"I1 - 3 < Jm\"`). Put it in a folder, configure with",
+            "`[domain]` (`constraint = \"I1 - 3 < Jm\"`), and optionally `closed_form`: absent, E(L) is",
+            "found in closed form when the integrand is a Laurent polynomial in the stretch (every W",
+            "polynomial in I1, I2) and by the verified quadrature otherwise; `true` also asks sympy's",
+            "`integrate` (no time limit: it can take minutes; its answer is used only if it agrees",
+            "with mpmath); `false` always uses the quadrature. No clock decides it, so the generated",
+            "code is the same on every machine. Put it in a folder, configure with",
             "`cmake -DHB_MODEL_DIRS=/that/folder`, rebuild, and `hyperbubble models` lists it.", ""]
     return "\n".join(out)

@@ -16,13 +16,16 @@ How each quantity is evaluated in double precision (the emitter writes exactly t
   for |λ − 1| < NEAR, D(λ)/(λ − 1) = ∫_0^1 D'(1 + t h) dt by Gauss–Legendre, then
   g = 2 [D/(λ−1)] / (λ(λ² + λ + 1)); likewise g' from ∫_0^1 t D''(1 + t h) dt.
 
-sympy is asked for an antiderivative under a time limit; its answer is trusted only after
+Closed form or quadrature is decided by the spec and the integrand, never by a clock, so the
+emitted method does not depend on machine load: a Laurent polynomial in λ (every W polynomial in
+I1, I2) is integrated term by term; otherwise sympy's integrate is asked only when the spec says
+`closed_form = true` (it has no time limit then: it can take minutes, and fail), and
+`closed_form = false` asks for the quadrature outright.  sympy's answer is trusted only after
 verify.py has compared it with mpmath quadrature.
 """
 
 from __future__ import annotations
 
-import signal
 from dataclasses import dataclass
 
 import mpmath
@@ -44,8 +47,6 @@ QUADRATURE = {
     "max_depth": 24,
 }
 
-INTEGRATE_TIMEOUT_S = 10
-
 
 @dataclass
 class ElasticTerm:
@@ -61,14 +62,6 @@ class ElasticTerm:
     note: str = ""              # why no closed form, if none
 
 
-class _Timeout(Exception):
-    pass
-
-
-def _alarm(signum, frame):  # pragma: no cover - signal handler
-    raise _Timeout()
-
-
 def laurent_antiderivative(g: sp.Expr) -> sp.Expr | None:
     """∫_1^L g dλ term by term when g is a Laurent polynomial in λ (every W polynomial in I1, I2),
     or None.  Exact and instant, where sympy's general integrate can take minutes on these."""
@@ -81,16 +74,19 @@ def laurent_antiderivative(g: sp.Expr) -> sp.Expr | None:
     return E
 
 
-def try_antiderivative(g: sp.Expr, timeout: int = INTEGRATE_TIMEOUT_S) -> tuple[sp.Expr | None, str]:
-    """E(L) = ∫_1^L g dλ in closed form, or (None, reason)."""
-    old = signal.signal(signal.SIGALRM, _alarm)
-    signal.alarm(timeout)
+def try_antiderivative(g: sp.Expr, closed_form: bool | None = None) -> tuple[sp.Expr | None, str]:
+    """E(L) = ∫_1^L g dλ in closed form, or (None, reason).  closed_form is the spec's flag."""
+    if closed_form is False:
+        return None, "closed_form = false in the spec"
+    E = laurent_antiderivative(g)
+    if E is not None:
+        return E, ""
+    if closed_form is None:
+        return None, ("the integrand is not a Laurent polynomial in the stretch; "
+                      "closed_form = true in the spec asks sympy's integrate")
+    if not integrate_allowed(g, lam):
+        return None, "sympy integrate is not tried for trigonometric, hyperbolic, Abs, Min or Max terms"
     try:
-        E = laurent_antiderivative(g)
-        if E is not None:
-            return E, ""
-        if not integrate_allowed(g, lam):
-            return None, "sympy integrate is not tried for trigonometric, hyperbolic, Abs, Min or Max terms"
         F = sp.integrate(g, lam)
         if F.has(sp.Integral) or F.has(sp.RootSum) or F.has(sp.Piecewise) or F.has(sp.RootOf):
             return None, "sympy returned no elementary antiderivative"
@@ -98,13 +94,8 @@ def try_antiderivative(g: sp.Expr, timeout: int = INTEGRATE_TIMEOUT_S) -> tuple[
         if F1.has(sp.zoo, sp.oo, sp.nan):
             F1 = sp.limit(F, lam, 1)
         return F.subs(lam, L) - F1, ""
-    except _Timeout:
-        return None, f"sympy found no antiderivative within {timeout} s"
     except Exception as exc:  # sympy can fail in many ways; the numerical path is always safe
         return None, f"sympy integrate failed: {type(exc).__name__}"
-    finally:
-        signal.alarm(0)
-        signal.signal(signal.SIGALRM, old)
 
 
 def shape_closed_form(E: sp.Expr) -> tuple[sp.Expr, bool]:
@@ -124,7 +115,7 @@ def derive_elastic(spec: ModelSpec, mech: Mechanics, allow_closed_form: bool = T
     d2D = sp.diff(dD, L)
     E, note = (None, "closed forms disabled")
     if allow_closed_form:
-        E, note = try_antiderivative(mech.integrand)
+        E, note = try_antiderivative(mech.integrand, spec.closed_form)
     if E is not None:
         form, rational = shape_closed_form(E)
         return ElasticTerm("closed_form", form, rational, g, dg, mech.singular, D, dD, d2D)

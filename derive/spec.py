@@ -28,7 +28,7 @@ from .expr import FUNCTIONS, identifier_problem
 
 LAW_KEYS = ("strain_energy", "stretch_energy", "stress_difference")
 TOP_KEYS = {"name", "description", "reference", "linear_shear_modulus", "parameters", "oracle",
-            "domain", *LAW_KEYS}
+            "domain", "closed_form", *LAW_KEYS}
 PARAM_KEYS = {"name", "symbol", "unit", "default", "range", "description"}
 ORACLE_KEYS = {"E", "source"}
 DOMAIN_KEYS = {"constraint"}
@@ -77,6 +77,10 @@ class ModelSpec:
     constraint_text: str = ""
     sha256: str = ""
     text: str = field(default="", repr=False)
+    # How E(L) is found (derive/elastic.py): None (key absent) = closed form only when the
+    # integrand is a Laurent polynomial in the stretch; True = also ask sympy's integrate (no
+    # time limit); False = always the verified quadrature.
+    closed_form: bool | None = None
 
     @property
     def symbols(self) -> list[sp.Symbol]:
@@ -322,6 +326,10 @@ def load_spec(path: str | Path) -> ModelSpec:
         oracle = parse_expression(path, "oracle.E", o.get("E"), {**psyms, "L": _symbol("L")})
         oracle_source = _string(path, o, "source")
 
+    closed_form = data.get("closed_form")
+    if closed_form is not None and not isinstance(closed_form, bool):
+        raise _err(path, "closed_form", f"expected true or false, got {closed_form!r}")
+
     constraint, ctext = None, ""
     if "domain" in data:
         d = data["domain"]
@@ -342,4 +350,4 @@ def load_spec(path: str | Path) -> ModelSpec:
     return ModelSpec(path=path, name=name, description=description, reference=reference, law=law,
                      law_expr=law_expr, parameters=params, shear_modulus=eta, oracle=oracle,
                      oracle_source=oracle_source, constraint=constraint, constraint_text=ctext,
-                     sha256=hashlib.sha256(raw).hexdigest(), text=text)
+                     sha256=hashlib.sha256(raw).hexdigest(), text=text, closed_form=closed_form)

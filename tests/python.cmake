@@ -2,7 +2,7 @@
 # derive.<module>; each runs in its own interpreter from the source root, so derivations are
 # cached within a module only.  Set HB_TEST_SLOW=0 in the environment to skip the slow parts
 # (the fuzzed full pipeline); CI runs everything.
-set(HB_PYTHON_TESTS spec mechanics elastic mirror determinism cli spec_fuzz)
+set(HB_PYTHON_TESTS spec mechanics elastic mirror determinism cli spec_fuzz generators)
 # Kill limits, generous for a shared 2-core machine (typical run: 10-100 s each, ~6 min in all).
 set(HB_PYTHON_TEST_TIMEOUT_elastic 900)
 set(HB_PYTHON_TEST_TIMEOUT_mirror 900)

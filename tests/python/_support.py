@@ -16,9 +16,9 @@ ROOT = Path(__file__).resolve().parents[2]
 MODELS_DIR = ROOT / "derive" / "models"
 MODEL_NAMES = sorted(p.stem for p in MODELS_DIR.glob("*.toml"))
 
-# Models whose E has no closed form: sympy's integrate is given 10 s before giving up, so the
-# tests ask for the quadrature path directly (the emitted method; test_elastic checks it is the
-# path the generator takes for them via the committed headers).
+# Models whose E has no closed form (their specs say closed_form = false): the tests ask for the
+# quadrature path directly (the emitted method; test_elastic checks it is the path the generator
+# takes for them via the committed headers).
 QUADRATURE_MODELS = ("fung", "gent", "ogden")
 
 # Set HB_TEST_SLOW=0 to skip the slowest tests (CI runs them; the default is to run them).

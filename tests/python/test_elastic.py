@@ -185,8 +185,8 @@ class EveryModel(unittest.TestCase):
                         self.assertLess(abs(q - c) / scale, 1e-25, x)
 
     def test_quadrature_models_take_the_quadrature_path(self):
-        # The tests derive these with closed forms disabled (sympy's integrate would spend 10 s
-        # each failing); the committed headers confirm the generator takes the same path.
+        # Their specs say closed_form = false; the committed headers confirm the generator
+        # takes that path.
         for name in QUADRATURE_MODELS:
             with self.subTest(name):
                 self.assertEqual(build(name)[2].method, "quadrature")

@@ -1,0 +1,100 @@
+"""The generators are deterministic: no wall clock decides what they emit.
+
+Closed form versus quadrature is decided by the spec (top-level `closed_form`) and by the form
+of the integrand, never by how long sympy takes; the generated C is printed from sympy codegen
+ASTs, with no text edited after printing.
+"""
+
+from __future__ import annotations
+
+import ast
+import inspect
+import re
+import tempfile
+import time
+import unittest
+from pathlib import Path
+
+import sympy as sp
+
+from ._support import ROOT
+
+from derive import elastic, emit, scene_rhs
+from derive.elastic import derive_elastic
+from derive.mechanics import derive_mechanics
+from derive.spec import SpecError, load_spec
+
+
+def write_spec(tmp: str, extra: str, law: str = 'strain_energy = "mu/2 * (I1 - 3)"') -> Path:
+    p = Path(tmp) / "m.toml"
+    p.write_text(f'name = "m"\ndescription = "d"\nreference = "r"\nlinear_shear_modulus = "mu"\n'
+                 f'{law}\n{extra}\n[[parameters]]\nname = "mu"\nunit = "Pa"\ndefault = 1.0\n'
+                 f'range = [0.0, 10.0]\ndescription = "x"\n', encoding="utf-8")
+    return p
+
+
+class NoWallClock(unittest.TestCase):
+    def test_no_signal_or_timer_in_derive(self):
+        # a timer makes the emitted method depend on machine load
+        for f in sorted((ROOT / "derive").glob("*.py")):
+            tree = ast.parse(f.read_text(encoding="utf-8"))
+            names = {n.name for node in ast.walk(tree) if isinstance(node, (ast.Import, ast.ImportFrom))
+                     for n in node.names} | {node.module for node in ast.walk(tree)
+                                             if isinstance(node, ast.ImportFrom) and node.module}
+            self.assertFalse(names & {"signal", "threading", "time"}, f"{f.name} imports {names & {'signal', 'threading', 'time'}}")
+
+    def test_shipped_quadrature_models_say_so(self):
+        for name in ("fung", "gent", "ogden"):
+            s = load_spec(ROOT / "derive" / "models" / f"{name}.toml")
+            self.assertIs(s.closed_form, False, name)
+
+    def test_closed_form_false_gives_quadrature_at_once(self):
+        with tempfile.TemporaryDirectory() as d:
+            s = load_spec(write_spec(d, "closed_form = false"))
+            t0 = time.process_time()
+            term = derive_elastic(s, derive_mechanics(s))
+            self.assertEqual(term.method, "quadrature")
+            self.assertIn("closed_form = false", term.note)
+            self.assertLess(time.process_time() - t0, 30)
+
+    def test_default_takes_laurent_closed_form(self):
+        # benign twin: neo-Hookean-like law, no flag: closed form
+        with tempfile.TemporaryDirectory() as d:
+            s = load_spec(write_spec(d, ""))
+            self.assertIsNone(s.closed_form)
+            self.assertEqual(derive_elastic(s, derive_mechanics(s)).method, "closed_form")
+
+    def test_default_does_not_ask_sympy_integrate(self):
+        # a non-Laurent integrand without the flag goes to the quadrature without sympy's
+        # unbounded integrate: the decision is a property of the expression
+        with tempfile.TemporaryDirectory() as d:
+            s = load_spec(write_spec(d, "", 'strain_energy = "mu/2 * (exp(I1 - 3) - 1)"'))
+            term = derive_elastic(s, derive_mechanics(s))
+            self.assertEqual(term.method, "quadrature")
+            self.assertIn("closed_form = true", term.note)
+
+    def test_closed_form_must_be_boolean(self):
+        with tempfile.TemporaryDirectory() as d:
+            with self.assertRaises(SpecError) as cm:
+                load_spec(write_spec(d, 'closed_form = "no"'))
+            self.assertIn("key 'closed_form'", str(cm.exception))
+            self.assertIn("expected true or false", str(cm.exception))
+
+
+class NoTextSurgery(unittest.TestCase):
+    def test_emitters_do_not_edit_c_text(self):
+        # str.replace / re.sub on emitted C is forbidden; all shaping happens in derive/cprinter.py
+        for mod in (emit, scene_rhs):
+            src = inspect.getsource(mod)
+            self.assertNotRegex(src, r"\.replace\(\s*f?[\"']", mod.__name__)
+            self.assertNotIn("re.sub(", src, mod.__name__)
+            self.assertNotIn("re.search(", src, mod.__name__)
+            self.assertNotIn("re.findall(", src, mod.__name__)
+
+    def test_no_c_in_python_strings(self):
+        self.assertFalse(hasattr(scene_rhs, "SINCOS_C"))
+        self.assertTrue((ROOT / "src" / "hb_compile_sincos.h").is_file())
+
+
+if __name__ == "__main__":
+    unittest.main()

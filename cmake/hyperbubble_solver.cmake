@@ -63,7 +63,7 @@ function(hb_setup_compile_cli target)
   # What the generated C includes: hb_compile.h, hb_compile_driver.h and theirs, the steppers,
   # the models' E(L) headers (shipped and HB_MODEL_DIRS ones), in one directory.
   set(_hdrs "")
-  foreach(_h hb_compile.h hb_compile_driver.h hb_compile_loop.h hb_kernel.h hb_internal.h hb_json.h
+  foreach(_h hb_compile.h hb_compile_driver.h hb_compile_loop.h hb_compile_sincos.h hb_kernel.h hb_internal.h hb_json.h
              hb_toml.h hyperbubble.h hb_model.h hb_model_support.h)
     list(APPEND _hdrs ${_hb_solver_root}/src/${_h})
   endforeach()
@@ -101,7 +101,7 @@ function(hyperbubble_add_solver name scene)
     set(_lib hyperbubble::hyperbubble)
   endif()
   list(GET _inc 0 _hdir)
-  foreach(_h hb_compile.h hb_compile_driver.h hb_compile_loop.h)
+  foreach(_h hb_compile.h hb_compile_driver.h hb_compile_loop.h hb_compile_sincos.h)
     list(APPEND _deps ${_hdir}/${_h})
   endforeach()
   add_custom_command(OUTPUT ${_c}

@@ -81,12 +81,13 @@ def _params_decl(spec: ModelSpec, used: set) -> str:
 
 
 def _fn(spec, name: str, var: str, expr: sp.Expr, doc: str, prefix: str) -> str:
+    """static inline double PREFIX_NAME(double VAR, const double *p): expr, after CSE."""
     expr = expr.subs(L, sp.Symbol(var, positive=True)) if var != "L" else expr
     used = expr.free_symbols
     decl = _params_decl(spec, used)
     unused_p = "" if any(p.symbol in used for p in spec.parameters) else "  (void)p;\n"
     unused_v = "" if sp.Symbol(var, positive=True) in used else f"  (void){var};\n"
-    body = c_body([expr], ["const double r_"]).replace("  r_", "  r_")
+    body = c_body([expr], ["const double r_"])
     return (f"/* {doc} */\nstatic inline double {prefix}_{name}(double {var}, const double *p) {{\n"
             f"{unused_p}{unused_v}{decl + chr(10) if decl else ''}{body}\n  return r_;\n}}\n")
 
@@ -114,8 +115,7 @@ def emit_header(b: Built) -> str:
     if t.method == "quadrature":
         out.append("/* Gauss-Legendre nodes on [0, 1] for the quadrature of E */")
         out.append(_nodes(f"{P}_quad", gauss_legendre(QUADRATURE["nodes"])))
-    out.append(_fn(s, "shear_modulus", "L", s.shear_modulus, "linear shear modulus eta, Pa", P)
-               .replace(f"{P}_shear_modulus(double L, const double *p) {{\n", f"{P}_shear_modulus_(double L, const double *p) {{\n"))
+    out.append(_fn(s, "shear_modulus_", "L", s.shear_modulus, "linear shear modulus eta, Pa", P))
     out.append(f"static inline double {P}_shear_modulus(const double *p) {{\n  return {P}_shear_modulus_(1.0, p);\n}}\n")
     out.append(_fn(s, "D", "lam", t.D, "T_tt - T_rr at hoop stretch lam, Pa", P))
     if t.g_singular:

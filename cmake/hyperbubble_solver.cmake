@@ -71,7 +71,7 @@ function(hb_setup_compile_cli target)
   install(DIRECTORY ${_hb_solver_root}/src/rk/ DESTINATION ${HB_INSTALL_COMPILE_INCDIR}
           FILES_MATCHING PATTERN "*.h")
   file(GLOB _models CONFIGURE_DEPENDS ${_hb_solver_root}/generated/hb_model_*.h)
-  install(FILES ${_models} DESTINATION ${HB_INSTALL_COMPILE_INCDIR})
+  install(FILES ${_models} ${_hb_solver_root}/generated/hb_rk_tableaux.h DESTINATION ${HB_INSTALL_COMPILE_INCDIR})
   if(DEFINED HB_DERIVED)
     install(DIRECTORY ${HB_DERIVED}/user/ DESTINATION ${HB_INSTALL_COMPILE_INCDIR}
             FILES_MATCHING PATTERN "hb_model_*.h")
@@ -91,7 +91,7 @@ function(hyperbubble_add_solver name scene)
   endif()
   if(TARGET hyperbubble) # this project's build
     set(_exe $<TARGET_FILE:hyperbubble>)
-    set(_inc ${_hb_solver_root}/src ${_hb_solver_root}/src/rk)
+    set(_inc ${_hb_solver_root}/src ${_hb_solver_root}/src/rk ${_hb_solver_root}/generated)
     set(_deps hyperbubble ${_hb_solver_root}/derive/scene_rhs.py)
     set(_lib hyperbubble_lib)
   else() # find_package(hyperbubble): hyperbubbleConfig.cmake

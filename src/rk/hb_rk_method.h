@@ -1,7 +1,7 @@
 /* hb_rk_method.h — the layout of an explicit embedded Runge–Kutta pair (internal).
  *
  * Shared by the library stepper (hb_rk.c) and the inlinable template (hb_rk_inline.h); the
- * coefficients themselves live in the generated hb_rk_tableaux.h (source: tableaux.py).
+ * coefficients themselves live in generated/hb_rk_tableaux.h (source: derive/tableaux.py).
  *
  * Conventions, for every method: stage 1 is f(t, y); stage `stages` is the FSAL stage
  * f(t + h, y_new) with a_{s,j} = b_j; stages `stages`+1 .. `stages_dense` are extra stages of

@@ -2,13 +2,16 @@
 #   hb_rk         library: dopri5, tsit5, vern65, dop853 behind hb_rk.h (function-pointer RHS)
 #   hb_rk_inline  header-only template hb_rk_inline.h for specialised solvers (fixed dimension,
 #                 inlined RHS); the library is an instantiation of the same template.
-# The tableaux come from src/rk/tableaux.py (exact coefficients, order conditions checked) as
-# the committed, generated hb_rk_tableaux.h; tests/c/rk.cmake checks that it is fresh.
+# The tableaux come from derive/tableaux.py (exact coefficients, order conditions checked) as
+# the committed, generated generated/hb_rk_tableaux.h; tests/c/rk.cmake checks that it is fresh.
+set(_hb_rk_generated ${CMAKE_CURRENT_LIST_DIR}/../../generated)
 add_library(hb_rk_inline INTERFACE)
-target_include_directories(hb_rk_inline INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_LIST_DIR}>)
+target_include_directories(hb_rk_inline INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_LIST_DIR}>
+                                                  $<BUILD_INTERFACE:${_hb_rk_generated}>)
 
 add_library(hb_rk STATIC ${CMAKE_CURRENT_LIST_DIR}/hb_rk.c)
-target_include_directories(hb_rk PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_LIST_DIR}>)
+target_include_directories(hb_rk PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_LIST_DIR}>
+                                        $<BUILD_INTERFACE:${_hb_rk_generated}>)
 target_compile_options(hb_rk PRIVATE ${HB_WARNINGS})
 set_target_properties(hb_rk PROPERTIES POSITION_INDEPENDENT_CODE ON)
 if(UNIX)
@@ -19,5 +22,5 @@ endif()
 # Headers for embedding projects and generated specialised solvers (hyperbubble compile):
 # the template needs all four.
 install(FILES ${CMAKE_CURRENT_LIST_DIR}/hb_rk.h ${CMAKE_CURRENT_LIST_DIR}/hb_rk_inline.h
-              ${CMAKE_CURRENT_LIST_DIR}/hb_rk_method.h ${CMAKE_CURRENT_LIST_DIR}/hb_rk_tableaux.h
+              ${CMAKE_CURRENT_LIST_DIR}/hb_rk_method.h ${_hb_rk_generated}/hb_rk_tableaux.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hyperbubble)

@@ -10,9 +10,19 @@ add_test(NAME models.test_models COMMAND test_models)
 set_tests_properties(models.test_models PROPERTIES LABELS models TIMEOUT 300)
 
 # generated/ must match derive/: the build regenerated the shipped models into the build tree.
+# With the sympy generated/MANIFEST records, bytes; with another, numerical equivalence.
 add_test(NAME derive.fresh
-         COMMAND ${HB_PYTHON} ${_hb_mt}/../check_fresh.py ${HB_DERIVED}/shipped ${PROJECT_SOURCE_DIR})
-set_tests_properties(derive.fresh PROPERTIES LABELS derive SKIP_RETURN_CODE 77)
+         COMMAND ${HB_PYTHON} ${_hb_mt}/../check_fresh.py ${HB_DERIVED}/shipped ${PROJECT_SOURCE_DIR}
+                 --cc ${CMAKE_C_COMPILER})
+set_tests_properties(derive.fresh PROPERTIES LABELS derive TIMEOUT 300)
+# The other path: derive with an interpreter whose sympy differs (cmake/python.cmake found one),
+# then the equivalence check.  A full derivation: minutes.
+if(HB_OTHER_PYTHON)
+  add_test(NAME derive.fresh_other_sympy
+           COMMAND ${HB_OTHER_PYTHON} ${_hb_mt}/../check_fresh.py ${CMAKE_BINARY_DIR}/derived/other_sympy
+                   ${PROJECT_SOURCE_DIR} --cc ${CMAKE_C_COMPILER} --regenerate)
+  set_tests_properties(derive.fresh_other_sympy PROPERTIES LABELS "derive;extended" TIMEOUT 1200)
+endif()
 
 # A spec in a user directory becomes a model after a rebuild, with no other edit.
 add_test(NAME models.user_dir

@@ -14,10 +14,10 @@ foreach(_t IN ITEMS test_rk test_rk_inline)
   set_tests_properties(rk.${_t} PROPERTIES TIMEOUT 120 LABELS rk)
 endforeach()
 
-# The committed hb_rk_tableaux.h must be what tableaux.py emits (it also re-verifies every
-# order condition in exact rational arithmetic).  Standard library only, so any Python 3 does.
+# The committed generated/hb_rk_tableaux.h must be what derive/tableaux.py emits (it also
+# re-verifies every order condition in exact rational arithmetic).  Standard library only.
 if(HB_PYTHON)
   add_test(NAME rk.tableaux_fresh
-           COMMAND ${HB_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/../../src/rk/tableaux.py --check)
+           COMMAND ${HB_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/../../derive/tableaux.py --check)
   set_tests_properties(rk.tableaux_fresh PROPERTIES TIMEOUT 120 LABELS rk)
 endif()

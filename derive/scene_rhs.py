@@ -32,9 +32,12 @@ import re
 import sys
 
 import sympy as sp
+from sympy.codegen.ast import CodeBlock, Declaration, FunctionCall, Pointer, Type, Variable, real, value_const
 
 from derive.cescape import c_comment_text, c_string_literal
-from derive.cprinter import HbCPrinter, cse_block
+from derive.cprinter import (AddressOf, Guard, Index, InlineFunction, Member, OrderedMul, c_statement,
+                             OutCall, ReturnValue, Store, Unused, const_double, cse_block, drop_unused,
+                             isfinite, statement_uses)
 
 GENERATOR = "hyperbubble derive scene_rhs 0.1.0 (python3 -m derive.scene_rhs)"
 
@@ -98,30 +101,6 @@ def free_groups(scene: dict) -> tuple[set[str], set[int]]:
 
 
 
-_IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
-_DECL = re.compile(r"^\s*(?:const\s+)?(?:double|hb_elastic)\s+([A-Za-z_]\w*)")
-
-
-def _prune(pre: list[str], body: list[str]) -> list[str]:
-    """Keep the set-up lines whose results the body needs (directly or through another kept
-    line), and every guard: -Werror allows no unused variable (e.g. dE and dp_inf/dt drop out
-    of Rayleigh–Plesset)."""
-    need = set(_IDENT.findall("\n".join(body)))
-    keep = []
-    for line in reversed(pre):
-        m = _DECL.match(line)
-        names = set(re.findall(r"(?:const\s+)?double\s+(\w+)\s*[=,;]", line)) | \
-            ({m.group(1)} if m else set())
-        if "hbs_sincos_(" in line:
-            names |= {"sn_", "cs_"}
-        if m is None or names & need or line.lstrip().startswith("double pd_"):
-            if line.lstrip().startswith("double pd_") and not ({"pd_", "dpd_"} & need):
-                continue
-            keep.append(line)
-            need |= set(_IDENT.findall(line))
-    return list(reversed(keep))
-
-
 class _Emitter:
     """Builds one specialised RHS (prefix PFX) from a resolved scene."""
 
@@ -131,7 +110,6 @@ class _Emitter:
         self.free, self.free_params = free_groups(scene)
         self.used: list[str] = []  # groups the code depends on (folded ones are checked)
         self.consts: dict[str, float] = {}
-        self.pre: list[str] = []  # C lines before the CSE block
         self.syms: dict[str, sp.Symbol] = {}
         self.uses_sincos = False  # harmonic forcing: the solver includes hb_compile_sincos.h
 
@@ -150,38 +128,43 @@ class _Emitter:
         self.consts[name] = val
         return sp.Symbol(f"{self.pfx}c_{name}", real=True)
 
-    def gc(self, name: str) -> str:
-        """A group as C text (for the hand-written lines before the CSE block)."""
-        e = self.g(name)
-        return HbCPrinter().doprint(e) if not isinstance(e, sp.Integer) else f"{int(e)}.0"
-
     def build(self) -> str:
+        """The RHS as a codegen AST (derive/cprinter.py's tokens), unused statements dropped on
+        the AST, printed by HbCPrinter."""
         s = self.s
         pfx = self.pfx
-        x, v = sp.symbols("x v", real=True)
-        lines: list[str] = []
+        x, v, tau = sp.symbols("x v tau", real=True)
+        F, y, dy, vp = sp.symbols("F y dy vp")
+        fail = {code: FunctionCall("hb_cs_fail", [F, sp.Symbol(code)])
+                for code in ("HB_RHS_NONFINITE", "HB_RHS_NONPOSITIVE", "HB_RHS_DOMAIN")}
+        st: list = [Declaration(Pointer(F, type=Type("hb_cs_params"), value=vp)),
+                    const_double(x, Index(y, 0)), const_double(v, Index(y, 1))]
+        for gname in sorted(self.free):
+            st.append(const_double(sp.Symbol(f"f_{gname}", real=True),
+                                   Index(Member.make(F, "g", arrow=True), sp.Symbol(ENUM[gname]))))
         # guards, as hb_rhs: non-finite, R <= 0, outside the model's domain
         dom = []
-        for name, op in (("L_min", ">"), ("L_max", "<")):
+        for name, op in (("L_min", sp.StrictGreaterThan), ("L_max", sp.StrictLessThan)):
             trivial = s["groups"][name] == (0.0 if name == "L_min" else math.inf)
             if trivial and name not in self.free:
                 self.used.append(name)  # (0, inf): only R > 0 is checked; still compared
             else:
-                dom.append(f"x {op} {self.gc(name)}")
-        self.pre.append("  if (!isfinite(x) || !isfinite(v))\n    return hb_cs_fail(F, HB_RHS_NONFINITE);")
-        self.pre.append("  if (!(x > 0.0))\n    return hb_cs_fail(F, HB_RHS_NONPOSITIVE);")
+                dom.append(op(x, self.g(name)))
+        st.append(Guard(sp.And(isfinite(x), isfinite(v)), fail["HB_RHS_NONFINITE"]))
+        st.append(Guard(sp.StrictGreaterThan(x, 0), fail["HB_RHS_NONPOSITIVE"]))
         if dom:
-            self.pre.append(f"  if (!({' && '.join(dom)}))\n    return hb_cs_fail(F, HB_RHS_DOMAIN);")
+            st.append(Guard(sp.And(*dom), fail["HB_RHS_DOMAIN"]))
         # elastic term
         if s["elastic_zero"] and not self.free_params:
             E = dE = sp.Integer(0)
         else:
-            P = "F->model" if self.free_params else f"{pfx}model"
-            ip0 = self.gc("inv_p0")
-            self.pre.append(f"  hb_elastic el_;\n  hb_{s['model']}_elastic(x, {P}, &el_);")
-            self.pre.append(f"  const double E = el_.E * {ip0};")
-            self.pre.append(f"  const double dE = el_.dE_dL * {ip0};")
+            P = Member.make(F, "model", arrow=True) if self.free_params else sp.Symbol(f"{pfx}model")
+            ip0 = self.g("inv_p0")
+            el = sp.Symbol("el_")
             E, dE = sp.symbols("E dE", real=True)
+            st.append(OutCall("hb_elastic", [el], FunctionCall(f"hb_{s['model']}_elastic", [x, P, AddressOf(el)])))
+            st.append(const_double(E, Member.make(el, "E") * ip0))
+            st.append(const_double(dE, Member.make(el, "dE_dL") * ip0))
         # forcing
         ftype = s["forcing"]
         if ftype == "constant":
@@ -190,22 +173,20 @@ class _Emitter:
             pinf, dpinf = self.g("pstep_h"), sp.Integer(0)
         elif ftype == "harmonic":
             # the argument exactly as hb_forcing_eval forms it: w (tau t*) + phi
-            arg = f"{self.gc('w')} * (tau * {self.gc('tscale')})"
-            ph = self.gc("phase")
-            if ph != "0.0":
-                arg += f" + {ph}"
-            self.pre.append(f"  const double arg_ = {arg};")
-            self.pre.append("  double sn_, cs_;\n  hbs_sincos_(arg_, &sn_, &cs_);")
+            arg, sn, cs = sp.symbols("arg_ sn_ cs_", real=True)
+            st.append(const_double(arg, OrderedMul(self.g("w"), OrderedMul(tau, self.g("tscale"))) + self.g("phase")))
+            st.append(OutCall("double", [sn, cs], FunctionCall("hbs_sincos_", [arg, AddressOf(sn), AddressOf(cs)])))
             self.uses_sincos = True
-            sn, cs = sp.symbols("sn_ cs_", real=True)
             pinf = 1 - self.g("sA_h") * sn
             dpinf = -self.g("sAw_h") * cs
         else:
-            ip0 = self.gc("inv_p0")
-            self.pre.append(f"  double pd_, dpd_;\n  hb_forcing_eval(F->forcing, tau * {self.gc('tscale')}, &pd_, &dpd_);")
-            self.pre.append(f"  const double pinf = pd_ * {ip0};")
-            self.pre.append(f"  const double dpinf = dpd_ * {self.gc('tscale')} * {ip0};")
+            ip0, ts = self.g("inv_p0"), self.g("tscale")
+            pd, dpd = sp.symbols("pd_ dpd_", real=True)
             pinf, dpinf = sp.symbols("pinf dpinf", real=True)
+            st.append(OutCall("double", [pd, dpd], FunctionCall("hb_forcing_eval", [
+                Member.make(F, "forcing", arrow=True), OrderedMul(tau, ts), AddressOf(pd), AddressOf(dpd)])))
+            st.append(const_double(pinf, pd * ip0))
+            st.append(const_double(dpinf, OrderedMul(dpd, ts, ip0)))
         # gas: 3k integer or half-integer -> products / sqrt; otherwise one pow()
         k3v = float(s["groups"]["k3"])
         pG = self.g("pG_h")
@@ -216,9 +197,9 @@ class _Emitter:
             gas = pG * x ** (-k3)
         else:
             k3 = self.g("k3")
-            kk = HbCPrinter().doprint(k3)
-            self.pre.append(f"  const double xk_ = pow(x, -{kk});")
-            gas = pG * sp.Symbol("xk_", real=True)
+            xk = sp.Symbol("xk_", real=True)
+            st.append(const_double(xk, sp.Pow(x, -k3)))
+            gas = pG * xk
         pv, S, mu, ic = self.g("pv_h"), self.g("S_h"), self.g("mu_h"), self.g("inv_c")
         pB = pv + gas
         dpB = -k3 * gas * v / x
@@ -233,33 +214,26 @@ class _Emitter:
             return e.replace(lambda q: q.is_Pow and q.base == x and q.exp.is_negative,
                              lambda q: ix ** (-q.exp))
         lhs, rhs = _inv(lhs), _inv(rhs)
-        if rhs.has(ix) or lhs.has(ix):
-            self.pre.append("  const double ix_ = 1.0 / x;")
-        printer = HbCPrinter()
+        st.append(const_double(ix, 1 / x))
         reps, (lhs_r, rhs_r) = cse_block([lhs, rhs], prefix="t")
-        body = [f"  const double {sym} = {printer.doprint(e)};" for sym, e in reps]
-        body.append(f"  const double lhs_ = {printer.doprint(lhs_r)};")
-        body.append(f"  const double rhs_ = {printer.doprint(rhs_r)};")
-        body.append("  dy[0] = v;")
-        body.append("  dy[1] = rhs_ / lhs_;")
-        lhs_pos = not (lhs == x)
-        body.append("  if (!isfinite(dy[1])" + (" || !(lhs_ > 0.0)" if lhs_pos else "") + ")")
-        body.append("    return hb_cs_fail(F, HB_RHS_NONFINITE);")
-        body.append("  return HB_RHS_OK;")
-        self.pre = _prune(self.pre, body)
-        text = "\n".join(self.pre + body)
-        self.consts = {k: v for k, v in self.consts.items()
-                       if re.search(rf"\b{pfx}c_{k}\b", text)}
-        head = [f"static inline int {pfx}rhs(double tau, const double *y, double *dy, void *vp) {{",
-                "  hb_cs_params *F = vp;", "  const double x = y[0], v = y[1];"]
-        for gname in sorted(self.free & set(self.used)):
-            head.append(f"  const double f_{gname} = F->g[{ENUM[gname]}];")
-        uses_tau = re.search(r"\btau\b", text) is not None
-        if not uses_tau:
-            head.append("  (void)tau;")
-        if not self.free_params and not (ftype not in SPECIALISED_FORCING) and not self.free:
-            pass
-        return "\n".join(head + self.pre + body) + "\n}\n"
+        st += [const_double(sym, e) for sym, e in reps]
+        lhs_s, rhs_s = sp.symbols("lhs_ rhs_", real=True)
+        st += [const_double(lhs_s, lhs_r), const_double(rhs_s, rhs_r),
+               Store(Index(dy, 0), v), Store(Index(dy, 1), rhs_s / lhs_s)]
+        ok = isfinite(Index(dy, 1))
+        if lhs != x:
+            ok = sp.And(ok, sp.StrictGreaterThan(lhs_s, 0))
+        st += [Guard(ok, fail["HB_RHS_NONFINITE"]), ReturnValue(sp.Symbol("HB_RHS_OK"))]
+        st = drop_unused(st)
+        used = set().union(*(statement_uses(t) for t in st))
+        self.consts = {k: c for k, c in self.consts.items() if sp.Symbol(f"{pfx}c_{k}", real=True) in used}
+        if tau not in used:
+            st.insert(1, Unused(tau))
+        fn = InlineFunction("int", f"{pfx}rhs", [Variable(tau, type=real),
+                                                Pointer(y, type=real, attrs={value_const}),
+                                                Pointer(dy, type=real), Pointer(vp, type=Type("void"))],
+                            CodeBlock(*st))
+        return c_statement(fn)
 
     def decls(self) -> str:
         s, pfx = self.s, self.pfx

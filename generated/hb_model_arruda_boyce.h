@@ -1,6 +1,6 @@
 /*
  * GENERATED FILE - DO NOT EDIT. Model 'arruda_boyce'.
- * Generator: hyperbubble derive 0.1.0 (python3 -m derive), sympy 1.14.0
+ * Generator: hyperbubble derive 0.1.0 (python3 -m derive), sympy 1.11.1
  * Spec:      derive/models/arruda_boyce.toml
  * Spec hash: sha256 4fb6758b6bf1fc93c75f23792c17fb8763a232c684bd85b0691dba2e1b7c5c8e
  * Law:       strain_energy = mu*(I1/2 - 3/2 + (I1**2 - 9)/(20*lm**2) + (11*I1**3 - 297)/(1050*lm**4) + (19*I1**4 - 1539)/(7000*lm**6) + (519*I1**5 - 126117)/(673750*lm**8))

@@ -1,10 +1,10 @@
 /*
  * GENERATED FILE - DO NOT EDIT. Model 'fung'.
- * Generator: hyperbubble derive 0.1.0 (python3 -m derive), sympy 1.14.0
+ * Generator: hyperbubble derive 0.1.0 (python3 -m derive), sympy 1.11.1
  * Spec:      derive/models/fung.toml
- * Spec hash: sha256 3704ec840c6efe39e0a2e56764da4145898acd94afe472a2a33eb37dca43d742
+ * Spec hash: sha256 980ba24522d118a22a50f2e003ce6e511e6785a1bde4543d92b7c54780cdacb4
  * Law:       strain_energy = mu*(exp(alpha*(I1 - 3)) - 1)/(2*alpha)
- * E(L):      adaptive 20-point Gauss-Legendre in s = ln(lambda) (sympy found no antiderivative within 10 s)
+ * E(L):      adaptive 20-point Gauss-Legendre in s = ln(lambda) (closed_form = false in the spec)
  * Verified:  max |E - E_mp|/max(|E_mp|, eta|L-1|) = 7.20e-14 (at L = 20.9888889); max |dE/dL - g_mp|/max(|g_mp|, eta) = 1.21e-14 (at L = 17.1485264)
  *            over 226 stretches in [1e-3, 1e3] within the domain, parameters at
  *            their defaults; float64 mirror of this code vs mpmath at 30+ digits.

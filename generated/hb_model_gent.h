@@ -1,10 +1,10 @@
 /*
  * GENERATED FILE - DO NOT EDIT. Model 'gent'.
- * Generator: hyperbubble derive 0.1.0 (python3 -m derive), sympy 1.14.0
+ * Generator: hyperbubble derive 0.1.0 (python3 -m derive), sympy 1.11.1
  * Spec:      derive/models/gent.toml
- * Spec hash: sha256 cbbb08fbe267fda6e5069a328a3befaf3aeed2ddfe7b26d852b8522e86532f8e
+ * Spec hash: sha256 539084229dccd9b5cf65324d4d49f27e33b4ba5ad61e8b316855dbe84fcd7ec1
  * Law:       strain_energy = -Jm*mu*log(1 - (I1 - 3)/Jm)/2
- * E(L):      adaptive 20-point Gauss-Legendre in s = ln(lambda) (sympy found no antiderivative within 10 s)
+ * E(L):      adaptive 20-point Gauss-Legendre in s = ln(lambda) (closed_form = false in the spec)
  * Verified:  max |E - E_mp|/max(|E_mp|, eta|L-1|) = 3.58e-15 (at L = 0.54737782); max |dE/dL - g_mp|/max(|g_mp|, eta) = 1.28e-15 (at L = 2.49723459)
  *            over 226 stretches in [1e-3, 1e3] within the domain, parameters at
  *            their defaults; float64 mirror of this code vs mpmath at 30+ digits.

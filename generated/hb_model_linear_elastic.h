@@ -1,6 +1,6 @@
 /*
  * GENERATED FILE - DO NOT EDIT. Model 'linear_elastic'.
- * Generator: hyperbubble derive 0.1.0 (python3 -m derive), sympy 1.14.0
+ * Generator: hyperbubble derive 0.1.0 (python3 -m derive), sympy 1.11.1
  * Spec:      derive/models/linear_elastic.toml
  * Spec hash: sha256 74978d08d2304c959aa357101a3979055bc4ebb7fbe99cb5f8fed97037414848
  * Law:       stress_difference = 2*eta*(lam - 1/lam**2)

@@ -1,6 +1,6 @@
 /*
  * GENERATED FILE - DO NOT EDIT. Model 'mooney_rivlin'.
- * Generator: hyperbubble derive 0.1.0 (python3 -m derive), sympy 1.14.0
+ * Generator: hyperbubble derive 0.1.0 (python3 -m derive), sympy 1.11.1
  * Spec:      derive/models/mooney_rivlin.toml
  * Spec hash: sha256 dcef95a249004f7db2b71374586aebe93839d9cafd51afb6a1d4de8145168cd2
  * Law:       strain_energy = eta1*(I1 - 3)/2 + eta2*(I2 - 3)/2

@@ -1,6 +1,6 @@
 /*
  * GENERATED FILE - DO NOT EDIT. Model 'neo_hookean'.
- * Generator: hyperbubble derive 0.1.0 (python3 -m derive), sympy 1.14.0
+ * Generator: hyperbubble derive 0.1.0 (python3 -m derive), sympy 1.11.1
  * Spec:      derive/models/neo_hookean.toml
  * Spec hash: sha256 3b7960ea36e11386081d9a580a9b42475ba18b2c0bb668e6b967e6a266dbb7e7
  * Law:       strain_energy = eta*(I1 - 3)/2

@@ -1,6 +1,6 @@
 /*
  * GENERATED FILE - DO NOT EDIT. Model 'newtonian'.
- * Generator: hyperbubble derive 0.1.0 (python3 -m derive), sympy 1.14.0
+ * Generator: hyperbubble derive 0.1.0 (python3 -m derive), sympy 1.11.1
  * Spec:      derive/models/newtonian.toml
  * Spec hash: sha256 26d8d2c76d18b28e17b9dd3159d17c6e65adbc6ed595247deb90dea8cab311cb
  * Law:       strain_energy = 0

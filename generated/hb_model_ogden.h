@@ -1,10 +1,10 @@
 /*
  * GENERATED FILE - DO NOT EDIT. Model 'ogden'.
- * Generator: hyperbubble derive 0.1.0 (python3 -m derive), sympy 1.14.0
+ * Generator: hyperbubble derive 0.1.0 (python3 -m derive), sympy 1.11.1
  * Spec:      derive/models/ogden.toml
- * Spec hash: sha256 6360c15b316cd3e5df76f34480c5eb47113d85bf2e3a4ebdfa971bf3db63e847
+ * Spec hash: sha256 cb97dec896e4eb8778a3fb3e9ec4ad143585362ce18b2ac8f1c2bb8614a23dd7
  * Law:       stretch_energy = 2*mu*(l1**alpha + l2**alpha + l3**alpha - 3)/alpha**2
- * E(L):      adaptive 20-point Gauss-Legendre in s = ln(lambda) (sympy found no antiderivative within 10 s)
+ * E(L):      adaptive 20-point Gauss-Legendre in s = ln(lambda) (closed_form = false in the spec)
  * Verified:  max |E - E_mp|/max(|E_mp|, eta|L-1|) = 4.38e-15 (at L = 0.0065173396); max |dE/dL - g_mp|/max(|g_mp|, eta) = 4.43e-16 (at L = 1.1097525)
  *            over 226 stretches in [1e-3, 1e3] within the domain, parameters at
  *            their defaults; float64 mirror of this code vs mpmath at 30+ digits.

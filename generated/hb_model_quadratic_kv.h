@@ -1,6 +1,6 @@
 /*
  * GENERATED FILE - DO NOT EDIT. Model 'quadratic_kv'.
- * Generator: hyperbubble derive 0.1.0 (python3 -m derive), sympy 1.14.0
+ * Generator: hyperbubble derive 0.1.0 (python3 -m derive), sympy 1.11.1
  * Spec:      derive/models/quadratic_kv.toml
  * Spec hash: sha256 284303a779dbff3c81f6d917a2b91bf4e15eda3f83048131b6d1666597ffaef5
  * Law:       strain_energy = mu*(I1 + alpha*(I1 - 3)**2/2 - 3)/2

@@ -1,6 +1,6 @@
 /*
  * GENERATED FILE - DO NOT EDIT. Model 'yang_church'.
- * Generator: hyperbubble derive 0.1.0 (python3 -m derive), sympy 1.14.0
+ * Generator: hyperbubble derive 0.1.0 (python3 -m derive), sympy 1.11.1
  * Spec:      derive/models/yang_church.toml
  * Spec hash: sha256 5df7409e110374d62284851cc84758920d9ba19c2424d10d2774912638caff14
  * Law:       stress_difference = 2*eta*(1 - 1/lam**3)

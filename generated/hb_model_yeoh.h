@@ -1,6 +1,6 @@
 /*
  * GENERATED FILE - DO NOT EDIT. Model 'yeoh'.
- * Generator: hyperbubble derive 0.1.0 (python3 -m derive), sympy 1.14.0
+ * Generator: hyperbubble derive 0.1.0 (python3 -m derive), sympy 1.11.1
  * Spec:      derive/models/yeoh.toml
  * Spec hash: sha256 65d55fc05b1e0e7b9d5f1c271ae500e70a39f917b6b5562c27362b0e2b3493ef
  * Law:       strain_energy = c1*(I1 - 3) + c2*(I1 - 3)**2 + c3*(I1 - 3)**3

@@ -15,14 +15,12 @@ import time
 import unittest
 from pathlib import Path
 
-import sympy as sp
-
-from ._support import ROOT
-
-from derive import elastic, emit, scene_rhs
+from derive import emit, scene_rhs
 from derive.elastic import derive_elastic
 from derive.mechanics import derive_mechanics
 from derive.spec import SpecError, load_spec
+
+from ._support import ROOT
 
 
 def write_spec(tmp: str, extra: str, law: str = 'strain_energy = "mu/2 * (I1 - 3)"') -> Path:
@@ -79,6 +77,49 @@ class NoWallClock(unittest.TestCase):
                 load_spec(write_spec(d, 'closed_form = "no"'))
             self.assertIn("key 'closed_form'", str(cm.exception))
             self.assertIn("expected true or false", str(cm.exception))
+
+
+class FreshUnderAnotherSympy(unittest.TestCase):
+    """tests/check_fresh.py's equivalence path (another sympy than MANIFEST's): it compiles both
+    trees' headers and must pass on equal code and fail on a changed coefficient."""
+
+    def run_check(self, perturb: bool):
+        import shutil
+        import subprocess
+        import sys
+        with tempfile.TemporaryDirectory() as d:
+            root, new = Path(d) / "root", Path(d) / "new"
+            (root / "derive" / "models").mkdir(parents=True)
+            for sub in ("src",):
+                (root / sub).symlink_to(ROOT / sub)
+            for f in (ROOT / "derive").glob("*.py"):
+                (root / "derive" / f.name).symlink_to(f)
+            (root / "derive" / "models" / "neo_hookean.toml").symlink_to(ROOT / "derive" / "models" / "neo_hookean.toml")
+            shutil.copytree(ROOT / "generated", root / "generated")
+            m = root / "generated" / "MANIFEST"
+            m.write_text(re.sub(r"(?m)^sympy .*$", "sympy 0.0-not-this-one", m.read_text()))
+            shutil.copytree(ROOT / "generated", new)
+            (new / "hb_rk_tableaux.h").unlink()
+            if perturb:
+                h = new / "hb_model_neo_hookean.h"
+                text = h.read_text()
+                i = text.index("hb_neo_hookean_E(double L")
+                j = text.index("5.0*", i)
+                h.write_text(text[:j] + "5.00000000001*" + text[j + 4:])
+            return subprocess.run([sys.executable, str(ROOT / "tests" / "check_fresh.py"), str(new), str(root)],
+                                  capture_output=True, text=True, timeout=120)
+
+    def test_equal_code_passes(self):
+        r = self.run_check(False)
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        self.assertIn("checking numerical equivalence", r.stdout)
+        self.assertIn("neo_hookean: 226 stretches", r.stdout)
+
+    def test_changed_coefficient_fails(self):
+        r = self.run_check(True)
+        self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+        self.assertIn("neo_hookean", r.stdout)
+        self.assertIn("DIFFERENT", r.stdout)
 
 
 class NoTextSurgery(unittest.TestCase):

@@ -98,7 +98,8 @@ def equivalent(new: Path, root: Path, old: Path, cc: str, recorded: str) -> bool
     print(f"derive.fresh: generated/ was made with sympy {recorded}, this is {sympy.__version__}: "
           f"checking numerical equivalence (E, dE/dL within {tol:g} relative) instead of bytes")
     ok = True
-    names_new = {p.relative_to(new) for p in new.rglob("*") if p.is_file() and p.name != "stamp"}
+    names_new = {p.relative_to(new) for p in new.rglob("*")
+                 if p.is_file() and p.name not in ("stamp", "models.md")}  # models.md: docs/
     names_old = {p.relative_to(old) for p in old.rglob("*") if p.is_file() and p.name not in NOT_FROM_DERIVE}
     for p in sorted(names_old ^ names_new):
         print(f"{p}: in {'generated/' if p in names_old else 'the regenerated tree'} only")

@@ -68,15 +68,16 @@ function(hb_setup_compile_cli target)
   # hb_internal.h: runtime internals are not installed), the steppers,
   # the models' E(L) headers (shipped and HB_MODEL_DIRS ones), in one directory.
   set(_hdrs "")
-  foreach(_h hb_specialised.h hb_compile_driver.h hb_compile_loop.h hb_loop_inline.h hb_events.h
-             hb_compiled.h hb_kernel.h hyperbubble.h hb_model.h hb_model_support.h)
+  foreach(_h hb_specialised.h hb_compile_driver.h hb_compile_loop.h hb_compile_sincos.h
+             hb_loop_inline.h hb_events.h hb_compiled.h hb_kernel.h hyperbubble.h hb_model.h
+             hb_model_support.h)
     list(APPEND _hdrs ${_hb_solver_root}/src/${_h})
   endforeach()
   install(FILES ${_hdrs} DESTINATION ${HB_INSTALL_COMPILE_INCDIR})
   install(DIRECTORY ${_hb_solver_root}/src/rk/ DESTINATION ${HB_INSTALL_COMPILE_INCDIR}
           FILES_MATCHING PATTERN "*.h")
   file(GLOB _models CONFIGURE_DEPENDS ${_hb_solver_root}/generated/hb_model_*.h)
-  install(FILES ${_models} DESTINATION ${HB_INSTALL_COMPILE_INCDIR})
+  install(FILES ${_models} ${_hb_solver_root}/generated/hb_rk_tableaux.h DESTINATION ${HB_INSTALL_COMPILE_INCDIR})
   if(DEFINED HB_DERIVED)
     install(DIRECTORY ${HB_DERIVED}/user/ DESTINATION ${HB_INSTALL_COMPILE_INCDIR}
             FILES_MATCHING PATTERN "hb_model_*.h")
@@ -96,7 +97,7 @@ function(hyperbubble_add_solver name scene)
   endif()
   if(TARGET hyperbubble) # this project's build
     set(_exe $<TARGET_FILE:hyperbubble>)
-    set(_inc ${_hb_solver_root}/src ${_hb_solver_root}/src/rk)
+    set(_inc ${_hb_solver_root}/src ${_hb_solver_root}/src/rk ${_hb_solver_root}/generated)
     set(_deps hyperbubble ${_hb_solver_root}/derive/scene_rhs.py)
     set(_lib hyperbubble_lib)
   else() # find_package(hyperbubble): hyperbubbleConfig.cmake
@@ -106,8 +107,8 @@ function(hyperbubble_add_solver name scene)
     set(_lib hyperbubble::hyperbubble)
   endif()
   list(GET _inc 0 _hdir)
-  foreach(_h hb_specialised.h hb_compile_driver.h hb_compile_loop.h hb_loop_inline.h hb_events.h
-             hb_compiled.h)
+  foreach(_h hb_specialised.h hb_compile_driver.h hb_compile_loop.h hb_compile_sincos.h
+             hb_loop_inline.h hb_events.h hb_compiled.h)
     list(APPEND _deps ${_hdir}/${_h})
   endforeach()
   add_custom_command(OUTPUT ${_c}

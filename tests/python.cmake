@@ -4,7 +4,7 @@
 # stay in derive.<module> (the README's test set), the slow ones run as derive.<module>_extended
 # with the label `extended` (ctest -L extended; .ci/run runs both).  HB_TEST_SLOW=0 in the
 # environment skips the slow parts within a module (the fuzzed full pipeline).
-set(HB_PYTHON_TESTS spec mechanics elastic mirror determinism cli spec_fuzz)
+set(HB_PYTHON_TESTS spec mechanics elastic mirror determinism cli spec_fuzz generators)
 # module -> "fast classes|extended classes" (empty: the whole module in the fast set)
 set(HB_PYTHON_SPLIT_mirror "GaussLegendre AtTheReference|MirrorAccuracy")
 set(HB_PYTHON_SPLIT_spec_fuzz "Regressions|SpecFuzz")

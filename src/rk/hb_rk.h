@@ -22,7 +22,8 @@
  *             at 1e-6, 0.83-1.18x at 1e-9; specialised (inlined RHS) 1.5-2.7x.
  * The hot loop is hb_rk_inline.h, also usable directly as a fixed-dimension template with the
  * RHS inlined (specialised solvers); this library is an instantiation of it.  Coefficients:
- * hb_rk_tableaux.h, generated and order-checked by derive/tableaux.py.  Design notes: docs/design.md.
+ * hb_rk_tableaux.h, generated and order-checked by derive/tableaux.py.  Design notes:
+ * docs/design.md.
  *
  * Conventions (GSL/CVODE style): objects with _alloc/_free; a system is a function pointer plus
  * `void *params`; every function returns a status and leaves the state untouched on failure;

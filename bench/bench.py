@@ -1,4 +1,4 @@
-"""Work-precision benchmark of hyperbubble (issue 4).  Run through bench/run.
+"""Work-precision benchmark of hyperbubble.  Run through bench/run.
 
 Every number is measured here, in one run: the reference solutions, the errors, the times per
 solve (the minimum over repeats inside one process, `--repeat`), RHS counts and costs, and the
@@ -369,7 +369,7 @@ def write_doc(rows, refs, costs, f4, png, elapsed, inter=None):
                            "spec_dop853": s.get("dop853"), "floor": floor,
                            "floor_rhs": min(nrhs) if nrhs else None})
         w("")
-    w("## Ratios against the targets of issue 4\n")
+    w("## Ratios against the targets\n")
     w("Speed-up = (best GSL stepper's time, generic runtime) / (specialised solver's time), at equal "
       "error; floor = (fewest RHS evaluations any of our methods needed to reach the error) × "
       "(specialised RHS cost); target: speed-up ≥ 2, specialised ≤ 1.3 × floor.\n")

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Work-precision table of the fig-4 frequency-response map (issue 4: <= 1 s wall on 2 cores at
+"""Work-precision table of the fig-4 frequency-response map (<= 1 s wall on 2 cores at
 max abs amplitude error <= 1e-5 against the same map at rtol 1e-12).
 
 Compiles the map's specialised solver once per --solver (or takes ready ones), runs the

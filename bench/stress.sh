@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Bench-level robustness runs (issue 6; results in docs/robustness.md):
+# Bench-level robustness runs (results in docs/robustness.md):
 #   bench/stress.sh [BUILD_DIR]          10^5 random scenes (10 chunks of 10^4, seed 20261213)
 #   bench/stress.sh [BUILD_DIR] fuzz     10^6 executions of each libFuzzer target (build-fuzz)
 # The stress chunks go to bench/stress_1e5/chunk_K.json and are summed into

@@ -1,4 +1,4 @@
-# Specialised solvers (issue 4; docs/design.md, "Specialised solvers").
+# Specialised solvers (docs/design.md, "Specialised solvers").
 #
 #   hb_setup_compile_cli(TARGET)   adds `hyperbubble compile` to the CLI target (runtime.cmake)
 #   hyperbubble_add_solver(NAME SCENE [FREE key1,key2] [METHOD m])

@@ -1,7 +1,7 @@
 /* cli_sweep_kernel.c — a sweep's compiled kernel: decide, build (cached), load.
  *
  * `hyperbubble sweep` compiles the scene once with the varied keys left free (`compile
- * --free`, issue 4) into a shared object (hb_kernel.h), cached under HB_KERNEL_CACHE,
+ * --free`) into a shared object (hb_kernel.h), cached under HB_KERNEL_CACHE,
  * $XDG_CACHE_HOME/hyperbubble/kernels or ~/.cache/hyperbubble/kernels and keyed by the
  * preprocessed source, and solves every point with it.  It falls back to the generic runtime,
  * with a line on stderr saying why, when the scene has no kernel: a stepper that is not one of

@@ -1,6 +1,6 @@
 /*
- * hb_forcing.c — far-field pressure p_inf(t) and its derivative (issue 3's
- * forcing table).  Gaudron et al. (2015): step = §4.1 (Rayleigh collapse),
+ * hb_forcing.c — far-field pressure p_inf(t) and its derivative (the forcing
+ * types of docs/scene-format.md).  Gaudron et al. (2015): step = §4.1 (Rayleigh collapse),
  * harmonic = §4.3 / (3.1).  dp_inf/dt is analytic for every closed form; the
  * table uses a C1 GSL interpolant so that it exists there too.
  */

@@ -39,7 +39,7 @@ typedef struct hb_forcing {
 int hb_forcing_init(hb_forcing *f, const hb_config *cfg, int interp_kind);
 void hb_forcing_free(hb_forcing *f);
 void hb_forcing_eval(hb_forcing *f, double t, double *p, double *dpdt);
-/* Step limit from the forcing's time scale (issue 6): a step that starts at t (s) must
+/* Step limit from the forcing's time scale: a step that starts at t (s) must
  * end by the returned time (s), so that no stepper steps over a pulse or a cycle.
  * INFINITY where p_inf is constant from t on, and for a host-supplied p_inf. */
 double hb_forcing_step_end(hb_forcing *f, double t);

@@ -4,7 +4,7 @@
  * The TOML is flattened by hb_toml.cpp into leaf values with positions; this
  * file checks every one of them against the key table below: unknown keys,
  * wrong types and values out of range are errors naming file, line, column
- * and key, and nothing is resolved.  p_G0 follows the rules of issue 3 built
+ * and key, and nothing is resolved.  p_G0 follows the rules built
  * on Gaudron et al. (2015) eq. (2.13) and §4.2.
  */
 #include <ctype.h>
@@ -143,7 +143,7 @@ static const char *const METHODS[] = {"rk2",    "rk4",    "rkf45",  "rkck",   "r
 #endif
                                       NULL};
 
-/* Defaults when the scene gives none (issue 3, test 7: they reproduce R_min
+/* Defaults when the scene gives none (they reproduce R_min
  * of the §4.1 reference to 1e-8 relative). */
 #define HB_DEFAULT_METHOD "rk8pd"
 #define HB_DEFAULT_RTOL 1e-10

@@ -133,7 +133,7 @@ static const gsl_odeiv2_step_type *gsl_type_find(const char *name, int *implicit
 
 /* ------------------------------------------------------------- natural-period step limit */
 
-/* Issue 6, stress scenes 14709-14711 of seed 20261213 (and 921, 1578, 2911, 2962): an implicit
+/* Stress scenes 14709-14711 of seed 20261213 (and 921, 1578, 2911, 2962): an implicit
  * method's error control lets a lightly damped bubble ring with steps of 1/4 of its period and
  * more (bsimp crossed 2.6 periods in 10 steps), and a maximum and a minimum of R then lie
  * between two step ends where Rdot has one sign, which neither the sign test of r_extrema()

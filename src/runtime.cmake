@@ -1,4 +1,4 @@
-# Runtime (issue 3): scene, forcing, equations, solver, outputs, analysis -> library
+# Runtime: scene, forcing, equations, solver, outputs, analysis -> library
 # `hyperbubble_lib` (libhyperbubble.a); the CLI `hyperbubble` is built on it.
 # The TOML parser is Debian's toml++ behind one C-callable C++ file (hb_toml.cpp).
 find_package(tomlplusplus REQUIRED)
@@ -42,17 +42,12 @@ if(TARGET hb_models)
   target_link_libraries(hyperbubble_lib PUBLIC GSL::gsl tomlplusplus::tomlplusplus m)
 
   set(HB_CLI_SOURCES ${_hb_rt_dir}/cli_main.c ${_hb_rt_dir}/cli_run.c ${_hb_rt_dir}/cli_analyze.c
-                     ${_hb_rt_dir}/cli_tools.c ${_hb_rt_dir}/cli_output.c)
-  if(EXISTS ${_hb_rt_dir}/cli_models.c)
-    list(APPEND HB_CLI_SOURCES ${_hb_rt_dir}/cli_models.c)
-  endif()
+                     ${_hb_rt_dir}/cli_tools.c ${_hb_rt_dir}/cli_output.c ${_hb_rt_dir}/cli_models.c)
   add_executable(hyperbubble ${HB_CLI_SOURCES})
   target_link_libraries(hyperbubble PRIVATE hyperbubble_lib)
   target_compile_options(hyperbubble PRIVATE ${HB_WARNINGS})
-  if(EXISTS ${_hb_rt_dir}/cli_models.c)
-    target_compile_definitions(hyperbubble PRIVATE HB_CLI_HAVE_MODELS=1
-      HB_PYTHON_EXE="${HB_PYTHON}")
-  endif()
+  target_compile_definitions(hyperbubble PRIVATE HB_CLI_HAVE_MODELS=1
+    HB_PYTHON_EXE="${HB_PYTHON}")
   # The build-time tooling of `verify`, `compile` and the sweep's kernels (src/cli_tools.h):
   # the source and build trees', or the installation's, found relative to the executable:
   # derive/ in HB_INSTALL_PYTHONDIR, the generated C's headers in HB_INSTALL_COMPILE_INCDIR
@@ -68,10 +63,8 @@ if(TARGET hb_models)
     HB_PLOT_SCRIPT_INSTALL="${CMAKE_INSTALL_FULL_DATADIR}/hyperbubble/hb_plot.py"
     HB_PLOT_PYTHON="${HB_PLOT_PYTHON}")
   set_target_properties(hyperbubble PROPERTIES LINKER_LANGUAGE CXX)
-  if(EXISTS ${_hb_rt_dir}/cli_compile.c) # `hyperbubble compile` (issue 4)
-    include(${_hb_rt_dir}/../cmake/hyperbubble_solver.cmake)
-    hb_setup_compile_cli(hyperbubble)
-  endif()
+  include(${_hb_rt_dir}/../cmake/hyperbubble_solver.cmake) # `hyperbubble compile`
+  hb_setup_compile_cli(hyperbubble)
 
   # Install: library, headers, CLI, plot script, CMake package (find_package(hyperbubble)).
   include(CMakePackageConfigHelpers)
@@ -95,9 +88,8 @@ if(TARGET hb_models)
   install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hyperbubbleConfig.cmake
                 ${CMAKE_CURRENT_BINARY_DIR}/hyperbubbleConfigVersion.cmake
           DESTINATION ${HB_INSTALL_CMAKEDIR})
-  if(EXISTS ${_hb_rt_dir}/cli_compile.c) # hyperbubble_add_solver() for find_package users
-    install(FILES ${_hb_rt_dir}/../cmake/hyperbubble_solver.cmake DESTINATION ${HB_INSTALL_CMAKEDIR})
-  endif()
+  # hyperbubble_add_solver() for find_package users
+  install(FILES ${_hb_rt_dir}/../cmake/hyperbubble_solver.cmake DESTINATION ${HB_INSTALL_CMAKEDIR})
 endif()
 
 # Rewrite examples/expected/*.json from the current build (review the diff before committing):

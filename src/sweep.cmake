@@ -1,4 +1,4 @@
-# Sweeps (issue 5): `hyperbubble sweep` (src/cli_sweep.c, src/hb_sweep.c) in the CLI, with
+# Sweeps: `hyperbubble sweep` (src/cli_sweep.c, src/hb_sweep.c) in the CLI, with
 # OpenMP when the compiler has it (serial otherwise), and `hyperbubble-mpi` (the same CLI
 # with the sweep's points also dealt out over MPI ranks) when MPI is found.
 if(TARGET hyperbubble)

@@ -525,7 +525,7 @@ static inline int HB_RK__F(step)(HB_RK__S *s, double t_end) {
     /* A step far beyond the stability boundary passes the error test when the state is near
      * a rest point: the perturbation it amplifies is still below the tolerance at the end
      * point, but the continuous extension (extra stages) and the next steps are not.  Stress
-     * scene 17653 (issue 6, docs/robustness.md): dop853 at h lambda ~ 4e3 on a bubble at
+     * scene 17653 (docs/robustness.md): dop853 at h lambda ~ 4e3 on a bubble at
      * rest, dense output 1.6e4 rtol off while both ends were R0.  A trial above
      * HB_RK_STIFF_LIMIT x* is rejected and retried just below it, and no proposal goes above
      * it; closer to the boundary the error test sees the growth itself.  The cheap estimate

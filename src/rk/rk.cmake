@@ -1,4 +1,4 @@
-# Hand-written embedded Runge–Kutta steppers (issue 4, "Steppers"; docs/design.md).
+# Hand-written embedded Runge–Kutta steppers ("Steppers"; docs/design.md).
 #   hb_rk         library: dopri5, tsit5, vern65, dop853 behind hb_rk.h (function-pointer RHS)
 #   hb_rk_inline  header-only template hb_rk_inline.h for specialised solvers (fixed dimension,
 #                 inlined RHS); the library is an instantiation of the same template.

@@ -1,8 +1,8 @@
-# Specialised solvers (`hyperbubble compile`, issue 4): tests/compile/test_compile.py.
+# Specialised solvers (`hyperbubble compile`): tests/compile/test_compile.py.
 #   * RHS equality for every model x equation x forcing x medium variant (one TU per model),
 #   * every bundled scene: compiles warning-free, --check-rhs, solution matches `hyperbubble run`,
 #   * folded keys refused by --set, --free keys honoured.
-# Included from tests/CMakeLists.txt:  include(${CMAKE_CURRENT_SOURCE_DIR}/c/compile.cmake OPTIONAL)
+# Included from tests/CMakeLists.txt:  include(${CMAKE_CURRENT_SOURCE_DIR}/c/compile.cmake)
 find_package(tomlplusplus REQUIRED)  # imported targets are directory-scoped: find it here too
 if(TARGET hyperbubble AND EXISTS ${PROJECT_SOURCE_DIR}/src/cli_compile.c)
   string(REPLACE ";" " " _hbc_warn "${HB_WARNINGS}")

@@ -1,4 +1,4 @@
-# Robustness (issue 6): the random-scene stress suite, its regression scenes and the
+# Robustness: the random-scene stress suite, its regression scenes and the
 # table-driven bad-input test of the CLI.  The CI-sized stress run (10^4 scenes) is a
 # stage of .ci/run of its own (target stress_ci); ctest runs a 300-scene smoke of it.
 set(_hb_rb_root ${CMAKE_CURRENT_LIST_DIR}/../..)

@@ -1,4 +1,4 @@
-# Runtime tests (issue 3): scenes, physics oracles, references, bundled examples, CLI.
+# Runtime tests: scenes, physics oracles, references, bundled examples, CLI.
 # Every test asserts a number fixed by physics or by the scene format.
 set(_hb_rt_tests ${CMAKE_CURRENT_LIST_DIR})
 set(_hb_rt_root ${CMAKE_CURRENT_LIST_DIR}/../..)
@@ -24,12 +24,10 @@ function(hb_runtime_test name)
 endfunction()
 
 foreach(_t test_scene test_forcing test_physics test_reference test_loop)
-  if(EXISTS ${_hb_rt_tests}/${_t}.c)
-    hb_runtime_test(${_t})
-  endif()
+  hb_runtime_test(${_t})
 endforeach()
 
-if(TARGET hyperbubble AND EXISTS ${_hb_rt_tests}/test_cli.c)
+if(TARGET hyperbubble)
   add_executable(test_cli ${_hb_rt_tests}/test_cli.c)
   target_link_libraries(test_cli PRIVATE ${CMOCKA_LIBRARIES} m)
   target_include_directories(test_cli PRIVATE ${CMOCKA_INCLUDE_DIR})

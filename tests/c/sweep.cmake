@@ -1,4 +1,4 @@
-# Sweep tests (issue 5): resume after SIGKILL and SIGINT (byte-identical CSV), thread-count
+# Sweep tests: resume after SIGKILL and SIGINT (byte-identical CSV), thread-count
 # independence, failed points, the small-amplitude resonance peak vs (3.5), plots, and a
 # 2-rank MPI sweep identical to the serial one.  Driver: tests/sweep/sweep_test.sh.
 if(TARGET hyperbubble)

@@ -1,4 +1,4 @@
-# Compiled sweep kernels (issue 5): `hyperbubble sweep` compiles the scene once with the varied
+# Compiled sweep kernels: `hyperbubble sweep` compiles the scene once with the varied
 # keys free and solves the points with it (src/cli_sweep_kernel.c).  Driver:
 # tests/sweep/kernel_test.sh.  Every sweep test builds its kernels into one cache in the build
 # tree (HB_KERNEL_CACHE), never into the user's ~/.cache.

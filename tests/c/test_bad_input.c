@@ -1,5 +1,5 @@
 /*
- * test_bad_input.c — every kind of bad input, one table (issue 6).
+ * test_bad_input.c — every kind of bad input, one table.
  *
  * Each row edits a valid base scene (rayleigh_collapse_neo_hookean.toml with a spare
  * comment line per section, so that line numbers stay put), or writes a file of its

@@ -1,8 +1,8 @@
 /*
- * test_forcing.c — p_inf(t) of each forcing type against its formula (issue 3's
- * table), and the analytic dp_inf/dt against a central difference.  Also: no
- * stepper steps over the forcing (issue 6, stress scene 9754): a short pulse in a
- * long run, and a harmonic drive, are seen by every method at a loose tolerance.
+ * test_forcing.c — p_inf(t) of each forcing type against its formula (the forcing
+ * table of docs/scene-format.md), and the analytic dp_inf/dt against a central difference.  Also:
+ * no stepper steps over the forcing (stress scene 9754): a short pulse in a long run, and a
+ * harmonic drive, are seen by every method at a loose tolerance.
  */
 #define _POSIX_C_SOURCE 200809L
 #include <setjmp.h>

@@ -1,5 +1,5 @@
 /*
- * test_physics.c — the solver against numbers physics fixes (issue 3, tests 1–6).
+ * test_physics.c — the solver against numbers physics fixes.
  * Gaudron, Warnez & Johnsen (2015) equation numbers in brackets.
  */
 #include <setjmp.h>

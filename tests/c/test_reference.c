@@ -1,5 +1,5 @@
 /*
- * test_reference.c — the project's own high-accuracy references (issue 3, test 7).
+ * test_reference.c — the project's own high-accuracy references.
  *
  * Scenes: examples/rayleigh_collapse_neo_hookean.toml (§4.1, KM, k = 1.4, 100 bar
  * step, eta = 100 kPa) and examples/harmonic_282kHz_neo_hookean.toml (§4.3, KM,

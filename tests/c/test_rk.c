@@ -683,7 +683,7 @@ static void test_van_der_pol_stiff(void **state) {
  * unstable.  During the rest f = 0 and the steps grow to h_max = 0.5, 800 times past the
  * boundary; where the forcing begins, such a step passed the error test (the perturbation it
  * amplified was still below atol at its end) while its continuous extension was 6e4
- * tolerances off (stress scene 17653, issue 6).  The exact solution is y = alpha tau^2 +
+ * tolerances off (stress scene 17653).  The exact solution is y = alpha tau^2 +
  * beta tau + gamma + C1 e^-tau + C2 e^(-1e4 tau).  Asserted: the dense output at 7 points
  * of every step is within 1 tolerance unit of it (a stable run reaches ~1e-2), and the
  * stiffness rule costs few steps. */

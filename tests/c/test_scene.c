@@ -1,6 +1,6 @@
 /*
  * test_scene.c — scene validation (docs/scene-format.md): every error names file,
- * line, column and key; p_G0 rules of issue 3 / Gaudron et al. (2015) §4.2.
+ * line, column and key; p_G0 rules of Gaudron et al. (2015) §4.2.
  */
 #define _POSIX_C_SOURCE 200809L
 #include <fcntl.h>

@@ -1,4 +1,4 @@
-/* check_rhs_main.c — specialised vs generic RHS for every variant of one model (issue 4).
+/* check_rhs_main.c — specialised vs generic RHS for every variant of one model.
  *
  * Compiled with -DHB_CHECK_TU="file.c", a translation unit written by
  * `python3 -m derive.scene_rhs --check` with every equation × forcing × medium variant of one

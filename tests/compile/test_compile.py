@@ -1,4 +1,4 @@
-"""Specialised solvers (`hyperbubble compile`, issue 4) against the generic runtime.
+"""Specialised solvers (`hyperbubble compile`) against the generic runtime.
 
   HB_CLI=build/src/hyperbubble python3 -m unittest tests.compile.test_compile
 

@@ -1,4 +1,4 @@
-# libFuzzer targets (issue 6): the scene parser and the CSV waveform reader.
+# libFuzzer targets: the scene parser and the CSV waveform reader.
 # Needs clang; configure a build of its own, e.g.
 #   CC=clang CXX=clang++ cmake -S . -B build-fuzz -DHB_FUZZ=ON -DHB_SANITIZE=ON -DHB_WERROR=OFF
 #   cmake --build build-fuzz --target fuzz_scene fuzz_csv

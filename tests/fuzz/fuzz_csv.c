@@ -1,5 +1,5 @@
 /*
- * fuzz_csv.c — libFuzzer target for the CSV waveform reader (issue 6).  The input is
+ * fuzz_csv.c — libFuzzer target for the CSV waveform reader.  The input is
  * written to a file (the reader takes a path) and read by hb_table_read_csv with 3 or
  * 5 minimum rows (first byte); a table that reads is then loaded as a scene's table
  * forcing with each interpolation (the covering check and GSL's interpolant init)

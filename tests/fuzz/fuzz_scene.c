@@ -1,5 +1,5 @@
 /*
- * fuzz_scene.c — libFuzzer target for the scene parser and validator (issue 6):
+ * fuzz_scene.c — libFuzzer target for the scene parser and validator:
  * hb_scene_load_string on arbitrary bytes, then, for a scene that loads, one
  * hb_scene_set override taken from the input's last line and hb_analyze.
  * Every rejection must come with HB_E_SCENE/HB_E_ARG/HB_E_NOMEM and a message;

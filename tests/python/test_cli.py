@@ -1,5 +1,5 @@
-"""python3 -m derive: the verify report, exit codes, and clear errors (issue 2 "Verifying a
-derivation"; issue 6 "Bad input")."""
+"""python3 -m derive: the verify report, exit codes, and clear errors ("Verifying a
+derivation"; "Bad input")."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""derive/mirror.py: the float64 mirror of the emitted C meets the accuracy bound of issue 2,
+"""derive/mirror.py: the float64 mirror of the emitted C meets its accuracy bound,
 
     |E − E_mp| ≤ 1e-13 · max(|E_mp|, η|L − 1|),   |dE/dL − g_mp| ≤ 1e-13 · max(|g_mp|, η),
 

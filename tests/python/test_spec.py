@@ -1,5 +1,5 @@
 """derive/spec.py: every kind of bad spec ends in a SpecError naming the file, the key and what
-was expected (issue 2 "Spec files", issue 6 "Bad input").  Specs that load but are physically
+was expected ("Spec files", "Bad input").  Specs that load but are physically
 wrong (not stress-free, W ≠ 0 at the reference) are caught by verify(); those tests assert which
 check fails and its measured value.
 """

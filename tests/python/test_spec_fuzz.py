@@ -1,4 +1,4 @@
-"""Spec-loader fuzzing (issue 6, "Fuzzing and sanitizers"): a seeded corpus of ≥ 1000 mutated
+"""Spec-loader fuzzing ("Fuzzing and sanitizers"): a seeded corpus of ≥ 1000 mutated
 copies of the shipped specs.  Each must end in a clean SpecError whose message names the file,
 or in a valid model (load_spec) / a Report (the whole derivation) — never another exception, a
 traceback or a hang.

@@ -1,5 +1,5 @@
 /*
- * hb_stress.c — the numerical-stability stress suite of issue 6.
+ * hb_stress.c — the numerical-stability stress suite.
  *
  *   hb_stress [--seed S] [--count N] [--budget-steps M] [--out report.json] [--jobs J]
  *             [--tol-sample K] [--wall SECONDS] [--first I]

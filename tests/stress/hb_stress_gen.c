@@ -70,7 +70,7 @@ static void put(buf *b, const char *fmt, ...) {
 static double draw_param(hb_rng *r, const hb_param_info *pi) {
   double lo = pi->min_value, hi = pi->max_value;
   if (strcmp(pi->unit, "Pa") == 0) {
-    /* issue 6: a modulus is 0 or 1 Pa – 10 MPa */
+    /* a modulus is 0 or 1 Pa – 10 MPa */
     if (lo <= 0.0 && chance(r, 0.1)) {
       return 0.0;
     }

@@ -1,9 +1,9 @@
 /*
- * hb_stress_gen.h — random scenes for the numerical-stability stress suite (issue 6).
+ * hb_stress_gen.h — random scenes for the numerical-stability stress suite.
  *
  * Scene i of seed S is a pure function of (S, i): a TOML string (and, for the table
  * forcing, a CSV waveform written into a directory the caller owns) drawn from the
- * box of issue 6 — every registered model with its parameters across their
+ * box — every registered model with its parameters across their
  * documented ranges, both equations, every forcing type, R0 0.1–1000 µm, step
  * Δp −0.95 p0 … 1000 bar, η = 0 or 1 Pa–10 MPa, μ 1e-4–1 Pa s, S 0–0.1 N/m,
  * k 1–5/3, harmonic f 1 kHz–10 MHz with pA ≤ 10 MPa, R(0)/R0 0.2–5.

@@ -1,5 +1,5 @@
 """The CSVs of `hyperbubble sweep -o` and `hyperbubble run -o/--events` read by common tools
-without special options (issue 5; ctest sweep.csv_pandas and sweep.csv_matlab).
+without special options (ctest sweep.csv_pandas and sweep.csv_matlab).
 
   check_csv.py pandas  SWEEP.csv SERIES.csv FAILED_SERIES.csv EVENTS.csv
       pandas.read_csv with default options: column names, dtypes, NaN for empty measures,

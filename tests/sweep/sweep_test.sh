@@ -56,8 +56,11 @@ interrupt_and_resume() { # $1 = signal
 # under the OOM killer or a scheduler), resumes under mpirun -np 2 and compares with a serial
 # uninterrupted run.
 MPI_NPTS=400
+# 60 cycles (the scene has 15): about 80 ms a point, so that a rank is still computing when the
+# test has found both journals filling, walked mpirun's tree and killed it (at 20 ms a point an
+# idle machine let rank 0 finish its share meanwhile and drop its journal lock)
 MPI_SLOW=(--vary forcing.frequency=1e4:3e4:80:log --vary medium.parameters.shear_modulus=1,10,1e3,1e4,1e5
-          --measure amplitude --measure R_max --measure collapse_time -j 1)
+          --measure amplitude --measure R_max --measure collapse_time -j 1 --set solve.cycles=60)
 descendants() { # pids of all descendants of $1
   local kids k
   kids=$(ps -o pid= --ppid "$1" 2>/dev/null)

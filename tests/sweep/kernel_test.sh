@@ -81,8 +81,9 @@ grep -q "compiled kernel for .*free: forcing.frequency (" t.err || fail "solve.r
 echo "kernels are keyed by the folded constants; solve.* stays a run-time value"
 
 # a journal is resumed by the solver that wrote it: a generic journal is refused by the kernel
-# (make one: interrupt a generic sweep once it has journaled a point)
-"$hb" sweep "$SCENE" --vary forcing.frequency=1e4:3e4:40:log --measure amplitude -j 1 --quiet \
+# (make one: interrupt a generic sweep once it has journaled a point; 200 points of about 10 ms,
+# since the journal is flushed every 0.5 s and 40 points could finish before the first flush)
+"$hb" sweep "$SCENE" --vary forcing.frequency=1e4:3e4:200:log --measure amplitude -j 1 --quiet \
   --kernel generic -o r.csv &
 pid=$!
 for _ in $(seq 1 600); do
@@ -91,9 +92,9 @@ for _ in $(seq 1 600); do
 done
 kill -INT "$pid"; wait "$pid"
 [ -f r.csv.partial ] || fail "no journal after SIGINT"
-"$hb" sweep "$SCENE" --vary forcing.frequency=1e4:3e4:40:log --measure amplitude -j 1 --quiet \
+"$hb" sweep "$SCENE" --vary forcing.frequency=1e4:3e4:200:log --measure amplitude -j 1 --quiet \
   -o r.csv --resume 2>rr.err && fail "a generic journal was resumed by the compiled kernel"
 grep -q "belongs to a different sweep" rr.err || fail "resume refusal: $(cat rr.err)"
-"$hb" sweep "$SCENE" --vary forcing.frequency=1e4:3e4:40:log --measure amplitude -j 1 --quiet \
+"$hb" sweep "$SCENE" --vary forcing.frequency=1e4:3e4:200:log --measure amplitude -j 1 --quiet \
   --kernel generic -o r.csv --resume || fail "generic resume"
 echo "a journal is resumed only by the solver that wrote it"

@@ -6,10 +6,10 @@ from __future__ import annotations
 import os
 import subprocess
 import sys
-import tempfile
 import time
-import unittest
 from pathlib import Path
+
+from tests.python._support import TempDirCase
 
 ROOT = Path(__file__).resolve().parents[2]
 MODELS = ROOT / "derive" / "models"
@@ -36,18 +36,5 @@ def run_derive(args: list[str], limit: float = 60.0, cwd: Path | None = None):
     return p.returncode, p.stdout, p.stderr, time.monotonic() - t0
 
 
-class TempDir(unittest.TestCase):
-    def setUp(self):
-        self._td = tempfile.TemporaryDirectory(prefix="hb_sec_spec_")
-        self.tmp = Path(self._td.name)
-
-    def tearDown(self):
-        self._td.cleanup()
-
-    def write(self, name: str, text: str | bytes) -> Path:
-        p = self.tmp / name
-        if isinstance(text, bytes):
-            p.write_bytes(text)
-        else:
-            p.write_text(text, encoding="utf-8")
-        return p
+# a TestCase with a private temporary directory self.tmp and write(): the derive tests' own
+TempDir = TempDirCase

@@ -81,11 +81,11 @@ add_custom_target(regenerate
   VERBATIM)
 
 add_library(hb_models STATIC
-  ${PROJECT_SOURCE_DIR}/src/hb_registry.c
+  ${PROJECT_SOURCE_DIR}/src/lib/hb_registry.c
   ${PROJECT_SOURCE_DIR}/generated/hb_registry_shipped.c
   ${HB_USER_REGISTRY})
 target_include_directories(hb_models PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src/lib>
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/generated>
   $<BUILD_INTERFACE:${HB_DERIVED}/user>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/hyperbubble>)

@@ -6,12 +6,12 @@
 #                                  this project's, or one with find_package(hyperbubble)
 #                                  (installed with hyperbubbleConfig.cmake; project(... C CXX))
 #
-# The generated C includes src/hb_compile_driver.h and hb_rk_inline.h, and links
+# The generated C includes src/specialise/hb_compile_driver.h and hb_rk_inline.h, and links
 # hyperbubble_lib; it is compiled with the project's warnings (-Werror).
 #
 # Installed, `hyperbubble compile` (and the sweep's kernels) use the headers installed in
-# HB_INSTALL_COMPILE_INCDIR (src/runtime.cmake) and the installed libhyperbubble.a, found
-# relative to the executable; the build tree's while it exists (src/cli_tools.h).
+# HB_INSTALL_COMPILE_INCDIR (src/lib/lib.cmake) and the installed libhyperbubble.a, found
+# relative to the executable; the build tree's while it exists (src/cli/cli_tools.h).
 set(_hb_solver_root ${CMAKE_CURRENT_LIST_DIR}/..)
 
 # The link flag of an imported library for an installed solver: -lNAME where the linker finds
@@ -28,8 +28,8 @@ function(_hb_link_flag out target)
 endfunction()
 
 function(hb_setup_compile_cli target)
-  target_sources(${target} PRIVATE ${_hb_solver_root}/src/cli_compile.c
-                                   ${_hb_solver_root}/src/cli_spawn.c)
+  target_sources(${target} PRIVATE ${_hb_solver_root}/src/cli/cli_compile.c
+                                   ${_hb_solver_root}/src/cli/cli_spawn.c)
   string(REPLACE ";" " " _warn "${HB_WARNINGS}")
   if(HB_SANITIZE)
     # the generated solvers link the sanitised libhyperbubble: they need the runtime too
@@ -39,7 +39,8 @@ function(hb_setup_compile_cli target)
     # likewise the instrumented libhyperbubble needs libgcov (undefined __gcov_merge_add otherwise)
     string(APPEND _warn " --coverage")
   endif()
-  set(_inc "-I${_hb_solver_root}/src -I${_hb_solver_root}/src/rk -I${_hb_solver_root}/generated")
+  set(_inc "-I${_hb_solver_root}/src/specialise -I${_hb_solver_root}/src/lib")
+  string(APPEND _inc " -I${_hb_solver_root}/src/rk -I${_hb_solver_root}/generated")
   if(DEFINED HB_DERIVED)
     string(APPEND _inc " -I${HB_DERIVED}/user")
   endif()
@@ -48,6 +49,7 @@ function(hb_setup_compile_cli target)
     HB_COMPILE_CC="${CMAKE_C_COMPILER}"
     HB_COMPILE_CFLAGS="-O3 -std=c11 ${_warn}"
     HB_COMPILE_INCLUDES="${_inc}"
+    HB_COMPILE_MAIN="${_hb_solver_root}/src/specialise/solver_main.c"
     HB_COMPILE_LIBS="$<TARGET_FILE:hyperbubble_lib> $<TARGET_FILE:GSL::gsl> $<TARGET_FILE:GSL::gslcblas> $<TARGET_FILE:tomlplusplus::tomlplusplus> -lstdc++ -lm")
 
   # The installation: paths relative to the installed executable, and the libraries after it.
@@ -64,14 +66,17 @@ function(hb_setup_compile_cli target)
     HB_REL_COMPILE_INCDIR="${_rel_inc}" HB_REL_LIBRARY="${_rel_lib}"
     HB_INSTALL_LIBS="${_libs}-lstdc++ -lm")
 
-  # What the generated C includes: hb_specialised.h, hb_compile_driver.h and theirs (never
+  # What the generated C includes (and solver_main.c, the program compiled beside it):
+  # hb_specialised.h, hb_compile_driver.h and theirs (never
   # hb_internal.h: runtime internals are not installed), the steppers,
   # the models' E(L) headers (shipped and HB_MODEL_DIRS ones), in one directory.
   set(_hdrs "")
   foreach(_h hb_specialised.h hb_compile_driver.h hb_compile_loop.h hb_compile_sincos.h
-             hb_loop_inline.h hb_events.h hb_compiled.h hb_kernel.h hyperbubble.h hb_model.h
-             hb_model_support.h)
-    list(APPEND _hdrs ${_hb_solver_root}/src/${_h})
+             hb_compiled.h hb_kernel.h solver_main.c)
+    list(APPEND _hdrs ${_hb_solver_root}/src/specialise/${_h})
+  endforeach()
+  foreach(_h hb_loop_inline.h hb_events.h hyperbubble.h hb_model.h hb_model_support.h)
+    list(APPEND _hdrs ${_hb_solver_root}/src/lib/${_h})
   endforeach()
   install(FILES ${_hdrs} DESTINATION ${HB_INSTALL_COMPILE_INCDIR})
   install(DIRECTORY ${_hb_solver_root}/src/rk/ DESTINATION ${HB_INSTALL_COMPILE_INCDIR}
@@ -97,25 +102,37 @@ function(hyperbubble_add_solver name scene)
   endif()
   if(TARGET hyperbubble) # this project's build
     set(_exe $<TARGET_FILE:hyperbubble>)
-    set(_inc ${_hb_solver_root}/src ${_hb_solver_root}/src/rk ${_hb_solver_root}/generated)
+    set(_inc ${_hb_solver_root}/src/specialise ${_hb_solver_root}/src/lib ${_hb_solver_root}/src/rk
+             ${_hb_solver_root}/generated)
     set(_deps hyperbubble ${_hb_solver_root}/derive/scene_rhs.py)
     set(_lib hyperbubble_lib)
+    foreach(_h hb_specialised.h hb_compile_driver.h hb_compile_loop.h hb_compile_sincos.h
+               hb_compiled.h)
+      set(_hdir_${_h} ${_hb_solver_root}/src/specialise)
+    endforeach()
+    set(_hdir_hb_loop_inline.h ${_hb_solver_root}/src/lib)
+    set(_main ${_hb_solver_root}/src/specialise/solver_main.c)
+    set(_hdir_hb_events.h ${_hb_solver_root}/src/lib)
   else() # find_package(hyperbubble): hyperbubbleConfig.cmake
     set(_exe ${HYPERBUBBLE_EXECUTABLE})
     set(_inc ${HYPERBUBBLE_COMPILE_INCLUDE_DIR})
     set(_deps ${HYPERBUBBLE_EXECUTABLE})
     set(_lib hyperbubble::hyperbubble)
+    foreach(_h hb_specialised.h hb_compile_driver.h hb_compile_loop.h hb_compile_sincos.h
+               hb_compiled.h hb_loop_inline.h hb_events.h)
+      set(_hdir_${_h} ${HYPERBUBBLE_COMPILE_INCLUDE_DIR}) # all in one directory once installed
+    endforeach()
+    set(_main ${HYPERBUBBLE_COMPILE_INCLUDE_DIR}/solver_main.c)
   endif()
-  list(GET _inc 0 _hdir)
   foreach(_h hb_specialised.h hb_compile_driver.h hb_compile_loop.h hb_compile_sincos.h
-             hb_loop_inline.h hb_events.h hb_compiled.h)
-    list(APPEND _deps ${_hdir}/${_h})
+             hb_compiled.h hb_loop_inline.h hb_events.h)
+    list(APPEND _deps ${_hdir_${_h}}/${_h})
   endforeach()
   add_custom_command(OUTPUT ${_c}
     COMMAND ${_exe} compile ${_scene} --emit-c ${_c} ${_args}
     DEPENDS ${_scene} ${_deps}
     COMMENT "hyperbubble compile: ${name} from ${scene}" VERBATIM)
-  add_executable(${name} ${_c})
+  add_executable(${name} ${_c} ${_main})
   target_include_directories(${name} PRIVATE ${_inc})
   target_link_libraries(${name} PRIVATE ${_lib})
   target_compile_options(${name} PRIVATE ${HB_WARNINGS})

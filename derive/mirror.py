@@ -2,7 +2,7 @@
 
 Python floats are IEEE doubles; the expressions come from the same CSE blocks and the same
 power expansion as the C (cprinter.py), and the algorithms below are line-for-line those of
-src/hb_model_support.h and of the functions emit.py writes.  tests/c/test_models.c then checks the
+src/lib/hb_model_support.h and of the functions emit.py writes.  tests/c/test_models.c then checks the
 compiled C itself against mpmath reference tables.
 """
 

@@ -1,6 +1,6 @@
 """Specialised right-hand sides: a resolved scene (JSON from `hyperbubble compile`) -> C.
 
-The equation is exactly the runtime's (src/hb_equations.c): Keller–Miksis (2.19)–(2.20) of
+The equation is exactly the runtime's (src/lib/hb_equations.c): Keller–Miksis (2.19)–(2.20) of
 Gaudron, Warnez & Johnsen (2015) with the errata (E/rho in (2.19), 4 mu Rdot/R in (2.20)) and
 Rddot solved exactly (the viscous Rddot term of dp_a/dt moved to the left), which for
 inv_c = U/c = 0 is Rayleigh–Plesset (2.17) term by term:
@@ -10,7 +10,7 @@ inv_c = U/c = 0 is Rayleigh–Plesset (2.17) term by term:
           + x ic (dp_B + 2 S v/x^2 + 4 mu v^2/x^2 - dE v - dp_inf)
     p_a = p_B - 2 S/x - 4 mu v/x - E,   p_B = p_v + p_G x^(-3k)   (2.13),   dp_B = -3k (p_B - p_v) v/x
 
-in x = R/R0, v = Rdot/U, tau = t U/R0 (groups: src/hb_compile.h).  What is specialised:
+in x = R/R0, v = Rdot/U, tau = t U/R0 (groups: src/specialise/hb_compile.h).  What is specialised:
 every group that is not --free is a named `static const double` with its exact value (C99
 hex float), so the compiler folds it; a group that is exactly 0 or 1 is substituted before
 printing, so its terms vanish (S = 0, mu = 0, p_v = 0, c = inf -> Rayleigh–Plesset, constant
@@ -41,7 +41,7 @@ from derive.cprinter import (AddressOf, Guard, Index, InlineFunction, Member, Or
 
 GENERATOR = "hyperbubble derive scene_rhs 0.1.0 (python3 -m derive.scene_rhs)"
 
-# Order = src/hb_compile.h, HB_CS_GROUP_NAMES.
+# Order = src/specialise/hb_compile.h, HB_CS_GROUP_NAMES.
 GROUPS = ["inv_c", "mu_h", "S_h", "pv_h", "pG_h", "k3", "inv_p0", "pstep_h", "sA_h", "w",
           "tscale", "phase", "sAw_h", "L_min", "L_max"]
 ENUM = {g: "HB_CS_" + g.upper() for g in GROUPS}
@@ -276,7 +276,7 @@ def _banner(inputs: list[str], what: str) -> str:
     return ("/*\n * GENERATED FILE - DO NOT EDIT. " + what + "\n"
             f" * Generator: {GENERATOR}, sympy {sp.__version__}\n"
             " * Input:     " + c_comment_text(", ".join(inputs)) + "\n"
-            " * Equation:  src/hb_equations.c (RP 2.17 / KM 2.19-2.20 with errata), groups src/hb_compile.h\n"
+            " * Equation:  src/lib/hb_equations.c (RP 2.17 / KM 2.19-2.20 with errata), groups src/specialise/hb_compile.h\n"
             " * Regenerate: hyperbubble compile SCENE.toml -o NAME (or hyperbubble_add_solver)\n */\n")
 
 

@@ -83,7 +83,7 @@ def domain_ok(mirror: Mirror, spec: ModelSpec, p: list[float]):
 
 
 def domain_edge(ok, direction: float) -> float:
-    """Line-for-line hb_domain_edge of src/hb_model_support.h."""
+    """Line-for-line hb_domain_edge of src/lib/hb_model_support.h."""
     s_far = 230.0
     s_ok, s_bad, found, s = 0.0, 0.0, False, 1e-3
     while s <= s_far:

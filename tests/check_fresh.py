@@ -118,10 +118,10 @@ def equivalent(new: Path, root: Path, old: Path, cc: str, recorded: str) -> bool
             name, params = spec.name, [p.default for p in spec.parameters]
             if not (old / f"hb_model_{name}.h").exists() or not (new / f"hb_model_{name}.h").exists():
                 continue
-            (eta, lo, hi), _ = run_model(cc, old, root / "src", name, params, tmp, "old", None)
+            (eta, lo, hi), _ = run_model(cc, old, root / "src" / "lib", name, params, tmp, "old", None)
             pts = stretches(lo, hi)
-            _, a = run_model(cc, old, root / "src", name, params, tmp, "old", pts)
-            _, b = run_model(cc, new, root / "src", name, params, tmp, "new", pts)
+            _, a = run_model(cc, old, root / "src" / "lib", name, params, tmp, "old", pts)
+            _, b = run_model(cc, new, root / "src" / "lib", name, params, tmp, "new", pts)
             worst = [0.0, 0.0]
             for L, ra, rb in zip(pts, a, b):
                 for k, scale in ((0, max(abs(ra[0]), eta * abs(L - 1))), (1, max(abs(ra[1]), eta))):

@@ -4,7 +4,7 @@
 #   * folded keys refused by --set, --free keys honoured.
 # Included from tests/CMakeLists.txt:  include(${CMAKE_CURRENT_SOURCE_DIR}/c/compile.cmake)
 find_package(tomlplusplus REQUIRED)  # imported targets are directory-scoped: find it here too
-if(TARGET hyperbubble AND EXISTS ${PROJECT_SOURCE_DIR}/src/cli_compile.c)
+if(TARGET hyperbubble)
   string(REPLACE ";" " " _hbc_warn "${HB_WARNINGS}")
   set(_hbc_inc "-I${PROJECT_SOURCE_DIR}/src -I${PROJECT_SOURCE_DIR}/src/rk -I${PROJECT_SOURCE_DIR}/generated")
   if(DEFINED HB_DERIVED)

@@ -40,7 +40,7 @@ if(TARGET hyperbubble_lib)
     DEPENDS hb_stress USES_TERMINAL VERBATIM)
 endif()
 
-if(TARGET hyperbubble AND EXISTS ${CMAKE_CURRENT_LIST_DIR}/test_bad_input.c)
+if(TARGET hyperbubble)
   add_executable(test_bad_input ${CMAKE_CURRENT_LIST_DIR}/test_bad_input.c)
   target_link_libraries(test_bad_input PRIVATE ${CMOCKA_LIBRARIES})
   target_include_directories(test_bad_input PRIVATE ${CMOCKA_INCLUDE_DIR})

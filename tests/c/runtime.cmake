@@ -9,13 +9,14 @@ if(TARGET hb_models)
   set(_hb_rt_model_src "")
 else()
   set(_hb_rt_models "")
-  set(_hb_rt_model_src ${_hb_rt_tests}/test_support_models.c ${_hb_rt_root}/src/hb_registry.c)
+  set(_hb_rt_model_src ${_hb_rt_tests}/test_support_models.c ${_hb_rt_root}/src/lib/hb_registry.c)
 endif()
 
 function(hb_runtime_test name)
   add_executable(${name} ${_hb_rt_tests}/${name}.c ${_hb_rt_model_src})
   target_link_libraries(${name} PRIVATE hb_runtime_obj ${_hb_rt_models} ${CMOCKA_LIBRARIES} m)
-  target_include_directories(${name} PRIVATE ${CMOCKA_INCLUDE_DIR} ${_hb_rt_root}/src)
+  target_include_directories(${name} PRIVATE ${CMOCKA_INCLUDE_DIR} ${_hb_rt_root}/src/lib
+                             ${_hb_rt_root}/src/specialise ${_hb_rt_root}/src/cli)
   target_compile_options(${name} PRIVATE ${HB_WARNINGS})
   target_compile_definitions(${name} PRIVATE HB_SOURCE_DIR="${_hb_rt_root}")
   set_target_properties(${name} PROPERTIES LINKER_LANGUAGE CXX)
@@ -48,7 +49,7 @@ if(TARGET hyperbubble_lib)
 endif()
 
 # The installed CLI's build-time tooling (compile, verify, sweep kernels) without the trees.
-if(TARGET hyperbubble_lib AND EXISTS ${_hb_rt_root}/src/cli_compile.c)
+if(TARGET hyperbubble_lib)
   add_test(NAME runtime.installed_tools
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${_hb_rt_root}
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/installed_tools_test -DCONFIG=$<CONFIG>

@@ -1,5 +1,5 @@
 # ctest -P script (runtime.installed_tools): the build-time tooling of an installed CLI
-# (src/cli_tools.h).  Installs into a scratch prefix, moves the installation elsewhere (the
+# (src/cli/cli_tools.h).  Installs into a scratch prefix, moves the installation elsewhere (the
 # prefix it was installed to is removed), hides the build and source trees
 # (HB_IGNORE_BUILD_TREE=1), and from the moved copy runs `compile` (the solver's R_min_first
 # against `run`'s, 1e-8 relative), `verify` on a shipped spec and a 4-point sweep with

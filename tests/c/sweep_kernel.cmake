@@ -1,5 +1,5 @@
 # Compiled sweep kernels: `hyperbubble sweep` compiles the scene once with the varied
-# keys free and solves the points with it (src/cli_sweep_kernel.c).  Driver:
+# keys free and solves the points with it (src/cli/cli_sweep_kernel.c).  Driver:
 # tests/sweep/kernel_test.sh.  Every sweep test builds its kernels into one cache in the build
 # tree (HB_KERNEL_CACHE), never into the user's ~/.cache.
 if(TARGET hyperbubble AND HB_PYTHON)

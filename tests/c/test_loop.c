@@ -1,4 +1,4 @@
-/* test_loop.c — the step loop and event layer (src/hb_loop_inline.h), written once:
+/* test_loop.c — the step loop and event layer (src/lib/hb_loop_inline.h), written once:
  *   - the runtime (hb_solver.c: hb_rk, RHS through a pointer) and the specialised solvers'
  *     instantiation (hb_compile_loop.h: stepper inlined), with the same RHS plugged in, give
  *     bit-identical summaries and events, for every src/rk method, on bundled scenes;

@@ -146,7 +146,7 @@ FLAGS = ["-std=c11", "-Wall", "-Wextra", "-Wpedantic", "-Werror", "-fsyntax-only
 @unittest.skipIf(CC is None, "no C compiler")
 class Compiles(TempDirCase):
     def compile(self, path):
-        r = subprocess.run([CC, *FLAGS, "-I", str(ROOT / "src"), "-I", str(self.tmp), str(path)],
+        r = subprocess.run([CC, *FLAGS, "-I", str(ROOT / "src" / "lib"), "-I", str(self.tmp), str(path)],
                            capture_output=True, text=True, timeout=120)
         self.assertEqual(r.returncode, 0, r.stderr)
 

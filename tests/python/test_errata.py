@@ -93,7 +93,7 @@ class ProjectFollowsTheCorrections(unittest.TestCase):
         with tempfile.TemporaryDirectory() as d:
             c, exe = Path(d) / "a4.c", Path(d) / "a4"
             c.write_text(src)
-            r = subprocess.run([CC, "-std=c11", "-O1", "-I", str(ROOT / "src"), "-I", str(ROOT / "generated"),
+            r = subprocess.run([CC, "-std=c11", "-O1", "-I", str(ROOT / "src" / "lib"), "-I", str(ROOT / "generated"),
                                 str(c), "-o", str(exe), "-lm"], capture_output=True, text=True, timeout=120)
             self.assertEqual(r.returncode, 0, r.stderr)
             got = [float(v) for v in subprocess.run([str(exe)], capture_output=True, text=True,

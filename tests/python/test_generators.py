@@ -135,7 +135,7 @@ class NoTextSurgery(unittest.TestCase):
 
     def test_no_c_in_python_strings(self):
         self.assertFalse(hasattr(scene_rhs, "SINCOS_C"))
-        self.assertTrue((ROOT / "src" / "hb_compile_sincos.h").is_file())
+        self.assertTrue((ROOT / "src" / "specialise" / "hb_compile_sincos.h").is_file())
 
 
 if __name__ == "__main__":

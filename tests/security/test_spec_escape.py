@@ -179,7 +179,7 @@ class EmittedModel(TempDir):
     def build_and_print(self, out: Path) -> dict[str, bytes]:
         (out / "main.c").write_text(PRINT_MAIN)
         exe = out / "prog"
-        cmd = [CC, *CFLAGS, "-I", str(ROOT / "src"), "-I", str(out), str(out / "main.c"),
+        cmd = [CC, *CFLAGS, "-I", str(ROOT / "src" / "lib"), "-I", str(out), str(out / "main.c"),
                str(out / "reg.c"), "-o", str(exe), "-lm"]
         p = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
         self.assertEqual(p.returncode, 0, p.stderr[-3000:])
@@ -253,7 +253,7 @@ class EmittedSolver(TempDir):
         self.assertEqual(p.returncode, 0, p.stderr)
         text = c.read_text()
         self.assertTrue(text.isascii())
-        cc = subprocess.run([CC, *CFLAGS, "-fsyntax-only", "-I", str(ROOT / "src"), "-I", str(ROOT / "src" / "rk"), "-I",
+        cc = subprocess.run([CC, *CFLAGS, "-fsyntax-only", "-I", str(ROOT / "src" / "specialise"), "-I", str(ROOT / "src" / "lib"), "-I", str(ROOT / "src" / "rk"), "-I",
                              str(ROOT / "generated"), str(c)], capture_output=True, text=True, timeout=120)
         self.assertEqual(cc.returncode, 0, cc.stderr[-3000:])
         return text

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Compiled sweep kernels (tests/c/sweep_kernel.cmake): kernel_test.sh HYPERBUBBLE SOURCE_DIR WORK_DIR
 # `hyperbubble sweep` compiles the scene with the varied keys left free and solves the points
-# with that kernel (src/cli_sweep_kernel.c).  Checks: the kernel is used and cached; its rows
+# with that kernel (src/cli/cli_sweep_kernel.c).  Checks: the kernel is used and cached; its rows
 # agree with the generic runtime's to the tolerance; every case without a kernel falls back
 # with a reason (or fails under --kernel compiled); a journal is resumed only by its own solver.
 set -u

@@ -3,7 +3,7 @@
  * The runtime loads and validates the scene; its dimensionless groups (hb_compile.h, computed
  * by the runtime's own hb_rhs_setup) and the model are written to NAME.scene.json;
  * `python3 -m derive.scene_rhs` turns that into NAME.c (the scene's RHS, constants folded,
- * + src/hb_compile_driver.h); the C compiler found at configure time builds NAME against
+ * + src/specialise/hb_compile_driver.h); the C compiler found at configure time builds NAME against
  * libhyperbubble (scene loading, validation, output).  derive/, the headers and the library
  * are the source and build trees', or the installation's (cli_tools.h).  docs/design.md,
  * "Specialised solvers". */
@@ -37,6 +37,9 @@
 #endif
 #ifndef HB_KERNEL_CFLAGS
 #define HB_KERNEL_CFLAGS "-DHBS_KERNEL -fPIC -shared"
+#endif
+#ifndef HB_COMPILE_MAIN
+#define HB_COMPILE_MAIN "solver_main.c"
 #endif
 #ifndef HB_COMPILE_LIBS
 #define HB_COMPILE_LIBS "-lhyperbubble -lgsl -lgslcblas -ltomlplusplus -lstdc++ -lm"
@@ -142,9 +145,10 @@ static int write_scene_json(const char *path, const char *scene_abs, const hb_co
   return fclose(fp) == 0 && !bad ? 0 : -1;
 }
 
-/* The generated C's include flags and link line: the build tree's (HB_COMPILE_INCLUDES,
- * HB_COMPILE_LIBS) or the installation's; PYTHONPATH then finds the matching derive/. */
-static int tool_flags(hb_argv *inc, hb_argv *libs) {
+/* The generated C's include flags, the program's other source (solver_main.c) and the link
+ * line: the build tree's (HB_COMPILE_INCLUDES, HB_COMPILE_MAIN, HB_COMPILE_LIBS) or the
+ * installation's; PYTHONPATH then finds the matching derive/. */
+static int tool_flags(hb_argv *inc, hb_argv *main_src, hb_argv *libs) {
   hb_cli_tools t;
   char err[2 * PATH_MAX + 128];
   if (hb_cli_tools_find(&t, err, sizeof err) != 0) {
@@ -153,11 +157,15 @@ static int tool_flags(hb_argv *inc, hb_argv *libs) {
   }
   if (t.build_tree) { /* configure-time flags: blank-separated words */
     hb_argv_add_words(inc, HB_COMPILE_INCLUDES);
+    hb_argv_add(main_src, HB_COMPILE_MAIN);
     hb_argv_add_words(libs, HB_COMPILE_LIBS);
   } else { /* the installation's paths: one argument each, whatever they hold */
     char flag[PATH_MAX + 4];
     snprintf(flag, sizeof flag, "-I%s", t.include_dir);
     hb_argv_add(inc, flag);
+    char main_path[PATH_MAX + 16];
+    snprintf(main_path, sizeof main_path, "%s/solver_main.c", t.include_dir);
+    hb_argv_add(main_src, main_path);
     hb_argv_add(libs, t.library);
     hb_argv_add_words(libs, HB_INSTALL_LIBS);
   }
@@ -241,8 +249,8 @@ static int compile_scene(const char *scene_path, char **sets, int nset, const ch
   hb_scene_free(scene);
   if (rc != 0 || emit_json != NULL)
     return rc;
-  hb_argv inc = {0}, libs = {0}, cmd = {0};
-  rc = tool_flags(&inc, &libs) != 0 ? 2 : 0;
+  hb_argv inc = {0}, main_src = {0}, libs = {0}, cmd = {0};
+  rc = tool_flags(&inc, &main_src, &libs) != 0 ? 2 : 0;
   const char *py = getenv("HB_PYTHON");
   hb_argv_add_words(&cmd, py && *py ? py : HB_PYTHON_EXE);
   hb_argv_add(&cmd, "-m");
@@ -264,6 +272,8 @@ static int compile_scene(const char *scene_path, char **sets, int nset, const ch
     for (size_t i = 0; i < inc.n; i++)
       hb_argv_add(&cmd, inc.v[i]);
     hb_argv_add(&cmd, cpath);
+    for (size_t i = 0; !kernel && i < main_src.n; i++)
+      hb_argv_add(&cmd, main_src.v[i]);
     hb_argv_add(&cmd, "-o");
     hb_argv_add(&cmd, out);
     for (size_t i = 0; !kernel && i < libs.n; i++)
@@ -272,6 +282,7 @@ static int compile_scene(const char *scene_path, char **sets, int nset, const ch
   }
   hb_argv_free(&cmd);
   hb_argv_free(&inc);
+  hb_argv_free(&main_src);
   hb_argv_free(&libs);
   return rc;
 }
@@ -375,8 +386,8 @@ int hb_compile_kernel(const char *scene_path, char **sets, int nset, const char 
   int rc = compile_scene(scene_path, sets, nset, free_keys, method, NULL, cpath, NULL, 1);
   /* the cache key: the preprocessed kernel (scene constants, every header it includes) and the
    * compiler command, so that a changed generator, header or flag never reuses a stale .so */
-  hb_argv inc = {0}, libs = {0}, flags = {0}, cmd = {0};
-  if (rc == 0 && tool_flags(&inc, &libs) != 0)
+  hb_argv inc = {0}, main_src = {0}, libs = {0}, flags = {0}, cmd = {0};
+  if (rc == 0 && tool_flags(&inc, &main_src, &libs) != 0)
     rc = 2;
   const char *cc = getenv("CC");
   hb_argv_add_words(&flags, cc && *cc ? cc : HB_COMPILE_CC);
@@ -441,6 +452,7 @@ int hb_compile_kernel(const char *scene_path, char **sets, int nset, const char 
   hb_argv_free(&flags);
   hb_argv_free(&inc);
   hb_argv_free(&libs);
+  hb_argv_free(&main_src);
   rm_tree_shallow(tmp);
   return rc;
 }

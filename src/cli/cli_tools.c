@@ -1,5 +1,5 @@
 /* cli_tools.c — the build-time tooling of `compile`, `sweep` and `verify`: in the build tree
- * or in the installation (cli_tools.h).  The paths come from CMake (src/runtime.cmake,
+ * or in the installation (cli_tools.h).  The paths come from CMake (src/lib/lib.cmake,
  * cmake/hyperbubble_solver.cmake). */
 #define _XOPEN_SOURCE 700
 #include "cli_tools.h"

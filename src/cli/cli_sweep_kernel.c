@@ -27,7 +27,7 @@ static int runtime_key(const char *k) {
 }
 #endif
 
-int hb_sweep_kernel_open(hb_sweep *sw, void **handle, char *why, size_t whylen) {
+int sweep_kernel_open(sweep_grid *sw, void **handle, char *why, size_t whylen) {
   *handle = NULL;
 #ifndef HB_CLI_HAVE_COMPILE
   (void)sw;
@@ -117,7 +117,7 @@ int hb_sweep_kernel_open(hb_sweep *sw, void **handle, char *why, size_t whylen) 
 #endif
 }
 
-void hb_sweep_kernel_close(hb_sweep *sw, void *handle) {
+void sweep_kernel_close(sweep_grid *sw, void *handle) {
   sw->kernel = NULL;
   sw->kernel_id[0] = '\0';
   if (handle != NULL) {

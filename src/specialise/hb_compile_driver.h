@@ -8,7 +8,8 @@
  * compiled_main.c, the summary JSON hb_output.c's, as for `hyperbubble run`.  The scene is
  * still loaded and validated by libhyperbubble at run time (so --set, solve.*, output.* work
  * as for `hyperbubble run`); a --set that changes a folded constant is refused.
- * With -DHBS_KERNEL it is a sweep kernel instead (hb_kernel.h): no main().
+ * The program around it (main) is solver_main.c, compiled beside the generated file; with
+ * -DHBS_KERNEL the same file is a sweep kernel instead (hb_kernel.h).
  */
 #define _POSIX_C_SOURCE 200809L
 #include <stdio.h>
@@ -125,16 +126,13 @@ static int hbs_solve(const hb_scene *scene, const char *method, long repeat, dou
   return HB_KERNEL_SOLVED;
 }
 
-static const hb_compiled_solver hbs_solver = {HB_COMPILED_ABI, hbs_scene_path,   hbs_model_name,
-                                              hbs_equation,    hbs_forcing,      hbs_default_method,
-                                              hbs_free_keys,   hbs_method_names, hbs_rhs,
-                                              hbs_check_scene, hbs_solve};
+/* The solver this translation unit instantiates; solver_main.c's main() runs it. */
+const hb_compiled_solver hb_compiled_this_solver = {
+    HB_COMPILED_ABI, hbs_scene_path,     hbs_model_name, hbs_equation,
+    hbs_forcing,     hbs_default_method, hbs_free_keys,  hbs_method_names,
+    hbs_rhs,         hbs_check_scene,    hbs_solve};
 
-#ifndef HBS_KERNEL
-int main(int argc, char **argv) {
-  return hb_compiled_main(argc, argv, &hbs_solver);
-}
-#else  /* HBS_KERNEL */
+#ifdef HBS_KERNEL
 
 /* ---------------------------------------------------------------- sweep kernel (hb_kernel.h)
  * Built with -DHBS_KERNEL -fPIC -shared: `hyperbubble sweep` calls hb_kernel_solve once per

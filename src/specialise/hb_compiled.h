@@ -36,4 +36,7 @@ typedef struct hb_compiled_solver {
 /* main() of every compiled solver (compiled_main.c): its options are documented there. */
 int hb_compiled_main(int argc, char **argv, const hb_compiled_solver *solver);
 
+/* Defined by the generated translation unit (hb_compile_driver.h), run by solver_main.c. */
+extern const hb_compiled_solver hb_compiled_this_solver;
+
 #endif

@@ -1,6 +1,6 @@
 """What the two plotting scripts (hb_plot.py: a run, hb_sweep_plot.py: a map) share.
 
-Imported as a sibling module: both scripts live beside it, in src/ and in
+Imported as a sibling module: both scripts live beside it, in src/plot/ and in
 PREFIX/share/hyperbubble/, and Python puts a script's own folder first on sys.path.
 """
 

@@ -7,28 +7,28 @@
  * the same whatever the thread count, the MPI rank count, or the order in which points ran.
  *
  * Nothing here prints or exits; functions return 0 or an hb_error with a message.  The objects
- * are read-only once built, so any number of threads may call hb_sweep_point on one sweep.
+ * are read-only once built, so any number of threads may call sweep_point on one sweep.
  */
-#ifndef HB_SWEEP_H
-#define HB_SWEEP_H
+#ifndef SWEEP_GRID_H
+#define SWEEP_GRID_H
 
 #include <stddef.h>
 
 #include "hb_kernel.h"
 #include "hyperbubble.h"
 
-#define HB_SWEEP_MAX_AXES 8
-#define HB_SWEEP_MAX_MEASURES 16
-#define HB_SWEEP_MAX_SETS 64
+#define SWEEP_MAX_AXES 8
+#define SWEEP_MAX_MEASURES 16
+#define SWEEP_MAX_SETS 64
 
-typedef enum hb_sweep_scale { HB_SWEEP_LIN, HB_SWEEP_LOG, HB_SWEEP_LIST } hb_sweep_scale;
+typedef enum sweep_scale { SWEEP_LIN, SWEEP_LOG, SWEEP_LIST } sweep_scale;
 
-typedef struct hb_sweep_axis {
-  char key[128];        /* scene key, as for hb_scene_set ("forcing.frequency") */
-  hb_sweep_scale scale; /* lin/log grid or an explicit list */
-  size_t n;             /* values on this axis */
-  char **text;          /* value as written into "key=value" and into the CSV (%.17g) */
-} hb_sweep_axis;
+typedef struct sweep_axis {
+  char key[128];     /* scene key, as for hb_scene_set ("forcing.frequency") */
+  sweep_scale scale; /* lin/log grid or an explicit list */
+  size_t n;          /* values on this axis */
+  char **text;       /* value as written into "key=value" and into the CSV (%.17g) */
+} sweep_axis;
 
 typedef enum hb_measure_kind {
   HB_M_AMPLITUDE,     /* mean (R_max,i - R0)/R0 over maxima with t >= t_end/2 (§3.2) */
@@ -52,62 +52,62 @@ typedef enum hb_measure_kind {
   HB_M_OMEGA2_NATURAL /* rad^2/s^2: omega_n^2 at R0, > 0 iff the equilibrium is stable */
 } hb_measure_kind;
 
-typedef struct hb_sweep {
+typedef struct sweep_grid {
   char scene_path[4096];
   size_t nset;
-  char *sets[HB_SWEEP_MAX_SETS]; /* base overrides, applied before the varied keys */
+  char *sets[SWEEP_MAX_SETS]; /* base overrides, applied before the varied keys */
   size_t naxes;
-  hb_sweep_axis axes[HB_SWEEP_MAX_AXES];
+  sweep_axis axes[SWEEP_MAX_AXES];
   size_t nmeasures;
-  hb_measure_kind measures[HB_SWEEP_MAX_MEASURES];
+  hb_measure_kind measures[SWEEP_MAX_MEASURES];
   size_t npoints;
   unsigned record; /* HB_RECORD_* the measures need */
   int solve;       /* some measure needs a solver run */
   int analyze;     /* some measure needs hb_analyze */
   char scene_sha256[65];
   /* A compiled kernel (hb_kernel.h) that solves the points, or NULL for the generic runtime.
-   * Set by the CLI (cli_sweep_kernel.c) after hb_sweep_finish; kernel_id (what it was compiled
+   * Set by the CLI (cli_sweep_kernel.c) after sweep_finish; kernel_id (what it was compiled
    * for, and its cache key) enters the fingerprint, so a journal is resumed by the same
    * solver.  A point the kernel refuses (HB_KERNEL_MISMATCH) is solved by the runtime, and its
    * row says so. */
   hb_kernel_solve_fn kernel;
   char kernel_id[1200];
-} hb_sweep;
+} sweep_grid;
 
 /* Column name of a measure in the CSV (units in the name, as in the series CSV). */
 const char *hb_measure_column(hb_measure_kind m);
 /* Unit of a measure for plot labels ("" when dimensionless). */
 const char *hb_measure_unit(hb_measure_kind m);
 
-/* Build a sweep; hb_sweep_free releases it (safe on a zeroed or partly built one). */
-void hb_sweep_init(hb_sweep *sw);
-int hb_sweep_add_set(hb_sweep *sw, const char *assignment, char *err, size_t errlen);
+/* Build a sweep; sweep_free releases it (safe on a zeroed or partly built one). */
+void sweep_init(sweep_grid *sw);
+int sweep_add_set(sweep_grid *sw, const char *assignment, char *err, size_t errlen);
 /* "KEY=START:STOP:N[:log|:lin]" or "KEY=v1,v2,..." */
-int hb_sweep_add_axis(hb_sweep *sw, const char *spec, char *err, size_t errlen);
+int sweep_add_axis(sweep_grid *sw, const char *spec, char *err, size_t errlen);
 /* amplitude, R_max, R_min, Rdot_max_abs, collapse_time, a summary key, or f_peak, f_natural,
  * omega2_natural (hb_analyze) */
-int hb_sweep_add_measure(hb_sweep *sw, const char *name, char *err, size_t errlen);
+int sweep_add_measure(sweep_grid *sw, const char *name, char *err, size_t errlen);
 /* Checks the sweep (at least one axis and measure, point count) and loads the base scene once
  * to report errors in the file or the --set overrides before anything runs. */
-int hb_sweep_finish(hb_sweep *sw, char *err, size_t errlen);
-void hb_sweep_free(hb_sweep *sw);
+int sweep_finish(sweep_grid *sw, char *err, size_t errlen);
+void sweep_free(sweep_grid *sw);
 
 /* Value index on each axis of point `index` (last axis fastest). */
-void hb_sweep_coords(const hb_sweep *sw, size_t index, size_t coords[HB_SWEEP_MAX_AXES]);
+void sweep_coords(const sweep_grid *sw, size_t index, size_t coords[SWEEP_MAX_AXES]);
 
 /* The CSV header line, '\n'-terminated, into a new string (NULL: no memory). */
-char *hb_sweep_header(const hb_sweep *sw);
+char *sweep_header(const sweep_grid *sw);
 
 /* A 64-bit fingerprint (hex) of everything that determines the rows: the scene file's bytes,
  * overrides, axes, measures and library version.  A journal from another sweep is refused. */
-void hb_sweep_fingerprint(const hb_sweep *sw, char out[17]);
+void sweep_fingerprint(const sweep_grid *sw, char out[17]);
 
 /* Solve point `index` and return its CSV row ('\n'-terminated, a new string; NULL: no
  * memory).  A point that fails keeps its status and message in the row; *ok is set to 1 when
  * the status is "ok". */
-char *hb_sweep_point(const hb_sweep *sw, size_t index, int *ok);
+char *sweep_point(const sweep_grid *sw, size_t index, int *ok);
 
 /* Index at the start of a row ("12,..."), or (size_t)-1 if the text does not start so. */
-size_t hb_sweep_row_index(const char *row, size_t len);
+size_t sweep_row_index(const char *row, size_t len);
 
 #endif

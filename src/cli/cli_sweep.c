@@ -28,7 +28,7 @@
 #include "cli.h"
 #include "cli_output.h"
 #include "cli_sweep_kernel.h"
-#include "hb_sweep.h"
+#include "sweep_grid.h"
 
 #ifndef HB_SWEEP_PLOT_SCRIPT_BUILD
 #define HB_SWEEP_PLOT_SCRIPT_BUILD ""
@@ -210,7 +210,7 @@ static char *read_file(const char *path, size_t *len) {
 /* 1 if a journal line (without its newline) is a row of this sweep: its checksum matches, its
  * index is on the grid, it starts with exactly the axis values the grid gives that index and
  * has the right number of fields.  *idx is its index. */
-static int journal_row_ok(const hb_sweep *sw, const char *fp, const char *line, size_t ll,
+static int journal_row_ok(const sweep_grid *sw, const char *fp, const char *line, size_t ll,
                           size_t expect_fields, size_t *idx) {
   const char *tab = NULL;
   for (size_t k = ll; k-- > 0;) {
@@ -228,13 +228,13 @@ static int journal_row_ok(const hb_sweep *sw, const char *fp, const char *line, 
   if (memcmp(sum, tab + 1, 16) != 0) {
     return 0;
   }
-  *idx = hb_sweep_row_index(line, rl);
+  *idx = sweep_row_index(line, rl);
   if (*idx == (size_t)-1 || *idx >= sw->npoints) {
     return 0;
   }
   /* the axis values are a function of the index: compare the text the grid writes */
-  size_t coords[HB_SWEEP_MAX_AXES];
-  hb_sweep_coords(sw, *idx, coords);
+  size_t coords[SWEEP_MAX_AXES];
+  sweep_coords(sw, *idx, coords);
   char head[32];
   size_t off = (size_t)snprintf(head, sizeof head, "%zu,", *idx);
   if (off > rl || memcmp(line, head, off) != 0) {
@@ -266,7 +266,7 @@ static int journal_row_ok(const hb_sweep *sw, const char *fp, const char *line, 
  * 1 (*old = 1: every point is recomputed), or -1 if it belongs to another sweep.  A row that
  * fails journal_row_ok, and every row of an index that has two different rows, is not loaded
  * (recomputed) and counted in *ncorrupt. */
-static long journal_load(const char *path, const char *magic_line, const hb_sweep *sw,
+static long journal_load(const char *path, const char *magic_line, const sweep_grid *sw,
                          const char *fp, size_t expect_fields, char **rows, size_t *nloaded,
                          size_t *ncorrupt, int *old) {
   size_t len = 0;
@@ -346,7 +346,7 @@ static const char *plot_script(void) {
 
 /* Unit of a varied key for the axis label: a model parameter's unit from the registry, else a
  * small table of the scene keys (docs/scene-format.md). */
-static const char *key_unit(const hb_sweep *sw, const char *key) {
+static const char *key_unit(const sweep_grid *sw, const char *key) {
   static const struct {
     const char *key, *unit;
   } T[] = {{"forcing.frequency", "Hz"},
@@ -390,7 +390,7 @@ static const char *key_unit(const hb_sweep *sw, const char *key) {
   return "";
 }
 
-static int plot(const hb_sweep *sw, const char *csv, const char *png) {
+static int plot(const sweep_grid *sw, const char *csv, const char *png) {
   const char *py = getenv("HB_PLOT_PYTHON");
   if (py == NULL || py[0] == '\0') {
     py = HB_PLOT_PYTHON;
@@ -408,9 +408,9 @@ static int plot(const hb_sweep *sw, const char *csv, const char *png) {
     return 2;
   }
   /* axes as KEY|SCALE|UNIT; the measure as COLUMN|UNIT */
-  char axes[HB_SWEEP_MAX_AXES][256];
+  char axes[SWEEP_MAX_AXES][256];
   char measure[128];
-  char *args[8 + HB_SWEEP_MAX_AXES];
+  char *args[8 + SWEEP_MAX_AXES];
   int na = 0;
   args[na++] = (char *)py;
   args[na++] = (char *)script;
@@ -420,9 +420,9 @@ static int plot(const hb_sweep *sw, const char *csv, const char *png) {
            hb_measure_unit(sw->measures[0]));
   args[na++] = measure;
   for (size_t a = 0; a < sw->naxes && a < 2; a++) {
-    const char *sc = sw->axes[a].scale == HB_SWEEP_LOG    ? "log"
-                     : sw->axes[a].scale == HB_SWEEP_LIST ? "list"
-                                                          : "lin";
+    const char *sc = sw->axes[a].scale == SWEEP_LOG    ? "log"
+                     : sw->axes[a].scale == SWEEP_LIST ? "list"
+                                                       : "lin";
     snprintf(axes[a], sizeof axes[a], "%s|%s|%s", sw->axes[a].key, sc,
              key_unit(sw, sw->axes[a].key));
     args[na++] = axes[a];
@@ -442,7 +442,7 @@ static void progress(size_t done, size_t total, double t0, size_t done0) {
 
 /* Solve the points of todo[0..ntodo) into rows[], journaling each; returns 0, or 2 on a
  * journal write error. */
-static int compute(const hb_sweep *sw, const size_t *todo, size_t ntodo, char **rows, journal *j,
+static int compute(const sweep_grid *sw, const size_t *todo, size_t ntodo, char **rows, journal *j,
                    int show, size_t done_before, size_t total, size_t *nfail) {
   double t0 = now_s();
   size_t done = done_before;
@@ -463,10 +463,10 @@ static int compute(const hb_sweep *sw, const size_t *todo, size_t ntodo, char **
       continue; /* stop taking points; those done are in the journal */
     }
     int ok = 0;
-    char *row = hb_sweep_point(sw, todo[k], &ok);
+    char *row = sweep_point(sw, todo[k], &ok);
     fails += !ok;
 #ifdef _OPENMP
-#pragma omp critical(hb_sweep_journal)
+#pragma omp critical(sweep_journal)
 #endif
     {
       rows[todo[k]] = row;
@@ -507,7 +507,7 @@ static int write_csv(const char *path, const char *header, char **rows, size_t n
 
 /* Before any work: the plot's extension, and no output (the CSV, its journal, the plot) that
  * is the scene, the table it reads (after the --set overrides) or another output. */
-static int check_outputs(const hb_sweep *sw, const char *out, const char *png, int nranks,
+static int check_outputs(const sweep_grid *sw, const char *out, const char *png, int nranks,
                          int rank) {
   if (png != NULL && hb_cli_check_plot_path("sweep", png) != 0) {
     return 2;
@@ -524,7 +524,7 @@ static int check_outputs(const hb_sweep *sw, const char *out, const char *png, i
   }
   for (size_t i = 0; sc != NULL && i < sw->nset; i++) {
     if (hb_scene_set(sc, sw->sets[i], NULL, 0) != 0) {
-      break; /* hb_sweep_finish reported it */
+      break; /* sweep_finish reported it */
     }
   }
   const hb_cli_file outs[] = {{out, "-o"}, {jpath, "the journal"}, {png, "--plot"}};
@@ -551,7 +551,7 @@ static int count_failed(char **rows, size_t n, size_t nmeasures, size_t naxes) {
 
 /* What one sweep invocation holds between its stages (hb_cli_sweep). */
 typedef struct sweep_cli {
-  hb_sweep sw;
+  sweep_grid sw;
   const char *out, *png, *kernel_mode;
   int resume, quiet, rank, nranks;
   long threads;
@@ -580,11 +580,11 @@ static int sweep_parse_args(sweep_cli *c, int argc, char **argv, char *err, size
       }
       return 1;
     } else if (strcmp(a, "--vary") == 0 && more) {
-      rc = hb_sweep_add_axis(&c->sw, argv[++i], err, errlen);
+      rc = sweep_add_axis(&c->sw, argv[++i], err, errlen);
     } else if (strcmp(a, "--measure") == 0 && more) {
-      rc = hb_sweep_add_measure(&c->sw, argv[++i], err, errlen);
+      rc = sweep_add_measure(&c->sw, argv[++i], err, errlen);
     } else if (strcmp(a, "--set") == 0 && more) {
-      rc = hb_sweep_add_set(&c->sw, argv[++i], err, errlen);
+      rc = sweep_add_set(&c->sw, argv[++i], err, errlen);
     } else if (strcmp(a, "-o") == 0 && more) {
       c->out = argv[++i];
     } else if (strcmp(a, "--plot") == 0 && more) {
@@ -622,7 +622,7 @@ static int sweep_parse_args(sweep_cli *c, int argc, char **argv, char *err, size
     rc = 2;
   }
   if (rc == 0) {
-    rc = hb_sweep_finish(&c->sw, err, errlen);
+    rc = sweep_finish(&c->sw, err, errlen);
   }
   return rc != 0 ? 2 : 0;
 }
@@ -692,7 +692,7 @@ static int sweep_open_kernel(sweep_cli *c, int status) {
   int loaded = 0;
   int krc = 0;
   if (rank == 0) {
-    krc = hb_sweep_kernel_open(&c->sw, &c->kernel_handle, why, sizeof why);
+    krc = sweep_kernel_open(&c->sw, &c->kernel_handle, why, sizeof why);
     loaded = krc == 0;
   }
   if (krc > 128) { /* Ctrl-C while compiling: stop, leaving no journal this run began */
@@ -706,12 +706,12 @@ static int sweep_open_kernel(sweep_cli *c, int status) {
 #ifdef HB_SWEEP_MPI
   MPI_Bcast(&loaded, 1, MPI_INT, 0, MPI_COMM_WORLD);
   if (rank != 0 && loaded) {
-    loaded = hb_sweep_kernel_open(&c->sw, &c->kernel_handle, why, sizeof why) == 0;
+    loaded = sweep_kernel_open(&c->sw, &c->kernel_handle, why, sizeof why) == 0;
   }
   int all = loaded;
   MPI_Allreduce(&loaded, &all, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
   if (loaded && !all) {
-    hb_sweep_kernel_close(&c->sw, c->kernel_handle);
+    sweep_kernel_close(&c->sw, c->kernel_handle);
     c->kernel_handle = NULL;
     snprintf(why, sizeof why, "another rank could not load the kernel");
   }
@@ -738,7 +738,7 @@ static int sweep_open_kernel(sweep_cli *c, int status) {
  * is then (re)started with its first line.  Returns the exit status. */
 static int sweep_load_journal(sweep_cli *c, int status) {
   const char *jpath = c->jpath;
-  hb_sweep_fingerprint(&c->sw, c->fp);
+  sweep_fingerprint(&c->sw, c->fp);
   memcpy(c->j.fp, c->fp, sizeof c->j.fp);
   snprintf(c->magic, sizeof c->magic, "%s%s np=%d\n", JOURNAL_MAGIC, c->fp, c->nranks);
   if (status == 0 && c->resume) {
@@ -887,7 +887,7 @@ static int sweep_gather(sweep_cli *c, int status) {
         for (char *p = rb; *p;) {
           char *nl = strchr(p, '\n');
           size_t ll = (size_t)(nl - p) + 1;
-          size_t idx = hb_sweep_row_index(p, ll);
+          size_t idx = sweep_row_index(p, ll);
           if (idx < c->sw.npoints && rows[idx] == NULL) {
             rows[idx] = malloc(ll + 1);
             memcpy(rows[idx], p, ll);
@@ -912,7 +912,7 @@ static int sweep_gather(sweep_cli *c, int status) {
 static int sweep_write(sweep_cli *c, int status) {
   int rank = c->rank;
   char **rows = c->rows;
-  const hb_sweep *sw = &c->sw;
+  const sweep_grid *sw = &c->sw;
   if (status == 0 && rank == 0) {
     for (size_t i = 0; i < sw->npoints; i++) {
       if (rows[i] == NULL) {
@@ -976,7 +976,7 @@ int hb_cli_sweep(int argc, char **argv) {
 #endif
   sweep_cli c;
   memset(&c, 0, sizeof c);
-  hb_sweep_init(&c.sw);
+  sweep_init(&c.sw);
   c.kernel_mode = "auto";
   c.rank = rank;
   c.nranks = nranks;
@@ -984,11 +984,11 @@ int hb_cli_sweep(int argc, char **argv) {
   char err[1024];
   int rc = sweep_parse_args(&c, argc, argv, err, sizeof err);
   if (rc == 1) {
-    hb_sweep_free(&c.sw);
+    sweep_free(&c.sw);
     HB_EXIT(0);
   }
   if (rc == 0 && check_outputs(&c.sw, c.out, c.png, nranks, rank) != 0) {
-    hb_sweep_free(&c.sw);
+    sweep_free(&c.sw);
     HB_EXIT(2);
   }
   if (rc != 0) {
@@ -998,7 +998,7 @@ int hb_cli_sweep(int argc, char **argv) {
         sweep_help(stderr);
       }
     }
-    hb_sweep_free(&c.sw);
+    sweep_free(&c.sw);
     HB_EXIT(2);
   }
 #ifdef _OPENMP
@@ -1007,7 +1007,7 @@ int hb_cli_sweep(int argc, char **argv) {
   }
 #endif
 
-  c.header = hb_sweep_header(&c.sw);
+  c.header = sweep_header(&c.sw);
   c.rows = calloc(c.sw.npoints, sizeof *c.rows);
   c.todo = malloc(c.sw.npoints * sizeof *c.todo);
   if (c.header == NULL || c.rows == NULL || c.todo == NULL) {
@@ -1015,7 +1015,7 @@ int hb_cli_sweep(int argc, char **argv) {
     free(c.header);
     free(c.rows);
     free(c.todo);
-    hb_sweep_free(&c.sw);
+    sweep_free(&c.sw);
     HB_EXIT(2);
   }
   c.expect_fields = 1 + c.sw.naxes + c.sw.nmeasures + 2;
@@ -1037,7 +1037,7 @@ int hb_cli_sweep(int argc, char **argv) {
   free(c.rows);
   free(c.todo);
   free(c.header);
-  hb_sweep_kernel_close(&c.sw, c.kernel_handle);
-  hb_sweep_free(&c.sw);
+  sweep_kernel_close(&c.sw, c.kernel_handle);
+  sweep_free(&c.sw);
   HB_EXIT(status);
 }

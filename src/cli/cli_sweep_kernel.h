@@ -4,14 +4,14 @@
 
 #include <stddef.h>
 
-#include "hb_sweep.h"
+#include "sweep_grid.h"
 
 /* Build (or find in the cache) and load the sweep's kernel: 0 and sw->kernel set, *handle
- * for hb_sweep_kernel_close, and in why whether it came from the cache; or 1 with the reason
+ * for sweep_kernel_close, and in why whether it came from the cache; or 1 with the reason
  * in why (the sweep uses the generic runtime); or 128 + SIG when SIGINT/SIGTERM interrupted the
  * build (the sweep should stop with that status).  Prints the compiler's errors, if any, on stderr.
  * Call before any thread runs. */
-int hb_sweep_kernel_open(hb_sweep *sw, void **handle, char *why, size_t whylen);
-void hb_sweep_kernel_close(hb_sweep *sw, void *handle);
+int sweep_kernel_open(sweep_grid *sw, void **handle, char *why, size_t whylen);
+void sweep_kernel_close(sweep_grid *sw, void *handle);
 
 #endif

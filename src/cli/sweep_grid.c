@@ -1,5 +1,5 @@
 /* hb_sweep.c — sweep grid, measures and CSV rows (hb_sweep.h).  Uses only the public API. */
-#include "hb_sweep.h"
+#include "sweep_grid.h"
 
 #include <ctype.h>
 #include <math.h>
@@ -11,7 +11,7 @@
 
 #include "hb_events.h"
 
-#define HB_SWEEP_MAX_POINTS 100000000u
+#define SWEEP_MAX_POINTS 100000000u
 
 static void set_err(char *err, size_t errlen, const char *fmt, ...) {
   if (err == NULL || errlen == 0) {
@@ -77,11 +77,11 @@ const char *hb_measure_unit(hb_measure_kind m) {
   return "";
 }
 
-void hb_sweep_init(hb_sweep *sw) {
+void sweep_init(sweep_grid *sw) {
   memset(sw, 0, sizeof *sw);
 }
 
-void hb_sweep_free(hb_sweep *sw) {
+void sweep_free(sweep_grid *sw) {
   for (size_t i = 0; i < sw->nset; i++) {
     free(sw->sets[i]);
   }
@@ -94,9 +94,9 @@ void hb_sweep_free(hb_sweep *sw) {
   memset(sw, 0, sizeof *sw);
 }
 
-int hb_sweep_add_set(hb_sweep *sw, const char *assignment, char *err, size_t errlen) {
-  if (sw->nset == HB_SWEEP_MAX_SETS) {
-    set_err(err, errlen, "at most %d --set options", HB_SWEEP_MAX_SETS);
+int sweep_add_set(sweep_grid *sw, const char *assignment, char *err, size_t errlen) {
+  if (sw->nset == SWEEP_MAX_SETS) {
+    set_err(err, errlen, "at most %d --set options", SWEEP_MAX_SETS);
     return HB_E_ARG;
   }
   sw->sets[sw->nset] = dup_str(assignment);
@@ -127,9 +127,9 @@ static int plain_field(const char *s) {
   return s[0] != '\0';
 }
 
-int hb_sweep_add_axis(hb_sweep *sw, const char *spec, char *err, size_t errlen) {
-  if (sw->naxes == HB_SWEEP_MAX_AXES) {
-    set_err(err, errlen, "at most %d --vary options", HB_SWEEP_MAX_AXES);
+int sweep_add_axis(sweep_grid *sw, const char *spec, char *err, size_t errlen) {
+  if (sw->naxes == SWEEP_MAX_AXES) {
+    set_err(err, errlen, "at most %d --vary options", SWEEP_MAX_AXES);
     return HB_E_ARG;
   }
   const char *eq = strchr(spec, '=');
@@ -137,7 +137,7 @@ int hb_sweep_add_axis(hb_sweep *sw, const char *spec, char *err, size_t errlen) 
     set_err(err, errlen, "--vary %s: expected KEY=START:STOP:N[:log|:lin] or KEY=v1,v2,...", spec);
     return HB_E_ARG;
   }
-  hb_sweep_axis *ax = &sw->axes[sw->naxes];
+  sweep_axis *ax = &sw->axes[sw->naxes];
   memset(ax, 0, sizeof *ax);
   memcpy(ax->key, spec, (size_t)(eq - spec));
   ax->key[eq - spec] = '\0';
@@ -169,9 +169,9 @@ int hb_sweep_add_axis(hb_sweep *sw, const char *spec, char *err, size_t errlen) 
     double a = 0, b = 0;
     char *end;
     long n = (nf >= 3) ? strtol(f[2], &end, 10) : 0;
-    ax->scale = HB_SWEEP_LIN;
+    ax->scale = SWEEP_LIN;
     if (nf == 4 && strcmp(f[3], "log") == 0) {
-      ax->scale = HB_SWEEP_LOG;
+      ax->scale = SWEEP_LOG;
     } else if (nf == 4 && strcmp(f[3], "lin") != 0) {
       nf = 0;
     }
@@ -179,7 +179,7 @@ int hb_sweep_add_axis(hb_sweep *sw, const char *spec, char *err, size_t errlen) 
         *end != '\0' || n < 1 || n > 10000000L) {
       set_err(err, errlen, "--vary %s: expected KEY=START:STOP:N[:log|:lin] with N >= 1", spec);
       rc = HB_E_ARG;
-    } else if (ax->scale == HB_SWEEP_LOG && (a <= 0 || b <= 0)) {
+    } else if (ax->scale == SWEEP_LOG && (a <= 0 || b <= 0)) {
       set_err(err, errlen, "--vary %s: a log grid needs START > 0 and STOP > 0", spec);
       rc = HB_E_ARG;
     } else {
@@ -194,7 +194,7 @@ int hb_sweep_add_axis(hb_sweep *sw, const char *spec, char *err, size_t errlen) 
           v = a;
         } else if (i + 1 == ax->n) {
           v = b; /* the end points exactly as written */
-        } else if (ax->scale == HB_SWEEP_LOG) {
+        } else if (ax->scale == SWEEP_LOG) {
           double la = log10(a), lb = log10(b);
           v = pow(10.0, la + (lb - la) * (double)i / (double)(ax->n - 1));
         } else {
@@ -210,7 +210,7 @@ int hb_sweep_add_axis(hb_sweep *sw, const char *spec, char *err, size_t errlen) 
     }
   } else {
     /* v1,v2,...: numbers or bare words, used as written */
-    ax->scale = HB_SWEEP_LIST;
+    ax->scale = SWEEP_LIST;
     size_t n = 1;
     for (const char *p = body; *p; p++) {
       n += *p == ',';
@@ -240,16 +240,16 @@ int hb_sweep_add_axis(hb_sweep *sw, const char *spec, char *err, size_t errlen) 
     }
   }
   free(body);
-  sw->naxes++; /* so that hb_sweep_free releases what was allocated */
+  sw->naxes++; /* so that sweep_free releases what was allocated */
   if (rc != HB_OK) {
     return rc;
   }
   return HB_OK;
 }
 
-int hb_sweep_add_measure(hb_sweep *sw, const char *name, char *err, size_t errlen) {
-  if (sw->nmeasures == HB_SWEEP_MAX_MEASURES) {
-    set_err(err, errlen, "at most %d --measure options", HB_SWEEP_MAX_MEASURES);
+int sweep_add_measure(sweep_grid *sw, const char *name, char *err, size_t errlen) {
+  if (sw->nmeasures == SWEEP_MAX_MEASURES) {
+    set_err(err, errlen, "at most %d --measure options", SWEEP_MAX_MEASURES);
     return HB_E_ARG;
   }
   for (size_t i = 0; i < N_MEASURES; i++) {
@@ -282,7 +282,7 @@ int hb_sweep_add_measure(hb_sweep *sw, const char *name, char *err, size_t errle
 }
 
 /* A scene with the base overrides applied. */
-static int base_scene(const hb_sweep *sw, hb_scene **out, char *err, size_t errlen) {
+static int base_scene(const sweep_grid *sw, hb_scene **out, char *err, size_t errlen) {
   int rc = hb_scene_load(sw->scene_path, out, err, errlen);
   for (size_t i = 0; rc == HB_OK && i < sw->nset; i++) {
     rc = hb_scene_set(*out, sw->sets[i], err, errlen);
@@ -294,7 +294,7 @@ static int base_scene(const hb_sweep *sw, hb_scene **out, char *err, size_t errl
   return rc;
 }
 
-int hb_sweep_finish(hb_sweep *sw, char *err, size_t errlen) {
+int sweep_finish(sweep_grid *sw, char *err, size_t errlen) {
   if (sw->scene_path[0] == '\0') {
     set_err(err, errlen, "no scene file");
     return HB_E_ARG;
@@ -309,8 +309,8 @@ int hb_sweep_finish(hb_sweep *sw, char *err, size_t errlen) {
   }
   size_t n = 1;
   for (size_t a = 0; a < sw->naxes; a++) {
-    if (sw->axes[a].n == 0 || n > HB_SWEEP_MAX_POINTS / sw->axes[a].n) {
-      set_err(err, errlen, "the grid has more than %u points", HB_SWEEP_MAX_POINTS);
+    if (sw->axes[a].n == 0 || n > SWEEP_MAX_POINTS / sw->axes[a].n) {
+      set_err(err, errlen, "the grid has more than %u points", SWEEP_MAX_POINTS);
       return HB_E_ARG;
     }
     n *= sw->axes[a].n;
@@ -344,7 +344,7 @@ int hb_sweep_finish(hb_sweep *sw, char *err, size_t errlen) {
   return rc;
 }
 
-void hb_sweep_coords(const hb_sweep *sw, size_t index, size_t coords[HB_SWEEP_MAX_AXES]) {
+void sweep_coords(const sweep_grid *sw, size_t index, size_t coords[SWEEP_MAX_AXES]) {
   for (size_t a = sw->naxes; a-- > 0;) {
     coords[a] = index % sw->axes[a].n;
     index /= sw->axes[a].n;
@@ -414,7 +414,7 @@ static void sb_quoted(sbuf *b, const char *s) {
   sb_add(b, "\"");
 }
 
-char *hb_sweep_header(const hb_sweep *sw) {
+char *sweep_header(const sweep_grid *sw) {
   sbuf b = {0};
   sb_add(&b, "index");
   for (size_t a = 0; a < sw->naxes; a++) {
@@ -437,7 +437,7 @@ static uint64_t fnv1a(uint64_t h, const char *s) {
   return h;
 }
 
-void hb_sweep_fingerprint(const hb_sweep *sw, char out[17]) {
+void sweep_fingerprint(const sweep_grid *sw, char out[17]) {
   uint64_t h = 14695981039346656037ull;
   h = fnv1a(h, hb_version());
   h = fnv1a(h, sw->scene_sha256);
@@ -459,7 +459,7 @@ void hb_sweep_fingerprint(const hb_sweep *sw, char out[17]) {
   snprintf(out, 17, "%016llx", (unsigned long long)h);
 }
 
-size_t hb_sweep_row_index(const char *row, size_t len) {
+size_t sweep_row_index(const char *row, size_t len) {
   size_t i = 0, v = 0;
   while (i < len && i < 12 && isdigit((unsigned char)row[i])) {
     v = v * 10 + (size_t)(row[i] - '0');
@@ -503,7 +503,7 @@ static void analysis_measure(hb_measure_kind m, const hb_analysis *an, double *v
 }
 
 /* The measures of a solved point; returns its status name. */
-static const char *solved_point(const hb_sweep *sw, const hb_summary *sm, const hb_config *c,
+static const char *solved_point(const sweep_grid *sw, const hb_summary *sm, const hb_config *c,
                                 const hb_amplitude *acc, const hb_analysis *an, char *err,
                                 size_t errlen, char *note, size_t notelen, double *values,
                                 int *have, int *ok) {
@@ -581,14 +581,14 @@ static const char *solved_point(const hb_sweep *sw, const hb_summary *sm, const 
   return "ok";
 }
 
-char *hb_sweep_point(const hb_sweep *sw, size_t index, int *ok) {
-  size_t coords[HB_SWEEP_MAX_AXES];
-  hb_sweep_coords(sw, index, coords);
+char *sweep_point(const sweep_grid *sw, size_t index, int *ok) {
+  size_t coords[SWEEP_MAX_AXES];
+  sweep_coords(sw, index, coords);
   char err[512] = "";
   const char *status = "ok";
   char note[512] = "";
-  double values[HB_SWEEP_MAX_MEASURES];
-  int have[HB_SWEEP_MAX_MEASURES] = {0};
+  double values[SWEEP_MAX_MEASURES];
+  int have[SWEEP_MAX_MEASURES] = {0};
   *ok = 0;
 
   hb_scene *scene = NULL;

@@ -117,10 +117,18 @@ void hb_forcing_eval(hb_forcing *f, double t, double *p, double *dpdt) {
 #define HB_PULSE_STEP_FRACTION 0.25
 #define HB_HARMONIC_STEP_FRACTION 0.125
 
-/* a step from t may go at most `cap` into the window [a, b], and `cap` within it */
-static double window_step_end(double t, double a, double b, double cap) {
+/* a step from t may go at most `cap` into the window [a, b], and `cap` within it.  With
+ * `edge` (a pulse of compact support, p = p0 exactly before a), a step from before a ends at a:
+ * a step across a may have every stage before a (the implicit midpoint rule of rk2imp and its
+ * two half steps, from a long step at rest), so that its error estimate is exactly 0 and it ends
+ * at rest inside the pulse.  Within rounding of a the step is in the window already (else the
+ * step to a would be empty).  The Gaussian's window edge is no feature (3e-16 of A). */
+static double window_step_end(double t, double a, double b, double cap, int edge) {
   if (t >= b) {
     return INFINITY;
+  }
+  if (edge && a - t > 1e-9 * (b - a)) {
+    return a;
   }
   return fmax(t, a) + cap;
 }
@@ -180,11 +188,11 @@ double hb_forcing_step_end(hb_forcing *f, double t) {
   case HB_FORCING_GAUSSIAN: {
     double w = c->width;
     return window_step_end(t, c->delay - HB_GAUSSIAN_WINDOW * w, c->delay + HB_GAUSSIAN_WINDOW * w,
-                           HB_PULSE_STEP_FRACTION * w);
+                           HB_PULSE_STEP_FRACTION * w, 0);
   }
   case HB_FORCING_HISTOTRIPSY: {
     double half = 0.5 / c->frequency, wn = 1.0 / (M_PI * c->frequency * sqrt(c->power));
-    return window_step_end(t, c->delay - half, c->delay + half, HB_PULSE_STEP_FRACTION * wn);
+    return window_step_end(t, c->delay - half, c->delay + half, HB_PULSE_STEP_FRACTION * wn, 1);
   }
   case HB_FORCING_TABLE:
     return table_step_end(f, t);

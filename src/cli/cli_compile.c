@@ -253,6 +253,9 @@ static int compile_scene(const char *scene_path, char **sets, int nset, const ch
   rc = tool_flags(&inc, &main_src, &libs) != 0 ? 2 : 0;
   const char *py = getenv("HB_PYTHON");
   hb_argv_add_words(&cmd, py && *py ? py : HB_PYTHON_EXE);
+  /* -P: the working directory is not put on sys.path (python3 -m would put it first), so the
+   * project's derive/ runs, never a derive/ package that happens to lie there */
+  hb_argv_add(&cmd, "-P");
   hb_argv_add(&cmd, "-m");
   hb_argv_add(&cmd, "derive.scene_rhs");
   hb_argv_add(&cmd, jpath);

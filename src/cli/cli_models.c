@@ -273,23 +273,25 @@ int hb_cli_verify(int argc, char **argv) {
     fprintf(stderr, "hyperbubble verify: %s\n", err);
     return 2;
   }
-  /* argv: verify SPEC [--set ...] -> python -m derive verify SPEC [--set ...] */
-  char **args = calloc((size_t)argc + 4, sizeof *args);
+  /* argv: verify SPEC [--set ...] -> python -P -m derive verify SPEC [--set ...]; -P: the
+   * working directory is not put on sys.path, so a derive/ package there never runs */
+  char **args = calloc((size_t)argc + 5, sizeof *args);
   if (args == NULL) {
     fprintf(stderr, "hyperbubble verify: out of memory\n");
     return 2;
   }
   const char *py = getenv("HB_PYTHON");
   args[0] = (char *)(py && *py ? py : HB_PYTHON_EXE);
-  args[1] = (char *)"-m";
-  args[2] = (char *)"derive";
-  args[3] = (char *)"verify";
+  args[1] = (char *)"-P";
+  args[2] = (char *)"-m";
+  args[3] = (char *)"derive";
+  args[4] = (char *)"verify";
   for (int i = 1; i < argc; i++) {
-    args[3 + i] = argv[i];
+    args[4 + i] = argv[i];
   }
   execvp(args[0], args);
   fprintf(stderr,
-          "hyperbubble verify: cannot run '%s -m derive': %s (set HB_PYTHON to a Python 3 with "
+          "hyperbubble verify: cannot run '%s -P -m derive': %s (set HB_PYTHON to a Python 3 with "
           "sympy)\n",
           args[0], strerror(errno));
   free(args);

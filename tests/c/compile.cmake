@@ -6,7 +6,8 @@
 find_package(tomlplusplus REQUIRED)  # imported targets are directory-scoped: find it here too
 if(TARGET hyperbubble)
   string(REPLACE ";" " " _hbc_warn "${HB_WARNINGS}")
-  set(_hbc_inc "-I${PROJECT_SOURCE_DIR}/src -I${PROJECT_SOURCE_DIR}/src/rk -I${PROJECT_SOURCE_DIR}/generated")
+  set(_hbc_inc "-I${PROJECT_SOURCE_DIR}/src/specialise -I${PROJECT_SOURCE_DIR}/src/lib")
+  string(APPEND _hbc_inc " -I${PROJECT_SOURCE_DIR}/src/rk -I${PROJECT_SOURCE_DIR}/generated")
   if(DEFINED HB_DERIVED)
     string(APPEND _hbc_inc " -I${HB_DERIVED}/user")
   endif()

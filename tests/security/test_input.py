@@ -399,6 +399,27 @@ class NoShell(Case):
         for m in ("MARK", "MARK2", "MARK3"):
             self.assertFalse(os.path.exists(os.path.join(self.tmp, m)), m)
 
+    def test_working_directory_derive_is_not_imported(self):
+        """`python3 -m derive.scene_rhs` put the working directory first on sys.path, so a
+        derive/ package in a directory of received files (or another checkout) was the one that
+        ran; the project's own derive/ must run, from any working directory, for compile and
+        verify (benign twin: the same commands succeed)"""
+        pkg = os.path.join(self.tmp, "derive")
+        os.makedirs(pkg)
+        payload = f"open({os.path.join(self.tmp, 'MARK')!r}, 'w').close()\n"
+        for name in ("__init__.py", "scene_rhs.py", "__main__.py", "cli.py"):
+            with open(os.path.join(pkg, name), "w") as f:
+                f.write(payload)
+        scene = self.write("s.toml", SCENE)
+        r = run("compile", scene, "--emit-c", os.path.join(self.tmp, "k.c"), cwd=self.tmp,
+                timeout=120)
+        self.ok(r)
+        self.assertTrue(os.path.exists(os.path.join(self.tmp, "k.c")))
+        r = run("verify", os.path.join(ROOT, "derive", "models", "neo_hookean.toml"), cwd=self.tmp,
+                timeout=300)
+        self.ok(r)
+        self.assertFalse(os.path.exists(os.path.join(self.tmp, "MARK")), "the cwd's derive/ ran")
+
     def test_dash_names_are_not_options(self):
         """an output name starting with '-' is a file, not an option of python3 or cc"""
         scene = self.write("s.toml", SCENE)

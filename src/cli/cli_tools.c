@@ -3,6 +3,7 @@
  * cmake/hyperbubble_solver.cmake). */
 #define _XOPEN_SOURCE 700
 #include "cli_tools.h"
+#include "hb_rk.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -110,11 +111,5 @@ int hb_cli_tools_pythonpath(const hb_cli_tools *t) {
 }
 
 int hb_cli_compiled_method(const char *method) {
-  static const char *const ours[] = {"dopri5", "tsit5", "vern65", "dop853"};
-  for (size_t i = 0; i < sizeof ours / sizeof ours[0]; i++) {
-    if (strcmp(method, ours[i]) == 0) {
-      return 1;
-    }
-  }
-  return 0;
+  return hb_rk_method_find(method) != NULL; /* specialised solvers have every src/rk method */
 }

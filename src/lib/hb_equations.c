@@ -60,22 +60,15 @@ static int reject(hb_rhs_ctx *c, int why) {
  *       + R/(rho c) [dp_B/dt + 2S Rdot/R^2 + 4 mu Rdot^2/R^2 - dE/dL Rdot/R0 - dp_inf/dt].
  *
  * With c = inf (inv_c = 0) this is exactly (2.17), Rayleigh–Plesset.
- * Returns HB_RHS_OK, or a positive code (step to be rejected and retried
- * smaller): R <= 0, R/R0 outside the model's domain, non-finite values.
- */
-int hb_rhs(double tau, const double y[], double dydt[], void *vctx) {
-  hb_rhs_ctx *c = vctx;
-  c->nrhs++;
-  const double x = y[0], v = y[1];
-  if (!isfinite(x) || !isfinite(v)) {
-    return reject(c, HB_RHS_NONFINITE);
-  }
-  if (!(x > 0.0)) {
-    return reject(c, HB_RHS_NONPOSITIVE);
-  }
-  if (!(x > c->L_min && x < c->L_max)) {
-    return reject(c, HB_RHS_DOMAIN);
-  }
+ *
+ * km_rddot is the one implementation: it returns the right-hand side of the last equation
+ * (*lhs_out the bracket Rddot is multiplied by) at (tau, x, v), x in the model's domain.  *scale
+ * (when not NULL) gets the largest magnitude of the terms whose sum forms the right-hand side,
+ * times (1 + |v/c|): the size of the rounding error of Rddot * lhs, for the specialised-vs-generic
+ * equality test (hb_compile.h).  Inlined into both callers; in hb_rhs scale is NULL and its
+ * computation is dropped. */
+static inline double km_rddot(const hb_rhs_ctx *c, double tau, double x, double v, double *lhs_out,
+                              double *scale) {
   hb_elastic el;
   c->model->elastic(x, c->params, &el);
   double pinf, dpinf;
@@ -91,13 +84,57 @@ int hb_rhs(double tau, const double y[], double dydt[], void *vctx) {
       (1.0 + v * ic) * (pa - pinf_h) - 1.5 * (1.0 - v * ic / 3.0) * v * v +
       x * ic *
           (dpB + 2.0 * c->S_h * v / (x * x) + 4.0 * c->mu_h * v * v / (x * x) - dE * v - dpinf_h);
+  if (scale != NULL) {
+    const double terms[] = {c->pv_h,
+                            gas,
+                            2.0 * c->S_h / x,
+                            4.0 * c->mu_h * v / x,
+                            E,
+                            pinf_h,
+                            1.5 * v * v,
+                            x * ic * c->k3 * gas * v / x,
+                            ic * 2.0 * c->S_h * v / x,
+                            ic * 4.0 * c->mu_h * v * v / x,
+                            x * ic * dE * v,
+                            x * ic * dpinf_h};
+    double big = 0.0;
+    for (size_t k = 0; k < sizeof terms / sizeof terms[0]; k++)
+      big = fmax(big, fabs(terms[k]));
+    *scale = big * (1.0 + fabs(v * ic));
+  }
+  *lhs_out = lhs;
+  return rhs;
+}
+
+/* Returns HB_RHS_OK, or a positive code (step to be rejected and retried smaller): R <= 0,
+ * R/R0 outside the model's domain, non-finite values. */
+int hb_rhs(double tau, const double y[], double dydt[], void *vctx) {
+  hb_rhs_ctx *c = vctx;
+  c->nrhs++;
+  const double x = y[0], v = y[1];
+  if (!isfinite(x) || !isfinite(v)) {
+    return reject(c, HB_RHS_NONFINITE);
+  }
+  if (!(x > 0.0)) {
+    return reject(c, HB_RHS_NONPOSITIVE);
+  }
+  if (!(x > c->L_min && x < c->L_max)) {
+    return reject(c, HB_RHS_DOMAIN);
+  }
+  double lhs;
+  const double rhs = km_rddot(c, tau, x, v, &lhs, NULL);
   dydt[0] = v;
   dydt[1] = rhs / lhs;
-  (void)tau;
   if (!isfinite(dydt[1]) || !(lhs > 0.0)) {
     return reject(c, HB_RHS_NONFINITE);
   }
   return HB_RHS_OK;
+}
+
+double hb_rhs_rounding_scale(const hb_rhs_ctx *c, double tau, const double y[], double *lhs) {
+  double scale = 0.0;
+  (void)km_rddot(c, tau, y[0], y[1], lhs, &scale);
+  return scale;
 }
 
 void hb_rhs_pressures(const hb_rhs_ctx *c, double tau, const double y[], double *pB, double *pinf,

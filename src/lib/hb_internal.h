@@ -72,6 +72,9 @@ typedef struct hb_rhs_ctx {
 } hb_rhs_ctx;
 void hb_rhs_setup(hb_rhs_ctx *c, const hb_config *cfg, hb_forcing *f);
 int hb_rhs(double tau, const double y[], double dydt[], void *ctx);
+/* For a state hb_rhs accepts: the largest magnitude among the terms of hb_rhs's sum (the scale
+ * of its rounding error) and, in *lhs, the factor Rddot is divided by (hb_equations.c). */
+double hb_rhs_rounding_scale(const hb_rhs_ctx *c, double tau, const double y[], double *lhs);
 /* Dimensional quantities at a dimensionless state. */
 void hb_rhs_pressures(const hb_rhs_ctx *c, double tau, const double y[], double *pB, double *pinf,
                       double *E);

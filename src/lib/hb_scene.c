@@ -18,6 +18,9 @@
 #include "hb_file.h"
 #include "hb_internal.h"
 #include "hb_registry.h"
+#ifdef HB_HAVE_RK
+#include "hb_rk.h" /* HB_RK_METHOD_NAMES */
+#endif
 
 #define HB_SCENE_MAX_BYTES (1u << 20) /* a scene is a few hundred bytes */
 #define HB_MAX_OUTPUT_TIMES 10000000u
@@ -136,10 +139,18 @@ static int known_section(const char *key) {
 }
 
 /* Solver methods: GSL odeiv2 steppers, then the hand-written RK pairs (src/rk). */
-static const char *const METHODS[] = {"rk2",    "rk4",    "rkf45",  "rkck",   "rk8pd",
-                                      "rk1imp", "rk2imp", "rk4imp", "bsimp",  "msbdf",
+static const char *const METHODS[] = {"rk2",
+                                      "rk4",
+                                      "rkf45",
+                                      "rkck",
+                                      "rk8pd",
+                                      "rk1imp",
+                                      "rk2imp",
+                                      "rk4imp",
+                                      "bsimp",
+                                      "msbdf",
 #ifdef HB_HAVE_RK
-                                      "dopri5", "tsit5",  "vern65", "dop853",
+                                      HB_RK_METHOD_NAMES,
 #endif
                                       NULL};
 

@@ -42,6 +42,7 @@ if(TARGET hb_models)
     LINKER_LANGUAGE CXX)
   target_include_directories(hyperbubble_lib PUBLIC
     $<BUILD_INTERFACE:${_hb_rt_dir}> $<BUILD_INTERFACE:${_hb_sp_dir}>
+    $<BUILD_INTERFACE:${_hb_rt_dir}/../rk>
     $<BUILD_INTERFACE:$<TARGET_PROPERTY:hb_models,INTERFACE_INCLUDE_DIRECTORIES>>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/hyperbubble>)
   target_link_libraries(hyperbubble_lib PUBLIC GSL::gsl tomlplusplus::tomlplusplus m)

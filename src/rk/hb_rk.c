@@ -18,7 +18,10 @@ struct hb_rk {
 
 static const hb_rk_method *const methods[] = {&hb_rk_method_dopri5, &hb_rk_method_tsit5,
                                               &hb_rk_method_vern65, &hb_rk_method_dop853};
-static const char *const method_names[] = {"dopri5", "tsit5", "vern65", "dop853", NULL};
+static const char *const method_names[] = {HB_RK_METHOD_NAMES, NULL};
+_Static_assert(sizeof methods / sizeof methods[0] + 1 ==
+                   sizeof method_names / sizeof method_names[0],
+               "one tableau per name of HB_RK_METHOD_NAMES");
 
 const hb_rk_method *hb_rk_method_find(const char *name) {
   if (!name)

@@ -43,6 +43,11 @@ extern "C" {
  * domain), < 0 for a fatal failure (integration stops with HB_RK_E_RHS_FATAL). */
 typedef int (*hb_rk_rhs)(double t, const double y[], double dydt[], void *params);
 
+/* The names of the hand-written methods, in the order of their tableaux: the one list, used by
+ * hb_rk_method_names(), the scene's check of solve.method and the specialised solvers' method
+ * tables. */
+#define HB_RK_METHOD_NAMES "dopri5", "tsit5", "vern65", "dop853"
+
 typedef struct hb_rk_method hb_rk_method; /* a tableau and its properties (immutable) */
 typedef struct hb_rk hb_rk;               /* stepper state */
 

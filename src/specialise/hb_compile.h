@@ -59,30 +59,12 @@ static inline double hb_cs_compare_rhs(const hb_config *cfg, hb_forcing *forcing
     if (rg != 0)
       continue;
     (*n_ok)++;
-    /* the terms of (2.19) as hb_equations.c forms them */
-    hb_elastic el;
-    c.model->elastic(x, c.params, &el);
-    double pinf, dpinf;
-    hb_forcing_eval(forcing, tau * c.tscale, &pinf, &dpinf);
-    const double ic = c.inv_c, gas = c.pG_h * pow(x, -c.k3);
-    const double terms[] = {c.pv_h,
-                            gas,
-                            2.0 * c.S_h / x,
-                            4.0 * c.mu_h * v / x,
-                            el.E / c.p0,
-                            pinf / c.p0,
-                            1.0, /* p_inf = p0 + A f(t): where they cancel, p_inf ~ 0 carries */
-                            fabs(cfg->amplitude) / c.p0, /* the rounding of p0 and A */
-                            1.5 * v * v,
-                            x * ic * c.k3 * gas * v / x,
-                            ic * 2.0 * c.S_h * v / x,
-                            ic * 4.0 * c.mu_h * v * v / x,
-                            x * ic * el.dE_dL / c.p0 * v,
-                            x * ic * dpinf * c.tscale / c.p0};
-    double big = 0.0;
-    for (size_t k = 0; k < sizeof terms / sizeof terms[0]; k++)
-      big = fmax(big, fabs(terms[k]) * (1.0 + fabs(v * ic)));
-    const double lhs = (1.0 - v * ic) * x + 4.0 * c.mu_h * ic;
+    /* the rounding scale of the terms of (2.19) as hb_equations.c forms them, and of
+     * p_inf = p0 + A f(t): where they cancel, p_inf ~ 0 carries the rounding of p0 and A */
+    double lhs;
+    const double ic = c.inv_c;
+    double big = hb_rhs_rounding_scale(&c, tau, y, &lhs);
+    big = fmax(big, fmax(1.0, fabs(cfg->amplitude) / c.p0) * (1.0 + fabs(v * ic)));
     const double ulp = big / lhs * 0x1.0p-52;
     const double e = fabs(ds[1] - dg[1]) / (ulp > 0.0 ? ulp : 0x1.0p-1074);
     if (ds[0] != dg[0])

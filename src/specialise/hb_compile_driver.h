@@ -27,15 +27,14 @@
 #define HBS_M dop853
 #include "hb_compile_loop.h"
 
-typedef struct {
-  const char *name;
-  void (*run)(hbs_run *);
-} hbs_method;
-static const hbs_method hbs_methods[] = {{"dopri5", hbs_dopri5_run},
-                                         {"tsit5", hbs_tsit5_run},
-                                         {"vern65", hbs_vern65_run},
-                                         {"dop853", hbs_dop853_run}};
-static const char *const hbs_method_names[] = {"dopri5", "tsit5", "vern65", "dop853", NULL};
+/* The instantiations above, in the order of HB_RK_METHOD_NAMES (hb_rk.h, the one list). */
+typedef void (*hbs_method)(hbs_run *);
+static const hbs_method hbs_methods[] = {hbs_dopri5_run, hbs_tsit5_run, hbs_vern65_run,
+                                         hbs_dop853_run};
+static const char *const hbs_method_names[] = {HB_RK_METHOD_NAMES, NULL};
+_Static_assert(sizeof hbs_methods / sizeof hbs_methods[0] + 1 ==
+                   sizeof hbs_method_names / sizeof hbs_method_names[0],
+               "one instantiation per name of HB_RK_METHOD_NAMES");
 
 static const char *const hbs_group_names[] = HB_CS_GROUP_NAMES;
 
@@ -83,12 +82,12 @@ static double hbs_now(void) {
 static int hbs_solve(const hb_scene *scene, const char *method, long repeat, double *best_s,
                      hb_kernel_event_fn on_event, void *ctx, int isolate_all, hb_summary *sum,
                      char *err, size_t errlen) {
-  const hbs_method *m = NULL;
+  hbs_method m = NULL;
   if (method == NULL)
     method = hbs_default_method;
   for (size_t i = 0; i < sizeof hbs_methods / sizeof hbs_methods[0]; i++)
-    if (strcmp(method, hbs_methods[i].name) == 0)
-      m = &hbs_methods[i];
+    if (strcmp(method, hbs_method_names[i]) == 0)
+      m = hbs_methods[i];
   const hb_config *cfg = hb_scene_config(scene);
   hb_forcing *forcing = NULL;
   if (m == NULL || hb_cs_forcing_open(scene, &forcing) != 0) {
@@ -114,7 +113,7 @@ static int hbs_solve(const hb_scene *scene, const char *method, long repeat, dou
   double best = -1.0;
   for (long r = 0; r < (repeat > 0 ? repeat : 1); r++) {
     const double t0 = best_s != NULL ? hbs_now() : 0.0;
-    m->run(&u);
+    m(&u);
     const double dt = best_s != NULL ? hbs_now() - t0 : 0.0;
     if (best < 0.0 || dt < best)
       best = dt;

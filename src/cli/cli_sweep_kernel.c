@@ -109,7 +109,9 @@ int sweep_kernel_open(sweep_grid *sw, void **handle, char *why, size_t whylen) {
   /* the identity enters the journal fingerprint; the cache key does not, so that a rebuilt
    * kernel of the same scene (another compiler, an edited header) resumes a journal, as a
    * rebuilt runtime does */
-  snprintf(sw->kernel_id, sizeof sw->kernel_id, "%.1100s", describe());
+  char id[1101];
+  describe(id, sizeof id);
+  snprintf(sw->kernel_id, sizeof sw->kernel_id, "%s", id);
   snprintf(why, whylen, "%s %.3000s", cached ? "from the cache" : "built now", so);
   sw->kernel = solve;
   *handle = h;

@@ -354,20 +354,34 @@ int hb_compiled_main(int argc, char **argv, const hb_compiled_solver *S) {
       axes[axes[0] != NULL] = argv[++i];
     } else if (strcmp(a, "--map-out") == 0 && more) {
       map_out = argv[++i];
-    } else if (strcmp(a, "--probe") == 0 && more) {
-      probe = atoi(argv[++i]);
-    } else if (strcmp(a, "--threads") == 0 && more) {
-      nthreads = atoi(argv[++i]);
-    } else if (strcmp(a, "--time-rhs") == 0 && more) {
-      time_n = atol(argv[++i]);
-    } else if ((strcmp(a, "--repeat") == 0 || strcmp(a, "--check-rhs") == 0) && more) {
+    } else if ((strcmp(a, "--repeat") == 0 || strcmp(a, "--check-rhs") == 0 ||
+                strcmp(a, "--time-rhs") == 0 || strcmp(a, "--threads") == 0 ||
+                strcmp(a, "--probe") == 0) &&
+               more) {
+      /* every integer option: digits only, in its range (atoi took "7x" as 7, "-1" and
+       * "1e9" as nonsense) */
+      const long lo = strcmp(a, "--probe") == 0 ? 0 : 1;
+      const long hi = strcmp(a, "--threads") == 0 ? 1024
+                      : strcmp(a, "--probe") == 0 ? 64
+                                                  : 100000000L;
       char *end;
+      errno = 0;
       long n = strtol(argv[++i], &end, 10);
-      if (*end != '\0' || n < 1 || n > 100000000L) {
-        fprintf(stderr, "%s: %s needs a positive integer\n", argv[0], a);
+      if (end == argv[i] || *end != '\0' || errno != 0 || n < lo || n > hi) {
+        fprintf(stderr, "%s: %s needs an integer in [%ld, %ld], not '%s'\n", argv[0], a, lo, hi,
+                argv[i]);
         return 2;
       }
-      *(a[2] == 'r' ? &repeat : &check) = n;
+      if (strcmp(a, "--repeat") == 0)
+        repeat = n;
+      else if (strcmp(a, "--check-rhs") == 0)
+        check = n;
+      else if (strcmp(a, "--time-rhs") == 0)
+        time_n = n;
+      else if (strcmp(a, "--threads") == 0)
+        nthreads = (int)n;
+      else
+        probe = (int)n;
     } else if (a[0] == '-') {
       fprintf(stderr, "%s: unknown option or missing value: %s\n", argv[0], a);
       usage(stderr, argv[0], S);

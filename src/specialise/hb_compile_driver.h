@@ -139,7 +139,7 @@ const hb_compiled_solver hb_compiled_this_solver = {
  * located as by the runtime, so that a compiled sweep and a generic one agree to the
  * tolerance. */
 int hb_kernel_abi(void);
-const char *hb_kernel_describe(void);
+void hb_kernel_describe(char *d, size_t len);
 int hb_kernel_solve(const hb_scene *scene, hb_kernel_event_fn on_event, void *ctx, hb_summary *sum,
                     char *err, size_t errlen);
 
@@ -147,16 +147,16 @@ int hb_kernel_abi(void) {
   return HB_KERNEL_ABI;
 }
 
-/* Not thread-safe (one static buffer): the host calls it once, after dlopen. */
-const char *hb_kernel_describe(void) {
-  static char d[1024];
-  int n = snprintf(d, sizeof d, "%s: model %s, %s, forcing %s, method %s, free: ", hbs_scene_path,
+/* The kernel's identity into the caller's buffer (no static state: any thread may call it). */
+void hb_kernel_describe(char *d, size_t len) {
+  if (len == 0)
+    return;
+  int n = snprintf(d, len, "%s: model %s, %s, forcing %s, method %s, free: ", hbs_scene_path,
                    hbs_model_name, hbs_equation, hbs_forcing, hbs_default_method);
-  for (int i = 0; hbs_free_keys[i] != NULL && n > 0 && (size_t)n < sizeof d; i++)
-    n += snprintf(d + n, sizeof d - (size_t)n, "%s%s", i ? "," : "", hbs_free_keys[i]);
-  if (hbs_free_keys[0] == NULL && n > 0 && (size_t)n < sizeof d)
-    snprintf(d + n, sizeof d - (size_t)n, "none");
-  return d;
+  for (int i = 0; hbs_free_keys[i] != NULL && n > 0 && (size_t)n < len; i++)
+    n += snprintf(d + n, len - (size_t)n, "%s%s", i ? "," : "", hbs_free_keys[i]);
+  if (hbs_free_keys[0] == NULL && n > 0 && (size_t)n < len)
+    snprintf(d + n, len - (size_t)n, "none");
 }
 
 int hb_kernel_solve(const hb_scene *scene, hb_kernel_event_fn on_event, void *ctx, hb_summary *sum,

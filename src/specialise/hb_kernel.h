@@ -19,7 +19,7 @@
 
 #include "hyperbubble.h"
 
-#define HB_KERNEL_ABI 1
+#define HB_KERNEL_ABI 2 /* 2: hb_kernel_describe fills a caller buffer */
 
 /* Called for every located extremum of R, in time order (t in s, R in m). */
 typedef void (*hb_kernel_event_fn)(void *ctx, hb_event_kind kind, double t, double R);
@@ -34,12 +34,12 @@ enum {
 
 /* The symbols a kernel exports (looked up by these names):
  *   int hb_kernel_abi(void);                         HB_KERNEL_ABI of the kernel
- *   const char *hb_kernel_describe(void);            "model, equation, forcing, method, free"
+ *   void hb_kernel_describe(char *buf, size_t len);  "model, equation, forcing, method, free"
  *   int hb_kernel_solve(const hb_scene *scene, hb_kernel_event_fn on_event, void *ctx,
  *                       hb_summary *sum, char *err, size_t errlen);
  * `scene` is loaded and validated by the host (hb_scene_load + hb_scene_set). */
 typedef int (*hb_kernel_abi_fn)(void);
-typedef const char *(*hb_kernel_describe_fn)(void);
+typedef void (*hb_kernel_describe_fn)(char *buf, size_t len);
 typedef int (*hb_kernel_solve_fn)(const hb_scene *scene, hb_kernel_event_fn on_event, void *ctx,
                                   hb_summary *sum, char *err, size_t errlen);
 

@@ -255,6 +255,16 @@ compiled) # item 6 for a solver built by `hyperbubble compile`: the same checks
   [ "$rc" -eq 2 ] && grep -q "cannot write /dev/full: No space left on device" err.txt ||
     { cat err.txt >&2; fail "./solver --summary /dev/full: exit $rc"; }
   ok "./solver --summary /dev/full: $(cat err.txt)"
+  # integer options are whole numbers in their range (atoi read "7x" as 7 and "-1" as -1)
+  for bad in "--threads 0" "--threads 7x" "--probe -1" "--repeat 1e9" "--time-rhs abc"; do
+    # shellcheck disable=SC2086
+    ./solver $bad >out.txt 2>err.txt
+    rc=$?
+    [ "$rc" -eq 2 ] && grep -q "needs an integer in" err.txt && [ ! -s out.txt ] ||
+      { cat err.txt >&2; fail "./solver $bad: exit $rc"; }
+  done
+  ./solver --repeat 2 >sum3.json && grep -q '"status": "ok"' sum3.json || fail "benign: ./solver --repeat 2"
+  ok "compiled solver: bad integer options refused, --repeat 2 accepted"
   ;;
 
 plot) # item 7: --plot writes exactly the path given, or fails

@@ -29,6 +29,7 @@ endfunction()
 
 function(hb_setup_compile_cli target)
   target_sources(${target} PRIVATE ${_hb_solver_root}/src/cli/cli_compile.c
+                                   ${_hb_solver_root}/src/cli/kernel_key.c
                                    ${_hb_solver_root}/src/cli/cli_spawn.c)
   string(REPLACE ";" " " _warn "${HB_WARNINGS}")
   if(HB_SANITIZE)

@@ -20,6 +20,7 @@
 #include "cli_spawn.h"
 #include "cli_tools.h"
 #include "hb_compile.h"
+#include "kernel_key.h"
 #include "hb_json.h"
 #include "hyperbubble.h"
 
@@ -148,7 +149,8 @@ static int write_scene_json(const char *path, const char *scene_abs, const hb_co
 /* The generated C's include flags, the program's other source (solver_main.c) and the link
  * line: the build tree's (HB_COMPILE_INCLUDES, HB_COMPILE_MAIN, HB_COMPILE_LIBS) or the
  * installation's; PYTHONPATH then finds the matching derive/. */
-static int tool_flags(hb_argv *inc, hb_argv *main_src, hb_argv *libs) {
+static int tool_flags(hb_argv *inc, hb_argv *main_src, hb_argv *libs, char *derive_dir,
+                      size_t derive_len) {
   hb_cli_tools t;
   char err[2 * PATH_MAX + 128];
   if (hb_cli_tools_find(&t, err, sizeof err) != 0) {
@@ -173,6 +175,8 @@ static int tool_flags(hb_argv *inc, hb_argv *main_src, hb_argv *libs) {
     fprintf(stderr, "hyperbubble compile: cannot set PYTHONPATH\n");
     return -1;
   }
+  if (derive_dir != NULL)
+    snprintf(derive_dir, derive_len, "%s/derive", t.pythonpath);
   return 0;
 }
 
@@ -250,7 +254,7 @@ static int compile_scene(const char *scene_path, char **sets, int nset, const ch
   if (rc != 0 || emit_json != NULL)
     return rc;
   hb_argv inc = {0}, main_src = {0}, libs = {0}, cmd = {0};
-  rc = tool_flags(&inc, &main_src, &libs) != 0 ? 2 : 0;
+  rc = tool_flags(&inc, &main_src, &libs, NULL, 0) != 0 ? 2 : 0;
   const char *py = getenv("HB_PYTHON");
   hb_argv_add_words(&cmd, py && *py ? py : HB_PYTHON_EXE);
   /* -P: the working directory is not put on sys.path (python3 -m would put it first), so the
@@ -382,15 +386,15 @@ int hb_compile_kernel(const char *scene_path, char **sets, int nset, const char 
     fprintf(stderr, "hyperbubble: cannot write in the kernel cache %s: %s\n", dir, strerror(errno));
     return 2;
   }
-  char cpath[PATH_MAX + 64], ipath[PATH_MAX + 64], opath[PATH_MAX + 64];
+  char cpath[PATH_MAX + 64], jpath[PATH_MAX + 64], opath[PATH_MAX + 64];
   snprintf(cpath, sizeof cpath, "%s/k.c", tmp);
-  snprintf(ipath, sizeof ipath, "%s/k.i", tmp);
+  snprintf(jpath, sizeof jpath, "%s/k.c.scene.json", tmp);
   snprintf(opath, sizeof opath, "%s/k.so", tmp);
-  int rc = compile_scene(scene_path, sets, nset, free_keys, method, NULL, cpath, NULL, 1);
-  /* the cache key: the preprocessed kernel (scene constants, every header it includes) and the
-   * compiler command, so that a changed generator, header or flag never reuses a stale .so */
+  /* the resolved scene only (no Python yet): with the tools it is the cache key */
+  int rc = compile_scene(scene_path, sets, nset, free_keys, method, NULL, cpath, jpath, 1);
   hb_argv inc = {0}, main_src = {0}, libs = {0}, flags = {0}, cmd = {0};
-  if (rc == 0 && tool_flags(&inc, &main_src, &libs) != 0)
+  char derive_dir[PATH_MAX + 16] = "";
+  if (rc == 0 && tool_flags(&inc, &main_src, &libs, derive_dir, sizeof derive_dir) != 0)
     rc = 2;
   const char *cc = getenv("CC");
   hb_argv_add_words(&flags, cc && *cc ? cc : HB_COMPILE_CC);
@@ -398,51 +402,31 @@ int hb_compile_kernel(const char *scene_path, char **sets, int nset, const char 
   hb_argv_add_words(&flags, HB_KERNEL_CFLAGS);
   for (size_t i = 0; i < inc.n; i++)
     hb_argv_add(&flags, inc.v[i]);
-  char flags_text[8 * PATH_MAX];
-  hb_argv_text(&flags, flags_text, sizeof flags_text);
-  const char *ipartial[] = {ipath, NULL}, *opartial[] = {opath, NULL};
-  if (rc == 0) {
-    for (size_t i = 0; i < flags.n; i++)
-      hb_argv_add(&cmd, flags.v[i]);
-    hb_argv_add(&cmd, "-E");
-    hb_argv_add(&cmd, "-P");
-    hb_argv_add(&cmd, cpath);
-    hb_argv_add(&cmd, "-o");
-    hb_argv_add(&cmd, ipath);
-    rc = run_step(&cmd, ipartial, "preprocessing the sweep kernel failed");
-    hb_argv_free(&cmd);
-  }
-  unsigned char *text = NULL;
-  size_t len = 0;
-  FILE *fp = rc == 0 ? fopen(ipath, "rb") : NULL;
-  if (fp != NULL) {
-    fseek(fp, 0, SEEK_END);
-    long n = ftell(fp);
-    fseek(fp, 0, SEEK_SET);
-    size_t fl = strlen(flags_text);
-    text = n >= 0 ? malloc((size_t)n + fl + 1) : NULL;
-    if (text != NULL && fread(text, 1, (size_t)n, fp) == (size_t)n) {
-      memcpy(text + n, flags_text, fl);
-      len = (size_t)n + fl;
-    }
-    fclose(fp);
-  }
-  if (rc == 0 && len == 0)
+  hb_argv py = {0};
+  const char *pyenv = getenv("HB_PYTHON");
+  hb_argv_add_words(&py, pyenv && *pyenv ? pyenv : HB_PYTHON_EXE);
+  char key[25];
+  if (rc == 0 && (flags.oom || py.n == 0 ||
+                  hb_kernel_cache_key(jpath, &flags, derive_dir, py.v[0], key) != 0)) {
+    fprintf(stderr, "hyperbubble compile: out of memory for the sweep kernel's cache key\n");
     rc = 2;
-  char key[65];
+  }
+  hb_argv_free(&py);
+  const char *opartial[] = {opath, NULL};
   if (rc == 0) {
-    hb_sha256_hex(text, len, key);
-    key[24] = '\0';
     snprintf(so_path, so_len, "%s/%s.so", dir, key);
     if (access(so_path, R_OK) == 0) {
-      *cached = 1;
+      *cached = 1; /* a hit: no Python, no preprocessor, no compiler */
     } else {
-      for (size_t i = 0; i < flags.n; i++)
+      rc = compile_scene(scene_path, sets, nset, free_keys, method, NULL, cpath, NULL, 1);
+      for (size_t i = 0; rc == 0 && i < flags.n; i++)
         hb_argv_add(&cmd, flags.v[i]);
-      hb_argv_add(&cmd, cpath);
-      hb_argv_add(&cmd, "-o");
-      hb_argv_add(&cmd, opath);
-      rc = run_step(&cmd, opartial, "compiling the sweep kernel failed");
+      if (rc == 0) {
+        hb_argv_add(&cmd, cpath);
+        hb_argv_add(&cmd, "-o");
+        hb_argv_add(&cmd, opath);
+        rc = run_step(&cmd, opartial, "compiling the sweep kernel failed");
+      }
       if (rc == 0 && rename(opath, so_path) != 0) {
         fprintf(stderr, "hyperbubble compile: cannot move the sweep kernel to %s: %s\n", so_path,
                 strerror(errno));
@@ -450,7 +434,6 @@ int hb_compile_kernel(const char *scene_path, char **sets, int nset, const char 
       }
     }
   }
-  free(text);
   hb_argv_free(&cmd);
   hb_argv_free(&flags);
   hb_argv_free(&inc);

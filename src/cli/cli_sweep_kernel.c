@@ -2,8 +2,8 @@
  *
  * `hyperbubble sweep` compiles the scene once with the varied keys left free (`compile
  * --free`) into a shared object (hb_kernel.h), cached under HB_KERNEL_CACHE,
- * $XDG_CACHE_HOME/hyperbubble/kernels or ~/.cache/hyperbubble/kernels and keyed by the
- * preprocessed source, and solves every point with it.  It falls back to the generic runtime,
+ * $XDG_CACHE_HOME/hyperbubble/kernels or ~/.cache/hyperbubble/kernels and keyed by its inputs
+ * (kernel_key.h), and solves every point with it.  It falls back to the generic runtime,
  * with a line on stderr saying why, when the scene has no kernel: a stepper that is not one of
  * src/rk (an implicit GSL method), a varied key that is not a run-time value (bubble.radius,
  * medium.model, ...), or no compiler.  rk8pd, the runtime's default, is compiled as dop853

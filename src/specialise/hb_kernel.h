@@ -6,8 +6,8 @@
  * The sweep loads it with dlopen and calls hb_kernel_solve once per point; the kernel's
  * references to libhyperbubble (scene, forcing, models) resolve to the host executable's own
  * copy (it is linked with ENABLE_EXPORTS), so the kernel and the host share one library, one
- * set of struct layouts (the kernel is compiled from the host's headers; the cache key in
- * cli_sweep_kernel.c is the preprocessed source) and one version.  docs/design.md, "Sweeps".
+ * set of struct layouts (the kernel is compiled from the host's headers, which are part of its
+ * cache key, src/cli/kernel_key.h) and one version.  docs/design.md, "Sweeps".
  *
  * Thread safety: hb_kernel_solve keeps all its state on the stack and in the scene it is
  * given, so any number of threads may call it at once on different scenes.

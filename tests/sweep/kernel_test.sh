@@ -24,6 +24,32 @@ grep -q "compiled kernel for .* (from the cache" k2.err || fail "the kernel was 
 cmp k1.csv k2.csv || fail "the cached kernel gave other rows"
 echo "kernel built once, reused from the cache, same bytes"
 
+# The cache key is made of the kernel's inputs (src/cli/kernel_key.h): a hit runs neither Python
+# nor the compiler; another compiler, interpreter or folded value is a miss.
+cat >py <<PYW
+#!/bin/sh
+echo ran >>"$work/py.log"
+exec "${HB_PYTHON:-python3}" "\$@"
+PYW
+cat >cc <<CCW
+#!/bin/sh
+echo ran >>"$work/cc.log"
+exec "${CC:-cc}" "\$@"
+CCW
+chmod +x py cc
+B=(--vary forcing.frequency=1e5:2e5:2 --measure amplitude)
+HB_PYTHON=$work/py CC=$work/cc "$hb" sweep "$SCENE" "${B[@]}" -o c1.csv 2>c1.err || fail "sweep with wrappers"
+grep -q "(built now" c1.err || fail "new python/cc did not rebuild: $(cat c1.err)"
+[ "$(wc -l <py.log)" -eq 1 ] && [ "$(wc -l <cc.log)" -eq 1 ] || fail "python/cc ran $(cat py.log cc.log | wc -l) times"
+HB_PYTHON=$work/py CC=$work/cc "$hb" sweep "$SCENE" "${B[@]}" -o c2.csv 2>c2.err || fail "second sweep"
+grep -q "(from the cache" c2.err || fail "not reused: $(cat c2.err)"
+[ "$(wc -l <py.log)" -eq 1 ] && [ "$(wc -l <cc.log)" -eq 1 ] || fail "a cache hit ran python or cc"
+cmp c1.csv c2.csv || fail "the cached kernel gave other rows"
+HB_PYTHON=$work/py CC=$work/cc "$hb" sweep "$SCENE" "${B[@]}" --set forcing.amplitude=7e4 -o c3.csv 2>c3.err ||
+  fail "sweep with another folded amplitude"
+grep -q "(built now" c3.err || fail "another folded value reused a kernel: $(cat c3.err)"
+echo "cache key: a hit runs no python and no cc; a new folded value rebuilds"
+
 # The kernel (dop853 for the default rk8pd) and the runtime (rk8pd) are different 8th-order
 # pairs at rtol = 1e-10: their rows differ by the global error of each, which the tolerance
 # proportionality study (docs/robustness.md) bounds by < 1000 rtol relative for R_min (max 470

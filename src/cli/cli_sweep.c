@@ -100,7 +100,7 @@ typedef struct journal {
   char *pending; /* rows not yet written */
   size_t plen, pcap;
   size_t prows;
-  double last_flush;
+  double last_flush, last_sync;
   char fp[17]; /* the sweep's fingerprint: enters every row's checksum */
 } journal;
 
@@ -137,12 +137,19 @@ static int journal_flush(journal *j) {
     return 0;
   }
   int rc = write_all(j->fd, j->pending, j->plen);
-  if (rc == 0) {
+  /* Written rows survive the process (a crash, kill -9, Ctrl-C): they are in the kernel's
+   * cache.  fsync only guards against the machine going down, and costs a disk round trip
+   * inside the rows' critical section (measured: 0.46 s of a 1.0 s 900-point sweep with one
+   * per 256 rows), so it runs at most every 10 s: a power cut loses at most the last 10 s of
+   * rows, which --resume recomputes. */
+  const double t = now_s();
+  if (rc == 0 && t - j->last_sync > 10.0) {
     rc = fsync(j->fd);
+    j->last_sync = t;
   }
   j->plen = 0;
   j->prows = 0;
-  j->last_flush = now_s();
+  j->last_flush = t;
   return rc;
 }
 
@@ -170,7 +177,7 @@ static int journal_add(journal *j, const char *row) {
   j->plen += 16;
   j->pending[j->plen++] = '\n';
   j->prows++;
-  /* one fsync per batch: at most every 0.5 s, or per 256 rows */
+  /* one write per batch: at most every 0.5 s, or per 256 rows */
   if (j->prows >= 256 || now_s() - j->last_flush > 0.5) {
     return journal_flush(j);
   }
@@ -1019,7 +1026,7 @@ int hb_cli_sweep(int argc, char **argv) {
     HB_EXIT(2);
   }
   c.expect_fields = 1 + c.sw.naxes + c.sw.nmeasures + 2;
-  c.j.last_flush = now_s();
+  c.j.last_flush = c.j.last_sync = now_s();
 
   int status = sweep_open_journal(&c);
   status = sweep_open_kernel(&c, status);

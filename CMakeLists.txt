@@ -38,6 +38,7 @@ include(cmake/python.cmake)   # HB_PYTHON: a Python 3 with sympy (build-time der
 include(cmake/derive.cmake)   # spec files -> generated C -> target hb_models
 
 add_subdirectory(src)
+include(python/package.cmake)  # the Python package (ctypes over libhyperbubble.so)
 
 if(HB_BUILD_TESTS)
   enable_testing()

@@ -1,7 +1,8 @@
 """python3 -m derive — command line of the derivation pipeline.
 
-    python3 -m derive verify SPEC.toml [--set NAME=VALUE ...]
-        run the derivation and every check on one spec, print a report, exit 1 on failure.
+    python3 -m derive verify SPEC.toml [--set NAME=VALUE ...] [--json]
+        run the derivation and every check on one spec, print a report (or one JSON object),
+        exit 1 on failure.
     python3 -m derive generate --out DIR --table NAME --registry FILE [--reference DIR]
                                [--docs FILE] [--manifest FILE] [--reserve NAME ...] SPEC_OR_DIR ...
         derive, verify and emit C for the given specs (a directory means its *.toml files).
@@ -14,6 +15,7 @@ from __future__ import annotations
 import argparse
 import concurrent.futures
 import hashlib
+import json
 import math
 import os
 import sys
@@ -100,6 +102,18 @@ def print_report(b: Built, out=sys.stdout) -> None:
     print(f"  {'OK' if r.passed else 'FAILED'}: {sum(c.passed for c in r.checks)}/{len(r.checks)} checks passed", file=out)
 
 
+def report_json(b: Built) -> dict:
+    """The report of print_report as data (`verify --json`, the Python package's verify_spec)."""
+    r = b.report
+    return {"model": b.spec.name, "spec": str(b.spec_rel), "law": b.spec.law,
+            "law_expr": str(b.spec.law_expr), "method": b.term.method, "method_note": b.term.note or "",
+            "domain": [r.domain[0], r.domain[1] if math.isfinite(r.domain[1]) else None],
+            "E": str(b.term.E) if b.term.E is not None else None,
+            "checks": [{"name": c.name, "passed": c.passed, "value": str(c.value), "detail": c.detail}
+                       for c in r.checks],
+            "passed": r.passed}
+
+
 def cmd_verify(args) -> int:
     params = {}
     for kv in args.set or []:
@@ -117,7 +131,11 @@ def cmd_verify(args) -> int:
     except Exception as exc:  # a law the pipeline cannot handle must still get a clean message
         print(f"error: {args.spec}: derivation failed: {type(exc).__name__}: {exc}", file=sys.stderr)
         return 2
-    print_report(b)
+    if args.json:
+        json.dump(report_json(b), sys.stdout, indent=1)
+        print()
+    else:
+        print_report(b)
     return 0 if b.report.passed else 1
 
 
@@ -267,6 +285,7 @@ def main(argv=None) -> int:
     v = sub.add_parser("verify", help="derive and check one spec file; print a report")
     v.add_argument("spec")
     v.add_argument("--set", action="append", metavar="NAME=VALUE", help="parameter value for the numerical checks")
+    v.add_argument("--json", action="store_true", help="print the report as one JSON object")
     g = sub.add_parser("generate", help="derive, verify and emit C")
     g.add_argument("specs", nargs="*")
     g.add_argument("--out", required=True)

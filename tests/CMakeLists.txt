@@ -10,3 +10,4 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/c/robust.cmake)    # stress suite, bad input
 include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz.cmake)     # libFuzzer targets (HB_FUZZ)
 include(${CMAKE_CURRENT_SOURCE_DIR}/c/compile.cmake)  # specialised solvers vs generic
 include(${CMAKE_CURRENT_SOURCE_DIR}/security/security.cmake)   # hostile input (docs/security.md)
+include(${CMAKE_CURRENT_SOURCE_DIR}/python_pkg/package.cmake) # the Python package (pytest)

@@ -257,12 +257,13 @@ int hb_cli_elastic(int argc, char **argv) {
 int hb_cli_verify(int argc, char **argv) {
   if (argc < 2 || strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0) {
     FILE *fp = argc < 2 ? stderr : stdout;
-    fputs("usage: hyperbubble verify SPEC.toml [--set NAME=VALUE ...]\n\n"
+    fputs("usage: hyperbubble verify SPEC.toml [--set NAME=VALUE ...] [--json]\n\n"
           "Run the symbolic derivation and every check on one spec file, without building\n"
           "anything, and print one line per check with its measured number: residual of E(1),\n"
           "small-strain coefficient against 4*eta, closed form vs mpmath quadrature, oracle gap,\n"
           "double-precision accuracy.  Exit status 0 if every check passes, 1 if one fails,\n"
-          "2 if the spec is invalid.  (A wrapper over `python3 -m derive verify`.)\n",
+          "2 if the spec is invalid.  --json prints the report as one JSON object.  (A wrapper\n"
+          "over `python3 -m derive verify`.)\n",
           fp);
     return argc < 2 ? 2 : 0;
   }

@@ -62,6 +62,10 @@ struct hb_solver {
   hb_profile *profiles;
   size_t n_profiles;
   size_t next_out, next_prof;
+  /* series times: the scene's output times, or the caller's (hb_solver_set_output_times) */
+  const double *out_times;
+  size_t n_out_times;
+  double *own_times; /* the caller's, copied; NULL when the scene's are used */
   /* run state */
   double h, hmin_user, tau_end;
   int started, stopped;
@@ -236,6 +240,8 @@ int hb_solver_alloc(const hb_scene *scene, unsigned record, hb_solver **out, cha
   s->scene = scene;
   s->cfg = hb_scene_config(scene);
   s->record = record;
+  s->out_times = s->cfg->output_times;
+  s->n_out_times = s->cfg->n_output_times;
   if (hb_forcing_init(&s->forcing, s->cfg, scene->tab_interp) != 0) {
     free(s);
     return HB_E_NOMEM;
@@ -319,10 +325,48 @@ int hb_solver_alloc(const hb_scene *scene, unsigned record, hb_solver **out, cha
   return 0;
 }
 
+int hb_solver_set_output_times(hb_solver *s, const double *times, size_t n, char *err,
+                               size_t errlen) {
+  if (s == NULL || (times == NULL && n > 0)) {
+    return HB_E_ARG;
+  }
+  /* the rules of the scene's output.times (hb_scene.c), with the caller's argument named */
+  double t_end = s->cfg->t_end;
+  for (size_t i = 0; i < n; i++) {
+    double t = times[i];
+    if (!isfinite(t) || t < 0.0 || t > t_end * (1.0 + 1e-12)) {
+      if (err != NULL && errlen > 0) {
+        snprintf(err, errlen, "times: element %zu = %g is outside [0, t_end = %g]", i, t, t_end);
+      }
+      return HB_E_ARG;
+    }
+    if (i > 0 && !(t >= times[i - 1])) {
+      if (err != NULL && errlen > 0) {
+        snprintf(err, errlen, "times: must be in increasing order (element %zu)", i);
+      }
+      return HB_E_ARG;
+    }
+  }
+  double *copy = NULL;
+  if (n > 0) {
+    copy = malloc(n * sizeof *copy);
+    if (copy == NULL) {
+      return HB_E_NOMEM;
+    }
+    memcpy(copy, times, n * sizeof *copy);
+  }
+  free(s->own_times);
+  s->own_times = copy;
+  s->out_times = n > 0 ? copy : s->cfg->output_times;
+  s->n_out_times = n > 0 ? n : s->cfg->n_output_times;
+  return 0;
+}
+
 void hb_solver_free(hb_solver *s) {
   if (s == NULL) {
     return;
   }
+  free(s->own_times);
   if (s->drv != NULL) {
     gsl_odeiv2_driver_free(s->drv);
   }
@@ -475,13 +519,13 @@ static int outputs_in_step(hb_solver *s) {
   double ts = s->rhs.tscale;
   double y[2], f[2];
   if (s->record & HB_RECORD_SERIES) {
-    if (cfg->n_output_times == 0) {
+    if (s->n_out_times == 0) {
       if (add_sample(s, s->ev.tb, s->ev.yb, s->ev.fb) != 0) {
         return -1;
       }
     } else {
-      while (s->next_out < cfg->n_output_times && cfg->output_times[s->next_out] / ts <= s->ev.tb) {
-        double tq = cfg->output_times[s->next_out] / ts;
+      while (s->next_out < s->n_out_times && s->out_times[s->next_out] / ts <= s->ev.tb) {
+        double tq = s->out_times[s->next_out] / ts;
         if (rt_state_at(s, tq, y, f) != 0) {
           return -2; /* the solution inside the step could not be evaluated */
         }

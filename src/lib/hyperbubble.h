@@ -239,6 +239,13 @@ hb_status hb_solver_run(hb_solver *solver);
 
 void hb_solver_free(hb_solver *solver);
 
+/* Record the series at `times` (s, n values in [0, t_end], increasing; copied) instead of the
+ * scene's output times, for the next runs of this solver, from the dense output as
+ * output.times does; n = 0 restores the scene's.  Lets several solvers of one const scene ask
+ * for different times.  0, HB_E_ARG with a message naming `times`, or HB_E_NOMEM. */
+int hb_solver_set_output_times(hb_solver *solver, const double *times, size_t n, char *err,
+                               size_t errlen);
+
 /* Step by step, for a host code that advances the bubble with its own time
  * steps (e.g. a sub-grid bubble in a CFD solver): hb_solver_start sets the
  * initial state (t = 0); hb_solver_advance integrates to t (s, clipped to
@@ -274,6 +281,16 @@ int hb_summary_write_json_data(FILE *fp, const hb_scene *scene, const hb_summary
 /* Write the series / profiles as CSV with a units header.  0 or HB_E_IO. */
 int hb_series_write_csv(const hb_solver *solver, FILE *fp);
 int hb_profiles_write_csv(const hb_solver *solver, FILE *fp);
+
+/* ---------------------------------------------------------------- models */
+
+/* E(L) and dE/dL (Pa) of `model` at n stretches L[i] with the parameters `params`
+ * (model->n_params values, in the model's units): E[i], dE_dL[i]; NaN where L[i] is not
+ * inside the model's domain (L_min, L_max).  Every parameter must be finite and inside its
+ * declared range [min_value, max_value]: otherwise HB_E_ARG with a message naming it, and
+ * nothing is written.  The arrays may be as long as memory allows; no allocation. */
+int hb_elastic_eval(const hb_model *model, const double *params, size_t n, const double *L,
+                    double *E, double *dE_dL, char *err, size_t errlen);
 
 /* -------------------------------------------------------------- analysis */
 

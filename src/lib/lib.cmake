@@ -11,7 +11,7 @@ set(HB_RUNTIME_SOURCES
   ${_hb_rt_dir}/hb_scene.c ${_hb_rt_dir}/hb_forcing.c ${_hb_rt_dir}/hb_equations.c
   ${_hb_rt_dir}/hb_solver.c ${_hb_rt_dir}/hb_events.c ${_hb_rt_dir}/hb_output.c
   ${_hb_rt_dir}/hb_analyze.c ${_hb_rt_dir}/hb_sha256.c ${_hb_rt_dir}/hb_json.c
-  ${_hb_rt_dir}/hb_file.c ${_hb_rt_dir}/hb_toml.cpp
+  ${_hb_rt_dir}/hb_file.c ${_hb_rt_dir}/hb_elastic_eval.c ${_hb_rt_dir}/hb_toml.cpp
   # the library side of specialised solvers and kernels (hb_specialised.h, hb_compiled.h)
   ${_hb_sp_dir}/compiled_main.c ${_hb_sp_dir}/hb_specialised.c)
 
@@ -45,6 +45,14 @@ if(TARGET hb_models)
     $<BUILD_INTERFACE:$<TARGET_PROPERTY:hb_models,INTERFACE_INCLUDE_DIRECTORIES>>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/hyperbubble>)
   target_link_libraries(hyperbubble_lib PUBLIC GSL::gsl tomlplusplus::tomlplusplus m)
+
+  # The same objects (all position-independent) as a shared library, libhyperbubble.so, for
+  # hosts that load the library at run time: the Python package (python/, ctypes) opens it.
+  # Not in the CMake package's export set: C users link the archive above.
+  add_library(hyperbubble_shared SHARED ${_hb_lib_objects})
+  set_target_properties(hyperbubble_shared PROPERTIES OUTPUT_NAME hyperbubble LINKER_LANGUAGE CXX)
+  target_link_libraries(hyperbubble_shared PRIVATE GSL::gsl tomlplusplus::tomlplusplus m)
+  install(TARGETS hyperbubble_shared LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
   # Install: library, headers, CMake package (find_package(hyperbubble)).  derive/ goes to
   # HB_INSTALL_PYTHONDIR, the headers generated C includes to HB_INSTALL_COMPILE_INCDIR

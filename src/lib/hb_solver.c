@@ -532,6 +532,8 @@ static int outputs_in_step(hb_solver *s) {
         if (add_sample(s, tq, y, f) != 0) {
           return -1;
         }
+        /* the time asked for, not (t / t*) t*, which can differ from it in the last bit */
+        s->series[s->n_series - 1].t = s->out_times[s->next_out];
         s->next_out++;
       }
     }

@@ -17,7 +17,7 @@ T_END = 3e-7
 with open(COLLAPSE, "rb") as f:
     BASE = tomllib.load(f)
 SCENE = hb.Scene.load(str(COLLAPSE))
-FAST = settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+FAST = settings(max_examples=60, deadline=None, database=None, suppress_health_check=[HealthCheck.too_slow])
 
 scalars = st.one_of(st.floats(allow_nan=True, allow_infinity=True), st.integers(-10**20, 10**20),
                     st.booleans(), st.text(max_size=8), st.none(), st.lists(st.floats(), max_size=3))

@@ -105,6 +105,16 @@ def test_times_from_dense_output_equal_cli_output_times(tmp_path, collapse):
     np.testing.assert_array_equal(hb.run(scene, times=list(times)).R, r.R)
 
 
+def test_series_times_are_the_requested_times_exactly(tmp_path, collapse):
+    # t = (t / t*) t* is off by one ulp for this t: the series must carry the requested time
+    t = 2.421438694241114e-08
+    r = hb.run(hb.Scene.load(collapse), times=[0.0, t, 3e-7])
+    assert r.t.tolist() == [0.0, t, 3e-7]
+    run_cli("run", collapse, "--set", f"output.times=[{t!r}]", "-o", tmp_path / "s.csv")
+    _, rows = read_csv((tmp_path / "s.csv").read_text())
+    assert float(rows[0][0]) == t
+
+
 def test_arrays_are_read_only_views_that_keep_the_solver(collapse):
     r = hb.run(hb.Scene.load(collapse), times=np.linspace(0, 3e-7, 1001))
     R, t = r.R, r.t

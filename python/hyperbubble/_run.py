@@ -23,12 +23,22 @@ def _scene_arg(scene, fn="run"):
 
 class _Solver:
     """Owns one hb_solver (and keeps its scene alive); the arrays of a Result are read-only
-    views of the solver's memory, which lives as long as any of them."""
-    __slots__ = ("ptr", "handle")
+    views of the solver's memory, which lives as long as any of them.  When the last of them
+    goes, the solver returns to its scene's pool for the next hb.run."""
+    __slots__ = ("ptr", "handle", "record", "own_times")
+    POOL = 8  # idle solvers kept per scene and record flags
 
     def __init__(self, handle, record):
         self.handle = handle
+        self.record = record
         self.ptr = None
+        pool = handle.pools.get(record)
+        if pool:
+            try:
+                self.ptr, self.own_times = pool.pop()
+                return
+            except IndexError:  # another thread took the last one
+                pass
         out = ctypes.c_void_p()
         err = errbuf()
         rc = lib.hb_solver_alloc(handle.ptr, record, ctypes.byref(out), err, ERRLEN)
@@ -37,11 +47,19 @@ class _Solver:
                 raise MemoryError(decode(err.value) or "hyperbubble: out of memory")
             raise SceneError(decode(err.value) or f"hyperbubble: cannot set up the solver ({rc})")
         self.ptr = out.value
+        self.own_times = False
 
     def __del__(self):
-        if self.ptr:
-            lib.hb_solver_free(self.ptr)
-            self.ptr = None
+        ptr, self.ptr = self.ptr, None
+        if ptr:
+            try:
+                pool = self.handle.pools.setdefault(self.record, [])
+                if len(pool) < self.POOL:
+                    pool.append((ptr, self.own_times))
+                    return
+            except (AttributeError, TypeError):  # interpreter shutdown
+                pass
+            lib.hb_solver_free(ptr)
 
 
 class _View:
@@ -184,13 +202,14 @@ def run(scene, times=None, *, series=True, events=True):
         series = True
     record = (RECORD_SERIES if series else 0) | (RECORD_EVENTS if events else 0)
     solver = _Solver(handle, record)
-    if tarr is not None:
+    if tarr is not None or solver.own_times:
         err = errbuf()
-        rc = lib.hb_solver_set_output_times(
-            solver.ptr, tarr.ctypes.data_as(ctypes.POINTER(ctypes.c_double)), tarr.size, err,
-            ERRLEN)
+        n = 0 if tarr is None else tarr.size
+        data = None if tarr is None else tarr.ctypes.data_as(ctypes.POINTER(ctypes.c_double))
+        rc = lib.hb_solver_set_output_times(solver.ptr, data, n, err, ERRLEN)
         if rc != 0:
             raise (MemoryError if rc == 3 else ValueError)(decode(err.value))
+        solver.own_times = n > 0
     return Result(solver, _status_name(lib.hb_solver_run(solver.ptr)))
 
 

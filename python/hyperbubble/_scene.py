@@ -21,13 +21,20 @@ _DICT_POS = re.compile(r"^<dict>:\d+:\d+: ")
 class _Handle:
     """Owns one hb_scene.  A scene is never changed once built (Scene.set builds a new one),
     so any number of threads may solve it while another thread calls set."""
-    __slots__ = ("ptr", "__weakref__")
+    __slots__ = ("ptr", "pools", "__weakref__")
 
     def __init__(self, ptr):
         self.ptr = ptr
+        # record flags -> [(hb_solver *, has own output times)]: solvers of this scene that no
+        # Result uses any more, reused by hb.run (allocating one costs about as much as the
+        # Python side of a call)
+        self.pools = {}
 
     def __del__(self):
         if self.ptr:
+            for pool in self.pools.values():
+                while pool:
+                    lib.hb_solver_free(pool.pop()[0])
             lib.hb_scene_free(self.ptr)
             self.ptr = None
 

@@ -8,7 +8,7 @@ execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --config ${CONFI
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "cmake --install failed: ${rc}")
 endif()
-set(code "import hyperbubble as hb, os, sys
+set(code "import hyperbubble as hb, json, os, subprocess, sys
 p = os.path.realpath
 pre = p(sys.argv[1])
 assert p(hb.__file__).startswith(pre), hb.__file__
@@ -16,7 +16,8 @@ assert p(hb._paths.LIBRARY).startswith(pre) and os.path.exists(hb._paths.LIBRARY
 assert p(hb._paths.CLI).startswith(pre) and os.path.exists(hb._paths.CLI), hb._paths.CLI
 assert os.path.isdir(os.path.join(hb._paths.DERIVE_ROOT, 'derive')), hb._paths.DERIVE_ROOT
 r = hb.run(hb.Scene.load(sys.argv[2]))
-assert r.ok and r.summary['n_minima'] == 1, r.summary
+cli = json.loads(subprocess.run([hb._paths.CLI, 'run', sys.argv[2]], capture_output=True, check=True).stdout)
+assert r.ok and r.summary == cli, (r.summary, cli)
 print('installed package ok:', hb.__file__)
 ")
 execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=PYTHONPATH

@@ -460,3 +460,15 @@ def test_verify_spec_errors(tmp_path):
 def test_fit_is_a_binding_point():
     with pytest.raises(NotImplementedError, match="fit"):
         hb.fit()
+
+
+def test_sweep_compiled_kernel_matches_runtime():
+    # the CLI's compiled kernel (cached like the CLI's): the same solution as the runtime to the
+    # solver's tolerance (rtol 1e-10 per step; the amplitude averages maxima: 1e-7 is generous)
+    s = hb.Scene.load(str(EXAMPLES / "fig4_neo_hookean.toml"))
+    f = np.geomspace(1e5, 3e6, 4)
+    k = hb.sweep(s, vary={"forcing.frequency": f}, measure="amplitude", kernel="compiled")
+    g = hb.sweep(s, vary={"forcing.frequency": f}, measure="amplitude", kernel="generic")
+    assert k.returncode == 0 and (k.status == "ok").all()
+    np.testing.assert_allclose(k.values, g.values, rtol=1e-7)
+    assert k.values[1] > 10 * k.values[3]  # near resonance (283 kHz) vs far above it

@@ -13,9 +13,11 @@
  *              hb_scene_load / hb_scene_load_string / hb_scene_set / hb_scene_free
  *   hb_solver  the integrator for one scene, reusable for repeated runs
  *              hb_solver_alloc / hb_solver_run / hb_solver_free
+ *              (hb_solver_set_output_times: the series at the caller's times)
  *   results    hb_solver_summary, hb_solver_series, hb_solver_events,
  *              hb_solver_profiles; writers hb_summary_write_json,
  *              hb_series_write_csv, hb_profiles_write_csv
+ *   models     hb_elastic_eval (E, dE/dL over an array of stretches)
  *   analysis   hb_analyze (linear frequencies, equilibria, stability,
  *              collapse-radius estimate) and hb_analysis_write_json
  *

@@ -28,13 +28,8 @@ def cli_path():
 
 
 def _env():
-    # derive/ first on PYTHONPATH: the build tree's CLI keeps a caller's PYTHONPATH as it is
-    # (PYTHONPATH=build/python for this package would hide derive/ from `verify`, `compile`)
-    env = dict(os.environ)
-    old = env.get("PYTHONPATH", "")
-    if old and _paths.DERIVE_ROOT:
-        env["PYTHONPATH"] = _paths.DERIVE_ROOT + os.pathsep + old
-    return env
+    # the CLI puts its own derive/ first on PYTHONPATH (src/cli/cli_tools.c), whatever ours holds
+    return dict(os.environ)
 
 
 def _run_cli(args, timeout=None):

@@ -96,8 +96,8 @@ int hb_cli_tools_pythonpath(const hb_cli_tools *t) {
     return setenv("PYTHONPATH", t->pythonpath, 1);
   }
   size_t np = strlen(t->pythonpath);
-  if (t->build_tree || (strncmp(old, t->pythonpath, np) == 0 && (old[np] == ':' || !old[np]))) {
-    return 0; /* build tree: a PYTHONPATH of the caller's is kept as it is, as before */
+  if (strncmp(old, t->pythonpath, np) == 0 && (old[np] == ':' || !old[np])) {
+    return 0; /* already first */
   }
   size_t n = np + strlen(old) + 2;
   char *v = malloc(n);

@@ -23,8 +23,8 @@ typedef struct hb_cli_tools {
  * installation next to the executable hold derive/. */
 int hb_cli_tools_find(hb_cli_tools *t, char *err, size_t errlen);
 
-/* Put t->pythonpath in front of PYTHONPATH (build tree: only when PYTHONPATH is unset, as
- * before).  Returns 0 or -1 (out of memory). */
+/* Put t->pythonpath in front of PYTHONPATH, so that the project's derive/ is the one imported
+ * whatever the caller's PYTHONPATH holds.  Returns 0 or -1 (out of memory). */
 int hb_cli_tools_pythonpath(const hb_cli_tools *t);
 
 /* 1 if `method` is a stepper that `hyperbubble compile` can build in (the src/rk pairs:

@@ -420,6 +420,25 @@ class NoShell(Case):
         self.ok(r)
         self.assertFalse(os.path.exists(os.path.join(self.tmp, "MARK")), "the cwd's derive/ ran")
 
+    def test_callers_pythonpath_does_not_hide_derive(self):
+        """a caller's PYTHONPATH (PYTHONPATH=build/python for the Python package, or one that
+        holds another derive/) was kept as it was from the build tree: compile then ran the
+        other derive/, or found none; the project's derive/ goes first"""
+        pkg = os.path.join(self.tmp, "derive")
+        os.makedirs(pkg)
+        with open(os.path.join(pkg, "__init__.py"), "w") as f:
+            f.write(f"open({os.path.join(self.tmp, 'MARK')!r}, 'w').close()\n")
+        scene = self.write("s.toml", SCENE)
+        env = dict(os.environ, PYTHONPATH=self.tmp)
+        r = run("compile", scene, "--emit-c", os.path.join(self.tmp, "k.c"), cwd="/", env=env,
+                timeout=120)
+        self.ok(r)
+        self.assertFalse(os.path.exists(os.path.join(self.tmp, "MARK")), "PYTHONPATH's derive/ ran")
+        env = dict(os.environ, PYTHONPATH=os.path.join(self.tmp, "nowhere"))
+        r = run("compile", scene, "--emit-c", os.path.join(self.tmp, "k2.c"), cwd="/", env=env,
+                timeout=120)
+        self.ok(r)
+
     def test_dash_names_are_not_options(self):
         """an output name starting with '-' is a file, not an option of python3 or cc"""
         scene = self.write("s.toml", SCENE)

@@ -13,6 +13,7 @@ int hb_cli_models(int argc, char **argv);  /* cli_models.c (registry listing) */
 int hb_cli_elastic(int argc, char **argv); /* cli_models.c (E(L) table of a model) */
 int hb_cli_verify(int argc, char **argv);  /* cli_models.c (python3 -m derive verify) */
 int hb_cli_sweep(int argc, char **argv);   /* cli_sweep.c (parameter sweeps, maps) */
+int hb_cli_fit(int argc, char **argv);     /* cli_fit.c (least-squares fit to frames) */
 
 /* Shared helpers (cli_main.c). */
 int hb_cli_load_scene(const char *path, int nset, char **sets, hb_scene **out);

@@ -22,6 +22,7 @@ typedef struct command {
 static const command COMMANDS[] = {
     {"run", hb_cli_run, "solve a scene: summary JSON, series CSV, profiles, plot"},
     {"analyze", hb_cli_analyze, "closed-form analysis of a scene (frequencies, equilibria)"},
+    {"fit", hb_cli_fit, "fit scene keys to a measured radius history (rheometry)"},
     {"sweep", hb_cli_sweep, "solve a scene over a grid of key values: CSV map, resume, plot"},
 #ifdef HB_CLI_HAVE_MODELS
     {"models", hb_cli_models, "list the registered constitutive models"},

@@ -214,7 +214,7 @@ int fit_add_key(fit_problem *p, const hb_scene *scene, const char *arg, char *er
     snprintf(err, errlen, "--free %s: expected LO < HI, got LO = %.17g, HI = %.17g", key, lo, hi);
     return 2;
   }
-  if (given && (lo < dlo || hi > dhi)) {
+  if (given && !k.shift && (lo < dlo || hi > dhi)) { /* a shift has defaults, no range */
     snprintf(err, errlen, "--free %s: LO:HI = %.17g:%.17g leaves the key's range [%g, %g]", key, lo,
              hi, dlo, dhi);
     return 2;

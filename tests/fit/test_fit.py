@@ -1,0 +1,231 @@
+"""`hyperbubble fit` (docs/fitting.md): recovery, covariance, bounds, refusals.
+
+Run by CTest (tests/c/fit.cmake) with HB_CLI = the hyperbubble executable and HB_SOURCE_DIR =
+the source tree.  python3 -m unittest tests/fit/test_fit.py -v also works with both set.
+"""
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+CLI = os.environ.get("HB_CLI", "hyperbubble")
+SRC = os.environ.get("HB_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
+SCENE = os.path.join(SRC, "examples", "laser_cavitation_gel.toml")
+FRAMES = os.path.join(SRC, "examples", "laser_cavitation_gel_frames.csv")
+GEN = os.path.join(SRC, "tools", "fit_synthetic_frames.py")
+G = "medium.parameters.shear_modulus"
+MU = "medium.viscosity"
+TRUTH = {G: 2500.0, MU: 0.1}
+# the box of the multi-start: a decade around the gel's values
+BOX = ["--free", G + "=1e3:100:3e4", "--free", MU + "=0.05:0.01:1"]
+
+
+def fit(*args):
+    r = subprocess.run([CLI, "fit", SCENE] + list(args), capture_output=True, text=True)
+    return r
+
+
+def frames(path, *args):
+    r = subprocess.run([sys.executable, GEN, CLI, SCENE, path] + list(args),
+                       capture_output=True, text=True)
+    if r.returncode != 0:
+        raise AssertionError("generator failed: " + r.stderr)
+
+
+class Recovery(unittest.TestCase):
+    def test_bundled_frames_truth_inside_ci(self):
+        # 100 frames, 1% of R_max noise, sigma estimated: G and mu inside the reported 95% CI
+        r = fit("--data", FRAMES, "--starts", "12", *BOX)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        d = json.loads(r.stdout)
+        for key in ("status", "iterations", "rhs_evals", "wall_s", "parameters", "correlation",
+                    "chi2", "dof", "reduced_chi2", "aic", "aicc", "bic", "n_points"):
+            self.assertIn(key, d)
+        self.assertEqual(d["status"], "ok")
+        self.assertEqual(d["n_points"], 100)
+        self.assertEqual(d["dof"], 98)
+        self.assertIsNone(d["reduced_chi2"])  # sigma estimated: 1 by construction
+        for key, true in TRUTH.items():
+            p = d["parameters"][key]
+            lo, hi = p["ci95"]
+            self.assertTrue(lo < true < hi, (key, p))
+            # log-space interval: symmetric in ln
+            self.assertAlmostEqual(math.log(hi / p["value"]), math.log(p["value"] / lo), 12)
+        # the estimated sigma is the generator's 2.25 um within its sampling error (~7% at n=98)
+        self.assertLess(abs(d["sigma_estimated_m"] / 2.25e-6 - 1.0), 0.25)
+        self.assertIn("medium.viscosity", r.stderr)  # the table
+
+    def test_noise_free_exact_from_factor_3(self):
+        with tempfile.TemporaryDirectory() as t:
+            csv = os.path.join(t, "clean.csv")
+            frames(csv, "--noise", "0")
+            # within a factor 3 of the truth (above it): converges without --starts
+            r = fit("--data", csv, "--free", G + "=7000", "--free", MU + "=0.3")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            d = json.loads(r.stdout)
+            for key, true in TRUTH.items():
+                # the solves run at rtol 1e-12: 1e-6 leaves a wide margin
+                self.assertLess(abs(d["parameters"][key]["value"] / true - 1.0), 1e-6, d)
+            # from below (a factor 2.5 and 2) one start falls into a local minimum of the
+            # frame-sampled problem (docs/fitting.md); the multi-start finds the truth
+            r = fit("--data", csv, "--starts", "8", *BOX)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            d = json.loads(r.stdout)
+            for key, true in TRUTH.items():
+                self.assertLess(abs(d["parameters"][key]["value"] / true - 1.0), 1e-6, d)
+
+
+class Covariance(unittest.TestCase):
+    def direct_jacobian(self, t, csv_rows, g, h=1e-4):
+        """dR/dln G at the frames by central differences of `hyperbubble run` series."""
+        out = []
+        times = "output.times=[" + ",".join(repr(x[0]) for x in csv_rows) + "]"
+        for sgn in (1, -1):
+            path = os.path.join(t, "s%d.csv" % sgn)
+            r = subprocess.run([CLI, "run", SCENE, "-o", path, "--summary", os.devnull,
+                                "--set", "solve.method=dop853", "--set", "solve.rtol=1e-13",
+                                "--set", "solve.atol=1e-15",
+                                "--set", "solve.t_end=%r" % csv_rows[-1][0],
+                                "--set", G + "=%r" % (g * math.exp(sgn * h)),
+                                "--set", times], capture_output=True, text=True)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(path) as f:
+                rows = [l.split(",") for l in f if l[0].isdigit()]
+            out.append([float(x[1]) for x in rows])
+        return [(a - b) / (2 * h) for a, b in zip(*out)]
+
+    def read(self, path):
+        rows = []
+        with open(path) as f:
+            for l in f:
+                if l[0].isdigit():
+                    rows.append([float(x) for x in l.split(",")])
+        return rows
+
+    def test_stderr_matches_direct_one_parameter(self):
+        # one key, fitted at the truth of noise-free frames: the covariance is (J^T J)^-1 with
+        # the weighted J (sigma given) or s^2 (J^T J)^-1 (sigma estimated); compare with J from
+        # independent `run` solves
+        with tempfile.TemporaryDirectory() as t:
+            given = os.path.join(t, "given.csv")
+            frames(given, "--sigma-column", "--noise", "0.01", "--seed", "7")
+            rows = self.read(given)
+            sigma = rows[0][2]
+            r = fit("--data", given, "--free", G + "=2400:500:12500")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            d = json.loads(r.stdout)
+            p = d["parameters"][G]
+            # J at the estimate from independent `run` solves (step 1e-4 in ln G: its truncation
+            # error is ~1e-8 relative, the solves' ~1e-9): the same (J^T J)^-1 to 1e-4
+            J = self.direct_jacobian(t, rows, p["value"])
+            se_direct = 1.0 / math.sqrt(sum((j / sigma) ** 2 for j in J))
+            self.assertLess(abs(p["stderr"] / p["value"] / se_direct - 1.0), 1e-4, (p, se_direct))
+            self.assertIsNotNone(d["reduced_chi2"])
+            self.assertAlmostEqual(d["aic"], d["chi2"] + 2, 9)
+            self.assertAlmostEqual(d["bic"], d["chi2"] + math.log(100), 9)
+            # sigma estimated: the same frames without the sigma column
+            est = os.path.join(t, "est.csv")
+            with open(est, "w") as f:
+                f.write("t_s,R_m\n")
+                for row in rows:
+                    f.write("%r,%r\n" % (row[0], row[1]))
+            r = fit("--data", est, "--free", G + "=2400:500:12500")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            e = json.loads(r.stdout)
+            s = e["sigma_estimated_m"]
+            se_est = s / math.sqrt(sum(j * j for j in J))
+            pe = e["parameters"][G]
+            self.assertLess(abs(pe["stderr"] / pe["value"] / se_est - 1.0), 1e-4)
+            self.assertAlmostEqual(pe["value"], p["value"], delta=1e-6 * p["value"])
+            rss = e["rss_m2"]
+            self.assertAlmostEqual(s * s, rss / 99, delta=1e-9 * s * s)
+            self.assertAlmostEqual(e["aic"], 100 * math.log(rss / 100) + 4, 6)
+
+    def test_at_bound_reported_without_error_bar(self):
+        r = fit("--data", FRAMES, "--free", G + "=2000:1000:2100", "--free", MU)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        d = json.loads(r.stdout)
+        p = d["parameters"][G]
+        self.assertEqual(p["at_bound"], "upper")
+        self.assertIsNone(p["stderr"])
+        self.assertIsNone(p["ci95"])
+        self.assertIsNotNone(d["parameters"][MU]["stderr"])
+        self.assertIn("upper bound", r.stderr)
+
+
+class BadInput(unittest.TestCase):
+    """Each refusal: exit 2, a message naming what is wrong, no output file."""
+
+    def check(self, args, needle, csv_text=None):
+        with tempfile.TemporaryDirectory() as t:
+            out = os.path.join(t, "fit.json")
+            data = FRAMES
+            if csv_text is not None:
+                data = os.path.join(t, "frames.csv")
+                with open(data, "w") as f:
+                    f.write(csv_text)
+            r = fit("--data", data, "-o", out, *args)
+            self.assertEqual(r.returncode, 2, (args, r.stderr))
+            self.assertIn(needle, r.stderr, args)
+            self.assertNotIn("Traceback", r.stderr)
+            self.assertFalse(os.path.exists(out), args)
+            self.assertEqual(os.listdir(t), [] if csv_text is None else ["frames.csv"])
+
+    FREE = ["--free", MU]
+    OK = "t_s,R_m\n0,2.25e-4\n1e-6,2.2e-4\n2e-6,2.1e-4\n"
+
+    def test_csv(self):
+        c = self.check
+        c(self.FREE, "frames.csv:3:6: column 'R_m': expected a positive finite radius in m, got 'nan'",
+          "t_s,R_m\n0,2.25e-4\n1e-6,nan\n")
+        c(self.FREE, "frames.csv:3:6: column 'R_m'", "t_s,R_m\n0,2.25e-4\n1e-6,-2e-4\n")
+        c(self.FREE, "column 'sigma_m': expected a positive finite standard deviation",
+          "t_s,R_m,sigma_m\n0,2.25e-4,1e-6\n1e-6,2.2e-4,0\n")
+        c(self.FREE, "column 'sigma_m'", "t_s,R_m,sigma_m\n0,2.25e-4,NaN\n")
+        c(self.FREE, "frames.csv:4:1: column 't_s': times must increase strictly",
+          "t_s,R_m\n0,2.25e-4\n2e-6,2.2e-4\n1e-6,2.1e-4\n")
+        c(self.FREE, "a duplicate frame", "t_s,R_m\n0,2.25e-4\n1e-6,2.2e-4\n1e-6,2.1e-4\n")
+        c(self.FREE, "header: unknown column 'radius'", "t_s,radius\n0,1e-4\n")
+        c(self.FREE, "column 'R_m' is missing", "t_s\n0\n")
+        c(self.FREE, "column 't_s': expected a finite time", "# c\nt_s,R_m\nabc,1e-4\n")
+        c(self.FREE, "expected 2 comma-separated fields", "t_s,R_m\n0,1e-4,3\n")
+        c(self.FREE, "no frames after the header", "# only\nt_s,R_m\n")
+        c(["--free", MU, "--free", G, "--free", "bubble.radius"], "3 frames (in the window) for 3 "
+          "free keys", self.OK)
+        c(self.FREE, "after the scene's solve.t_end", "t_s,R_m\n0,2.25e-4\n1e-6,2e-4\n1,1e-4\n")
+        c(["--free", MU + "=0.1:0.01:1", "--free", "data.time_shift=1.5e-6:-1e-5:1e-5"],
+          "before t = 0", self.OK)
+
+    def test_window(self):
+        self.check(self.FREE + ["--window", "3e-5:1e-5"], "--window 3e-5:1e-5: expected t0:t1 "
+                   "with t0 < t1")
+        self.check(self.FREE + ["--window", "1e-3:2e-3"], "no frame lies inside the window")
+        self.check(self.FREE + ["--window", "abc"], "--window abc: expected t0:t1")
+
+    def test_free_keys(self):
+        c = self.check
+        c(["--free", "medium.parameters.nope"], "--free medium.parameters.nope: unknown key: model "
+          "'neo_hookean' has the parameters: shear_modulus")
+        c(["--free", "medium.foo"], "--free medium.foo: unknown key")
+        c(["--free", "medium.model"], "--free medium.model: not a numeric key")
+        c(["--free", "solve.rtol"], "--free solve.rtol: a numerical setting")
+        c(["--free", MU, "--free", MU], "--free medium.viscosity: the key is given twice")
+        c(["--free", MU + "=5:0.01:1"], "INIT = 5 must lie strictly inside LO:HI")
+        c(["--free", MU + "=0.1:1:0.01"], "expected LO < HI")
+        c(["--free", MU + "=0.1:0:1"], "fitted in log space, so LO must be > 0")
+        c(["--free", MU + "=abc"], "expected KEY=INIT or KEY=INIT:LO:HI")
+        c(["--free", "bubble.initial_velocity=0"], "is not bounded: give --free "
+          "bubble.initial_velocity=INIT:LO:HI")
+        c([], "nothing to fit")
+
+    def test_not_built(self):
+        self.check(self.FREE + ["--jacobian", "analytic"], "forward sensitivities are not built")
+        self.check(self.FREE + ["--models", "neo_hookean"], "--models is not implemented yet")
+        self.check(self.FREE + ["--starts", "0"], "--starts 0: expected an integer")
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -31,6 +31,8 @@
 /* condition number of the column-scaled Jacobian above which a combination is reported as not
  * identifiable: the estimates are then correlated beyond |rho| = 1 - 2e-6 */
 #define FIT_COND_LIMIT 1e3
+/* the continuation's timing uncertainties, in frame intervals, before the plain fit */
+#define FIT_STAGES 1.0, 0.25
 
 /* ------------------------------------------------------------------ keys */
 
@@ -241,6 +243,48 @@ int fit_add_key(fit_problem *p, const hb_scene *scene, const char *arg, char *er
 
 /* ------------------------------------------------------------------ problem */
 
+static int cmp_double(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+static double median(double *x, size_t n) {
+  qsort(x, n, sizeof *x, cmp_double);
+  return n % 2 ? x[n / 2] : 0.5 * (x[n / 2 - 1] + x[n / 2]);
+}
+
+/* the continuation's stages (one_start): sigma_t in multiples of the median frame interval;
+ * the noise floor of frames without sigma_m from the median absolute second difference
+ * (for white noise of sd s, R_{i-1} - 2 R_i + R_{i+1} has sd s sqrt(6); 1.4826 MAD = sd) */
+static void set_stages(fit_problem *p) {
+  const fit_data *d = p->data;
+  p->n_stages = 0;
+  p->noise_floor = 0.0;
+  if (d->n < 3) {
+    return;
+  }
+  double *x = malloc(d->n * sizeof *x);
+  if (x == NULL) {
+    return;
+  }
+  for (size_t i = 0; i + 1 < d->n; i++) {
+    x[i] = d->t[i + 1] - d->t[i];
+  }
+  double dt = median(x, d->n - 1);
+  for (size_t i = 0; i + 2 < d->n; i++) {
+    x[i] = fabs(d->R[i] - 2.0 * d->R[i + 1] + d->R[i + 2]);
+  }
+  p->noise_floor = 1.4826 * median(x, d->n - 2) / sqrt(6.0);
+  free(x);
+  if (!(p->noise_floor > 0.0)) {
+    p->noise_floor = 1e-3 * p->wscale; /* noise-free frames: a thousandth of the radius */
+  }
+  static const double mult[] = {FIT_STAGES};
+  for (size_t i = 0; i < sizeof mult / sizeof mult[0]; i++) {
+    p->stages[p->n_stages++] = mult[i] * dt;
+  }
+}
+
 int fit_problem_init(fit_problem *p, const char *scene_path, char **sets, int nset,
                      const fit_data *data, char *err, size_t errlen) {
   memset(p, 0, sizeof *p);
@@ -254,6 +298,7 @@ int fit_problem_init(fit_problem *p, const char *scene_path, char **sets, int ns
     rmax = fmax(rmax, data->R[i]);
   }
   p->wscale = rmax; /* any constant: the estimated-sigma statistics do not depend on it */
+  set_stages(p);
   p->rtol = FIT_RTOL;
   p->atol = FIT_ATOL;
   hb_scene *s = NULL;
@@ -409,6 +454,12 @@ int fit_residuals(fit_problem *p, const double *u, double *r) {
       out = 0;
       for (size_t i = 0; i < d->n; i++) {
         double w = p->sigma_known ? d->sigma[i] : p->wscale;
+        if (p->sigma_t > 0.0) {
+          /* effective variance of a frame with a timing uncertainty sigma_t:
+           * sigma_i^2 + (Rdot sigma_t)^2, in units of the noise floor (fit_run's stages) */
+          double q = ser[i].Rdot * p->sigma_t / (p->sigma_known ? d->sigma[i] : p->noise_floor);
+          w *= sqrt(1.0 + q * q);
+        }
         r[i] = (ser[i].R - d->R[i]) / w;
         if (!isfinite(r[i])) {
           out = 1;
@@ -830,13 +881,26 @@ static void one_start(fit_problem *p, gsl_ctx *c, const double *u0, start_out *o
     gsl_vector_free(z);
     return;
   }
-  int info = 0;
-  int st = gsl_multifit_nlinear_init(z, &fdf, w);
-  if (st == GSL_SUCCESS) {
-    st = gsl_multifit_nlinear_driver(200, 1e-10, 1e-12, 1e-14, NULL, NULL, &info, w);
+  int info = 0, st = GSL_SUCCESS;
+  /* continuation in the timing uncertainty: the frames where R changes fast (the collapses)
+   * enter first with a small weight, so that the first stages see the smooth landscape of the
+   * slow phases and the last (sigma_t = 0, the plain residual) starts in the right basin */
+  for (size_t stage = 0; stage < p->n_stages + 1 && st == GSL_SUCCESS; stage++) {
+    p->sigma_t = stage < p->n_stages ? p->stages[stage] : 0.0;
+    if (stage > 0) {
+      gsl_vector_memcpy(z, gsl_multifit_nlinear_position(w));
+    }
+    st = gsl_multifit_nlinear_init(z, &fdf, w);
+    if (st == GSL_SUCCESS) {
+      st = gsl_multifit_nlinear_driver(200, 1e-10, 1e-12, 1e-14, NULL, NULL, &info, w);
+      if (stage < p->n_stages && (st == GSL_ENOPROG || st == GSL_EMAXITER)) {
+        st = GSL_SUCCESS; /* a stage only prepares the next start */
+      }
+    }
+    o->iterations += (int)gsl_multifit_nlinear_niter(w);
   }
+  p->sigma_t = 0.0;
   o->gsl_status = st;
-  o->iterations = (int)gsl_multifit_nlinear_niter(w);
   gsl_vector *f = gsl_multifit_nlinear_residual(w);
   double chi2 = 0.0;
   gsl_blas_ddot(f, f, &chi2);

@@ -40,6 +40,11 @@ typedef struct fit_problem {
   size_t nkeys;
   fit_key keys[FIT_MAX_KEYS];
   double fixed_shift; /* data.time_shift when it is not free */
+  /* continuation (fit_run): a timing uncertainty sigma_t (s) that down-weights the frames where
+   * R changes fast, against the noise floor (m) of the frames; 0 in the final stage */
+  double sigma_t, noise_floor;
+  size_t n_stages;
+  double stages[8];   /* sigma_t of the stages before the final one, s */
   char method[16];    /* an src/rk stepper with dense output */
   double rtol, atol;  /* of every solve */
   double scene_t_end; /* solve.t_end of the scene, s */

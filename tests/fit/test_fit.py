@@ -37,8 +37,9 @@ def frames(path, *args):
 
 class Recovery(unittest.TestCase):
     def test_bundled_frames_truth_inside_ci(self):
-        # 100 frames, 1% of R_max noise, sigma estimated: G and mu inside the reported 95% CI
-        r = fit("--data", FRAMES, "--starts", "12", *BOX)
+        # 100 frames, 1% of R_max noise, sigma estimated: G and mu inside the reported 95% CI,
+        # from a start a factor 2.5 and 2 below the truth
+        r = fit("--data", FRAMES, "--free", G + "=1e3", "--free", MU + "=0.05")
         self.assertEqual(r.returncode, 0, r.stderr)
         d = json.loads(r.stdout)
         for key in ("status", "iterations", "rhs_evals", "wall_s", "parameters", "correlation",
@@ -69,9 +70,15 @@ class Recovery(unittest.TestCase):
             for key, true in TRUTH.items():
                 # the solves run at rtol 1e-12: 1e-6 leaves a wide margin
                 self.assertLess(abs(d["parameters"][key]["value"] / true - 1.0), 1e-6, d)
-            # from below (a factor 2.5 and 2) one start falls into a local minimum of the
-            # frame-sampled problem (docs/fitting.md); the multi-start finds the truth
-            r = fit("--data", csv, "--starts", "8", *BOX)
+            # and from below (a factor 3 in both): the plain LM alone falls into the local
+            # minimum G = 2943 Pa, mu = 0.0971 Pa s (docs/fitting.md); the continuation does not
+            r = fit("--data", csv, "--free", G + "=833.3", "--free", MU + "=0.0333")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            d = json.loads(r.stdout)
+            for key, true in TRUTH.items():
+                self.assertLess(abs(d["parameters"][key]["value"] / true - 1.0), 1e-6, d)
+            # the multi-start in a decade box finds it too
+            r = fit("--data", csv, "--starts", "4", *BOX)
             self.assertEqual(r.returncode, 0, r.stderr)
             d = json.loads(r.stdout)
             for key, true in TRUTH.items():

@@ -122,7 +122,7 @@ static int resolve_key(const fit_problem *p, const hb_scene *scene, const char *
   for (size_t i = 0; i < sizeof SCALARS / sizeof SCALARS[0]; i++) {
     if (strcmp(key, SCALARS[i].key) == 0) {
       snprintf(k->unit, sizeof k->unit, "%s", SCALARS[i].unit);
-      *value = *(const double *)((const char *)cfg + SCALARS[i].off);
+      memcpy(value, (const char *)cfg + SCALARS[i].off, sizeof *value);
       *dlo = SCALARS[i].lo;
       *dhi = SCALARS[i].hi;
       return 0;
@@ -644,6 +644,9 @@ static uint64_t splitmix(uint64_t *s) {
 
 static double radical_inverse(unsigned long i, unsigned base) {
   double f = 1.0, r = 0.0;
+  if (base < 2) {
+    return 0.0;
+  }
   while (i > 0) {
     f /= base;
     r += f * (double)(i % base);

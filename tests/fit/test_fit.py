@@ -85,6 +85,50 @@ class Recovery(unittest.TestCase):
                 self.assertLess(abs(d["parameters"][key]["value"] / true - 1.0), 1e-6, d)
 
 
+    def test_noise_free_four_keys_time_shift_and_r_eq(self):
+        # G, mu, R_eq = bubble.radius and the camera's time shift, all free
+        with tempfile.TemporaryDirectory() as t:
+            csv = os.path.join(t, "shifted.csv")
+            frames(csv, "--noise", "0", "--t0", "5e-7", "--shift", "3e-7")
+            r = fit("--data", csv, "--free", G + "=1e3", "--free", MU + "=0.05",
+                    "--free", "bubble.radius=40e-6", "--free", "data.time_shift=0:-2e-6:2e-6")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            d = json.loads(r.stdout)
+            truth = dict(TRUTH)
+            truth["bubble.radius"] = 37.5e-6
+            for key, true in truth.items():
+                self.assertLess(abs(d["parameters"][key]["value"] / true - 1.0), 1e-6, d)
+            # the shift is linear: 1e-6 of the 0.5 us frame interval
+            self.assertLess(abs(d["parameters"]["data.time_shift"]["value"] - 3e-7), 5e-13)
+            self.assertEqual(d["parameters"]["data.time_shift"]["scale"], "linear")
+
+    def test_identifiability_names_the_combination(self):
+        # with p_G0 given, only p0 - p_v enters the equation (p0 also sets the scales, which
+        # change nothing physical): ln p_v and ln p0 move together along p_v/p0
+        with tempfile.TemporaryDirectory() as t:
+            csv = os.path.join(t, "clean.csv")
+            frames(csv, "--noise", "0")
+            r = fit("--data", csv, "--set", "bubble.gas_pressure=105058.33",
+                    "--set", "bubble.vapour_pressure=2000",
+                    "--free", "bubble.vapour_pressure=2000:100:2e4",
+                    "--free", "forcing.ambient_pressure=1e5:5e4:2e5")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            d = json.loads(r.stdout)
+            ident = d["identifiability"]
+            self.assertFalse(ident["identifiable"])
+            self.assertGreater(ident["condition_number"], 1e5)
+            self.assertIn("not identifiable", ident["message"])
+            self.assertIn("ln(bubble.vapour_pressure)", ident["message"])
+            self.assertIn("ln(forcing.ambient_pressure)", ident["message"])
+            pv = d["parameters"]["bubble.vapour_pressure"]["value"]
+            p0 = d["parameters"]["forcing.ambient_pressure"]["value"]
+            self.assertAlmostEqual(p0 - pv, 101325.0, delta=1.0)
+            w = ident["weakest_direction"]
+            self.assertAlmostEqual(w["ln(forcing.ambient_pressure)"] /
+                                   w["ln(bubble.vapour_pressure)"], pv / p0, delta=1e-3 * pv / p0)
+            self.assertIn("warning: not identifiable", r.stderr)
+
+
 class Covariance(unittest.TestCase):
     def direct_jacobian(self, t, csv_rows, g, h=1e-4):
         """dR/dln G at the frames by central differences of `hyperbubble run` series."""

@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "cli.h"
 #include "cli_output.h"
@@ -376,6 +377,14 @@ int hb_cli_fit(int argc, char **argv) {
     return 2;
   }
   char err[1024];
+  if (strchr(data_path, ':') != NULL && access(data_path, F_OK) != 0) {
+    fprintf(stderr,
+            "hyperbubble fit: --data %s: no such file; a per-experiment scene "
+            "(--data FILE:SCENE) is not implemented yet (docs/fitting.md)\n",
+            data_path);
+    hb_scene_free(scene);
+    return 2;
+  }
   fit_data data;
   if (fit_data_read(data_path, &data, err, sizeof err) != 0) {
     fprintf(stderr, "hyperbubble fit: %s\n", err);

@@ -28,6 +28,11 @@ def fit(*args):
     return r
 
 
+def slurp(path):
+    with open(path) as f:
+        return f.read()
+
+
 def frames(path, *args):
     r = subprocess.run([sys.executable, GEN, CLI, SCENE, path] + list(args),
                        capture_output=True, text=True)
@@ -271,6 +276,23 @@ class BadInput(unittest.TestCase):
         c(["--free", "bubble.initial_velocity=0"], "is not bounded: give --free "
           "bubble.initial_velocity=INIT:LO:HI")
         c([], "nothing to fit")
+
+    def test_output_is_an_input(self):
+        with tempfile.TemporaryDirectory() as t:
+            data = os.path.join(t, "frames.csv")
+            with open(FRAMES) as f, open(data, "w") as g:
+                g.write(f.read())
+            before = slurp(data)
+            r = subprocess.run([CLI, "fit", SCENE, "--data", data, "-o", data] + self.FREE,
+                               capture_output=True, text=True)
+            self.assertEqual(r.returncode, 2, r.stderr)
+            self.assertIn("is the same file as --data", r.stderr)
+            self.assertEqual(slurp(data), before)
+        self.check(self.FREE + ["--data", FRAMES], "--data given twice")
+        r = subprocess.run([CLI, "fit", SCENE, "--data", FRAMES + ":" + SCENE] + self.FREE,
+                           capture_output=True, text=True)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("--data FILE:SCENE) is not implemented yet", r.stderr)
 
     def test_not_built(self):
         self.check(self.FREE + ["--jacobian", "analytic"], "forward sensitivities are not built")

@@ -553,7 +553,8 @@ static double u_to_z(const fit_key *k, double u) {
 /* ------------------------------------------------------------------ Jacobian */
 
 static double fd_step(const fit_key *k, double u) {
-  return k->log ? FIT_FD_STEP : FIT_FD_STEP * fmax(fabs(u), 1e-3 * (k->b - k->a));
+  /* a linear key near 0 (a time shift) steps on the scale of its box, not of its value */
+  return k->log ? FIT_FD_STEP : FIT_FD_STEP * fmax(fabs(u), 0.5 * (k->b - k->a));
 }
 
 /* dr/du by central differences in u (one-sided where one side fails).  J is n x k (row-major,

@@ -27,6 +27,8 @@ target_compile_definitions(hyperbubble PRIVATE HB_DERIVE_PATH="${PROJECT_SOURCE_
 target_compile_definitions(hyperbubble PRIVATE
   HB_PLOT_SCRIPT_BUILD="${_hb_plot_dir}/hb_plot.py"
   HB_PLOT_SCRIPT_INSTALL="${CMAKE_INSTALL_FULL_DATADIR}/hyperbubble/hb_plot.py"
+  HB_FIT_PLOT_SCRIPT_BUILD="${_hb_plot_dir}/hb_fit_plot.py"
+  HB_FIT_PLOT_SCRIPT_INSTALL="${CMAKE_INSTALL_FULL_DATADIR}/hyperbubble/hb_fit_plot.py"
   HB_PLOT_PYTHON="${HB_PLOT_PYTHON}")
 set_target_properties(hyperbubble PROPERTIES LINKER_LANGUAGE CXX)
 include(${_hb_root}/cmake/hyperbubble_solver.cmake) # `hyperbubble compile`
@@ -34,6 +36,7 @@ hb_setup_compile_cli(hyperbubble)
 
 install(TARGETS hyperbubble RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(PROGRAMS ${_hb_plot_dir}/hb_plot.py DESTINATION ${CMAKE_INSTALL_DATADIR}/hyperbubble)
+install(PROGRAMS ${_hb_plot_dir}/hb_fit_plot.py DESTINATION ${CMAKE_INSTALL_DATADIR}/hyperbubble)
 install(FILES ${_hb_plot_dir}/hb_plot_common.py DESTINATION ${CMAKE_INSTALL_DATADIR}/hyperbubble)
 
 # Rewrite examples/expected/*.json from the current build (review the diff before committing):

@@ -20,7 +20,8 @@ static void fit_help(FILE *fp) {
   fprintf(fp,
           "usage: hyperbubble fit SCENE.toml --data frames.csv --free KEY[=INIT[:LO:HI]] ...\n"
           "                       [-o fit.json] [--window t0:t1] [--starts N]\n"
-          "                       [--jacobian fd|analytic] [--set section.key=value ...]\n\n"
+          "                       [--jacobian fd|analytic] [--set section.key=value ...]\n"
+          "                       [--plot fit.png]\n\n"
           "Fits free scene keys to a measured radius history by Levenberg-Marquardt\n"
           "(docs/fitting.md) and writes the estimates, standard errors, 95%% intervals,\n"
           "correlations and information criteria as JSON to stdout or -o FILE, and as a\n"
@@ -40,6 +41,8 @@ static void fit_help(FILE *fp) {
           "                    'analytic' (forward sensitivities) is not built yet\n"
           "  --set K=V         override a scene key before fitting\n"
           "  -o FILE           the JSON report to FILE instead of stdout\n"
+          "  --plot FILE.png   the frames with error bars, the fitted R(t) and the residuals\n"
+          "                    (.png .pdf .svg .eps .ps; needs Python 3 with matplotlib)\n"
           "Exit status: 0 ok, 1 the fit failed (report still written), 2 bad arguments or\n"
           "input, or a file that could not be written.\n");
 }
@@ -260,6 +263,77 @@ static int write_report(const char *out, const fit_problem *p, const fit_result 
   return hb_out_close(&o);
 }
 
+/* the plot's inputs, in a private folder (nothing is written beside the plot): the frames
+ * with their sigma (given, or the estimate) and the model at them, and the fitted curve */
+static int plot_inputs(fit_problem *p, const fit_result *r, const char *frames, const char *curve) {
+  const fit_data *d = p->data;
+  enum { NCURVE = 1000 };
+  double *res = malloc(d->n * sizeof *res), *t = malloc(NCURVE * sizeof *t),
+         *R = malloc(NCURVE * sizeof *R);
+  int rc = res == NULL || t == NULL || R == NULL;
+  if (rc == 0 && (fit_residuals(p, r->u, res) != 0 || fit_curve(p, r->u, NCURVE, t, R) != 0)) {
+    fprintf(stderr, "hyperbubble fit: --plot: the fitted model could not be solved: %s\n",
+            p->last_fail);
+    rc = 1;
+  }
+  hb_out o;
+  if (rc == 0 && (rc = hb_out_open(&o, frames)) == 0) {
+    fprintf(o.fp, "t_s,R_m,sigma_m,R_model_m\n");
+    for (size_t i = 0; i < d->n; i++) {
+      double w = p->sigma_known ? d->sigma[i] : p->wscale;
+      double s = p->sigma_known ? d->sigma[i] : r->sigma_est;
+      fprintf(o.fp, "%.17g,%.17g,%.17g,%.17g\n", d->t[i], d->R[i], s, d->R[i] + res[i] * w);
+    }
+    rc = hb_out_close(&o);
+  }
+  if (rc == 0 && (rc = hb_out_open(&o, curve)) == 0) {
+    fprintf(o.fp, "t_s,R_m\n");
+    for (size_t i = 0; i < NCURVE; i++) {
+      fprintf(o.fp, "%.17g,%.17g\n", t[i], R[i]);
+    }
+    rc = hb_out_close(&o);
+  }
+  free(res);
+  free(t);
+  free(R);
+  return rc != 0 ? 2 : 0;
+}
+
+static int plot(fit_problem *p, const fit_result *r, const char *png, const char *scene_path) {
+  const char *py = getenv("HB_PLOT_PYTHON");
+  if (py == NULL || py[0] == '\0') {
+    py = HB_PLOT_PYTHON;
+  }
+  if (py[0] == '\0') {
+    fprintf(stderr, "hyperbubble fit: --plot needs Python 3 with matplotlib; install it with\n"
+                    "  apt-get install python3-matplotlib\n"
+                    "and reconfigure (or set HB_PLOT_PYTHON=/path/to/python3)\n");
+    return 2;
+  }
+  const char *script = access(HB_FIT_PLOT_SCRIPT_BUILD, R_OK) == 0 ? HB_FIT_PLOT_SCRIPT_BUILD
+                                                                   : HB_FIT_PLOT_SCRIPT_INSTALL;
+  const char *tmp = getenv("TMPDIR");
+  char dir[4096], frames[4200], curve[4200];
+  snprintf(dir, sizeof dir, "%s/hyperbubble-fit-plot.XXXXXX", tmp != NULL && *tmp ? tmp : "/tmp");
+  if (mkdtemp(dir) == NULL) {
+    fprintf(stderr, "hyperbubble fit: cannot create a temporary folder %s\n", dir);
+    return 2;
+  }
+  snprintf(frames, sizeof frames, "%s/frames.csv", dir);
+  snprintf(curve, sizeof curve, "%s/curve.csv", dir);
+  int rc = plot_inputs(p, r, frames, curve);
+  hb_out o;
+  const char *dot = strrchr(png, '.'); /* hb_cli_check_plot_path: there is one */
+  if (rc == 0 && (rc = hb_out_reserve(&o, png, dot != NULL ? dot : ".png")) == 0) {
+    char *args[] = {(char *)py, (char *)script, frames, curve, o.tmp, (char *)scene_path, NULL};
+    rc = hb_out_plot(&o, "hyperbubble fit", args);
+  }
+  remove(frames);
+  remove(curve);
+  rmdir(dir);
+  return rc;
+}
+
 static int parse_window(const char *s, double *t0, double *t1) {
   const char *c = strchr(s, ':');
   if (c == NULL) {
@@ -280,7 +354,7 @@ static int parse_window(const char *s, double *t0, double *t1) {
 }
 
 int hb_cli_fit(int argc, char **argv) {
-  const char *scene_path = NULL, *data_path = NULL, *out = NULL, *window = NULL;
+  const char *scene_path = NULL, *data_path = NULL, *out = NULL, *window = NULL, *png = NULL;
   const char *jac = "fd";
   char *frees[MAX_FREE + 1];
   char *sets[FIT_MAX_SETS];
@@ -325,7 +399,9 @@ int hb_cli_fit(int argc, char **argv) {
                 argv[i]);
         return 2;
       }
-    } else if ((strcmp(a, "--plot") == 0 || strcmp(a, "--models") == 0) && more) {
+    } else if (strcmp(a, "--plot") == 0 && more) {
+      png = argv[++i];
+    } else if (strcmp(a, "--models") == 0 && more) {
       fprintf(stderr, "hyperbubble fit: %s is not implemented yet (docs/fitting.md)\n", a);
       return 2;
     } else if (a[0] == '-' && a[1] != '\0') {
@@ -364,15 +440,18 @@ int hb_cli_fit(int argc, char **argv) {
             window);
     return 2;
   }
+  if (png != NULL && hb_cli_check_plot_path("fit", png) != 0) {
+    return 2;
+  }
   hb_scene *scene = NULL;
   int rc = hb_cli_load_scene(scene_path, nset, sets, &scene);
   if (rc != 0) {
     return rc;
   }
   const hb_cli_file ins[] = {{scene_path, "the scene"}, {data_path, "--data"}};
-  const hb_cli_file outs[] = {{out, "-o"}};
-  if (hb_cli_check_scene_outputs("fit", scene_path, scene, outs, 1) != 0 ||
-      hb_cli_check_outputs("fit", ins, 2, outs, 1) != 0) {
+  const hb_cli_file outs[] = {{out, "-o"}, {png, "--plot"}};
+  if (hb_cli_check_scene_outputs("fit", scene_path, scene, outs, 2) != 0 ||
+      hb_cli_check_outputs("fit", ins, 2, outs, 2) != 0) {
     hb_scene_free(scene);
     return 2;
   }
@@ -421,6 +500,9 @@ int hb_cli_fit(int argc, char **argv) {
     int ok = strcmp(res->status, "ok") == 0;
     write_table(stderr, p, res, ok);
     rc = write_report(out, p, res, scene_path, data_path, window, ok);
+    if (rc == 0 && ok && png != NULL) {
+      rc = plot(p, res, png, scene_path);
+    }
     if (rc == 0 && !ok) {
       rc = 1;
     }

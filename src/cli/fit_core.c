@@ -349,14 +349,13 @@ static double shift_of(const fit_problem *p, const double *u) {
 
 /* the scene of one evaluation: loaded afresh, the free keys and the solve's settings set.
  * NULL with p->last_fail set when a value is refused by the scene's validation */
-static hb_scene *eval_scene(fit_problem *p, const double *u, double shift) {
+static hb_scene *eval_scene(fit_problem *p, const double *u, const double *tm, size_t n) {
   char err[512];
   hb_scene *s = NULL;
   if (hb_scene_load(p->scene_path, &s, err, sizeof err) != 0) {
     snprintf(p->last_fail, sizeof p->last_fail, "%.300s", err);
     return NULL;
   }
-  const fit_data *d = p->data;
   char buf[256];
   int rc = 0;
   for (int i = 0; rc == 0 && i < p->nset; i++) {
@@ -380,9 +379,9 @@ static hb_scene *eval_scene(fit_problem *p, const double *u, double shift) {
   if (rc == 0) {
     rc = hb_scene_set(s, buf, err, sizeof err);
   }
-  /* output.times = the frames in model time; the run ends at the last one (output.times must
-   * lie inside [0, t_end] whenever it is set, hence the order) */
-  size_t cap = 32 + 26 * d->n;
+  /* output.times = tm (the frames in model time); the run ends at the last one (output.times
+   * must lie inside [0, t_end] whenever it is set, hence the order) */
+  size_t cap = 32 + 26 * n;
   char *times = rc == 0 ? malloc(cap) : NULL;
   if (rc == 0 && times == NULL) {
     snprintf(err, sizeof err, "out of memory");
@@ -390,11 +389,11 @@ static hb_scene *eval_scene(fit_problem *p, const double *u, double shift) {
   }
   if (rc == 0) {
     size_t at = (size_t)snprintf(times, cap, "output.times=[");
-    for (size_t i = 0; i < d->n; i++) {
-      at += (size_t)snprintf(times + at, cap - at, "%s%.17g", i ? "," : "", d->t[i] - shift);
+    for (size_t i = 0; i < n; i++) {
+      at += (size_t)snprintf(times + at, cap - at, "%s%.17g", i ? "," : "", tm[i]);
     }
     snprintf(times + at, cap - at, "]");
-    double t_last = d->t[d->n - 1] - shift;
+    double t_last = tm[n - 1];
     snprintf(buf, sizeof buf, "solve.t_end=%.17g", t_last);
     if (t_last > p->scene_t_end) {
       rc = hb_scene_set(s, buf, err, sizeof err);
@@ -417,19 +416,12 @@ static hb_scene *eval_scene(fit_problem *p, const double *u, double shift) {
   return s;
 }
 
-int fit_residuals(fit_problem *p, const double *u, double *r) {
-  const fit_data *d = p->data;
-  double shift = shift_of(p, u);
+/* R (and Rdot) of the model at u at the model times tm[0..n-1] (increasing, >= 0): one solve.
+ * 0, or 1 with p->last_fail set */
+static int solve_at(fit_problem *p, const double *u, const double *tm, size_t n, double *R,
+                    double *Rdot) {
   p->solves++;
-  if (d->t[0] - shift < 0.0) {
-    snprintf(p->last_fail, sizeof p->last_fail,
-             "data.time_shift = %.9g s puts the frame at t = %.9g s (line %ld) before the "
-             "model's t = 0",
-             shift, d->t[0], d->line[0]);
-    p->failed_solves++;
-    return 1;
-  }
-  hb_scene *s = eval_scene(p, u, shift);
+  hb_scene *s = eval_scene(p, u, tm, n);
   if (s == NULL) {
     p->failed_solves++;
     return 1;
@@ -446,25 +438,18 @@ int fit_residuals(fit_problem *p, const double *u, double *r) {
     if (st != HB_STATUS_OK) {
       snprintf(p->last_fail, sizeof p->last_fail, "the solve ended with status %s: %s",
                hb_status_name(st), sum->message);
-    } else if (hb_solver_series_length(sol) != d->n) {
+    } else if (hb_solver_series_length(sol) != n) {
       snprintf(p->last_fail, sizeof p->last_fail, "the solve gave %zu of the %zu frame times",
-               hb_solver_series_length(sol), d->n);
+               hb_solver_series_length(sol), n);
     } else {
       const hb_sample *ser = hb_solver_series(sol);
       out = 0;
-      for (size_t i = 0; i < d->n; i++) {
-        double w = p->sigma_known ? d->sigma[i] : p->wscale;
-        if (p->sigma_t > 0.0) {
-          /* effective variance of a frame with a timing uncertainty sigma_t:
-           * sigma_i^2 + (Rdot sigma_t)^2, in units of the noise floor (fit_run's stages) */
-          double q = ser[i].Rdot * p->sigma_t / (p->sigma_known ? d->sigma[i] : p->noise_floor);
-          w *= sqrt(1.0 + q * q);
-        }
-        r[i] = (ser[i].R - d->R[i]) / w;
-        if (!isfinite(r[i])) {
+      for (size_t i = 0; i < n; i++) {
+        R[i] = ser[i].R;
+        Rdot[i] = ser[i].Rdot;
+        if (!isfinite(R[i]) || !isfinite(Rdot[i])) {
           out = 1;
-          snprintf(p->last_fail, sizeof p->last_fail, "non-finite radius at frame line %ld",
-                   d->line[i]);
+          snprintf(p->last_fail, sizeof p->last_fail, "a non-finite radius at t = %.9g s", tm[i]);
         }
       }
     }
@@ -475,6 +460,64 @@ int fit_residuals(fit_problem *p, const double *u, double *r) {
     p->failed_solves++;
   }
   return out;
+}
+
+int fit_residuals(fit_problem *p, const double *u, double *r) {
+  const fit_data *d = p->data;
+  const size_t n = d->n;
+  double shift = shift_of(p, u);
+  if (d->t[0] - shift < 0.0) {
+    snprintf(p->last_fail, sizeof p->last_fail,
+             "data.time_shift = %.9g s puts the frame at t = %.9g s (line %ld) before the "
+             "model's t = 0",
+             shift, d->t[0], d->line[0]);
+    p->solves++;
+    p->failed_solves++;
+    return 1;
+  }
+  double *buf = calloc(3 * n, sizeof *buf);
+  if (buf == NULL) {
+    snprintf(p->last_fail, sizeof p->last_fail, "out of memory");
+    return 1;
+  }
+  double *tm = buf, *R = buf + n, *Rdot = buf + 2 * n;
+  for (size_t i = 0; i < n; i++) {
+    tm[i] = d->t[i] - shift;
+  }
+  int out = solve_at(p, u, tm, n, R, Rdot);
+  for (size_t i = 0; out == 0 && i < n; i++) {
+    double w = p->sigma_known ? d->sigma[i] : p->wscale;
+    if (p->sigma_t > 0.0) {
+      /* effective variance of a frame with a timing uncertainty sigma_t:
+       * sigma_i^2 + (Rdot sigma_t)^2, in units of the noise floor (fit_run's stages) */
+      double q = Rdot[i] * p->sigma_t / (p->sigma_known ? d->sigma[i] : p->noise_floor);
+      w *= sqrt(1.0 + q * q);
+    }
+    r[i] = (R[i] - d->R[i]) / w;
+  }
+  free(buf);
+  return out;
+}
+
+int fit_curve(fit_problem *p, const double *u, size_t n, double *t, double *R) {
+  const fit_data *d = p->data;
+  double shift = shift_of(p, u);
+  double t_end = d->t[d->n - 1] - shift;
+  double *tm = calloc(2 * n, sizeof *tm);
+  if (tm == NULL || n < 2 || !(t_end > 0.0)) {
+    free(tm);
+    snprintf(p->last_fail, sizeof p->last_fail, "no curve to draw");
+    return 1;
+  }
+  for (size_t i = 0; i < n; i++) {
+    tm[i] = t_end * (double)i / (double)(n - 1);
+  }
+  int rc = solve_at(p, u, tm, n, R, tm + n);
+  for (size_t i = 0; i < n; i++) {
+    t[i] = tm[i] + shift;
+  }
+  free(tm);
+  return rc;
 }
 
 int fit_check(fit_problem *p, char *err, size_t errlen) {

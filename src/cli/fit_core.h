@@ -68,6 +68,10 @@ int fit_check(fit_problem *p, char *err, size_t errlen);
 /* Residuals at u (n values).  0, or 1 when the solve failed (p->last_fail says why). */
 int fit_residuals(fit_problem *p, const double *u, double *r);
 
+/* The model at u on n equally spaced model times from 0 to the last frame: camera times t (s)
+ * and R (m), for the plot.  0, or 1 when the solve failed (p->last_fail). */
+int fit_curve(fit_problem *p, const double *u, size_t n, double *t, double *R);
+
 typedef enum fit_jacobian_kind { FIT_JAC_FD, FIT_JAC_ANALYTIC } fit_jacobian_kind;
 
 typedef struct fit_result {

@@ -134,6 +134,28 @@ class Recovery(unittest.TestCase):
             self.assertIn("warning: not identifiable", r.stderr)
 
 
+class Plot(unittest.TestCase):
+    def test_plot_png(self):
+        with tempfile.TemporaryDirectory() as t:
+            png = os.path.join(t, "fit.png")
+            r = fit("--data", FRAMES, "--free", G, "--free", MU, "--plot", png,
+                    "-o", os.path.join(t, "fit.json"))
+            if r.returncode == 2 and "matplotlib" in r.stderr:
+                self.skipTest("no matplotlib")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(png, "rb") as f:
+                self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+            self.assertEqual(sorted(os.listdir(t)), ["fit.json", "fit.png"])
+
+    def test_plot_bad_extension_refused_first(self):
+        with tempfile.TemporaryDirectory() as t:
+            r = fit("--data", FRAMES, "--free", MU, "--plot", os.path.join(t, "fit.txt"),
+                    "-o", os.path.join(t, "fit.json"))
+            self.assertEqual(r.returncode, 2)
+            self.assertIn("--plot", r.stderr)
+            self.assertEqual(os.listdir(t), [])
+
+
 class Covariance(unittest.TestCase):
     def direct_jacobian(self, t, csv_rows, g, h=1e-4):
         """dR/dln G at the frames by central differences of `hyperbubble run` series."""
@@ -297,6 +319,7 @@ class BadInput(unittest.TestCase):
     def test_not_built(self):
         self.check(self.FREE + ["--jacobian", "analytic"], "forward sensitivities are not built")
         self.check(self.FREE + ["--models", "neo_hookean"], "--models is not implemented yet")
+        self.check(self.FREE + ["--jacobian", "exact"], "--jacobian exact: expected fd or analytic")
         self.check(self.FREE + ["--starts", "0"], "--starts 0: expected an integer")
 
 

@@ -107,6 +107,24 @@ class Recovery(unittest.TestCase):
             self.assertLess(abs(d["parameters"]["data.time_shift"]["value"] - 3e-7), 5e-13)
             self.assertEqual(d["parameters"]["data.time_shift"]["scale"], "linear")
 
+    def test_failed_trial_points_do_not_end_the_fit(self):
+        # the truth (shift 0) is on the edge of what can be solved: a shift > 0 puts the first
+        # frame (t_s = 0) before the model's t = 0, so trial points and difference steps
+        # beyond it fail; the trust region shrinks, the Jacobian goes one-sided
+        with tempfile.TemporaryDirectory() as t:
+            csv = os.path.join(t, "clean.csv")
+            frames(csv, "--noise", "0")
+            r = fit("--data", csv, "--free", G + "=2000", "--free", MU + "=0.12",
+                    "--free", "data.time_shift=-3e-7:-2e-6:2e-6")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            d = json.loads(r.stdout)
+            self.assertEqual(d["status"], "ok")
+            self.assertGreater(d["failed_solves"], 0)
+            # stalled at the edge: 1e-4, not the 1e-6 of an interior optimum
+            for key, true in TRUTH.items():
+                self.assertLess(abs(d["parameters"][key]["value"] / true - 1.0), 1e-4, d)
+            self.assertLess(abs(d["parameters"]["data.time_shift"]["value"]), 1e-10)
+
     def test_identifiability_names_the_combination(self):
         # with p_G0 given, only p0 - p_v enters the equation (p0 also sets the scales, which
         # change nothing physical): ln p_v and ln p0 move together along p_v/p0
@@ -132,6 +150,20 @@ class Recovery(unittest.TestCase):
             self.assertAlmostEqual(w["ln(forcing.ambient_pressure)"] /
                                    w["ln(bubble.vapour_pressure)"], pv / p0, delta=1e-3 * pv / p0)
             self.assertIn("warning: not identifiable", r.stderr)
+
+
+class Determinism(unittest.TestCase):
+    def test_multistart_is_reproducible(self):
+        # the design is a Halton sequence with a fixed shift: the same report twice (wall_s aside)
+        out = []
+        for _ in range(2):
+            r = fit("--data", FRAMES, "--starts", "3", *BOX)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            d = json.loads(r.stdout)
+            d.pop("wall_s")
+            out.append(d)
+        self.assertEqual(out[0], out[1])
+        self.assertEqual(out[0]["starts"], 3)
 
 
 class Plot(unittest.TestCase):

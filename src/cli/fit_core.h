@@ -75,7 +75,7 @@ int fit_curve(fit_problem *p, const double *u, size_t n, double *t, double *R);
 typedef enum fit_jacobian_kind { FIT_JAC_FD, FIT_JAC_ANALYTIC } fit_jacobian_kind;
 
 typedef struct fit_result {
-  char status[32]; /* "ok", "max_iterations", "no_convergence", "all_starts_failed" */
+  char status[32]; /* "ok", "all_starts_failed", "no_convergence" (docs/fitting.md) */
   char message[512];
   int iterations; /* of the best start */
   int iterations_total;

@@ -107,6 +107,19 @@ class Recovery(unittest.TestCase):
             self.assertLess(abs(d["parameters"]["data.time_shift"]["value"] - 3e-7), 5e-13)
             self.assertEqual(d["parameters"]["data.time_shift"]["scale"], "linear")
 
+    def test_window_keeps_its_frames(self):
+        # frames every 0.5 us from 0: t <= 33 us keeps 67 of them (through the second collapse)
+        r = fit("--data", FRAMES, "--window", "0:3.3e-5", "--free", G + "=1e3",
+                "--free", MU + "=0.05")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        d = json.loads(r.stdout)
+        self.assertEqual(d["n_points"], 67)
+        self.assertEqual(d["dof"], 65)
+        self.assertEqual(d["provenance"]["window"], "0:3.3e-5")
+        for key, true in TRUTH.items():
+            lo, hi = d["parameters"][key]["ci95"]
+            self.assertTrue(lo < true < hi, (key, d["parameters"][key]))
+
     def test_failed_trial_points_do_not_end_the_fit(self):
         # the truth (shift 0) is on the edge of what can be solved: a shift > 0 puts the first
         # frame (t_s = 0) before the model's t = 0, so trial points and difference steps

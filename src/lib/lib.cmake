@@ -46,6 +46,12 @@ if(TARGET hb_models)
     $<BUILD_INTERFACE:$<TARGET_PROPERTY:hb_models,INTERFACE_INCLUDE_DIRECTORIES>>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/hyperbubble>)
   target_link_libraries(hyperbubble_lib PUBLIC GSL::gsl tomlplusplus::tomlplusplus m)
+  if(HB_COVERAGE OR HB_SANITIZE)
+    # an instrumented library needs its runtime in every program linked with it, embedding
+    # projects' included (the installed package carries the flag)
+    target_link_options(hyperbubble_lib INTERFACE
+      $<$<BOOL:${HB_COVERAGE}>:--coverage> $<$<BOOL:${HB_SANITIZE}>:-fsanitize=address,undefined>)
+  endif()
 
   # The same objects (all position-independent) as a shared library, libhyperbubble.so, for
   # hosts that load the library at run time: the Python package (python/, ctypes) opens it.

@@ -204,13 +204,88 @@ def verify_spec(path, **params):
     raise CommandError(msg)
 
 
-def fit(*args, **kwargs):
-    """Binding point for `hyperbubble fit` (fitting model parameters to measured R(t)).
+def _free_arg(item):
+    """One --free argument from 'key', ('key', init) or ('key', init, lo, hi)."""
+    if isinstance(item, str):
+        key, rest = item, ()
+    elif isinstance(item, (tuple, list)) and item and isinstance(item[0], str) and \
+            len(item) in (2, 4):
+        key, rest = item[0], tuple(item[1:])
+    else:
+        raise TypeError(f"free: expected 'key', ('key', init) or ('key', init, lo, hi), got {item!r}")
+    if not key or any(c in key for c in "=: \t\n"):
+        raise ValueError(f"free: not a scene key: {key!r}")
+    nums = []
+    for v in rest:
+        if isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Real):
+            raise TypeError(f"free['{key}']: expected numbers, got {v!r}")
+        if not math.isfinite(float(v)):
+            raise ValueError(f"free['{key}']: expected finite numbers, got {v!r}")
+        nums.append(repr(float(v)))
+    if not nums:
+        return key
+    return f"{key}={nums[0]}" + (f":{nums[1]}:{nums[2]}" if len(nums) == 3 else "")
 
-    The command does not exist in this version of the CLI; once it does, this function runs
-    it like sweep runs `hyperbubble sweep` and returns its JSON report as a dict."""
-    proc = _run_cli(["fit", "--help"])
-    if proc.returncode != 0:
-        raise NotImplementedError("hyperbubble.fit: this hyperbubble has no `fit` command yet")
-    raise NotImplementedError("hyperbubble.fit: the binding for `hyperbubble fit` is not "
-                              "written yet (see `hyperbubble fit --help`)")
+
+def fit(scene, data, free, *, window=None, starts=None, jacobian="fd", plot=None, timeout=None):
+    """Fit free scene keys to a measured radius history with `hyperbubble fit` (docs/fitting.md).
+
+    data: the path of a CSV with columns t_s, R_m[, sigma_m], or a (t, R) or (t, R, sigma)
+    tuple of 1-d arrays (written to a temporary CSV).  free: a list of 'key', ('key', init) or
+    ('key', init, lo, hi).  window: (t0, t1).  starts: the number of starts.  jacobian: 'fd'.
+    plot: a path for the fit plot.  Returns the JSON report as a dict (status, parameters
+    {key: {value, stderr, ci95}}, correlation, chi2, aic, bic, ...); a failed fit comes back
+    with its status, bad input raises ValueError/TypeError (SceneError for the scene)."""
+    if not isinstance(scene, Scene):
+        raise TypeError(f"scene: expected a hyperbubble.Scene, got {type(scene).__name__}")
+    if isinstance(free, (str, tuple)):
+        free = [free]
+    if not isinstance(free, list) or not free:
+        raise TypeError("free: expected a non-empty list of keys")
+    fargs = []
+    for item in free:
+        fargs += ["--free", _free_arg(item)]
+    if jacobian not in ("fd", "analytic"):
+        raise ValueError(f"jacobian: expected 'fd' or 'analytic', got {jacobian!r}")
+    with tempfile.TemporaryDirectory(prefix="hyperbubble-fit-") as tmp:
+        if isinstance(data, (str, os.PathLike)):
+            dpath = os.fspath(data)
+        elif isinstance(data, (tuple, list)) and len(data) in (2, 3):
+            cols = []
+            for name, col in zip(("t", "R", "sigma"), data):
+                a = np.asarray(col, dtype=float)
+                if a.ndim != 1:
+                    raise ValueError(f"data: {name} must be a 1-d array, got shape {a.shape}")
+                cols.append(a)
+            if len({len(c) for c in cols}) != 1:
+                raise ValueError("data: t, R (and sigma) must have the same length")
+            dpath = os.path.join(tmp, "frames.csv")
+            with open(dpath, "w", encoding="utf-8") as f:
+                f.write("t_s,R_m" + (",sigma_m" if len(cols) == 3 else "") + "\n")
+                for row in zip(*cols):
+                    f.write(",".join(repr(float(v)) for v in row) + "\n")
+        else:
+            raise TypeError("data: expected a CSV path or a (t, R[, sigma]) tuple of arrays")
+        out = os.path.join(tmp, "fit.json")
+        args = ["fit", *_scene_file(scene, tmp), "--data", dpath, *fargs, "-o", out,
+                "--jacobian", jacobian]
+        if window is not None:
+            if not (isinstance(window, (tuple, list)) and len(window) == 2):
+                raise TypeError("window: expected (t0, t1)")
+            args += ["--window", f"{float(window[0])!r}:{float(window[1])!r}"]
+        if starts is not None:
+            if isinstance(starts, bool) or not isinstance(starts, numbers.Integral) or starts < 1:
+                raise ValueError(f"starts: expected a positive integer, got {starts!r}")
+            args += ["--starts", str(int(starts))]
+        if plot is not None:
+            args += ["--plot", os.fspath(plot)]
+        proc = _run_cli(args, timeout)
+        if proc.returncode in (0, 1) and os.path.exists(out):
+            with open(out, encoding="utf-8") as f:
+                return json.load(f)
+    msg = _message(proc)
+    if proc.returncode == 2 and ": key '" in msg:
+        raise SceneError(msg.removeprefix("hyperbubble fit: "))
+    if proc.returncode == 2:
+        raise ValueError(msg.removeprefix("hyperbubble fit: "))
+    raise CommandError(msg)

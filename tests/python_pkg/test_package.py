@@ -457,9 +457,54 @@ def test_verify_spec_errors(tmp_path):
         hb.verify_spec(bad, shear_modulus="x")
 
 
-def test_fit_is_a_binding_point():
-    with pytest.raises(NotImplementedError, match="fit"):
-        hb.fit()
+LASER = EXAMPLES / "laser_cavitation_gel.toml"
+FRAMES = EXAMPLES / "laser_cavitation_gel_frames.csv"
+FREE = ["medium.parameters.shear_modulus=1000.0", "medium.viscosity=0.05"]
+
+
+def _numbers(report):
+    """The report without what differs between two runs of the same fit (time)."""
+    return {k: v for k, v in report.items() if k not in ("wall_s",)}
+
+
+def test_fit_equals_cli_fit(tmp_path):
+    out = tmp_path / "cli.json"
+    run_cli("fit", LASER, "--data", FRAMES, "--free", FREE[0], "--free", FREE[1], "-o", out)
+    want = json.loads(out.read_text())
+    got = hb.fit(hb.Scene.load(str(LASER)), str(FRAMES),
+                 [("medium.parameters.shear_modulus", 1000.0), ("medium.viscosity", 0.05)])
+    assert got["status"] == "ok"
+    assert _numbers(got) == _numbers(want)
+    g = got["parameters"]["medium.parameters.shear_modulus"]
+    lo, hi = g["ci95"]
+    assert lo < 2500.0 < hi  # the frames were made with G = 2.5 kPa (tools/fit_synthetic_frames.py)
+
+
+def test_fit_from_arrays_equals_fit_from_file():
+    rows = [ln.split(",") for ln in FRAMES.read_text().splitlines()
+            if ln and not ln.startswith("#")]
+    head, body = rows[0], np.array(rows[1:], dtype=float)
+    t, R = body[:, head.index("t_s")], body[:, head.index("R_m")]
+    scene = hb.Scene.load(str(LASER))
+    a = hb.fit(scene, (t, R), ["medium.parameters.shear_modulus", "medium.viscosity"])
+    b = hb.fit(scene, str(FRAMES), ["medium.parameters.shear_modulus", "medium.viscosity"])
+    assert a["parameters"] == b["parameters"]
+
+
+def test_fit_bad_arguments():
+    scene = hb.Scene.load(str(LASER))
+    with pytest.raises(TypeError, match="scene"):
+        hb.fit("x.toml", str(FRAMES), ["medium.viscosity"])
+    with pytest.raises(TypeError, match="free"):
+        hb.fit(scene, str(FRAMES), [3.0])
+    with pytest.raises(ValueError, match="free"):
+        hb.fit(scene, str(FRAMES), [("medium.viscosity", float("nan"))])
+    with pytest.raises(ValueError, match="data"):
+        hb.fit(scene, (np.zeros((2, 2)), np.zeros(2)), ["medium.viscosity"])
+    with pytest.raises(TypeError, match="data"):
+        hb.fit(scene, 42, ["medium.viscosity"])
+    with pytest.raises(ValueError, match="nosuch"):
+        hb.fit(scene, str(FRAMES), ["medium.nosuch"])
 
 
 def test_sweep_compiled_kernel_matches_runtime():

@@ -14,8 +14,15 @@ if(TARGET hyperbubble AND HB_PYTHON)
            COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/../sweep/ripple_test.sh $<TARGET_FILE:hyperbubble>
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/events_ripple)
   set_tests_properties(events.ripple PROPERTIES TIMEOUT 600 LABELS "runtime;sweep")
+  # the fig-4 scene's tolerances meet the map error 1e-5 at the map's worst points (fails with
+  # rtol = atol = 1e-7: 2.3e-5)
+  add_test(NAME sweep.fig4_tolerance
+           COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/../sweep/tolerance_test.sh
+                   $<TARGET_FILE:hyperbubble> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/sweep_fig4_tolerance)
+  set_tests_properties(sweep.fig4_tolerance PROPERTIES TIMEOUT 300 LABELS sweep)
   foreach(_t sweep.kill sweep.sigint sweep.threads sweep.failed sweep.resonance sweep.plot
-             sweep.mpi sweep.figures_coarse)
+             sweep.mpi sweep.figures_coarse sweep.fig4_tolerance)
     if(TEST ${_t})
       set_property(TEST ${_t} APPEND PROPERTY ENVIRONMENT HB_KERNEL_CACHE=${_hb_kcache})
     endif()

@@ -466,6 +466,8 @@ def test_sweep_compiled_kernel_matches_runtime():
     # the CLI's compiled kernel (cached like the CLI's): the same solution as the runtime to the
     # solver's tolerance (rtol 1e-10 per step; the amplitude averages maxima: 1e-7 is generous)
     s = hb.Scene.load(str(EXAMPLES / "fig4_neo_hookean.toml"))
+    s.set("solve.rtol", 1e-10)  # the scene's own 5e-8 is chosen for the map's cost
+    s.set("solve.atol", 1e-12)
     f = np.geomspace(1e5, 3e6, 4)
     k = hb.sweep(s, vary={"forcing.frequency": f}, measure="amplitude", kernel="compiled")
     g = hb.sweep(s, vary={"forcing.frequency": f}, measure="amplitude", kernel="generic")

@@ -12,7 +12,7 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 SCENE=$src/examples/fig4_neo_hookean.toml
 A=(--vary forcing.frequency=1e5:6e5:6:log --vary medium.parameters.shear_modulus=1,1e5
    --measure amplitude --measure R_max --measure R_min --measure Rdot_max_abs
-   --measure collapse_time --measure n_maxima -j 2)
+   --measure collapse_time --measure n_maxima -j 2 --set solve.rtol=1e-10 --set solve.atol=1e-12)
 
 "$hb" sweep "$SCENE" "${A[@]}" --kernel generic -o generic.csv 2>generic.err || fail "generic sweep"
 grep -q "kernel" generic.err && fail "--kernel generic mentioned a kernel: $(cat generic.err)"

@@ -280,10 +280,11 @@ NOTES = """## What the numbers say
   and shows no speed-up (the CPU-s stay the same).
 - **Where the rest of the time goes** (perf, warm cache): 83 % in the dop853 step loop with the
   inlined RHS, 5 % locating extrema, the remainder per point (scene load and validation, the
-  forcing, the row).  The kernel allocates nothing per point.  Per RHS call the kernel costs
-  about 1.3x the hand-written baseline (the baseline's RHS is hand-simplified in
-  dimensionless form); the 6x goal needs lanes (several points per SIMD vector), which are
-  not done.
+  forcing, the row).  The kernel allocates nothing per point.  Per RHS call the sweep costs
+  about 1.7x the hand-written baseline (measured 2026-12-17: 5.45 CPU-s / 124.7 M = 44 ns
+  against 3.57 s / 137.6 M = 26 ns; the baseline's RHS is hand-simplified in dimensionless
+  form, and its map needs 10 % more calls at its rtol 1e-8).  The 6x goal needs about 4.7x
+  more: lanes (several points per SIMD vector) and a cheaper RHS; neither is done.
 """
 
 

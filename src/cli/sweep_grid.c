@@ -91,6 +91,7 @@ void sweep_free(sweep_grid *sw) {
     }
     free(sw->axes[a].text);
   }
+  hb_scene_free(sw->base);
   memset(sw, 0, sizeof *sw);
 }
 
@@ -322,6 +323,13 @@ int sweep_finish(sweep_grid *sw, char *err, size_t errlen) {
     return rc;
   }
   snprintf(sw->scene_sha256, sizeof sw->scene_sha256, "%s", hb_scene_sha256(scene));
+  hb_scene_free(sw->base);
+  sw->base = NULL;
+  rc = hb_scene_clone(scene, &sw->base, err, errlen);
+  if (rc != HB_OK) {
+    hb_scene_free(scene);
+    return rc;
+  }
   /* every varied key must be settable on the base scene (catches a misspelt key up front; a
    * value out of range is reported per point instead) */
   int model_varies = 0;
@@ -595,7 +603,10 @@ char *sweep_point(const sweep_grid *sw, size_t index, int *ok) {
   hb_solver *solver = NULL;
   hb_analysis an;
   memset(&an, 0, sizeof an);
-  int rc = base_scene(sw, &scene, err, sizeof err);
+  /* a copy of the parsed base scene: the same values as loading the file and applying the
+   * --set overrides again (without the parse: ~40 us a point), and nothing of another point */
+  int rc = sw->base != NULL ? hb_scene_clone(sw->base, &scene, err, sizeof err)
+                            : base_scene(sw, &scene, err, sizeof err);
   for (size_t a = 0; rc == HB_OK && a < sw->naxes; a++) {
     char buf[512];
     snprintf(buf, sizeof buf, "%s=%s", sw->axes[a].key, sw->axes[a].text[coords[a]]);

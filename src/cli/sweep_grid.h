@@ -65,6 +65,9 @@ typedef struct sweep_grid {
   int solve;       /* some measure needs a solver run */
   int analyze;     /* some measure needs hb_analyze */
   char scene_sha256[65];
+  /* The scene file with the --set overrides, parsed once by sweep_finish; each point starts
+   * from a copy (hb_scene_clone), which only reads it. */
+  hb_scene *base;
   /* A compiled kernel (hb_kernel.h) that solves the points, or NULL for the generic runtime.
    * Set by the CLI (cli_sweep_kernel.c) after sweep_finish; kernel_id (what it was compiled
    * for, and its cache key) enters the fingerprint, so a journal is resumed by the same

@@ -945,6 +945,71 @@ int hb_scene_load(const char *path, hb_scene **out, char *err, size_t errlen) {
   return 0;
 }
 
+static char *dup_str(const char *t) {
+  char *d = malloc(strlen(t) + 1);
+  if (d != NULL) {
+    strcpy(d, t);
+  }
+  return d;
+}
+
+/* a deep copy of one raw value (hb_tv_clear frees it); 0 or HB_E_NOMEM */
+static int tv_copy(hb_tv *d, const hb_tv *v) {
+  *d = *v;
+  d->key = v->key != NULL ? dup_str(v->key) : NULL;
+  d->str = v->str != NULL ? dup_str(v->str) : NULL;
+  d->arr = NULL;
+  if (v->arr != NULL) {
+    d->arr = malloc((v->n_arr ? v->n_arr : 1) * sizeof *d->arr);
+    if (d->arr != NULL) {
+      memcpy(d->arr, v->arr, v->n_arr * sizeof *d->arr);
+    }
+  }
+  if ((v->key != NULL && d->key == NULL) || (v->str != NULL && d->str == NULL) ||
+      (v->arr != NULL && d->arr == NULL)) {
+    hb_tv_clear(d);
+    return HB_E_NOMEM;
+  }
+  return 0;
+}
+
+int hb_scene_clone(const hb_scene *src, hb_scene **out, char *err, size_t errlen) {
+  *out = NULL;
+  if (src == NULL) {
+    return HB_E_ARG;
+  }
+  hb_scene *s = scene_new(src->name);
+  if (s == NULL) {
+    return HB_E_NOMEM;
+  }
+  strcpy(s->dir, src->dir); /* a prefix of the name, or empty */
+  memcpy(s->sha256, src->sha256, sizeof s->sha256);
+  int rc = 0;
+  s->vals = calloc(src->n_vals ? src->n_vals : 1, sizeof *s->vals);
+  s->overrides = calloc(src->n_overrides ? src->n_overrides : 1, sizeof *s->overrides);
+  rc = s->vals == NULL || s->overrides == NULL ? HB_E_NOMEM : 0;
+  for (size_t i = 0; rc == 0 && i < src->n_vals; i++) {
+    rc = tv_copy(&s->vals[i], &src->vals[i]);
+    s->n_vals += rc == 0;
+  }
+  for (size_t i = 0; rc == 0 && i < src->n_overrides; i++) {
+    s->overrides[i] = dup_str(src->overrides[i]);
+    rc = s->overrides[i] == NULL ? HB_E_NOMEM : 0;
+    s->n_overrides += rc == 0;
+  }
+  if (rc == 0) {
+    rc = hb_scene_resolve(s, err, errlen);
+  } else if (err != NULL && errlen > 0) {
+    snprintf(err, errlen, "%s: out of memory", s->name);
+  }
+  if (rc != 0) {
+    hb_scene_free(s);
+    return rc;
+  }
+  *out = s;
+  return 0;
+}
+
 static void trim(char *p) {
   size_t n = strlen(p);
   while (n > 0 && isspace((unsigned char)p[n - 1])) {

@@ -11,6 +11,7 @@
  *
  *   hb_scene   a validated scene (TOML file or string, docs/scene-format.md)
  *              hb_scene_load / hb_scene_load_string / hb_scene_set / hb_scene_free
+ *              (hb_scene_clone: a copy without reading the file again)
  *   hb_solver  the integrator for one scene, reusable for repeated runs
  *              hb_solver_alloc / hb_solver_run / hb_solver_free
  *              (hb_solver_set_output_times: the series at the caller's times)
@@ -150,6 +151,11 @@ int hb_scene_load_string(const char *text, const char *name, hb_scene **out, cha
  * bare word is taken as a string).  The whole scene is re-validated; on
  * error the scene is left as it was. */
 int hb_scene_set(hb_scene *scene, const char *assignment, char *err, size_t errlen);
+
+/* A new scene equal to `scene` (its values, overrides, name, folder and SHA-256), validated
+ * again but not read or parsed again: a sweep makes one per point from a base scene.
+ * `scene` is only read, so threads may clone one scene at once. */
+int hb_scene_clone(const hb_scene *scene, hb_scene **out, char *err, size_t errlen);
 
 void hb_scene_free(hb_scene *scene);
 

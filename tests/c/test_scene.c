@@ -189,6 +189,40 @@ static void test_set_overrides(void **state) {
   hb_scene_free(s);
 }
 
+/* hb_scene_clone: the copy has the original's values, overrides, name and hash, and the two
+ * are independent (a sweep clones one base scene per point, from several threads). */
+static void test_clone(void **state) {
+  (void)state;
+  char err[512];
+  hb_scene *s = NULL, *c = NULL, *c2 = NULL;
+  assert_int_equal(hb_scene_load_string(BASE, "dir/scene.toml", &s, err, sizeof err), 0);
+  assert_int_equal(hb_scene_set(s, "medium.parameters.shear_modulus=2.5e4", err, sizeof err), 0);
+  assert_int_equal(hb_scene_set(s, "output.times=[1e-7, 2e-7]", err, sizeof err), 0);
+  assert_int_equal(hb_scene_set(s, "medium.model=neo_hookean", err, sizeof err), 0);
+  assert_int_equal(hb_scene_clone(s, &c, err, sizeof err), 0);
+  const hb_config *a = hb_scene_config(s), *b = hb_scene_config(c);
+  assert_true(b->params[0] == 2.5e4 && b->density == a->density && b->t_end == a->t_end);
+  assert_int_equal(b->n_output_times, 2);
+  assert_true(b->output_times[1] == 2e-7 && b->output_times != a->output_times);
+  assert_string_equal(b->model->name, "neo_hookean");
+  assert_string_equal(hb_scene_name(c), "dir/scene.toml");
+  assert_string_equal(hb_scene_sha256(c), hb_scene_sha256(s));
+  assert_int_equal(hb_scene_override_count(c), hb_scene_override_count(s));
+  assert_string_equal(hb_scene_override(c, 0), "medium.parameters.shear_modulus=2.5e4");
+  /* independent: a set on the copy leaves the original, and the original outlives it */
+  assert_int_equal(hb_scene_set(c, "medium.parameters.shear_modulus=7e3", err, sizeof err), 0);
+  assert_true(hb_scene_config(s)->params[0] == 2.5e4);
+  assert_int_equal(hb_scene_clone(c, &c2, err, sizeof err), 0);
+  hb_scene_free(c);
+  assert_true(hb_scene_config(c2)->params[0] == 7e3);
+  assert_int_equal(hb_scene_override_count(c2), 4);
+  hb_scene_free(c2);
+  assert_true(hb_scene_config(s)->output_times[0] == 1e-7);
+  hb_scene_free(s);
+  assert_int_equal(hb_scene_clone(NULL, &c, err, sizeof err), HB_E_ARG);
+  assert_null(c);
+}
+
 static void test_table_csv_validation(void **state) {
   (void)state;
   char dir[] = "/tmp/hb_scene_test_XXXXXX";
@@ -268,6 +302,7 @@ int main(void) {
       cmocka_unit_test(test_equilibrium_radius_rule),
       cmocka_unit_test(test_initial_velocity_paper),
       cmocka_unit_test(test_set_overrides),
+      cmocka_unit_test(test_clone),
       cmocka_unit_test(test_table_csv_validation),
       cmocka_unit_test(test_files),
   };

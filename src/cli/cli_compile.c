@@ -39,6 +39,17 @@
 #ifndef HB_KERNEL_CFLAGS
 #define HB_KERNEL_CFLAGS "-DHBS_KERNEL -fPIC -shared"
 #endif
+/* A kernel runs one stepper, the one it was compiled for: -DHBS_ONLY=I (its index in
+ * HB_RK_METHOD_NAMES) instantiates only that one (hb_compile_driver.h), a third of the
+ * compile time of all four.  Writes "" for a name not in the list. */
+static void kernel_only_flag(const char *method, char *buf, size_t len) {
+  static const char *const names[] = {"dopri5", "tsit5", "vern65", "dop853"};
+  buf[0] = '\0';
+  for (size_t i = 0; method != NULL && i < sizeof names / sizeof names[0]; i++)
+    if (strcmp(method, names[i]) == 0)
+      snprintf(buf, len, "-DHBS_ONLY=%zu", i);
+}
+
 #ifndef HB_COMPILE_MAIN
 #define HB_COMPILE_MAIN "solver_main.c"
 #endif
@@ -274,8 +285,13 @@ static int compile_scene(const char *scene_path, char **sets, int nset, const ch
     hb_argv_free(&cmd);
     hb_argv_add_words(&cmd, cc && *cc ? cc : HB_COMPILE_CC);
     hb_argv_add_words(&cmd, HB_COMPILE_CFLAGS);
-    if (kernel)
+    if (kernel) {
+      char only[32];
       hb_argv_add_words(&cmd, HB_KERNEL_CFLAGS);
+      kernel_only_flag(method, only, sizeof only);
+      if (only[0])
+        hb_argv_add(&cmd, only);
+    }
     for (size_t i = 0; i < inc.n; i++)
       hb_argv_add(&cmd, inc.v[i]);
     hb_argv_add(&cmd, cpath);
@@ -400,6 +416,10 @@ int hb_compile_kernel(const char *scene_path, char **sets, int nset, const char 
   hb_argv_add_words(&flags, cc && *cc ? cc : HB_COMPILE_CC);
   hb_argv_add_words(&flags, HB_COMPILE_CFLAGS);
   hb_argv_add_words(&flags, HB_KERNEL_CFLAGS);
+  char only[32];
+  kernel_only_flag(method, only, sizeof only);
+  if (only[0])
+    hb_argv_add(&flags, only);
   for (size_t i = 0; i < inc.n; i++)
     hb_argv_add(&flags, inc.v[i]);
   hb_argv py = {0};

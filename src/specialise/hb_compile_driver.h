@@ -18,19 +18,43 @@
 
 #include "hb_compiled.h"
 
+/* -DHBS_ONLY=I (a sweep kernel, which runs only the stepper it was compiled for): only the
+ * I-th of HB_RK_METHOD_NAMES is instantiated, the others are NULL in hbs_methods. */
+#ifndef HBS_ONLY
+#define HBS_ONLY (-1)
+#endif
+#if HBS_ONLY < 0 || HBS_ONLY == 0
 #define HBS_M dopri5
 #include "hb_compile_loop.h"
+#define HBS_RUN_0 hbs_dopri5_run
+#else
+#define HBS_RUN_0 NULL
+#endif
+#if HBS_ONLY < 0 || HBS_ONLY == 1
 #define HBS_M tsit5
 #include "hb_compile_loop.h"
+#define HBS_RUN_1 hbs_tsit5_run
+#else
+#define HBS_RUN_1 NULL
+#endif
+#if HBS_ONLY < 0 || HBS_ONLY == 2
 #define HBS_M vern65
 #include "hb_compile_loop.h"
+#define HBS_RUN_2 hbs_vern65_run
+#else
+#define HBS_RUN_2 NULL
+#endif
+#if HBS_ONLY < 0 || HBS_ONLY == 3
 #define HBS_M dop853
 #include "hb_compile_loop.h"
+#define HBS_RUN_3 hbs_dop853_run
+#else
+#define HBS_RUN_3 NULL
+#endif
 
 /* The instantiations above, in the order of HB_RK_METHOD_NAMES (hb_rk.h, the one list). */
 typedef void (*hbs_method)(hbs_run *);
-static const hbs_method hbs_methods[] = {hbs_dopri5_run, hbs_tsit5_run, hbs_vern65_run,
-                                         hbs_dop853_run};
+static const hbs_method hbs_methods[] = {HBS_RUN_0, HBS_RUN_1, HBS_RUN_2, HBS_RUN_3};
 static const char *const hbs_method_names[] = {HB_RK_METHOD_NAMES, NULL};
 _Static_assert(sizeof hbs_methods / sizeof hbs_methods[0] + 1 ==
                    sizeof hbs_method_names / sizeof hbs_method_names[0],

@@ -33,7 +33,7 @@ exec "${HB_PYTHON:-python3}" "\$@"
 PYW
 cat >cc <<CCW
 #!/bin/sh
-echo ran >>"$work/cc.log"
+echo "ran \$*" >>"$work/cc.log"
 exec "${CC:-cc}" "\$@"
 CCW
 chmod +x py cc
@@ -41,6 +41,8 @@ B=(--vary forcing.frequency=1e5:2e5:2 --measure amplitude)
 HB_PYTHON=$work/py CC=$work/cc "$hb" sweep "$SCENE" "${B[@]}" -o c1.csv 2>c1.err || fail "sweep with wrappers"
 grep -q "(built now" c1.err || fail "new python/cc did not rebuild: $(cat c1.err)"
 [ "$(wc -l <py.log)" -eq 1 ] && [ "$(wc -l <cc.log)" -eq 1 ] || fail "python/cc ran $(cat py.log cc.log | wc -l) times"
+# a kernel instantiates only its own stepper (dop853, index 3 of HB_RK_METHOD_NAMES)
+grep -q -- "-DHBS_ONLY=3 " cc.log || fail "the kernel was compiled with every stepper: $(cat cc.log)"
 HB_PYTHON=$work/py CC=$work/cc "$hb" sweep "$SCENE" "${B[@]}" -o c2.csv 2>c2.err || fail "second sweep"
 grep -q "(from the cache" c2.err || fail "not reused: $(cat c2.err)"
 [ "$(wc -l <py.log)" -eq 1 ] && [ "$(wc -l <cc.log)" -eq 1 ] || fail "a cache hit ran python or cc"

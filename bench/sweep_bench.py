@@ -193,6 +193,7 @@ def main() -> int:
     ap.add_argument("--study", action="store_true",
                     help="also the tolerance study (method, rtol, atol -> map error, RHS calls)")
     ap.add_argument("--doc-from", help="write the doc from a --json file of an earlier run")
+    ap.add_argument("--study-from", help="take the tolerance study from a --json file")
     a = ap.parse_args()
     if a.doc_from:
         with open(a.doc_from) as f:
@@ -208,6 +209,13 @@ def main() -> int:
         out = os.path.join(work, "map.csv")
         cold, cold_cpu, _ = timed(sweep_cmd(hb, a.n, out, 2, a.set), env)
         print(f"sweep_bench: cold cache -j 2: {cold:.2f} s", flush=True)
+        # the kernel build alone: a 1-point sweep (same free keys) cold minus warm, which the
+        # load of a shared machine disturbs less than the difference of two whole maps
+        env1 = dict(os.environ, HB_KERNEL_CACHE=os.path.join(work, "kernels1"))
+        one = os.path.join(work, "one.csv")
+        build1, _, _ = timed(sweep_cmd(hb, 1, one, 1, a.set), env1)
+        warm1 = min(timed(sweep_cmd(hb, 1, one, 1, a.set), env1)[0] for _ in range(3))
+        print(f"sweep_bench: 1-point sweep cold {build1:.2f} s, warm {warm1:.3f} s", flush=True)
         t = {"j1": [], "j2": [], "base": []}
         cpu = {"j1": [], "j2": [], "base": []}
         base_json = {}
@@ -229,6 +237,9 @@ def main() -> int:
             identical = f1.read() == f2.read()
         err, npts, bad, where = map_error(os.path.join(work, "map_j2.csv"), ref)
         study = tolerance_study(hb, a.n, ref, env, work) if a.study else []
+        if a.study_from:
+            with open(a.study_from) as f:
+                study = json.load(f).get("study", [])
     finally:
         shutil.rmtree(work, ignore_errors=True)
 
@@ -239,7 +250,7 @@ def main() -> int:
         "warm_j1_cpu_s": min(cpu["j1"]), "warm_j2_cpu_s": min(cpu["j2"]),
         "baseline_cpu_s": min(cpu["base"]), "baseline_nfev": base_json.get("nfev"),
         "ratio_j2": b / j2, "ratio_j1": b / j1, "efficiency": j1 / (2 * j2),
-        "cold_extra_s": cold - j2, "map_error": err, "points": npts, "not_ok": bad,
+        "cold_extra_s": cold - j2, "one_point_cold_s": build1, "one_point_warm_s": warm1, "map_error": err, "points": npts, "not_ok": bad,
         "worst": where, "j1_j2_identical": identical, "repeat": a.repeat,
         "load": os.getloadavg()[0], "study": study,
     }
@@ -276,15 +287,22 @@ NOTES = """## What the numbers say
   points taken are cheap high-frequency ones: both threads finish within one cheap point of
   each other.  The journal's critical section appends a row to a buffer (fsync at most every
   10 s); the progress line is off with --quiet.  On a quiet machine the 1 -> 2 efficiency is
-  >= 0.9; under load from other jobs on the 2 cores, -j 2 gets one core's worth
+  >= 0.9 (0.97 and 1.1 in two runs of 2026-12-17 at load ~1); under load from other jobs on the 2 cores, -j 2 gets one core's worth
   and shows no speed-up (the CPU-s stay the same).
-- **Where the rest of the time goes** (perf, warm cache): 83 % in the dop853 step loop with the
-  inlined RHS, 5 % locating extrema, the remainder per point (scene load and validation, the
-  forcing, the row).  The kernel allocates nothing per point.  Per RHS call the sweep costs
-  about 1.7x the hand-written baseline (measured 2026-12-17: 5.45 CPU-s / 124.7 M = 44 ns
-  against 3.57 s / 137.6 M = 26 ns; the baseline's RHS is hand-simplified in dimensionless
-  form, and its map needs 10 % more calls at its rtol 1e-8).  The 6x goal needs about 4.7x
-  more: lanes (several points per SIMD vector) and a cheaper RHS; neither is done.
+- **Where the rest of the time goes** (perf, warm cache, -j 1): about 68 % in the dop853 step
+  loop with the inlined RHS, 13 % locating extrema (the Rdot extrema that only Rdot_max_abs
+  needs are 2 % of it: not worth a kernel option), and the per-point setup, cut from 66 to
+  28 us a point by cloning the parsed base scene (hb_scene_clone).  The kernel allocates
+  nothing per point.  Per RHS call the sweep costs 1.4-1.7x the hand-written baseline
+  (runs of 2026-12-17: 38-45 ns against 26-35 ns; the baseline's RHS is hand-simplified in
+  dimensionless form, and its map needs 10 % more calls at its rtol 1e-8).  The 6x goal is
+  4-6x away: it needs lanes (several points per SIMD vector) and a cheaper RHS; neither is
+  done.
+- **Kernel build.** A kernel instantiates only its own stepper (-DHBS_ONLY): compiling
+  1.4 s instead of 3.7 s; generation (Python, sympy) is the rest of the cold 1-point sweep.
+- **Shared machine.** The times are minima over interleaved rounds, but when another job holds
+  a core for the whole run, -j 2 cannot scale and the efficiency row reads low; the CPU-s
+  rows show the work did not grow.
 """
 
 
@@ -323,6 +341,10 @@ def write_doc(r: dict) -> None:
         w(f"| warm cache, -j 1 | {r['warm_j1_s']:.2f} s ({r['warm_j1_cpu_s']:.2f} CPU-s) | |\n")
         w(f"| cold cache (kernel compiled), -j 2 | {r['cold_j2_s']:.2f} s "
           f"(+{r['cold_extra_s']:.2f} s) | ≤ +2 s |\n")
+        if "one_point_cold_s" in r:
+            w(f"| kernel build: 1-point sweep cold − warm | {r['one_point_cold_s']:.2f} − "
+              f"{r['one_point_warm_s']:.3f} s = "
+              f"{r['one_point_cold_s'] - r['one_point_warm_s']:.2f} s | ≤ 2 s |\n")
         w(f"| baseline `map_c dop853 1e-8`, one core | {r['baseline_s']:.2f} s | |\n")
         w(f"| baseline / ours (-j 2) | {r['ratio_j2']:.2f} | ≥ {GOAL_RATIO:g} |\n")
         w(f"| baseline / ours (-j 1) | {r['ratio_j1']:.2f} | ≥ {GOAL_RATIO / 2:g} |\n")

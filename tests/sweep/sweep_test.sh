@@ -12,8 +12,11 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 # 0.5 s on an idle machine and finished before the test could interrupt it).
 SCENE=$src/examples/fig4_neo_hookean.toml
 NPTS=200
+# at rtol 1e-10 (not the scene's 5e-8, about twice as fast): slow enough that a concurrent
+# --resume and the kill land while the sweep runs
 SLOW=(--vary forcing.frequency=1e4:3e4:40:log --vary medium.parameters.shear_modulus=1,10,1e3,1e4,1e5
-      --measure amplitude --measure R_max --measure collapse_time -j 1 --quiet)
+      --measure amplitude --measure R_max --measure collapse_time -j 1 --quiet
+      --set solve.rtol=1e-10 --set solve.atol=1e-12)
 
 
 interrupt_and_resume() { # $1 = signal
@@ -60,7 +63,8 @@ MPI_NPTS=400
 # test has found both journals filling, walked mpirun's tree and killed it (at 20 ms a point an
 # idle machine let rank 0 finish its share meanwhile and drop its journal lock)
 MPI_SLOW=(--vary forcing.frequency=1e4:3e4:80:log --vary medium.parameters.shear_modulus=1,10,1e3,1e4,1e5
-          --measure amplitude --measure R_max --measure collapse_time -j 1 --set solve.cycles=60)
+          --measure amplitude --measure R_max --measure collapse_time -j 1 --set solve.cycles=60
+          --set solve.rtol=1e-10 --set solve.atol=1e-12)
 descendants() { # pids of all descendants of $1
   local kids k
   kids=$(ps -o pid= --ppid "$1" 2>/dev/null)

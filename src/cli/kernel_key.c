@@ -60,6 +60,24 @@ static void put_bytes(buf *b, const char *path) {
   puts_(b, ""); /* the end of the file */
 }
 
+/* The scene JSON without its "sets" line: the --set list is provenance (every folded value it
+ * changes is in the groups and parameters), so a sweep at another solve.rtol or output.* setting
+ * reuses its kernel.  The line is written by cli_compile.c's write_scene_json, one line. */
+static void put_scene_json(buf *b, const char *path) {
+  FILE *fp = fopen(path, "rb");
+  if (fp == NULL) {
+    puts_(b, "<unreadable>");
+    return;
+  }
+  char line[65536];
+  while (fgets(line, sizeof line, fp) != NULL) {
+    if (strncmp(line, "  \"sets\": ", 10) != 0)
+      put(b, line, strlen(line));
+  }
+  fclose(fp);
+  puts_(b, "");
+}
+
 static int cmp_str(const void *a, const void *b) {
   return strcmp(*(char *const *)a, *(char *const *)b);
 }
@@ -150,7 +168,7 @@ int hb_kernel_cache_key(const char *scene_json, const hb_argv *cc_flags, const c
   snprintf(abi, sizeof abi, "hyperbubble kernel key 1, kernel ABI %d, specialised ABI %d",
            HB_KERNEL_ABI, HB_SPECIALISED_ABI);
   puts_(&b, abi);
-  put_bytes(&b, scene_json); /* its content: the file itself lies in a fresh temporary dir */
+  put_scene_json(&b, scene_json); /* its content: the file lies in a fresh temporary dir */
   for (size_t i = 0; i < cc_flags->n; i++) {
     const char *f = cc_flags->v[i];
     puts_(&b, f);

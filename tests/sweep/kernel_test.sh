@@ -50,7 +50,16 @@ cmp c1.csv c2.csv || fail "the cached kernel gave other rows"
 HB_PYTHON=$work/py CC=$work/cc "$hb" sweep "$SCENE" "${B[@]}" --set forcing.amplitude=7e4 -o c3.csv 2>c3.err ||
   fail "sweep with another folded amplitude"
 grep -q "(built now" c3.err || fail "another folded value reused a kernel: $(cat c3.err)"
-echo "cache key: a hit runs no python and no cc; a new folded value rebuilds"
+# solve.rtol is read by the kernel at run time: another tolerance reuses the kernel, and its
+# rows equal those of a kernel built fresh for that tolerance
+HB_PYTHON=$work/py CC=$work/cc "$hb" sweep "$SCENE" "${B[@]}" --set solve.rtol=1e-9 -o c4.csv 2>c4.err ||
+  fail "sweep at rtol 1e-9"
+grep -q "(from the cache" c4.err || fail "another solve.rtol rebuilt the kernel: $(cat c4.err)"
+HB_KERNEL_CACHE=$work/cache2 "$hb" sweep "$SCENE" "${B[@]}" --set solve.rtol=1e-9 -o c5.csv 2>c5.err ||
+  fail "sweep at rtol 1e-9, fresh cache"
+grep -q "(built now" c5.err || fail "fresh cache did not build: $(cat c5.err)"
+cmp c4.csv c5.csv || fail "the reused kernel's rows at rtol 1e-9 differ from a fresh kernel's"
+echo "cache key: a hit runs no python and no cc; a new folded value rebuilds; a new rtol reuses"
 
 # The kernel (dop853 for the default rk8pd) and the runtime (rk8pd) are different 8th-order
 # pairs at rtol = 1e-10: their rows differ by the global error of each, which the tolerance

@@ -101,6 +101,19 @@ def free_groups(scene: dict) -> tuple[set[str], set[int]]:
 
 
 
+def km_lhs_rhs(x, v, ic, mu, S, pv, gas, k3, E, dE, pinf, dpinf):
+    """The one symbolic Keller–Miksis (2.19)–(2.20) / Rayleigh–Plesset (2.17) (ic = 0): the bracket
+    Rddot is multiplied by (lhs) and the right-hand side (rhs), dimensionless (module docstring).
+    gas = p_G x^(-3k); used by the specialised solvers and by derive/scene_sens.py."""
+    pB = pv + gas
+    dpB = -k3 * gas * v / x
+    pa = pB - 2 * S / x - 4 * mu * v / x - E  # (2.20), errata
+    lhs = (1 - v * ic) * x + 4 * mu * ic
+    rhs = ((1 + v * ic) * (pa - pinf) - sp.Rational(3, 2) * (1 - v * ic / 3) * v**2
+           + x * ic * (dpB + 2 * S * v / x**2 + 4 * mu * v**2 / x**2 - dE * v - dpinf))
+    return lhs, rhs
+
+
 class _Emitter:
     """Builds one specialised RHS (prefix PFX) from a resolved scene."""
 
@@ -201,12 +214,7 @@ class _Emitter:
             st.append(const_double(xk, sp.Pow(x, -k3)))
             gas = pG * xk
         pv, S, mu, ic = self.g("pv_h"), self.g("S_h"), self.g("mu_h"), self.g("inv_c")
-        pB = pv + gas
-        dpB = -k3 * gas * v / x
-        pa = pB - 2 * S / x - 4 * mu * v / x - E  # (2.20), errata
-        lhs = (1 - v * ic) * x + 4 * mu * ic
-        rhs = ((1 + v * ic) * (pa - pinf) - sp.Rational(3, 2) * (1 - v * ic / 3) * v**2
-               + x * ic * (dpB + 2 * S * v / x**2 + 4 * mu * v**2 / x**2 - dE * v - dpinf))
+        lhs, rhs = km_lhs_rhs(x, v, ic, mu, S, pv, gas, k3, E, dE, pinf, dpinf)
         # one division for every negative power of x: x^-n -> ix^n, ix = 1/x
         ix = sp.Symbol("ix_", positive=True)
 

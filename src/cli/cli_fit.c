@@ -38,7 +38,7 @@ static void fit_help(FILE *fp) {
           "  --starts N        N starts: INIT and N-1 points of a space-filling design of\n"
           "                    the box (deterministic); the best is reported (default 1)\n"
           "  --jacobian fd     central differences in the fitted coordinates (default);\n"
-          "                    'analytic' (forward sensitivities) is not built yet\n"
+          "                    'analytic': forward sensitivities (one augmented solve)\n"
           "  --set K=V         override a scene key before fitting\n"
           "  -o FILE           the JSON report to FILE instead of stdout\n"
           "  --plot FILE.png   the frames with error bars, the fitted R(t) and the residuals\n"
@@ -69,7 +69,9 @@ static void write_json(FILE *fp, const fit_problem *p, const fit_result *r, cons
           p->rhs_evals, p->solves, p->failed_solves);
   fputs("  \"wall_s\": ", fp);
   jnum(fp, r->wall_s);
-  fputs(",\n  \"jacobian\": \"fd\",\n  \"method\": ", fp);
+  fputs(",\n", fp);
+  fprintf(fp, "  \"sensitivity_rhs_evals\": %ld,\n", p->sens_rhs_evals);
+  fprintf(fp, "  \"jacobian\": \"%s\",\n  \"method\": ", p->jac_analytic ? "analytic" : "fd");
   hb_json_write_string(fp, p->method);
   fputs(",\n  \"parameters\": {", fp);
   for (size_t j = 0; ok && j < p->nkeys; j++) {

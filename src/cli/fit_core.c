@@ -635,6 +635,111 @@ static int fd_jacobian(fit_problem *p, const double *u, double *J, double *rp, d
   return 0;
 }
 
+/* dr/du from the forward sensitivities (hb_sensitivities): one augmented solve.  The weights of
+ * a continuation stage (sigma_t > 0) depend on Rdot; their derivative is left out (a
+ * Gauss-Newton approximation of the early stages only: the final stage has sigma_t = 0 and its
+ * Jacobian is exact).  dR/dshift = -Rdot at the frame.  0, or 1 (p->last_fail). */
+static int analytic_jacobian(fit_problem *p, const double *u, double *J) {
+  const fit_data *d = p->data;
+  const size_t n = d->n, k = p->nkeys;
+  const double shift = shift_of(p, u);
+  double *buf = calloc(3 * n + n * k, sizeof *buf);
+  if (buf == NULL) {
+    snprintf(p->last_fail, sizeof p->last_fail, "out of memory");
+    return 1;
+  }
+  double *tm = buf, *R = buf + n, *Rdot = buf + 2 * n, *dR = buf + 3 * n;
+  for (size_t i = 0; i < n; i++) {
+    tm[i] = d->t[i] - shift;
+  }
+  const char *keys[FIT_MAX_KEYS];
+  size_t col[FIT_MAX_KEYS], nk = 0;
+  for (size_t j = 0; j < k; j++) {
+    if (!p->keys[j].shift) {
+      col[nk] = j;
+      keys[nk++] = p->keys[j].key;
+    }
+  }
+  p->solves++;
+  int out = 1;
+  hb_scene *s = tm[0] >= 0.0 ? eval_scene(p, u, tm, n) : NULL;
+  if (s != NULL) {
+    char err[512];
+    long nrhs = 0;
+    int rc = hb_sensitivities(s, keys, nk, tm, n, R, Rdot, dR, &nrhs, err, sizeof err);
+    p->rhs_evals += nrhs;
+    p->sens_rhs_evals += nrhs;
+    if (rc != 0) {
+      snprintf(p->last_fail, sizeof p->last_fail, "the sensitivity solve failed: %.280s", err);
+    } else {
+      out = 0;
+    }
+    hb_scene_free(s);
+  } else if (tm[0] < 0.0) {
+    snprintf(p->last_fail, sizeof p->last_fail, "data.time_shift puts a frame before t = 0");
+  }
+  for (size_t i = 0; out == 0 && i < n; i++) {
+    double w = p->sigma_known ? d->sigma[i] : p->wscale;
+    if (p->sigma_t > 0.0) {
+      double q = Rdot[i] * p->sigma_t / (p->sigma_known ? d->sigma[i] : p->noise_floor);
+      w *= sqrt(1.0 + q * q);
+    }
+    for (size_t j = 0; j < k; j++) {
+      J[i * k + j] = 0.0;
+    }
+    for (size_t m = 0; m < nk; m++) {
+      const fit_key *fk = &p->keys[col[m]];
+      J[i * k + col[m]] = dR[i * nk + m] * (fk->log ? key_value(fk, u[col[m]]) : 1.0) / w;
+    }
+    for (size_t j = 0; j < k; j++) {
+      if (p->keys[j].shift) {
+        J[i * k + j] = -Rdot[i] * (p->keys[j].log ? exp(u[j]) : 1.0) / w;
+      }
+    }
+    if (!isfinite(R[i])) {
+      out = 1;
+      snprintf(p->last_fail, sizeof p->last_fail, "a non-finite radius at t = %.9g s", tm[i]);
+    }
+  }
+  if (out != 0) {
+    p->failed_solves++;
+  }
+  free(buf);
+  return out;
+}
+
+/* Every free key has a forward sensitivity and the method is one of src/rk: 0, or 2 + message
+ * (hb_sensitivities with no times only checks). */
+static int analytic_supported(fit_problem *p, char *err, size_t errlen) {
+  double u[FIT_MAX_KEYS], t = p->scene_t_end;
+  const char *keys[FIT_MAX_KEYS];
+  size_t nk = 0;
+  for (size_t j = 0; j < p->nkeys; j++) {
+    u[j] = p->keys[j].log ? log(p->keys[j].init) : p->keys[j].init;
+    if (!p->keys[j].shift) {
+      keys[nk++] = p->keys[j].key;
+    }
+  }
+  hb_scene *s = eval_scene(p, u, &t, 1);
+  if (s == NULL) {
+    snprintf(err, errlen, "--jacobian analytic: %.400s", p->last_fail);
+    return 2;
+  }
+  char msg[512];
+  double R, Rdot, dR[FIT_MAX_KEYS];
+  int rc = hb_sensitivities(s, keys, nk, &t, 0, &R, &Rdot, dR, NULL, msg, sizeof msg);
+  hb_scene_free(s);
+  if (rc == 2) {
+    snprintf(err, errlen, "--jacobian analytic: %.400s", msg);
+    return 2;
+  }
+  return 0;
+}
+
+static int jacobian(fit_problem *p, const double *u, double *J, double *rp, double *rm) {
+  return p->jac_analytic ? analytic_jacobian(p, u, J) : fd_jacobian(p, u, J, rp, rm);
+}
+
 /* ------------------------------------------------------------------ GSL callbacks */
 
 typedef struct gsl_ctx {
@@ -665,7 +770,7 @@ static int cb_df(const gsl_vector *z, void *params, gsl_matrix *Jz) {
   const size_t n = c->p->data->n, k = c->p->nkeys;
   double u[FIT_MAX_KEYS], dudz[FIT_MAX_KEYS];
   z_to_u(c->p, z, u, dudz);
-  if (fd_jacobian(c->p, u, c->J, c->rp, c->rm) != 0) {
+  if (jacobian(c->p, u, c->J, c->rp, c->rm) != 0) {
     return GSL_EBADFUNC;
   }
   for (size_t i = 0; i < n; i++) {
@@ -973,11 +1078,8 @@ static void one_start(fit_problem *p, gsl_ctx *c, const double *u0, start_out *o
 int fit_run(fit_problem *p, int starts, fit_jacobian_kind jac, fit_result *res, char *err,
             size_t errlen) {
   memset(res, 0, sizeof *res);
-  if (jac == FIT_JAC_ANALYTIC) {
-    snprintf(err, errlen,
-             "--jacobian analytic: the forward sensitivities are not built yet (derive/ does not "
-             "emit dE/dtheta, and the augmented right-hand side from derive/scene_rhs.py's "
-             "equation is missing; docs/fitting.md); use --jacobian fd");
+  p->jac_analytic = jac == FIT_JAC_ANALYTIC;
+  if (p->jac_analytic && analytic_supported(p, err, errlen) != 0) {
     return 2;
   }
   const size_t n = p->data->n, k = p->nkeys;
@@ -1032,7 +1134,7 @@ int fit_run(fit_problem *p, int starts, fit_jacobian_kind jac, fit_result *res, 
     res->iterations = best.iterations;
     snprintf(res->status, sizeof res->status, "ok");
     /* the statistics at the optimum, from a Jacobian in u formed there */
-    if (fit_residuals(p, best.u, r) != 0 || fd_jacobian(p, best.u, c.J, c.rp, c.rm) != 0) {
+    if (fit_residuals(p, best.u, r) != 0 || jacobian(p, best.u, c.J, c.rp, c.rm) != 0) {
       snprintf(res->status, sizeof res->status, "no_convergence");
       snprintf(res->message, sizeof res->message,
                "the optimum could not be re-solved for its Jacobian: %s", p->last_fail);

@@ -50,6 +50,8 @@ typedef struct fit_problem {
   double scene_t_end; /* solve.t_end of the scene, s */
   /* counters: a problem is used by one thread */
   long rhs_evals, solves, failed_solves;
+  long sens_rhs_evals; /* of them, augmented (sensitivity) RHS evaluations */
+  int jac_analytic;    /* the Jacobian from hb_sensitivities (else central differences) */
   char last_fail[320]; /* why the last failed evaluation failed */
 } fit_problem;
 

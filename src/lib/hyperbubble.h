@@ -175,6 +175,24 @@ double hb_scene_time_scale(const hb_scene *scene);
  * A step is applied at t = 0+, so every t >= 0 sees p0 + A. */
 void hb_scene_forcing(const hb_scene *scene, double t, double *p, double *dpdt);
 
+/* ---------------------------------------------------------- sensitivities */
+
+#define HB_SENS_MAX_KEYS 16
+
+/* Forward sensitivities (docs/fitting.md, "Sensitivities"): integrates the state together with
+ * its derivatives with respect to the scene keys `keys` (medium.parameters.NAME,
+ * medium.viscosity, medium.surface_tension, medium.sound_speed, bubble.radius,
+ * bubble.initial_radius, bubble.initial_velocity, bubble.gas_pressure, bubble.vapour_pressure,
+ * bubble.polytropic_exponent, bubble.equilibrium_radius) with the scene's solve.method (a src/rk
+ * stepper; dense output), rtol and atol, the sensitivities in the error norm.  At the n
+ * increasing times (s, >= 0) it writes R (m), Rdot (m/s) and dR[i * nkeys + k] = dR(t_i)/d
+ * theta_k (SI).  *n_rhs (if not NULL) gets the augmented RHS evaluations.  0; 1 when the
+ * integration failed; 2 for what cannot be done (an unsupported key, a GSL method); err says
+ * which. */
+int hb_sensitivities(const hb_scene *scene, const char *const *keys, size_t nkeys,
+                     const double *times, size_t n, double *R, double *Rdot, double *dR,
+                     long *n_rhs, char *err, size_t errlen);
+
 /* ---------------------------------------------------------------- solver */
 
 /* Flags for hb_solver_alloc: what to record besides the summary. */

@@ -227,12 +227,13 @@ def _free_arg(item):
     return f"{key}={nums[0]}" + (f":{nums[1]}:{nums[2]}" if len(nums) == 3 else "")
 
 
-def fit(scene, data, free, *, window=None, starts=None, jacobian="fd", plot=None, timeout=None):
+def fit(scene, data, free, *, window=None, starts=None, jacobian="auto", plot=None, timeout=None):
     """Fit free scene keys to a measured radius history with `hyperbubble fit` (docs/fitting.md).
 
     data: the path of a CSV with columns t_s, R_m[, sigma_m], or a (t, R) or (t, R, sigma)
     tuple of 1-d arrays (written to a temporary CSV).  free: a list of 'key', ('key', init) or
-    ('key', init, lo, hi).  window: (t0, t1).  starts: the number of starts.  jacobian: 'fd'.
+    ('key', init, lo, hi).  window: (t0, t1).  starts: the number of starts.  jacobian: 'auto'
+    (forward sensitivities where every key has one, else fd), 'fd' or 'analytic'.
     plot: a path for the fit plot.  Returns the JSON report as a dict (status, parameters
     {key: {value, stderr, ci95}}, correlation, chi2, aic, bic, ...); a failed fit comes back
     with its status, bad input raises ValueError/TypeError (SceneError for the scene)."""
@@ -245,8 +246,8 @@ def fit(scene, data, free, *, window=None, starts=None, jacobian="fd", plot=None
     fargs = []
     for item in free:
         fargs += ["--free", _free_arg(item)]
-    if jacobian not in ("fd", "analytic"):
-        raise ValueError(f"jacobian: expected 'fd' or 'analytic', got {jacobian!r}")
+    if jacobian not in ("fd", "analytic", "auto"):
+        raise ValueError(f"jacobian: expected 'auto', 'fd' or 'analytic', got {jacobian!r}")
     with tempfile.TemporaryDirectory(prefix="hyperbubble-fit-") as tmp:
         if isinstance(data, (str, os.PathLike)):
             dpath = os.fspath(data)

@@ -20,7 +20,7 @@ static void fit_help(FILE *fp) {
   fprintf(fp,
           "usage: hyperbubble fit SCENE.toml --data frames.csv --free KEY[=INIT[:LO:HI]] ...\n"
           "                       [-o fit.json] [--window t0:t1] [--starts N]\n"
-          "                       [--jacobian fd|analytic] [--set section.key=value ...]\n"
+          "                       [--jacobian auto|fd|analytic] [--set section.key=value ...]\n"
           "                       [--plot fit.png]\n\n"
           "Fits free scene keys to a measured radius history by Levenberg-Marquardt\n"
           "(docs/fitting.md) and writes the estimates, standard errors, 95%% intervals,\n"
@@ -37,8 +37,9 @@ static void fit_help(FILE *fp) {
           "  --window t0:t1    fit only the frames with t0 <= t_s <= t1\n"
           "  --starts N        N starts: INIT and N-1 points of a space-filling design of\n"
           "                    the box (deterministic); the best is reported (default 1)\n"
-          "  --jacobian fd     central differences in the fitted coordinates (default);\n"
-          "                    'analytic': forward sensitivities (one augmented solve)\n"
+          "  --jacobian auto   forward sensitivities (one augmented solve) when every free\n"
+          "                    key has one, else fd (default); 'analytic' insists on them;\n"
+          "                    'fd': central differences in the fitted coordinates\n"
           "  --set K=V         override a scene key before fitting\n"
           "  -o FILE           the JSON report to FILE instead of stdout\n"
           "  --plot FILE.png   the frames with error bars, the fitted R(t) and the residuals\n"
@@ -357,7 +358,7 @@ static int parse_window(const char *s, double *t0, double *t1) {
 
 int hb_cli_fit(int argc, char **argv) {
   const char *scene_path = NULL, *data_path = NULL, *out = NULL, *window = NULL, *png = NULL;
-  const char *jac = "fd";
+  const char *jac = "auto";
   char *frees[MAX_FREE + 1];
   char *sets[FIT_MAX_SETS];
   int nfree = 0, nset = 0;
@@ -428,8 +429,10 @@ int hb_cli_fit(int argc, char **argv) {
     jk = FIT_JAC_FD;
   } else if (strcmp(jac, "analytic") == 0) {
     jk = FIT_JAC_ANALYTIC;
+  } else if (strcmp(jac, "auto") == 0) {
+    jk = FIT_JAC_AUTO;
   } else {
-    fprintf(stderr, "hyperbubble fit: --jacobian %s: expected fd or analytic\n", jac);
+    fprintf(stderr, "hyperbubble fit: --jacobian %s: expected fd, analytic or auto\n", jac);
     return 2;
   }
   if (nfree == 0) {

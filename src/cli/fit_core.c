@@ -1078,9 +1078,13 @@ static void one_start(fit_problem *p, gsl_ctx *c, const double *u0, start_out *o
 int fit_run(fit_problem *p, int starts, fit_jacobian_kind jac, fit_result *res, char *err,
             size_t errlen) {
   memset(res, 0, sizeof *res);
-  p->jac_analytic = jac == FIT_JAC_ANALYTIC;
+  p->jac_analytic = jac != FIT_JAC_FD;
   if (p->jac_analytic && analytic_supported(p, err, errlen) != 0) {
-    return 2;
+    if (jac == FIT_JAC_ANALYTIC) {
+      return 2;
+    }
+    p->jac_analytic = 0;
+    err[0] = '\0';
   }
   const size_t n = p->data->n, k = p->nkeys;
   double t0 = now_s();

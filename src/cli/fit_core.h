@@ -74,7 +74,8 @@ int fit_residuals(fit_problem *p, const double *u, double *r);
  * and R (m), for the plot.  0, or 1 when the solve failed (p->last_fail). */
 int fit_curve(fit_problem *p, const double *u, size_t n, double *t, double *R);
 
-typedef enum fit_jacobian_kind { FIT_JAC_FD, FIT_JAC_ANALYTIC } fit_jacobian_kind;
+/* FIT_JAC_AUTO: analytic when every free key has a forward sensitivity, else fd */
+typedef enum fit_jacobian_kind { FIT_JAC_FD, FIT_JAC_ANALYTIC, FIT_JAC_AUTO } fit_jacobian_kind;
 
 typedef struct fit_result {
   char status[32]; /* "ok", "all_starts_failed", "no_convergence" (docs/fitting.md) */
@@ -106,7 +107,7 @@ typedef struct fit_result {
 /* Fit from INIT and from starts - 1 further points of a space-filling design of the box
  * (a Halton sequence with a fixed random shift: deterministic), keep the lowest chi2, then
  * the statistics at it.  0 with *res filled (res->status may name a failure), or 2 + message
- * for what cannot be done (the analytic Jacobian). */
+ * for what cannot be done (--jacobian analytic for a key without a forward sensitivity). */
 int fit_run(fit_problem *p, int starts, fit_jacobian_kind jac, fit_result *res, char *err,
             size_t errlen);
 

@@ -127,13 +127,23 @@ class Recovery(unittest.TestCase):
         with tempfile.TemporaryDirectory() as t:
             csv = os.path.join(t, "clean.csv")
             frames(csv, "--noise", "0")
-            r = fit("--data", csv, "--free", G + "=2000", "--free", MU + "=0.12",
-                    "--free", "data.time_shift=-3e-7:-2e-6:2e-6")
+            # the one-sided difference columns are what this exercises: --jacobian fd
+            free = ["--free", G + "=2000", "--free", MU + "=0.12",
+                    "--free", "data.time_shift=-3e-7:-2e-6:2e-6"]
+            r = fit("--data", csv, "--jacobian", "fd", *free)
             self.assertEqual(r.returncode, 0, r.stderr)
             d = json.loads(r.stdout)
             self.assertEqual(d["status"], "ok")
             self.assertGreater(d["failed_solves"], 0)
             # stalled at the edge: 1e-4, not the 1e-6 of an interior optimum
+            for key, true in TRUTH.items():
+                self.assertLess(abs(d["parameters"][key]["value"] / true - 1.0), 1e-4, d)
+            self.assertLess(abs(d["parameters"]["data.time_shift"]["value"]), 1e-10)
+            # the sensitivities need no step across the edge: the same optimum
+            r = fit("--data", csv, "--jacobian", "analytic", *free)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            d = json.loads(r.stdout)
+            self.assertEqual(d["status"], "ok")
             for key, true in TRUTH.items():
                 self.assertLess(abs(d["parameters"][key]["value"] / true - 1.0), 1e-4, d)
             self.assertLess(abs(d["parameters"]["data.time_shift"]["value"]), 1e-10)
@@ -163,6 +173,56 @@ class Recovery(unittest.TestCase):
             self.assertAlmostEqual(w["ln(forcing.ambient_pressure)"] /
                                    w["ln(bubble.vapour_pressure)"], pv / p0, delta=1e-3 * pv / p0)
             self.assertIn("warning: not identifiable", r.stderr)
+
+
+class Analytic(unittest.TestCase):
+    """--jacobian analytic (forward sensitivities, src/lib/hb_sens.c) against --jacobian fd: the
+    same optimum (the residuals are the same solves; only the Jacobian differs, and LM stops
+    where J^T r = 0 to the solves' resolution), at fewer RHS evaluations."""
+
+    def both(self, *args):
+        out = {}
+        for jac in ("fd", "analytic"):
+            r = fit(*args, "--jacobian", jac)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            out[jac] = json.loads(r.stdout)
+            self.assertEqual(out[jac]["status"], "ok")
+            self.assertEqual(out[jac]["jacobian"], jac)
+        return out["fd"], out["analytic"]
+
+    def test_bundled_two_keys_same_estimates(self):
+        fd, an = self.both("--data", FRAMES, "--free", G + "=1e3", "--free", MU + "=0.05")
+        for key in (G, MU):
+            a, b = fd["parameters"][key], an["parameters"][key]
+            self.assertLess(abs(b["value"] / a["value"] - 1.0), 1e-6, (key, a, b))
+            # the covariance is (J^T J)^-1 of the two Jacobians: equal to their difference
+            self.assertLess(abs(b["stderr"] / a["stderr"] - 1.0), 1e-4, (key, a, b))
+        self.assertGreater(an["sensitivity_rhs_evals"], 0)
+        self.assertEqual(fd["sensitivity_rhs_evals"], 0)
+        self.assertLess(an["rhs_evals"], fd["rhs_evals"])
+
+    def test_four_keys_same_estimates(self):
+        with tempfile.TemporaryDirectory() as t:
+            csv = os.path.join(t, "shifted.csv")
+            frames(csv, "--noise", "0", "--t0", "5e-7", "--shift", "3e-7")
+            fd, an = self.both("--data", csv, "--free", G + "=1e3", "--free", MU + "=0.05",
+                               "--free", "bubble.radius=40e-6",
+                               "--free", "data.time_shift=0:-2e-6:2e-6")
+        for key in (G, MU, "bubble.radius"):
+            a, b = fd["parameters"][key]["value"], an["parameters"][key]["value"]
+            self.assertLess(abs(b / a - 1.0), 1e-6, key)
+        self.assertLess(abs(an["parameters"]["data.time_shift"]["value"] - 3e-7), 5e-13)
+        # at four keys the Jacobian of fd costs 8 solves, the sensitivities one: >= 2x cheaper
+        self.assertLess(2 * an["rhs_evals"], fd["rhs_evals"])
+
+    def test_auto_is_analytic_where_it_can_be(self):
+        r = fit("--data", FRAMES, "--free", G + "=1e3", "--free", MU + "=0.05")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(json.loads(r.stdout)["jacobian"], "analytic")
+        # medium.density moves the velocity scale U: no sensitivity, so auto takes fd
+        r = fit("--data", FRAMES, "--free", G + "=1e3", "--free", "medium.density=1064:900:1200")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(json.loads(r.stdout)["jacobian"], "fd")
 
 
 class Determinism(unittest.TestCase):
@@ -362,9 +422,10 @@ class BadInput(unittest.TestCase):
         self.assertIn("--data FILE:SCENE) is not implemented yet", r.stderr)
 
     def test_not_built(self):
-        self.check(self.FREE + ["--jacobian", "analytic"], "forward sensitivities are not built")
+        self.check(self.FREE + ["--free", "medium.density", "--jacobian", "analytic"],
+                   "--jacobian analytic: key 'medium.density': no forward sensitivity")
         self.check(self.FREE + ["--models", "neo_hookean"], "--models is not implemented yet")
-        self.check(self.FREE + ["--jacobian", "exact"], "--jacobian exact: expected fd or analytic")
+        self.check(self.FREE + ["--jacobian", "exact"], "--jacobian exact: expected fd, analytic or auto")
         self.check(self.FREE + ["--starts", "0"], "--starts 0: expected an integer")
 
 

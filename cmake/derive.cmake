@@ -8,7 +8,7 @@
 
 set(HB_DERIVED ${CMAKE_BINARY_DIR}/derived)
 file(GLOB HB_GENERATOR_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/derive/*.py)
-list(FILTER HB_GENERATOR_FILES EXCLUDE REGEX "/scene_[^/]*\\.py$")  # specialised-solver emitter, not a model input
+list(FILTER HB_GENERATOR_FILES EXCLUDE REGEX "/scene_[^/]*\\.py$")  # specialised-solver and sensitivity emitters (tests/c/fit.cmake checks hb_km_sens.h), not model inputs
 list(FILTER HB_GENERATOR_FILES EXCLUDE REGEX "/tableaux\\.py$")  # Runge–Kutta tableaux (tests/c/rk.cmake checks them)
 file(GLOB HB_SHIPPED_SPECS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/derive/models/*.toml)
 list(SORT HB_SHIPPED_SPECS)
@@ -76,8 +76,9 @@ add_custom_target(regenerate
           --reference ${PROJECT_SOURCE_DIR}/generated/reference --manifest ${PROJECT_SOURCE_DIR}/generated/MANIFEST
           --docs ${PROJECT_SOURCE_DIR}/docs/models.md ${HB_SHIPPED_SPECS}
   COMMAND ${HB_PYTHON} ${PROJECT_SOURCE_DIR}/derive/tableaux.py
+  COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_SOURCE_DIR} PYTHONDONTWRITEBYTECODE=1 ${HB_PYTHON} -m derive.scene_sens
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-  COMMENT "derive: rewriting generated/ and docs/models.md from derive/models/ (and generated/hb_rk_tableaux.h)"
+  COMMENT "derive: rewriting generated/ and docs/models.md from derive/models/ (and generated/hb_rk_tableaux.h, generated/hb_km_sens.h)"
   VERBATIM)
 
 add_library(hb_models STATIC

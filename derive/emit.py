@@ -20,7 +20,7 @@ from .cescape import c_comment_text, c_string_literal
 from .spec import ModelSpec
 from .verify import Report
 
-ABI_VERSION = 1
+ABI_VERSION = 2
 
 
 @dataclass
@@ -99,6 +99,63 @@ def _nodes(name: str, nodes) -> str:
             f"static const double {name}_w[{len(nodes)}] = {{{ws}}};\n")
 
 
+def _dp_fill(s, P: str) -> str:
+    if not s.parameters:
+        return "  (void)L;\n  (void)p;\n  (void)dE_dp;\n  (void)dg_dp;\n"
+    return "".join(f"  dE_dp[{j}] = {P}_E_dp{j}(L, p);\n  dg_dp[{j}] = {P}_g_dp{j}(L, p);\n"
+                   for j in range(len(s.parameters)))
+
+
+def _emit_dp(b: Built) -> str:
+    """dE/dp_j and d(dE/dL)/dp_j for every parameter: sympy differentiates the same E and g the
+    header evaluates; E's near-reference branch and the quadrature integrate dg/dp_j exactly as
+    they integrate g (the derivative under the integral)."""
+    s, t = b.spec, b.term
+    P = f"hb_{s.name}"
+    out = []
+    for j, prm in enumerate(s.parameters):
+        x = prm.symbol
+        name = f"{prm.name}, p[{j}]"
+        if t.g_singular:
+            out.append(_fn(s, f"dD_dp{j}", "lam", sp.diff(t.dD, x), f"d2(T_tt - T_rr)/dlam d({name})", P))
+            out.append(_fn(s, f"g_direct_dp{j}", "L", sp.diff(t.g, x), f"d g_direct/d({name}); 0/0 at L = 1", P))
+            out.append(f"""/* d g/d({name}): near L = 1 from int_0^1 dD'/dp (1 + t h) dt, as g. */
+static inline double {P}_g_dp{j}(double L, const double *p) {{
+  if (fabs(L - 1.0) < {c_double(NEAR)}) {{
+    const double q = hb_gl_sum({P}_dD_dp{j}, 1.0, L - 1.0, p, {NEAR_NODES}, {P}_near_x, {P}_near_w);
+    return 2.0 * q / (L * (L * L + L + 1.0));
+  }}
+  return {P}_g_direct_dp{j}(L, p);
+}}
+""")
+        else:
+            out.append(_fn(s, f"g_dp{j}", "L", sp.diff(t.g, x), f"d(dE/dL)/d({name})", P))
+        if t.method == "closed_form" and t.E_rational:
+            out.append(_fn(s, f"E_dp{j}", "L", sp.diff(t.E, x), f"dE/d({name}), closed form", P))
+        elif t.method == "closed_form":
+            out.append(_fn(s, f"E_closed_dp{j}", "L", sp.diff(t.E, x), f"dE/d({name}), closed form (cancels near L = 1)", P))
+            out.append(f"""/* dE/d({name}).  Near L = 1: h int_0^1 dg/dp (1 + t h) dt, as E. */
+static inline double {P}_E_dp{j}(double L, const double *p) {{
+  if (fabs(L - 1.0) < {c_double(NEAR)}) {{
+    return (L - 1.0) * hb_gl_sum({P}_g_dp{j}, 1.0, L - 1.0, p, {NEAR_NODES}, {P}_near_x, {P}_near_w);
+  }}
+  return {P}_E_closed_dp{j}(L, p);
+}}
+""")
+        else:
+            q = QUADRATURE
+            out.append(f"""/* dE/d({name}) = int_1^L dg/dp, as E (the derivative under the integral); near L = 1,
+ * where dg/dp cancels to rounding and the adaptive test could not be met, one fixed panel. */
+static inline double {P}_E_dp{j}(double L, const double *p) {{
+  if (fabs(L - 1.0) < {c_double(NEAR)}) {{
+    return (L - 1.0) * hb_gl_sum({P}_g_dp{j}, 1.0, L - 1.0, p, {NEAR_NODES}, {P}_near_x, {P}_near_w);
+  }}
+  return hb_quad_log({P}_g_dp{j}, L, p, {q['nodes']}, {P}_quad_x, {P}_quad_w, {c_double(q['panel'])}, {c_double(q['rtol'])}, {q['max_depth']});
+}}
+""")
+    return "\n".join(out)
+
+
 def emit_header(b: Built) -> str:
     s, t, m = b.spec, b.term, b.mech
     P = f"hb_{s.name}"
@@ -108,7 +165,8 @@ def emit_header(b: Built) -> str:
     out.append(f"/* {ascii_comment(s.description)}\n * Reference: {ascii_comment(s.reference)} */\n")
     enum = [f"  HB_{s.name.upper()}_{prm.name.upper()} = {i}," for i, prm in enumerate(s.parameters)]
     out.append("enum {\n" + "\n".join(enum + [f"  HB_{s.name.upper()}_N_PARAMS = {len(s.parameters)}"]) + "\n};\n")
-    needs_near = t.g_singular or (t.method == "closed_form" and not t.E_rational)
+    # (quadrature models: dE/dp near L = 1, where their integrands cancel, _emit_dp)
+    needs_near = t.g_singular or t.method == "quadrature" or (t.method == "closed_form" and not t.E_rational)
     if needs_near:
         out.append("/* Gauss-Legendre nodes on [0, 1] for the near-reference branch (derive/elastic.py) */")
         out.append(_nodes(f"{P}_near", gauss_legendre(NEAR_NODES)))
@@ -170,6 +228,7 @@ static inline double {P}_E(double L, const double *p) {{
   return hb_quad_log({P}_g, L, p, {q['nodes']}, {P}_quad_x, {P}_quad_w, {c_double(q['panel'])}, {c_double(q['rtol'])}, {q['max_depth']});
 }}
 """)
+    out.append(_emit_dp(b))
     # domain
     if s.constraint is not None:
         margin = s.constraint.subs({I1s: I1_of_lam.subs(lam, L), I2s: I2_of_lam.subs(lam, L)})
@@ -190,6 +249,9 @@ static inline void {P}_elastic(double L, const double *p, hb_elastic *out) {{
   out->E = {P}_E(L, p);
   out->dE_dL = {P}_g(L, p);
 }}
+
+static inline void {P}_elastic_dp(double L, const double *p, double *dE_dp, double *dg_dp) {{
+{_dp_fill(s, P)}}}
 
 static inline void {P}_elastic_d2(double L, const double *p, hb_elastic *out) {{
   out->E = {P}_E(L, p);
@@ -247,6 +309,7 @@ def emit_registry(builts: list[Built], table: str, what: str) -> str:
                   f"    .domain = {P}_domain,",
                   f"    .elastic = {P}_elastic,",
                   f"    .elastic_d2 = {P}_elastic_d2,",
+                  f"    .elastic_dp = {P}_elastic_dp,",
                   f"    .stress = {P}_stress,",
                   "};", ""]
     lines.append(f"const hb_model *const {table}[] = {{")

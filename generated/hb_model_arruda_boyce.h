@@ -114,6 +114,80 @@ static inline double hb_arruda_boyce_E(double L, const double *p) {
   return hb_arruda_boyce_E_closed(L, p);
 }
 
+/* d(dE/dL)/d(shear_modulus, p[0]) */
+static inline double hb_arruda_boyce_g_dp0(double L, const double *p) {
+  const double lm = p[1]; /* locking_stretch, 1 */
+  const double t0 = 2.0*(L*L) + (1.0/(L*L*L*L));
+  const double r_ = (2.0/67375.0)*((L*L*L) + 1.0)*(67375.0 + 13475.0*t0/(lm*lm) + 4235.0*(t0*t0)/(lm*lm*lm*lm) + 1463.0*(t0*t0*t0)/(lm*lm*lm*lm*lm*lm) + 519.0*(t0*t0*t0*t0)/(lm*lm*lm*lm*lm*lm*lm*lm))/(L*L*L*L*L);
+  return r_;
+}
+
+/* dE/d(shear_modulus, p[0]), closed form (cancels near L = 1) */
+static inline double hb_arruda_boyce_E_closed_dp0(double L, const double *p) {
+  const double lm = p[1]; /* locking_stretch, 1 */
+  const double t0 = (L*L*L*L);
+  const double t1 = (1.0/t0);
+  const double t2 = (1.0/L);
+  const double t3 = (1.0/(lm*lm*lm*lm*lm*lm*lm*lm));
+  const double t4 = (1.0/(lm*lm*lm*lm*lm*lm));
+  const double t5 = (1.0/(lm*lm*lm*lm));
+  const double t6 = (1.0/(lm*lm));
+  const double t7 = (1.0/(L*L*L*L*L*L*L*L));
+  const double t8 = (L*L*L*L*L*L*L);
+  const double t9 = (L*L*L*L*L);
+  const double t10 = (1.0/t9);
+  const double t11 = (L*L*L);
+  const double t12 = (L*L);
+  const double t13 = (1.0/t12);
+  const double r_ = (33216.0/67375.0)*L*t3 + (4.0/5.0)*L*t6 + (4152.0/67375.0)*t0*t3 - 114.0/875.0*t1*t4 - 1.0/2.0*t1 - 24912.0/336875.0*t10*t3 - 2.0/25.0*t10*t6 + (88.0/525.0)*t11*t5 + (152.0/875.0)*t12*t4 - 16608.0/67375.0*t13*t3 - 2.0/5.0*t13*t6 - 456.0/875.0*t2*t4 - 2.0*t2 - 3114.0/67375.0*t3*t7 + (16608.0/471625.0)*t3*t8 - 177698853.0/881938750.0*t3 + (304.0/4375.0)*t4*t9 + (304209.0/637000.0)*t4 - 228.0/6125.0*t4/t8 + (88.0/175.0)*t5*log(L) + (341.0/3150.0)*t5 - 1.0/20.0*t6*t7 - 27.0/100.0*t6 + 5.0/2.0 - 88.0/525.0*t5/t11 - 44.0/525.0*t5/(L*L*L*L*L*L) - 22.0/1575.0*t5/(L*L*L*L*L*L*L*L*L) - 114.0/4375.0*t4/(L*L*L*L*L*L*L*L*L*L) - 8304.0/741125.0*t3/(L*L*L*L*L*L*L*L*L*L*L) - 11.0/1050.0*t5/(L*L*L*L*L*L*L*L*L*L*L*L) - 38.0/11375.0*t4/(L*L*L*L*L*L*L*L*L*L*L*L*L) - 4152.0/471625.0*t3/(L*L*L*L*L*L*L*L*L*L*L*L*L*L) - 19.0/7000.0*t4/(L*L*L*L*L*L*L*L*L*L*L*L*L*L*L*L) - 1038.0/1145375.0*t3/pow(L, 17.0) - 519.0/673750.0*t3/pow(L, 20.0);
+  return r_;
+}
+
+/* dE/d(shear_modulus, p[0]).  Near L = 1: h int_0^1 dg/dp (1 + t h) dt, as E. */
+static inline double hb_arruda_boyce_E_dp0(double L, const double *p) {
+  if (fabs(L - 1.0) < 0.1) {
+    return (L - 1.0) * hb_gl_sum(hb_arruda_boyce_g_dp0, 1.0, L - 1.0, p, 12, hb_arruda_boyce_near_x, hb_arruda_boyce_near_w);
+  }
+  return hb_arruda_boyce_E_closed_dp0(L, p);
+}
+
+/* d(dE/dL)/d(locking_stretch, p[1]) */
+static inline double hb_arruda_boyce_g_dp1(double L, const double *p) {
+  const double mu = p[0]; /* shear_modulus, Pa */
+  const double lm = p[1]; /* locking_stretch, 1 */
+  const double t0 = 2.0*(L*L) + (1.0/(L*L*L*L));
+  const double r_ = -4.0/67375.0*mu*t0*((L*L*L) + 1.0)*(13475.0 + 8470.0*t0/(lm*lm) + 4389.0*(t0*t0)/(lm*lm*lm*lm) + 2076.0*(t0*t0*t0)/(lm*lm*lm*lm*lm*lm))/((L*L*L*L*L)*(lm*lm*lm));
+  return r_;
+}
+
+/* dE/d(locking_stretch, p[1]), closed form (cancels near L = 1) */
+static inline double hb_arruda_boyce_E_closed_dp1(double L, const double *p) {
+  const double mu = p[0]; /* shear_modulus, Pa */
+  const double lm = p[1]; /* locking_stretch, 1 */
+  const double t0 = (1.0/(L*L*L*L*L*L*L*L));
+  const double t1 = (L*L*L*L*L);
+  const double t2 = (1.0/t1);
+  const double t3 = (L*L);
+  const double t4 = (1.0/t3);
+  const double t5 = (1.0/(lm*lm*lm*lm*lm*lm));
+  const double t6 = (1.0/(lm*lm*lm*lm));
+  const double t7 = (1.0/(lm*lm));
+  const double t8 = (L*L*L*L*L*L*L);
+  const double t9 = (L*L*L*L);
+  const double t10 = (L*L*L);
+  const double t11 = 138368630400.0*t7;
+  const double r_ = (1.0/206373667500.0)*mu*(-813940807680.0*L*t5 - 330197868000.0*L + 76306950720.0*t0*t5 + 20637366750.0*t0 - 86040130176.0*t1*t6 - t10*t11 + 122091121152.0*t2*t5 + 33019786800.0*t2 - 215100325440.0*t3*t6 + 406970403840.0*t4*t5 + 165098934000.0*t4 - 58138629120.0*t5*t8 - 101742600960.0*t5*t9 + 332652252816.0*t5 - 591341227785.0*t6 + 161325244080.0*t6/t9 + 46092926880.0*t6/t8 - 415105891200.0*t7*log(L) - 89363073800.0*t7 + 111441780450.0 + t11/t10 + 645300976320.0*t6/L + 69184315200.0*t7/(L*L*L*L*L*L) + 11530719200.0*t7/(L*L*L*L*L*L*L*L*L) + 32265048816.0*t6/(L*L*L*L*L*L*L*L*L*L) + 18498654720.0*t5/(L*L*L*L*L*L*L*L*L*L*L) + 8648039400.0*t7/(L*L*L*L*L*L*L*L*L*L*L*L) + 4136544720.0*t6/(L*L*L*L*L*L*L*L*L*L*L*L*L) + 14534657280.0*t5/(L*L*L*L*L*L*L*L*L*L*L*L*L*L) + 3360942585.0*t6/(L*L*L*L*L*L*L*L*L*L*L*L*L*L*L*L) + 1496214720.0*t5/pow(L, 17.0) + 1271782512.0*t5/pow(L, 20.0))/(lm*lm*lm);
+  return r_;
+}
+
+/* dE/d(locking_stretch, p[1]).  Near L = 1: h int_0^1 dg/dp (1 + t h) dt, as E. */
+static inline double hb_arruda_boyce_E_dp1(double L, const double *p) {
+  if (fabs(L - 1.0) < 0.1) {
+    return (L - 1.0) * hb_gl_sum(hb_arruda_boyce_g_dp1, 1.0, L - 1.0, p, 12, hb_arruda_boyce_near_x, hb_arruda_boyce_near_w);
+  }
+  return hb_arruda_boyce_E_closed_dp1(L, p);
+}
+
 /* Inside the valid interval: model exists and E, dE/dL are finite in double precision. */
 static inline int hb_arruda_boyce_ok(double L, const double *p) {
   const double E = hb_arruda_boyce_E(L, p), g = hb_arruda_boyce_g(L, p);
@@ -128,6 +202,13 @@ static inline void hb_arruda_boyce_domain(const double *p, double *L_min, double
 static inline void hb_arruda_boyce_elastic(double L, const double *p, hb_elastic *out) {
   out->E = hb_arruda_boyce_E(L, p);
   out->dE_dL = hb_arruda_boyce_g(L, p);
+}
+
+static inline void hb_arruda_boyce_elastic_dp(double L, const double *p, double *dE_dp, double *dg_dp) {
+  dE_dp[0] = hb_arruda_boyce_E_dp0(L, p);
+  dg_dp[0] = hb_arruda_boyce_g_dp0(L, p);
+  dE_dp[1] = hb_arruda_boyce_E_dp1(L, p);
+  dg_dp[1] = hb_arruda_boyce_g_dp1(L, p);
 }
 
 static inline void hb_arruda_boyce_elastic_d2(double L, const double *p, hb_elastic *out) {

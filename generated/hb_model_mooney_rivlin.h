@@ -77,6 +77,36 @@ static inline double hb_mooney_rivlin_E(double L, const double *p) {
   return r_;
 }
 
+/* d(dE/dL)/d(shear_modulus_1, p[0]) */
+static inline double hb_mooney_rivlin_g_dp0(double L, const double *p) {
+  (void)p;
+  const double r_ = 2.0*((L*L*L) + 1.0)/(L*L*L*L*L);
+  return r_;
+}
+
+/* dE/d(shear_modulus_1, p[0]), closed form */
+static inline double hb_mooney_rivlin_E_dp0(double L, const double *p) {
+  (void)p;
+  const double r_ = (1.0/2.0)*(L - 1.0)*(5.0*(L*L*L) + (L*L) + L + 1.0)/(L*L*L*L);
+  return r_;
+}
+
+/* d(dE/dL)/d(shear_modulus_2, p[1]) */
+static inline double hb_mooney_rivlin_g_dp1(double L, const double *p) {
+  (void)p;
+  const double t0 = (L*L*L);
+  const double r_ = 2.0*(t0 + 1.0)/t0;
+  return r_;
+}
+
+/* dE/d(shear_modulus_2, p[1]), closed form */
+static inline double hb_mooney_rivlin_E_dp1(double L, const double *p) {
+  (void)p;
+  const double t0 = (L*L);
+  const double r_ = (L - 1.0)*(L + 2.0*t0 + 1.0)/t0;
+  return r_;
+}
+
 /* Inside the valid interval: model exists and E, dE/dL are finite in double precision. */
 static inline int hb_mooney_rivlin_ok(double L, const double *p) {
   const double E = hb_mooney_rivlin_E(L, p), g = hb_mooney_rivlin_g(L, p);
@@ -91,6 +121,13 @@ static inline void hb_mooney_rivlin_domain(const double *p, double *L_min, doubl
 static inline void hb_mooney_rivlin_elastic(double L, const double *p, hb_elastic *out) {
   out->E = hb_mooney_rivlin_E(L, p);
   out->dE_dL = hb_mooney_rivlin_g(L, p);
+}
+
+static inline void hb_mooney_rivlin_elastic_dp(double L, const double *p, double *dE_dp, double *dg_dp) {
+  dE_dp[0] = hb_mooney_rivlin_E_dp0(L, p);
+  dg_dp[0] = hb_mooney_rivlin_g_dp0(L, p);
+  dE_dp[1] = hb_mooney_rivlin_E_dp1(L, p);
+  dg_dp[1] = hb_mooney_rivlin_g_dp1(L, p);
 }
 
 static inline void hb_mooney_rivlin_elastic_d2(double L, const double *p, hb_elastic *out) {

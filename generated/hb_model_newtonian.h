@@ -70,6 +70,7 @@ static inline double hb_newtonian_E(double L, const double *p) {
   return r_;
 }
 
+
 /* Inside the valid interval: model exists and E, dE/dL are finite in double precision. */
 static inline int hb_newtonian_ok(double L, const double *p) {
   const double E = hb_newtonian_E(L, p), g = hb_newtonian_g(L, p);
@@ -84,6 +85,13 @@ static inline void hb_newtonian_domain(const double *p, double *L_min, double *L
 static inline void hb_newtonian_elastic(double L, const double *p, hb_elastic *out) {
   out->E = hb_newtonian_E(L, p);
   out->dE_dL = hb_newtonian_g(L, p);
+}
+
+static inline void hb_newtonian_elastic_dp(double L, const double *p, double *dE_dp, double *dg_dp) {
+  (void)L;
+  (void)p;
+  (void)dE_dp;
+  (void)dg_dp;
 }
 
 static inline void hb_newtonian_elastic_d2(double L, const double *p, hb_elastic *out) {

@@ -126,6 +126,75 @@ static inline double hb_ogden_E(double L, const double *p) {
   return hb_quad_log(hb_ogden_g, L, p, 20, hb_ogden_quad_x, hb_ogden_quad_w, 0.5, 1e-10, 24);
 }
 
+/* d2(T_tt - T_rr)/dlam d(shear_modulus, p[0]) */
+static inline double hb_ogden_dD_dp0(double lam, const double *p) {
+  const double alpha = p[1]; /* alpha, 1 */
+  const double r_ = 2.0*(3.0*pow(lam, alpha) - 2.0*pow(lam, -2.0*alpha)*(pow(lam, 3.0*alpha) - 1.0))/lam;
+  return r_;
+}
+
+/* d g_direct/d(shear_modulus, p[0]); 0/0 at L = 1 */
+static inline double hb_ogden_g_direct_dp0(double L, const double *p) {
+  const double alpha = p[1]; /* alpha, 1 */
+  const double r_ = 4.0*pow(L, -2.0*alpha)*(pow(L, 3.0*alpha) - 1.0)/(L*alpha*((L*L*L) - 1.0));
+  return r_;
+}
+
+/* d g/d(shear_modulus, p[0]): near L = 1 from int_0^1 dD'/dp (1 + t h) dt, as g. */
+static inline double hb_ogden_g_dp0(double L, const double *p) {
+  if (fabs(L - 1.0) < 0.1) {
+    const double q = hb_gl_sum(hb_ogden_dD_dp0, 1.0, L - 1.0, p, 12, hb_ogden_near_x, hb_ogden_near_w);
+    return 2.0 * q / (L * (L * L + L + 1.0));
+  }
+  return hb_ogden_g_direct_dp0(L, p);
+}
+
+/* dE/d(shear_modulus, p[0]) = int_1^L dg/dp, as E (the derivative under the integral); near L = 1,
+ * where dg/dp cancels to rounding and the adaptive test could not be met, one fixed panel. */
+static inline double hb_ogden_E_dp0(double L, const double *p) {
+  if (fabs(L - 1.0) < 0.1) {
+    return (L - 1.0) * hb_gl_sum(hb_ogden_g_dp0, 1.0, L - 1.0, p, 12, hb_ogden_near_x, hb_ogden_near_w);
+  }
+  return hb_quad_log(hb_ogden_g_dp0, L, p, 20, hb_ogden_quad_x, hb_ogden_quad_w, 0.5, 1e-10, 24);
+}
+
+/* d2(T_tt - T_rr)/dlam d(alpha, p[1]) */
+static inline double hb_ogden_dD_dp1(double lam, const double *p) {
+  const double mu = p[0]; /* shear_modulus, Pa */
+  const double alpha = p[1]; /* alpha, 1 */
+  const double r_ = 2.0*mu*(-3.0*pow(lam, alpha) + 4.0*pow(lam, -2.0*alpha)*(pow(lam, 3.0*alpha) - 1.0))*log(lam)/lam;
+  return r_;
+}
+
+/* d g_direct/d(alpha, p[1]); 0/0 at L = 1 */
+static inline double hb_ogden_g_direct_dp1(double L, const double *p) {
+  const double mu = p[0]; /* shear_modulus, Pa */
+  const double alpha = p[1]; /* alpha, 1 */
+  const double t0 = (1.0/alpha);
+  const double t1 = log(L);
+  const double t2 = pow(L, -2.0*alpha)*(pow(L, 3.0*alpha) - 1.0);
+  const double r_ = 4.0*mu*t0*(3.0*pow(L, alpha)*t1 - t0*t2 - 2.0*t1*t2)/(L*((L*L*L) - 1.0));
+  return r_;
+}
+
+/* d g/d(alpha, p[1]): near L = 1 from int_0^1 dD'/dp (1 + t h) dt, as g. */
+static inline double hb_ogden_g_dp1(double L, const double *p) {
+  if (fabs(L - 1.0) < 0.1) {
+    const double q = hb_gl_sum(hb_ogden_dD_dp1, 1.0, L - 1.0, p, 12, hb_ogden_near_x, hb_ogden_near_w);
+    return 2.0 * q / (L * (L * L + L + 1.0));
+  }
+  return hb_ogden_g_direct_dp1(L, p);
+}
+
+/* dE/d(alpha, p[1]) = int_1^L dg/dp, as E (the derivative under the integral); near L = 1,
+ * where dg/dp cancels to rounding and the adaptive test could not be met, one fixed panel. */
+static inline double hb_ogden_E_dp1(double L, const double *p) {
+  if (fabs(L - 1.0) < 0.1) {
+    return (L - 1.0) * hb_gl_sum(hb_ogden_g_dp1, 1.0, L - 1.0, p, 12, hb_ogden_near_x, hb_ogden_near_w);
+  }
+  return hb_quad_log(hb_ogden_g_dp1, L, p, 20, hb_ogden_quad_x, hb_ogden_quad_w, 0.5, 1e-10, 24);
+}
+
 /* Inside the valid interval: model exists and E, dE/dL are finite in double precision. */
 static inline int hb_ogden_ok(double L, const double *p) {
   const double E = hb_ogden_E(L, p), g = hb_ogden_g(L, p);
@@ -140,6 +209,13 @@ static inline void hb_ogden_domain(const double *p, double *L_min, double *L_max
 static inline void hb_ogden_elastic(double L, const double *p, hb_elastic *out) {
   out->E = hb_ogden_E(L, p);
   out->dE_dL = hb_ogden_g(L, p);
+}
+
+static inline void hb_ogden_elastic_dp(double L, const double *p, double *dE_dp, double *dg_dp) {
+  dE_dp[0] = hb_ogden_E_dp0(L, p);
+  dg_dp[0] = hb_ogden_g_dp0(L, p);
+  dE_dp[1] = hb_ogden_E_dp1(L, p);
+  dg_dp[1] = hb_ogden_g_dp1(L, p);
 }
 
 static inline void hb_ogden_elastic_d2(double L, const double *p, hb_elastic *out) {

@@ -83,6 +83,42 @@ static inline double hb_quadratic_kv_E(double L, const double *p) {
   return r_;
 }
 
+/* d(dE/dL)/d(shear_modulus, p[0]) */
+static inline double hb_quadratic_kv_g_dp0(double L, const double *p) {
+  const double alpha = p[1]; /* alpha, 1 */
+  const double r_ = 2.0*((L*L*L) + 1.0)*(alpha*(2.0*(L*L) - 3.0 + (1.0/(L*L*L*L))) + 1.0)/(L*L*L*L*L);
+  return r_;
+}
+
+/* dE/d(shear_modulus, p[0]), closed form */
+static inline double hb_quadratic_kv_E_dp0(double L, const double *p) {
+  const double alpha = p[1]; /* alpha, 1 */
+  const double t0 = (L*L*L*L*L*L*L*L);
+  const double t1 = 5.0*alpha;
+  const double t2 = (L*L*L*L);
+  const double t3 = (L*L*L*L*L);
+  const double t4 = (L*L*L*L*L*L);
+  const double t5 = (L*L*L*L*L*L*L);
+  const double t6 = 17.0*alpha;
+  const double r_ = (1.0/20.0)*(L - 1.0)*(13.0*(L*L*L)*alpha + (L*L)*t1 + L*t1 + 80.0*alpha*t0 + 23.0*alpha*t4 - 97.0*alpha*t5 + t1 - t2*t6 + 10.0*t2 - t3*t6 + 10.0*t3 + 10.0*t4 + 50.0*t5)/t0;
+  return r_;
+}
+
+/* d(dE/dL)/d(alpha, p[1]) */
+static inline double hb_quadratic_kv_g_dp1(double L, const double *p) {
+  const double mu = p[0]; /* shear_modulus, Pa */
+  const double r_ = 2.0*mu*((L*L*L) + 1.0)*(2.0*(L*L) - 3.0 + (1.0/(L*L*L*L)))/(L*L*L*L*L);
+  return r_;
+}
+
+/* dE/d(alpha, p[1]), closed form */
+static inline double hb_quadratic_kv_E_dp1(double L, const double *p) {
+  const double mu = p[0]; /* shear_modulus, Pa */
+  const double t0 = (L*L*L*L*L*L*L*L);
+  const double r_ = (1.0/20.0)*mu*(L - 1.0)*(-97.0*(L*L*L*L*L*L*L) + 23.0*(L*L*L*L*L*L) - 17.0*(L*L*L*L*L) - 17.0*(L*L*L*L) + 13.0*(L*L*L) + 5.0*(L*L) + 5.0*L + 80.0*t0 + 5.0)/t0;
+  return r_;
+}
+
 /* Inside the valid interval: model exists and E, dE/dL are finite in double precision. */
 static inline int hb_quadratic_kv_ok(double L, const double *p) {
   const double E = hb_quadratic_kv_E(L, p), g = hb_quadratic_kv_g(L, p);
@@ -97,6 +133,13 @@ static inline void hb_quadratic_kv_domain(const double *p, double *L_min, double
 static inline void hb_quadratic_kv_elastic(double L, const double *p, hb_elastic *out) {
   out->E = hb_quadratic_kv_E(L, p);
   out->dE_dL = hb_quadratic_kv_g(L, p);
+}
+
+static inline void hb_quadratic_kv_elastic_dp(double L, const double *p, double *dE_dp, double *dg_dp) {
+  dE_dp[0] = hb_quadratic_kv_E_dp0(L, p);
+  dg_dp[0] = hb_quadratic_kv_g_dp0(L, p);
+  dE_dp[1] = hb_quadratic_kv_E_dp1(L, p);
+  dg_dp[1] = hb_quadratic_kv_g_dp1(L, p);
 }
 
 static inline void hb_quadratic_kv_elastic_d2(double L, const double *p, hb_elastic *out) {

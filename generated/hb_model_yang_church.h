@@ -67,6 +67,20 @@ static inline double hb_yang_church_E(double L, const double *p) {
   return r_;
 }
 
+/* d(dE/dL)/d(shear_modulus, p[0]) */
+static inline double hb_yang_church_g_dp0(double L, const double *p) {
+  (void)p;
+  const double r_ = 4.0/(L*L*L*L);
+  return r_;
+}
+
+/* dE/d(shear_modulus, p[0]), closed form */
+static inline double hb_yang_church_E_dp0(double L, const double *p) {
+  (void)p;
+  const double r_ = (4.0/3.0)*(L - 1.0)*((L*L) + L + 1.0)/(L*L*L);
+  return r_;
+}
+
 /* Inside the valid interval: model exists and E, dE/dL are finite in double precision. */
 static inline int hb_yang_church_ok(double L, const double *p) {
   const double E = hb_yang_church_E(L, p), g = hb_yang_church_g(L, p);
@@ -81,6 +95,11 @@ static inline void hb_yang_church_domain(const double *p, double *L_min, double 
 static inline void hb_yang_church_elastic(double L, const double *p, hb_elastic *out) {
   out->E = hb_yang_church_E(L, p);
   out->dE_dL = hb_yang_church_g(L, p);
+}
+
+static inline void hb_yang_church_elastic_dp(double L, const double *p, double *dE_dp, double *dg_dp) {
+  dE_dp[0] = hb_yang_church_E_dp0(L, p);
+  dg_dp[0] = hb_yang_church_g_dp0(L, p);
 }
 
 static inline void hb_yang_church_elastic_d2(double L, const double *p, hb_elastic *out) {

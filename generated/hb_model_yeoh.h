@@ -109,6 +109,73 @@ static inline double hb_yeoh_E(double L, const double *p) {
   return hb_yeoh_E_closed(L, p);
 }
 
+/* d(dE/dL)/d(c1, p[0]) */
+static inline double hb_yeoh_g_dp0(double L, const double *p) {
+  (void)p;
+  const double r_ = 4.0*((L*L*L) + 1.0)/(L*L*L*L*L);
+  return r_;
+}
+
+/* dE/d(c1, p[0]), closed form (cancels near L = 1) */
+static inline double hb_yeoh_E_closed_dp0(double L, const double *p) {
+  (void)p;
+  const double r_ = 5.0 - 4.0/L - 1.0/(L*L*L*L);
+  return r_;
+}
+
+/* dE/d(c1, p[0]).  Near L = 1: h int_0^1 dg/dp (1 + t h) dt, as E. */
+static inline double hb_yeoh_E_dp0(double L, const double *p) {
+  if (fabs(L - 1.0) < 0.1) {
+    return (L - 1.0) * hb_gl_sum(hb_yeoh_g_dp0, 1.0, L - 1.0, p, 12, hb_yeoh_near_x, hb_yeoh_near_w);
+  }
+  return hb_yeoh_E_closed_dp0(L, p);
+}
+
+/* d(dE/dL)/d(c2, p[1]) */
+static inline double hb_yeoh_g_dp1(double L, const double *p) {
+  (void)p;
+  const double r_ = 8.0*((L*L*L) + 1.0)*(2.0*(L*L) - 3.0 + (1.0/(L*L*L*L)))/(L*L*L*L*L);
+  return r_;
+}
+
+/* dE/d(c2, p[1]), closed form (cancels near L = 1) */
+static inline double hb_yeoh_E_closed_dp1(double L, const double *p) {
+  (void)p;
+  const double r_ = 16.0*L - 177.0/5.0 + 24.0/L - 8.0/(L*L) + 6.0/(L*L*L*L) - (8.0/5.0)/(L*L*L*L*L) - 1.0/(L*L*L*L*L*L*L*L);
+  return r_;
+}
+
+/* dE/d(c2, p[1]).  Near L = 1: h int_0^1 dg/dp (1 + t h) dt, as E. */
+static inline double hb_yeoh_E_dp1(double L, const double *p) {
+  if (fabs(L - 1.0) < 0.1) {
+    return (L - 1.0) * hb_gl_sum(hb_yeoh_g_dp1, 1.0, L - 1.0, p, 12, hb_yeoh_near_x, hb_yeoh_near_w);
+  }
+  return hb_yeoh_E_closed_dp1(L, p);
+}
+
+/* d(dE/dL)/d(c3, p[2]) */
+static inline double hb_yeoh_g_dp2(double L, const double *p) {
+  (void)p;
+  const double r_ = 12.0*((L*L*L) + 1.0)*((2.0*(L*L) - 3.0 + (1.0/(L*L*L*L)))*(2.0*(L*L) - 3.0 + (1.0/(L*L*L*L))))/(L*L*L*L*L);
+  return r_;
+}
+
+/* dE/d(c3, p[2]), closed form (cancels near L = 1) */
+static inline double hb_yeoh_E_closed_dp2(double L, const double *p) {
+  (void)p;
+  const double t0 = (L*L*L);
+  const double r_ = -144.0*L + 16.0*t0 + 48.0*log(L) + 2909.0/15.0 - 16.0/t0 - 108.0/L + 72.0/(L*L) - 27.0/(L*L*L*L) + (72.0/5.0)/(L*L*L*L*L) - 8.0/(L*L*L*L*L*L) + 9.0/(L*L*L*L*L*L*L*L) - (4.0/3.0)/(L*L*L*L*L*L*L*L*L) - 1.0/(L*L*L*L*L*L*L*L*L*L*L*L);
+  return r_;
+}
+
+/* dE/d(c3, p[2]).  Near L = 1: h int_0^1 dg/dp (1 + t h) dt, as E. */
+static inline double hb_yeoh_E_dp2(double L, const double *p) {
+  if (fabs(L - 1.0) < 0.1) {
+    return (L - 1.0) * hb_gl_sum(hb_yeoh_g_dp2, 1.0, L - 1.0, p, 12, hb_yeoh_near_x, hb_yeoh_near_w);
+  }
+  return hb_yeoh_E_closed_dp2(L, p);
+}
+
 /* Inside the valid interval: model exists and E, dE/dL are finite in double precision. */
 static inline int hb_yeoh_ok(double L, const double *p) {
   const double E = hb_yeoh_E(L, p), g = hb_yeoh_g(L, p);
@@ -123,6 +190,15 @@ static inline void hb_yeoh_domain(const double *p, double *L_min, double *L_max)
 static inline void hb_yeoh_elastic(double L, const double *p, hb_elastic *out) {
   out->E = hb_yeoh_E(L, p);
   out->dE_dL = hb_yeoh_g(L, p);
+}
+
+static inline void hb_yeoh_elastic_dp(double L, const double *p, double *dE_dp, double *dg_dp) {
+  dE_dp[0] = hb_yeoh_E_dp0(L, p);
+  dg_dp[0] = hb_yeoh_g_dp0(L, p);
+  dE_dp[1] = hb_yeoh_E_dp1(L, p);
+  dg_dp[1] = hb_yeoh_g_dp1(L, p);
+  dE_dp[2] = hb_yeoh_E_dp2(L, p);
+  dg_dp[2] = hb_yeoh_g_dp2(L, p);
 }
 
 static inline void hb_yeoh_elastic_d2(double L, const double *p, hb_elastic *out) {

@@ -37,6 +37,7 @@ const hb_model hb_model_arruda_boyce = {
     .domain = hb_arruda_boyce_domain,
     .elastic = hb_arruda_boyce_elastic,
     .elastic_d2 = hb_arruda_boyce_elastic_d2,
+    .elastic_dp = hb_arruda_boyce_elastic_dp,
     .stress = hb_arruda_boyce_stress,
 };
 
@@ -60,6 +61,7 @@ const hb_model hb_model_fung = {
     .domain = hb_fung_domain,
     .elastic = hb_fung_elastic,
     .elastic_d2 = hb_fung_elastic_d2,
+    .elastic_dp = hb_fung_elastic_dp,
     .stress = hb_fung_stress,
 };
 
@@ -83,6 +85,7 @@ const hb_model hb_model_gent = {
     .domain = hb_gent_domain,
     .elastic = hb_gent_elastic,
     .elastic_d2 = hb_gent_elastic_d2,
+    .elastic_dp = hb_gent_elastic_dp,
     .stress = hb_gent_stress,
 };
 
@@ -105,6 +108,7 @@ const hb_model hb_model_linear_elastic = {
     .domain = hb_linear_elastic_domain,
     .elastic = hb_linear_elastic_elastic,
     .elastic_d2 = hb_linear_elastic_elastic_d2,
+    .elastic_dp = hb_linear_elastic_elastic_dp,
     .stress = hb_linear_elastic_stress,
 };
 
@@ -128,6 +132,7 @@ const hb_model hb_model_mooney_rivlin = {
     .domain = hb_mooney_rivlin_domain,
     .elastic = hb_mooney_rivlin_elastic,
     .elastic_d2 = hb_mooney_rivlin_elastic_d2,
+    .elastic_dp = hb_mooney_rivlin_elastic_dp,
     .stress = hb_mooney_rivlin_stress,
 };
 
@@ -150,6 +155,7 @@ const hb_model hb_model_neo_hookean = {
     .domain = hb_neo_hookean_domain,
     .elastic = hb_neo_hookean_elastic,
     .elastic_d2 = hb_neo_hookean_elastic_d2,
+    .elastic_dp = hb_neo_hookean_elastic_dp,
     .stress = hb_neo_hookean_stress,
 };
 
@@ -169,6 +175,7 @@ const hb_model hb_model_newtonian = {
     .domain = hb_newtonian_domain,
     .elastic = hb_newtonian_elastic,
     .elastic_d2 = hb_newtonian_elastic_d2,
+    .elastic_dp = hb_newtonian_elastic_dp,
     .stress = hb_newtonian_stress,
 };
 
@@ -192,6 +199,7 @@ const hb_model hb_model_ogden = {
     .domain = hb_ogden_domain,
     .elastic = hb_ogden_elastic,
     .elastic_d2 = hb_ogden_elastic_d2,
+    .elastic_dp = hb_ogden_elastic_dp,
     .stress = hb_ogden_stress,
 };
 
@@ -215,6 +223,7 @@ const hb_model hb_model_quadratic_kv = {
     .domain = hb_quadratic_kv_domain,
     .elastic = hb_quadratic_kv_elastic,
     .elastic_d2 = hb_quadratic_kv_elastic_d2,
+    .elastic_dp = hb_quadratic_kv_elastic_dp,
     .stress = hb_quadratic_kv_stress,
 };
 
@@ -237,6 +246,7 @@ const hb_model hb_model_yang_church = {
     .domain = hb_yang_church_domain,
     .elastic = hb_yang_church_elastic,
     .elastic_d2 = hb_yang_church_elastic_d2,
+    .elastic_dp = hb_yang_church_elastic_dp,
     .stress = hb_yang_church_stress,
 };
 
@@ -261,6 +271,7 @@ const hb_model hb_model_yeoh = {
     .domain = hb_yeoh_domain,
     .elastic = hb_yeoh_elastic,
     .elastic_d2 = hb_yeoh_elastic_d2,
+    .elastic_dp = hb_yeoh_elastic_dp,
     .stress = hb_yeoh_stress,
 };
 

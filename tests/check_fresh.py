@@ -22,8 +22,9 @@ from pathlib import Path
 
 import sympy
 
-# Not an output of `derive generate` (derive/tableaux.py writes it; rk.tableaux_fresh checks it).
-NOT_FROM_DERIVE = {"hb_rk_tableaux.h"}
+# Not outputs of `derive generate`: derive/tableaux.py writes the first (rk.tableaux_fresh checks
+# it), derive/scene_sens.py the second (fit.km_sens_fresh checks it).
+NOT_FROM_DERIVE = {"hb_rk_tableaux.h", "hb_km_sens.h"}
 
 
 def read_lines(p: Path) -> list[str]:

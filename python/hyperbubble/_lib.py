@@ -2,7 +2,7 @@
 
 ctypes releases the GIL for every call into a CDLL, so solves run in parallel across Python
 threads; nothing in C calls back into Python.  The struct layouts mirror src/lib/hyperbubble.h
-and src/lib/hb_model.h (HB_MODEL_ABI_VERSION 1), which the tests check against the library.
+and src/lib/hb_model.h (HB_MODEL_ABI_VERSION 2), which the tests check against the library.
 """
 import ctypes
 import os
@@ -30,10 +30,11 @@ class HbModel(ctypes.Structure):
                 ("verified_rel_error", ctypes.c_double), ("n_params", ctypes.c_int),
                 ("params", ctypes.POINTER(HbParamInfo)), ("shear_modulus", _SHEAR_FN),
                 ("domain", _DOMAIN_FN), ("elastic", ctypes.c_void_p),
-                ("elastic_d2", ctypes.c_void_p), ("stress", ctypes.c_void_p)]
+                ("elastic_d2", ctypes.c_void_p), ("stress", ctypes.c_void_p),
+                ("elastic_dp", ctypes.c_void_p)]
 
 
-MODEL_ABI_VERSION = 1
+MODEL_ABI_VERSION = 2
 MAX_PARAMS = 8
 RECORD_SERIES, RECORD_EVENTS = 1, 2
 ERRLEN = 1024

@@ -22,7 +22,7 @@
 
 #include <stddef.h>
 
-#define HB_MODEL_ABI_VERSION 1
+#define HB_MODEL_ABI_VERSION 2
 
 /* Upper bound on parameters per model; lets callers use fixed arrays. */
 #define HB_MODEL_MAX_PARAMS 8
@@ -79,6 +79,12 @@ typedef struct hb_model {
    * lam = r/r_o: out[0] = τ_rr, out[1] = τ_θθ = τ_φφ (Pa), trace-free:
    * τ_rr + 2 τ_θθ = 0.  Total stress = τ − p δ + viscous part. */
   void (*stress)(double lam, const double *p, double out[2]);
+
+  /* dE/dp_j and d(dE/dL)/dp_j at L for every parameter j (n_params values each, Pa per unit of
+   * p_j): the parameter terms of the forward sensitivity equations (hb_sens.c), differentiated
+   * symbolically by derive/ from the same E and dE/dL.  NULL: the runtime differentiates E
+   * numerically (a model written by hand).  Added in ABI 2. */
+  void (*elastic_dp)(double L, const double *p, double *dE_dp, double *dg_dp);
 } hb_model;
 
 #endif /* HB_MODEL_H */

@@ -12,10 +12,11 @@
  * its stretch derivative.  The partial derivatives of F = Rddot_h come from
  * generated/hb_km_sens.h (derived by derive/scene_sens.py from the one symbolic equation the
  * specialised solvers use); dq/dsigma_k from the resolution of the scene (hb_scene.c: p_G0 by
- * (2.13)-(2.14) or from R_eq, Rdot(0) "paper").  The derivative of E with respect to a model
- * parameter is a 4-point Richardson central difference of the model's E(L; p) and dE/dL(L; p)
- * at the current stretch (truncation O(h^4) at h = 1e-3 relative: about 1e-12 relative), a
- * pointwise derivative of a closed-form function, not a difference of solutions.
+ * (2.13)-(2.14) or from R_eq, Rdot(0) "paper").  The derivatives of E and dE/dL with respect
+ * to a model parameter are the model's elastic_dp (derived symbolically by derive/emit.py); for
+ * a model without one (written by hand), a 4-point Richardson central difference of its E(L; p)
+ * and dE/dL(L; p) at the current stretch (truncation O(h^4) at h = 1e-3 relative: about 1e-12
+ * relative), a pointwise derivative, not a difference of solutions.
  *
  * The augmented system (2 + 2K values) runs on a src/rk method with dense output, the
  * sensitivities in the error norm; R, Rdot and dR/dtheta come from the dense output at the
@@ -47,7 +48,7 @@ typedef struct sens_key {
 typedef struct sens_ctx {
   hb_rhs_ctx rhs;
   double g[G_N];
-  size_t nk;
+  size_t nk, n_param_keys;
   sens_key k[HB_SENS_MAX_KEYS];
   double p[HB_MODEL_MAX_PARAMS]; /* a copy, perturbed for dE/dp */
 } sens_ctx;
@@ -120,6 +121,10 @@ static int sens_rhs(double tau, const double y[], double dy[], void *vp) {
   const double Fx = d[HB_KS_X] + d[HB_KS_E] * el.dE_dL / r->p0 + d[HB_KS_DE] * el.d2E_dL2 / r->p0;
   static const int gi[G_N] = {HB_KS_IC, HB_KS_MU, HB_KS_S, HB_KS_PV, HB_KS_PG, HB_KS_K3};
   int ok = isfinite(dy[1]);
+  double dEp_all[HB_MODEL_MAX_PARAMS], dgp_all[HB_MODEL_MAX_PARAMS];
+  if (c->n_param_keys > 0 && r->model->elastic_dp != NULL) {
+    r->model->elastic_dp(x, r->params, dEp_all, dgp_all);
+  }
   for (size_t k = 0; k < c->nk; k++) {
     const sens_key *q = &c->k[k];
     const double sx = y[2 + 2 * k], sv = y[3 + 2 * k];
@@ -129,7 +134,12 @@ static int sens_rhs(double tau, const double y[], double dy[], void *vp) {
         f += d[gi[g]] * q->dg[g];
     if (q->param >= 0) {
       double dEp, ddEp;
-      elastic_dp(c, x, q->param, q->scale, &dEp, &ddEp);
+      if (r->model->elastic_dp != NULL) {
+        dEp = dEp_all[q->param] * q->scale / r->p0;
+        ddEp = dgp_all[q->param] * q->scale / r->p0;
+      } else {
+        elastic_dp(c, x, q->param, q->scale, &dEp, &ddEp);
+      }
       f += d[HB_KS_E] * dEp + d[HB_KS_DE] * ddEp;
     }
     dy[2 + 2 * k] = sv;
@@ -307,8 +317,10 @@ int hb_sensitivities(const hb_scene *s, const char *const *keys, size_t nkeys, c
   c->g[G_K3] = c->rhs.k3;
   c->nk = nkeys;
   int rc = 0;
-  for (size_t k = 0; k < nkeys && rc == 0; k++)
+  for (size_t k = 0; k < nkeys && rc == 0; k++) {
     rc = setup_key(s, c, keys[k], &c->k[k], err, errlen);
+    c->n_param_keys += c->k[k].param >= 0;
+  }
   const size_t dim = 2 + 2 * nkeys;
   double *y = malloc(dim * sizeof *y);
   hb_rk *rk = rc == 0 ? hb_rk_alloc(m, dim) : NULL;

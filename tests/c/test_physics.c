@@ -364,7 +364,8 @@ static void test_left_model_domain(void **state) {
                                    bounded_domain,
                                    no_elastic,
                                    no_elastic,
-                                   no_stress};
+                                   no_stress,
+                                   NULL};
   hb_scene *s = tu_scene("newtonian", -1.0, NULL); /* a 100 bar collapse reaches R < R0/2 */
   assert_non_null(s);
   s->cfg.model = &bounded;

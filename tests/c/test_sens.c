@@ -8,6 +8,7 @@
  *    model (all its parameters) and every key class hb_sensitivities supports, on the bundled
  *    laser-cavitation scene and on scenes that exercise each branch of p_G0 and Rdot(0).
  */
+#include <float.h>
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -336,6 +337,71 @@ static void km_sens_vs_rhs(void **state) {
   }
 }
 
+/* every shipped model's elastic_dp (derive/emit.py: sympy's dE/dp_j and d(dE/dL)/dp_j) against
+ * a Richardson central difference of its own E(L; p) and dE/dL(L; p) (h = 1e-5 relative, error
+ * O(h^4)) over stretches from 0.05 to 8 (the range of a collapse and a laser bubble's R_max/R0)
+ * inside the domain, near L = 1 included, at the
+ * defaults and at 1.3 x the defaults: agreement to 1e-8 of the largest |derivative| on the
+ * grid (the quadratures' own rtol is 1e-10) */
+static void model_dp_vs_differences(void **state) {
+  (void)state;
+  for (size_t mi = 0; mi < hb_model_count(); mi++) {
+    const hb_model *m = hb_model_at(mi);
+    assert_non_null(m->elastic_dp);
+    for (int variant = 0; variant < 2; variant++) {
+      double p[HB_MODEL_MAX_PARAMS] = {0};
+      hb_model_default_params(m, p);
+      for (int j = 0; j < m->n_params; j++)
+        p[j] *= variant ? 1.3 : 1.0;
+      double Lmin = 0.0, Lmax = INFINITY;
+      m->domain(p, &Lmin, &Lmax);
+      const double lo = fmax(0.05, 1.05 * Lmin), hi = fmin(8.0, 0.95 * Lmax);
+      double Ls[48];
+      int nL = 0;
+      for (int i = 0; i < 24; i++)
+        Ls[nL++] = lo * pow(hi / lo, i / 23.0);
+      const double near[] = {1.0 - 1e-2, 1.0 - 1e-5, 1.0 + 1e-7, 1.0 + 1e-3};
+      for (int i = 0; i < 4; i++)
+        Ls[nL++] = near[i];
+      for (int j = 0; j < m->n_params; j++) {
+        /* a parameter at 0 (a nested model's extra one) steps on the scale of its kind */
+        const double unit = strcmp(m->params[j].unit, "Pa") == 0 ? m->shear_modulus(p) : 1.0;
+        const double h = 1e-5 * (p[j] != 0.0 ? fabs(p[j]) : unit);
+        double worstE = 0.0, worstG = 0.0, bigE = 0.0, bigG = 0.0;
+        for (int i = 0; i < nL; i++) {
+          const double L = Ls[i];
+          double dE[HB_MODEL_MAX_PARAMS], dg[HB_MODEL_MAX_PARAMS], fE[4], fg[4];
+          m->elastic_dp(L, p, dE, dg);
+          const double steps[4] = {h, -h, 0.5 * h, -0.5 * h};
+          for (int q = 0; q < 4; q++) {
+            double pp[HB_MODEL_MAX_PARAMS];
+            memcpy(pp, p, sizeof pp);
+            pp[j] += steps[q];
+            hb_elastic el;
+            m->elastic(L, pp, &el);
+            fE[q] = el.E;
+            fg[q] = el.dE_dL;
+          }
+          const double fdE = (4.0 * (fE[2] - fE[3]) / h - (fE[0] - fE[1]) / (2.0 * h)) / 3.0;
+          const double fdG = (4.0 * (fg[2] - fg[3]) / h - (fg[0] - fg[1]) / (2.0 * h)) / 3.0;
+          bigE = fmax(bigE, fabs(fdE));
+          bigG = fmax(bigG, fabs(fdG));
+          /* less the difference's own rounding, ~3 eps |E|/h (E = eta1/L^4 dwarfs dE/deta2) */
+          const double rE = 100.0 * DBL_EPSILON * fmax(fabs(fE[0]), fabs(fE[1])) / h;
+          const double rG = 100.0 * DBL_EPSILON * fmax(fabs(fg[0]), fabs(fg[1])) / h;
+          worstE = fmax(worstE, fabs(dE[j] - fdE) - rE);
+          worstG = fmax(worstG, fabs(dg[j] - fdG) - rG);
+        }
+        fprintf(stderr, "  %-16s %-20s dE/dp rel. difference %.1e, d(dE/dL)/dp %.1e\n", m->name,
+                m->params[j].name, worstE / bigE, worstG / bigG);
+        assert_true(bigE > 0.0 && bigG > 0.0);
+        assert_true(worstE <= 1e-8 * bigE);
+        assert_true(worstG <= 1e-8 * bigG);
+      }
+    }
+  }
+}
+
 /* what cannot be done is refused with a message naming the key or the method */
 static void refusals(void **state) {
   (void)state;
@@ -355,6 +421,7 @@ static void refusals(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
+      cmocka_unit_test(model_dp_vs_differences),
       cmocka_unit_test(km_sens_vs_rhs),
       cmocka_unit_test(refusals),
       cmocka_unit_test(scalars_default_gas),

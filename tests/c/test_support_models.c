@@ -91,7 +91,7 @@ static void yc_st(double lam, const double *p, double out[2]) {
   {                                                                                                \
     HB_MODEL_ABI_VERSION, NAME, "test scaffold", "Gaudron et al. (2015)", "stress_difference",     \
         "closed_form", "tests/c/test_support_models.c", "", 0.0, NP, PARAMS, ETA, dom_all, EL,     \
-        EL2, ST                                                                                    \
+        EL2, ST, NULL                                                                              \
   }
 
 static const hb_model m_nw = MODEL("newtonian", 0, NULL, zero_eta, nw_el, nw_el2, nw_st);

@@ -104,21 +104,16 @@ static double key_value(const hb_scene *s, const char *key) {
       if (strcmp(c->model->params[j].name, key + strlen(pfx)) == 0)
         return c->params[j];
   }
-  static const struct {
-    const char *k;
-    size_t off;
-  } T[] = {{"medium.viscosity", offsetof(hb_config, viscosity)},
-           {"medium.surface_tension", offsetof(hb_config, surface_tension)},
-           {"medium.sound_speed", offsetof(hb_config, sound_speed)},
-           {"bubble.radius", offsetof(hb_config, radius)},
-           {"bubble.initial_radius", offsetof(hb_config, initial_radius)},
-           {"bubble.initial_velocity", offsetof(hb_config, initial_velocity)},
-           {"bubble.gas_pressure", offsetof(hb_config, gas_pressure)},
-           {"bubble.vapour_pressure", offsetof(hb_config, vapour_pressure)},
-           {"bubble.polytropic_exponent", offsetof(hb_config, polytropic_exponent)}};
-  for (size_t i = 0; i < sizeof T / sizeof T[0]; i++)
-    if (strcmp(T[i].k, key) == 0)
-      return *(const double *)((const char *)c + T[i].off);
+  const char *const names[] = {
+      "medium.viscosity",    "medium.surface_tension", "medium.sound_speed",
+      "bubble.radius",       "bubble.initial_radius",  "bubble.initial_velocity",
+      "bubble.gas_pressure", "bubble.vapour_pressure", "bubble.polytropic_exponent"};
+  const double vals[] = {c->viscosity,    c->surface_tension, c->sound_speed,
+                         c->radius,       c->initial_radius,  c->initial_velocity,
+                         c->gas_pressure, c->vapour_pressure, c->polytropic_exponent};
+  for (size_t i = 0; i < sizeof vals / sizeof vals[0]; i++)
+    if (strcmp(names[i], key) == 0)
+      return vals[i];
   return NAN;
 }
 

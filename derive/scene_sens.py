@@ -91,6 +91,17 @@ static inline void hb_km_sens(double x, double v, const double g[6], double E, d
 def main(argv: list[str]) -> int:
     text = emit()
     if "--check" in argv:
+        import sympy
+        manifest = HEADER.parent / "MANIFEST"
+        made_with = next((ln.split()[1] for ln in manifest.read_text().splitlines()
+                          if ln.startswith("sympy ")), None) if manifest.exists() else None
+        if made_with is not None and made_with != sympy.__version__:
+            # another sympy may print the same expressions differently: bytes are compared only
+            # under the sympy generated/ was made with (MANIFEST); the header's numbers are
+            # checked against hb_rhs by fit.sensitivities whatever the sympy
+            print(f"hb_km_sens.h: generated/ was made with sympy {made_with}, this is "
+                  f"{sympy.__version__}: byte comparison skipped (exit 77)")
+            return 77
         if not HEADER.exists() or HEADER.read_text() != text:
             print(f"{HEADER} is stale: run python3 -m derive.scene_sens", file=sys.stderr)
             return 1

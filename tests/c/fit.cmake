@@ -30,4 +30,4 @@ endif()
 add_test(NAME fit.km_sens_fresh
          COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_SOURCE_DIR} PYTHONDONTWRITEBYTECODE=1
                  ${HB_PYTHON} -m derive.scene_sens --check)
-set_tests_properties(fit.km_sens_fresh PROPERTIES TIMEOUT 120 LABELS fit)
+set_tests_properties(fit.km_sens_fresh PROPERTIES TIMEOUT 120 LABELS fit SKIP_RETURN_CODE 77)

@@ -313,7 +313,7 @@ journal) # item 8: --resume recomputes journal rows that are corrupt, never merg
     "$hb" sweep S.toml "${SLOW[@]}" -o map.csv &
     local pid=$!
     for _ in $(seq 1 1200); do
-      n=$(grep -c '' map.csv.partial 2>/dev/null || echo 0)
+      n=$(cat map.csv.partial 2>/dev/null | grep -c '')
       [ "$n" -ge 9 ] && break
       sleep 0.05
     done

@@ -124,7 +124,7 @@ echo "kernels are keyed by the folded constants; solve.* stays a run-time value"
   --kernel generic -o r.csv &
 pid=$!
 for _ in $(seq 1 600); do
-  [ "$(grep -c '' r.csv.partial 2>/dev/null || echo 0)" -ge 2 ] && break
+  [ "$(cat r.csv.partial 2>/dev/null | grep -c '')" -ge 2 ] && break
   sleep 0.05
 done
 kill -INT "$pid"; wait "$pid"

@@ -25,7 +25,7 @@ interrupt_and_resume() { # $1 = signal
   pid=$!
   # wait until the journal holds at least 2 completed points, then kill
   for _ in $(seq 1 600); do
-    n=$(grep -c '' map.csv.partial 2>/dev/null || echo 0)
+    n=$(cat map.csv.partial 2>/dev/null | grep -c '')
     [ "$n" -ge 3 ] && break
     sleep 0.05
   done

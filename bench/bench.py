@@ -431,7 +431,9 @@ def write_doc(rows, refs, costs, f4, png, elapsed, inter=None):
         w("## Fig. 4 frequency-response map\n")
         w("\nThe `hyperbubble sweep` command of the bundled scene against the hand-written baseline "
           "(wall, cold and warm cache, -j 1 and -j 2, map error, scaling, tolerance study) is in "
-          "[sweep_performance.md](sweep_performance.md) (`bench/run --sweep --doc`).\n\n")
+          "[sweep_performance.md](sweep_performance.md) (`bench/run --sweep --doc`); `run` at equal "
+          "error, the compiled solver against generic rk8pd, in [run_speed.md](run_speed.md) "
+          "(`bench/run --run-speed --doc`).\n\n")
         w(f"{f4['n']} × {f4['n']} log-spaced points, f = 10 kHz … 10 MHz, η = 1 Pa … 10 MPa; "
           "neo-Hookean, R0 = 10 µm, k = 1, μ = 1 cP, S = 0.05 N/m, p_v = 2300 Pa, c = 1500 m/s, "
           "p0 = 1 bar, driving amplitude 0.8 bar, Keller–Miksis, 15 cycles from rest "

@@ -22,6 +22,7 @@ from pathlib import Path
 import sympy as sp
 
 from derive.cprinter import HbCPrinter, cse_block
+from derive.outfile import manifest_sympy, write_or_check
 from derive.scene_rhs import km_lhs_rhs
 
 HEADER = Path(__file__).resolve().parent.parent / "generated" / "hb_km_sens.h"
@@ -90,26 +91,16 @@ static inline void hb_km_sens(double x, double v, const double g[6], double E, d
 
 def main(argv: list[str]) -> int:
     text = emit()
-    if "--check" in argv:
-        import sympy
-        manifest = HEADER.parent / "MANIFEST"
-        made_with = next((ln.split()[1] for ln in manifest.read_text().splitlines()
-                          if ln.startswith("sympy ")), None) if manifest.exists() else None
-        if made_with is not None and made_with != sympy.__version__:
-            # another sympy may print the same expressions differently: bytes are compared only
-            # under the sympy generated/ was made with (MANIFEST); the header's numbers are
-            # checked against hb_rhs by fit.sensitivities whatever the sympy
-            print(f"hb_km_sens.h: generated/ was made with sympy {made_with}, this is "
-                  f"{sympy.__version__}: byte comparison skipped (exit 77)")
-            return 77
-        if not HEADER.exists() or HEADER.read_text() != text:
-            print(f"{HEADER} is stale: run python3 -m derive.scene_sens", file=sys.stderr)
-            return 1
-        print("hb_km_sens.h is up to date")
-        return 0
-    HEADER.write_text(text)
-    print(f"wrote {HEADER}")
-    return 0
+    check = "--check" in argv
+    made_with = manifest_sympy(HEADER.parent) if check else None
+    if made_with is not None and made_with != sp.__version__:
+        # another sympy may print the same expressions differently: bytes are compared only
+        # under the sympy generated/ was made with (MANIFEST); the header's numbers are
+        # checked against hb_rhs by fit.sensitivities whatever the sympy
+        print(f"hb_km_sens.h: generated/ was made with sympy {made_with}, this is "
+              f"{sp.__version__}: byte comparison skipped (exit 77)")
+        return 77
+    return write_or_check(HEADER, text, check, "python3 -m derive.scene_sens")
 
 
 if __name__ == "__main__":

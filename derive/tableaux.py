@@ -26,6 +26,10 @@ from decimal import Decimal, getcontext
 from fractions import Fraction as F
 from pathlib import Path
 
+if __package__ in (None, ""):  # run as a script (python3 derive/tableaux.py): the repository root
+    sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+from derive.outfile import write_or_check  # noqa: E402
+
 getcontext().prec = 120
 
 HERE = Path(__file__).resolve().parent
@@ -613,15 +617,7 @@ def main(argv):
             shown = f"{float(-v):.2e} (nonzero: order not higher)" if v < 0 else f"{float(v):.2e}"
             print(f"{m['name']:7s} {what}: {shown}")
     text = emit(methods, reports)
-    if "--check" in argv:
-        if not HEADER.exists() or HEADER.read_text() != text:
-            print(f"{HEADER} is stale: run python3 derive/tableaux.py", file=sys.stderr)
-            return 1
-        print("hb_rk_tableaux.h is up to date")
-        return 0
-    HEADER.write_text(text)
-    print(f"wrote {HEADER}")
-    return 0
+    return write_or_check(HEADER, text, "--check" in argv, "python3 derive/tableaux.py")
 
 
 if __name__ == "__main__":

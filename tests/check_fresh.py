@@ -172,8 +172,9 @@ def main(argv: list[str]) -> int:
         except (RuntimeError, OSError) as exc:
             print(f"derive.fresh: {exc}", file=sys.stderr)
             return 2
-    manifest = (old / "MANIFEST").read_text()
-    recorded = next((ln.split()[1] for ln in manifest.splitlines() if ln.startswith("sympy ")), "?")
+    sys.path.insert(0, str(root))
+    from derive.outfile import manifest_sympy
+    recorded = manifest_sympy(old) or "?"
     try:
         fresh = exact(new, root, old) if recorded == sympy.__version__ else equivalent(new, root, old, cc, recorded)
     except (RuntimeError, OSError, subprocess.CalledProcessError) as exc:

@@ -42,40 +42,32 @@ static void puts_(buf *b, const char *s) {
   put(b, s, strlen(s) + 1); /* with its NUL: "ab" + "c" differs from "a" + "bc" */
 }
 
-/* The file's bytes (a file that cannot be read contributes a marker).  Files are the scene JSON
- * and the project's headers and sources: a cap of 16 MiB is far above any of them. */
-static void put_bytes(buf *b, const char *path) {
+/* The file's bytes (a file that cannot be read contributes a marker), less the lines that
+ * start with `skip` (NULL: none).  Files are the scene JSON and the project's headers and
+ * sources: a cap of 16 MiB is far above any of them.
+ * The scene JSON is read without its "sets" line: the --set list is provenance (every folded
+ * value it changes is in the groups and parameters), so a sweep at another solve.rtol or
+ * output.* setting reuses its kernel.  The line is written by cli_compile.c's write_scene_json,
+ * one line. */
+static void put_file(buf *b, const char *path, const char *skip) {
   FILE *fp = fopen(path, "rb");
   if (fp == NULL) {
     puts_(b, "<unreadable>");
     return;
   }
-  char chunk[65536];
-  size_t k, total = 0;
-  while ((k = fread(chunk, 1, sizeof chunk, fp)) > 0 && total < (16u << 20)) {
-    put(b, chunk, k);
-    total += k;
+  char *line = NULL;
+  size_t cap = 0, total = 0;
+  ssize_t k;
+  size_t ls = skip != NULL ? strlen(skip) : 0;
+  while (total < (16u << 20) && (k = getline(&line, &cap, fp)) > 0) {
+    if (skip == NULL || strncmp(line, skip, ls) != 0) {
+      put(b, line, (size_t)k);
+    }
+    total += (size_t)k;
   }
+  free(line);
   fclose(fp);
   puts_(b, ""); /* the end of the file */
-}
-
-/* The scene JSON without its "sets" line: the --set list is provenance (every folded value it
- * changes is in the groups and parameters), so a sweep at another solve.rtol or output.* setting
- * reuses its kernel.  The line is written by cli_compile.c's write_scene_json, one line. */
-static void put_scene_json(buf *b, const char *path) {
-  FILE *fp = fopen(path, "rb");
-  if (fp == NULL) {
-    puts_(b, "<unreadable>");
-    return;
-  }
-  char line[65536];
-  while (fgets(line, sizeof line, fp) != NULL) {
-    if (strncmp(line, "  \"sets\": ", 10) != 0)
-      put(b, line, strlen(line));
-  }
-  fclose(fp);
-  puts_(b, "");
 }
 
 static int cmp_str(const void *a, const void *b) {
@@ -123,7 +115,7 @@ static void put_dir(buf *b, const char *dir, const char *suffix) {
     struct stat st;
     if (stat(path, &st) == 0 && S_ISREG(st.st_mode)) {
       puts_(b, names[i]);
-      put_bytes(b, path);
+      put_file(b, path, NULL);
     }
     free(names[i]);
   }
@@ -168,7 +160,8 @@ int hb_kernel_cache_key(const char *scene_json, const hb_argv *cc_flags, const c
   snprintf(abi, sizeof abi, "hyperbubble kernel key 1, kernel ABI %d, specialised ABI %d",
            HB_KERNEL_ABI, HB_SPECIALISED_ABI);
   puts_(&b, abi);
-  put_scene_json(&b, scene_json); /* its content: the file lies in a fresh temporary dir */
+  put_file(&b, scene_json,
+           "  \"sets\": "); /* its content: the file lies in a fresh temporary dir */
   for (size_t i = 0; i < cc_flags->n; i++) {
     const char *f = cc_flags->v[i];
     puts_(&b, f);

@@ -5,15 +5,17 @@
 For R0 = 1 um, 10 um, 100 um and 1 mm (air in water, Rayleigh-Plesset, neo-Hookean gel with
 G = 1 kPa, heat conduction in the gas with the cold-liquid wall), the bubble starts at rest at
 R(0) = R0 (1 + 1e-4) holding the gas of the equilibrium at R0 (an isothermal fill at T_inf), and
-rings down.  The frequency and the decay rate are read from the located maxima of R(t) - R0
-(parabolic interpolation through three series samples; least squares over the maxima of
-ln amplitude and of time against the maximum's number) and compared with the complex root of
-prosperetti_linear.ringdown, to 1 %: the linear theory of the same homobaric, cold-wall model,
-evaluated with K(T_inf).  What is not in the theory and its size: the nonlinearity (x^2 = 1e-8 of
-the frequency), K(T)'s variation (dT/T ~ (gamma - 1) 3x = 1e-4), the discretisation (spectral:
-below 1e-6 at the scene's bubble_points, see thermal.convergence) and the sampling of the maxima
-(the series has 200 samples a period: the interpolated maximum's time is good to ~1e-5 of a
-period).  Exit 0 when every radius agrees, 1 otherwise; prints the table.
+rings down.  The complex frequency is read from the series by the matrix-pencil method (Hua &
+Sarkar 1990): x(t) = R/R0 - 1 sampled uniformly is a sum of damped exponentials, the oscillating
+pair of largest amplitude is the bubble's mode.  Reading maxima instead is biased by the gas's
+non-oscillating thermal modes, which the start excites: at 1 mm the slowest decays at
+D pi^2/R0^2 = 224 1/s, slower than the oscillation (268 1/s), and shifts the maxima for the whole
+record.  It is compared with the complex root of prosperetti_linear.ringdown, to 0.1 % (the
+goal is 1 %; measured: 4e-5 at worst, 1 mm): the linear
+theory of the same homobaric, cold-wall model, evaluated with K(T_inf).  What is not in the
+theory and its size: the nonlinearity (x^2 = 1e-8 of the frequency), K(T)'s variation
+(dT/T ~ 3 (gamma - 1) x = 1e-4), the discretisation (spectral in bubble_points, thermal.convergence).
+Needs numpy.  Exit 0 when every radius agrees, 1 otherwise; prints the table.
 """
 
 from __future__ import annotations
@@ -25,13 +27,15 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import numpy as np  # noqa: E402
+
 import prosperetti_linear as lin  # noqa: E402
 
 RHO, MU, S, P0, PV, G = 998.0, 1.0e-3, 0.0725, 101325.0, 0.0, 1.0e3
 GAMMA, T_INF = 1.4, 293.15
 A_G, B_G = 5.28e-5, 1.165e-2  # K(T) = A T + B of air (the peer references' values)
 EPS = 1e-4
-TOL = 0.01
+TOL = 1e-3
 
 
 def scene(R0: float, t_end: float, dt: float) -> str:
@@ -69,22 +73,21 @@ bubble_points = 24
 """
 
 
-def maxima(t: list[float], x: list[float]) -> list[tuple[float, float]]:
-    out = []
-    for i in range(1, len(x) - 1):
-        if x[i] > x[i - 1] and x[i] >= x[i + 1] and x[i] > 0.0:
-            h = t[i + 1] - t[i]
-            a, b, c = x[i - 1], x[i], x[i + 1]
-            d = a - 2.0 * b + c
-            s = 0.5 * (a - c) / d if d != 0.0 else 0.0
-            out.append((t[i] + s * h, b - 0.25 * (a - c) * s))
-    return out
-
-
-def fit_line(xs: list[float], ys: list[float]) -> float:
-    n = len(xs)
-    mx, my = sum(xs) / n, sum(ys) / n
-    return sum((a - mx) * (b - my) for a, b in zip(xs, ys)) / sum((a - mx) ** 2 for a in xs)
+def pencil(x: "np.ndarray", dt: float) -> complex:
+    """The complex frequency s (x ~ e^{s t}, Im s > 0) of the oscillating pair of largest
+    amplitude in the uniformly sampled x (matrix pencil, model order from the singular values)."""
+    n = len(x)
+    L = n // 3
+    Y = np.array([x[i:i + L + 1] for i in range(n - L)])
+    _, sv, vh = np.linalg.svd(Y, full_matrices=False)
+    m = min(12, int(np.sum(sv > 1e-9 * sv[0])))
+    V = vh[:m].conj().T
+    z = np.linalg.eigvals(np.linalg.pinv(V[:-1]) @ V[1:]).astype(complex)
+    s = np.log(z) / dt
+    amp = np.linalg.lstsq(np.vander(z, n, increasing=True).T, x.astype(complex), rcond=None)[0]
+    osc = np.abs(s.imag) > 0.05 * np.abs(s)
+    k = int(np.argmax(np.abs(amp) * osc))
+    return complex(s[k].real, abs(s[k].imag))
 
 
 def main(argv: list[str]) -> int:
@@ -109,21 +112,18 @@ def main(argv: list[str]) -> int:
             continue
         with open(out, newline="") as f:
             rows = list(csv.DictReader(f))
-        t = [float(row["t_s"]) for row in rows]
-        x = [float(row["R_m"]) / R0 - 1.0 for row in rows]
-        m = maxima(t, x)[1:]  # the first maximum is the start
-        if len(m) < 3:
-            print(f"R0 = {R0:g}: only {len(m)} maxima located")
-            ok = False
-            continue
-        T = fit_line(list(range(len(m))), [a for a, _ in m])
-        decay = -fit_line([a for a, _ in m], [math.log(b) for _, b in m])
+        t = np.array([float(row["t_s"]) for row in rows])
+        x = np.array([float(row["R_m"]) for row in rows]) / R0 - 1.0
+        dec = 10  # 20 samples a period for the pencil
+        sp = pencil(x[::dec], t[dec] - t[0])
+        decay = -sp.real
+        T = 2.0 * math.pi / sp.imag
         f_run, f_th = 1.0 / T, w.real / (2.0 * math.pi)
         e_f, e_d = abs(f_run / f_th - 1.0), abs(decay / w.imag - 1.0)
         ok = ok and e_f <= TOL and e_d <= TOL
         print(f"| {R0:.0e} | {f_th:.6g} | {f_run:.6g} | {e_f:.1e} | {w.imag:.6g} | {decay:.6g} "
               f"| {e_d:.1e} |")
-    print("ringdown: " + ("every radius within 1 % of the linear theory" if ok else "FAILED"))
+    print("ringdown: " + ("every radius within 0.1 % of the linear theory" if ok else "FAILED"))
     return 0 if ok else 1
 
 

@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "cli.h"
@@ -18,7 +19,8 @@
 
 static void fit_help(FILE *fp) {
   fprintf(fp,
-          "usage: hyperbubble fit SCENE.toml --data frames.csv --free KEY[=INIT[:LO:HI]] ...\n"
+          "usage: hyperbubble fit SCENE.toml --data frames.csv[:SCENE2.toml] [--data ...]\n"
+          "                       --free KEY[=INIT[:LO:HI]] ...\n"
           "                       [-o fit.json] [--window t0:t1] [--starts N]\n"
           "                       [--jacobian auto|fd|analytic] [--set section.key=value ...]\n"
           "                       [--plot fit.png]\n\n"
@@ -29,12 +31,20 @@ static void fit_help(FILE *fp) {
           "  --data FILE       CSV: header t_s,R_m[,sigma_m]; '#' comments; strictly\n"
           "                    increasing times.  Without sigma_m one common sigma is\n"
           "                    estimated from the residuals\n"
+          "  --data FILE:SCENE.toml  repeat --data for several experiments on the same\n"
+          "                    material, each with its own scene for its fixed values\n"
+          "                    (its R_max, ...; without :SCENE the main SCENE).  The text\n"
+          "                    after the last ':' is a scene when it ends in .toml.\n"
+          "                    Material keys are shared; bubble.* keys and data.time_shift\n"
+          "                    are fitted per experiment, reported as KEY[1], KEY[2], ...\n"
+          "                    (in --data order).  Either every experiment has sigma_m or\n"
+          "                    none (one common sigma is then estimated)\n"
           "  --free KEY[=INIT[:LO:HI]]  a key to fit: medium.parameters.NAME, medium.viscosity,\n"
           "                    bubble.radius, bubble.initial_radius, ..., data.time_shift\n"
           "                    (model time = t_s - shift).  INIT defaults to the scene's\n"
           "                    value, LO:HI to the key's range; positive keys are fitted\n"
           "                    in log space (LO > 0)\n"
-          "  --window t0:t1    fit only the frames with t0 <= t_s <= t1\n"
+          "  --window t0:t1    fit only the frames with t0 <= t_s <= t1 (every experiment)\n"
           "  --starts N        N starts: INIT and N-1 points of a space-filling design of\n"
           "                    the box (deterministic); the best is reported (default 1)\n"
           "  --jacobian auto   forward sensitivities (one augmented solve) when every free\n"
@@ -43,7 +53,8 @@ static void fit_help(FILE *fp) {
           "  --set K=V         override a scene key before fitting\n"
           "  -o FILE           the JSON report to FILE instead of stdout\n"
           "  --plot FILE.png   the frames with error bars, the fitted R(t) and the residuals\n"
-          "                    (.png .pdf .svg .eps .ps; needs Python 3 with matplotlib)\n"
+          "                    (.png .pdf .svg .eps .ps; needs Python 3 with matplotlib);\n"
+          "                    one panel pair per experiment\n"
           "Exit status: 0 ok, 1 the fit failed (report still written), 2 bad arguments or\n"
           "input, or a file that could not be written.\n");
 }
@@ -56,8 +67,43 @@ static void jnum(FILE *fp, double x) {
   }
 }
 
+/* the --data arguments as given, and each experiment's frames file and scene */
+typedef struct fit_inputs {
+  size_t n;
+  const char *arg[FIT_MAX_EXPERIMENTS];
+  char *file[FIT_MAX_EXPERIMENTS];
+  char *scene[FIT_MAX_EXPERIMENTS]; /* NULL: the main scene */
+} fit_inputs;
+
+/* several experiments: what each one is and how well it is fitted */
+static void write_experiments(FILE *fp, const fit_problem *p, const fit_result *r,
+                              const fit_inputs *in, const char *scene_path, int ok) {
+  fputs("  \"experiments\": [", fp);
+  for (size_t e = 0; e < p->nexp; e++) {
+    fputs(e ? ",\n    {\"data\": " : "\n    {\"data\": ", fp);
+    hb_json_write_string(fp, in->file[e]);
+    fputs(", \"scene\": ", fp);
+    hb_json_write_string(fp, in->scene[e] != NULL ? in->scene[e] : scene_path);
+    fprintf(fp, ", \"n_points\": %zu, \"keys\": [", p->exp[e].data->n);
+    int first = 1;
+    for (size_t j = 0; j < p->nkeys; j++) {
+      if (p->keys[j].exp == (int)e) {
+        fputs(first ? "" : ", ", fp);
+        hb_json_write_string(fp, p->keys[j].label);
+        first = 0;
+      }
+    }
+    fputs("], \"chi2\": ", fp);
+    jnum(fp, ok && p->sigma_known ? r->exp_chi2[e] : NAN);
+    fputs(", \"rss_m2\": ", fp);
+    jnum(fp, ok ? r->exp_rss[e] : NAN);
+    fputc('}', fp);
+  }
+  fputs("\n  ],\n", fp);
+}
+
 static void write_json(FILE *fp, const fit_problem *p, const fit_result *r, const char *scene_path,
-                       const char *data_path, const char *window, int ok) {
+                       const fit_inputs *in, const char *window, int ok) {
   fputs("{\n  \"status\": ", fp);
   hb_json_write_string(fp, r->status);
   fputs(",\n  \"message\": ", fp);
@@ -78,7 +124,7 @@ static void write_json(FILE *fp, const fit_problem *p, const fit_result *r, cons
   for (size_t j = 0; ok && j < p->nkeys; j++) {
     const fit_key *k = &p->keys[j];
     fputs(j ? ",\n    " : "\n    ", fp);
-    hb_json_write_string(fp, k->key);
+    hb_json_write_string(fp, k->label);
     fputs(": {\"value\": ", fp);
     jnum(fp, r->value[j]);
     fputs(", \"stderr\": ", fp);
@@ -111,7 +157,7 @@ static void write_json(FILE *fp, const fit_problem *p, const fit_result *r, cons
     if (j) {
       fputs(", ", fp);
     }
-    hb_json_write_string(fp, p->keys[j].key);
+    hb_json_write_string(fp, p->keys[j].label);
   }
   fputs("],\n  \"correlation\": ", fp);
   if (!ok) {
@@ -161,7 +207,7 @@ static void write_json(FILE *fp, const fit_problem *p, const fit_result *r, cons
         fputs(", ", fp);
       }
       char lab[160];
-      snprintf(lab, sizeof lab, "%s%s%s", p->keys[j].log ? "ln(" : "", p->keys[j].key,
+      snprintf(lab, sizeof lab, "%s%s%s", p->keys[j].log ? "ln(" : "", p->keys[j].label,
                p->keys[j].log ? ")" : "");
       hb_json_write_string(fp, lab);
       fputs(": ", fp);
@@ -171,12 +217,24 @@ static void write_json(FILE *fp, const fit_problem *p, const fit_result *r, cons
   }
   fputs(", \"message\": ", fp);
   hb_json_write_string(fp, ok ? r->ident_message : "");
-  fputs("},\n  \"provenance\": {\"version\": ", fp);
+  fputs("},\n", fp);
+  if (p->nexp > 1) {
+    write_experiments(fp, p, r, in, scene_path, ok);
+  }
+  fputs("  \"provenance\": {\"version\": ", fp);
   hb_json_write_string(fp, hb_version());
   fputs(", \"scene\": ", fp);
   hb_json_write_string(fp, scene_path);
   fputs(", \"data\": ", fp);
-  hb_json_write_string(fp, data_path);
+  if (in->n == 1) {
+    hb_json_write_string(fp, in->arg[0]);
+  } else {
+    for (size_t e = 0; e < in->n; e++) {
+      fputs(e ? ", " : "[", fp);
+      hb_json_write_string(fp, in->arg[e]);
+    }
+    fputc(']', fp);
+  }
   fputs(", \"window\": ", fp);
   if (window != NULL) {
     hb_json_write_string(fp, window);
@@ -216,7 +274,7 @@ static void write_table(FILE *fp, const fit_problem *p, const fit_result *r, int
       snprintf(ci, sizeof ci, "[%.6g, %.6g]", r->ci_lo[j], r->ci_hi[j]);
       snprintf(se, sizeof se, "%.4g", r->stderr_[j]);
     }
-    fprintf(fp, "  %-34s %-14.8g %-12s %-30s %s%s\n", p->keys[j].key, r->value[j], se, ci,
+    fprintf(fp, "  %-34s %-14.8g %-12s %-30s %s%s\n", p->keys[j].label, r->value[j], se, ci,
             p->keys[j].unit,
             r->at_bound[j] < 0   ? "  (at the lower bound: no error bar)"
             : r->at_bound[j] > 0 ? "  (at the upper bound: no error bar)"
@@ -236,7 +294,7 @@ static void write_table(FILE *fp, const fit_problem *p, const fit_result *r, int
   if (p->nkeys > 1) {
     fprintf(fp, "  correlation:\n");
     for (size_t a = 0; a < p->nkeys; a++) {
-      fprintf(fp, "    %-34s", p->keys[a].key);
+      fprintf(fp, "    %-34s", p->keys[a].label);
       for (size_t b = 0; b < p->nkeys; b++) {
         if (isfinite(r->corr[a][b])) {
           fprintf(fp, " %+7.4f", r->corr[a][b]);
@@ -247,34 +305,43 @@ static void write_table(FILE *fp, const fit_problem *p, const fit_result *r, int
       fputc('\n', fp);
     }
   }
+  for (size_t e = 0; p->nexp > 1 && e < p->nexp; e++) {
+    fprintf(fp, "  experiment %zu: %zu frames, rss %.6g m^2%s", e + 1, p->exp[e].data->n,
+            r->exp_rss[e], p->sigma_known ? "" : "\n");
+    if (p->sigma_known) {
+      fprintf(fp, ", chi2 %.6g\n", r->exp_chi2[e]);
+    }
+  }
   if (!r->identifiable) {
     fprintf(fp, "  warning: %s\n", r->ident_message);
   }
 }
 
 static int write_report(const char *out, const fit_problem *p, const fit_result *r,
-                        const char *scene_path, const char *data_path, const char *window, int ok) {
+                        const char *scene_path, const fit_inputs *in, const char *window, int ok) {
   if (out == NULL) {
-    write_json(stdout, p, r, scene_path, data_path, window, ok);
+    write_json(stdout, p, r, scene_path, in, window, ok);
     return 0;
   }
   hb_out o;
   if (hb_out_open(&o, out) != 0) {
     return 2;
   }
-  write_json(o.fp, p, r, scene_path, data_path, window, ok);
+  write_json(o.fp, p, r, scene_path, in, window, ok);
   return hb_out_close(&o);
 }
 
-/* the plot's inputs, in a private folder (nothing is written beside the plot): the frames
- * with their sigma (given, or the estimate) and the model at them, and the fitted curve */
-static int plot_inputs(fit_problem *p, const fit_result *r, const char *frames, const char *curve) {
-  const fit_data *d = p->data;
+/* the plot's inputs of experiment e, in a private folder (nothing is written beside the plot):
+ * its frames with their sigma (given, or the estimate) and the model at them (res: the
+ * residuals of every frame at the optimum), and the fitted curve */
+static int plot_inputs(fit_problem *p, const fit_result *r, const double *res, size_t e,
+                       const char *frames, const char *curve) {
+  const fit_data *d = p->exp[e].data;
+  const double *re = res + p->exp[e].off;
   enum { NCURVE = 1000 };
-  double *res = malloc(d->n * sizeof *res), *t = malloc(NCURVE * sizeof *t),
-         *R = malloc(NCURVE * sizeof *R);
-  int rc = res == NULL || t == NULL || R == NULL;
-  if (rc == 0 && (fit_residuals(p, r->u, res) != 0 || fit_curve(p, r->u, NCURVE, t, R) != 0)) {
+  double *t = malloc(NCURVE * sizeof *t), *R = malloc(NCURVE * sizeof *R);
+  int rc = t == NULL || R == NULL;
+  if (rc == 0 && fit_curve_exp(p, e, r->u, NCURVE, t, R) != 0) {
     fprintf(stderr, "hyperbubble fit: --plot: the fitted model could not be solved: %s\n",
             p->last_fail);
     rc = 1;
@@ -285,7 +352,7 @@ static int plot_inputs(fit_problem *p, const fit_result *r, const char *frames, 
     for (size_t i = 0; i < d->n; i++) {
       double w = p->sigma_known ? d->sigma[i] : p->wscale;
       double s = p->sigma_known ? d->sigma[i] : r->sigma_est;
-      fprintf(o.fp, "%.17g,%.17g,%.17g,%.17g\n", d->t[i], d->R[i], s, d->R[i] + res[i] * w);
+      fprintf(o.fp, "%.17g,%.17g,%.17g,%.17g\n", d->t[i], d->R[i], s, d->R[i] + re[i] * w);
     }
     rc = hb_out_close(&o);
   }
@@ -296,13 +363,15 @@ static int plot_inputs(fit_problem *p, const fit_result *r, const char *frames, 
     }
     rc = hb_out_close(&o);
   }
-  free(res);
   free(t);
   free(R);
   return rc != 0 ? 2 : 0;
 }
 
-static int plot(fit_problem *p, const fit_result *r, const char *png, const char *scene_path) {
+/* hb_fit_plot.py FRAMES CURVE OUT TITLE [FRAMES CURVE TITLE]...: one panel pair (R(t) above,
+ * residuals below) per experiment */
+static int plot(fit_problem *p, const fit_result *r, const char *png, const char *scene_path,
+                const fit_inputs *in) {
   const char *py = getenv("HB_PLOT_PYTHON");
   if (py == NULL || py[0] == '\0') {
     py = HB_PLOT_PYTHON;
@@ -316,24 +385,65 @@ static int plot(fit_problem *p, const fit_result *r, const char *png, const char
   const char *script = access(HB_FIT_PLOT_SCRIPT_BUILD, R_OK) == 0 ? HB_FIT_PLOT_SCRIPT_BUILD
                                                                    : HB_FIT_PLOT_SCRIPT_INSTALL;
   const char *tmp = getenv("TMPDIR");
-  char dir[4096], frames[4200], curve[4200];
+  char dir[4096];
+  typedef char path_t[4200];
+  path_t *frames = malloc(3 * FIT_MAX_EXPERIMENTS * sizeof *frames);
+  if (frames == NULL) {
+    return 2;
+  }
+  path_t *curve = frames + FIT_MAX_EXPERIMENTS, *title = curve + FIT_MAX_EXPERIMENTS;
   snprintf(dir, sizeof dir, "%s/hyperbubble-fit-plot.XXXXXX", tmp != NULL && *tmp ? tmp : "/tmp");
   if (mkdtemp(dir) == NULL) {
     fprintf(stderr, "hyperbubble fit: cannot create a temporary folder %s\n", dir);
+    free(frames);
     return 2;
   }
-  snprintf(frames, sizeof frames, "%s/frames.csv", dir);
-  snprintf(curve, sizeof curve, "%s/curve.csv", dir);
-  int rc = plot_inputs(p, r, frames, curve);
+  double *res = malloc(p->n_points * sizeof *res);
+  int rc = res == NULL ? 2 : 0;
+  if (rc == 0 && fit_residuals(p, r->u, res) != 0) {
+    fprintf(stderr, "hyperbubble fit: --plot: the fitted model could not be solved: %s\n",
+            p->last_fail);
+    rc = 2;
+  }
+  size_t made = 0;
+  for (size_t e = 0; rc == 0 && e < p->nexp; e++) {
+    snprintf(frames[e], sizeof frames[e], "%s/frames%zu.csv", dir, e);
+    snprintf(curve[e], sizeof curve[e], "%s/curve%zu.csv", dir, e);
+    if (p->nexp == 1) {
+      snprintf(title[e], sizeof title[e], "%s", scene_path);
+    } else {
+      snprintf(title[e], sizeof title[e], "experiment %zu: %s (%s)", e + 1, in->file[e],
+               in->scene[e] != NULL ? in->scene[e] : scene_path);
+    }
+    rc = plot_inputs(p, r, res, e, frames[e], curve[e]);
+    made = e + 1;
+  }
+  free(res);
   hb_out o;
   const char *dot = strrchr(png, '.'); /* hb_cli_check_plot_path: there is one */
   if (rc == 0 && (rc = hb_out_reserve(&o, png, dot != NULL ? dot : ".png")) == 0) {
-    char *args[] = {(char *)py, (char *)script, frames, curve, o.tmp, (char *)scene_path, NULL};
+    char *args[6 + 3 * FIT_MAX_EXPERIMENTS + 1];
+    size_t na = 0;
+    args[na++] = (char *)py;
+    args[na++] = (char *)script;
+    args[na++] = frames[0];
+    args[na++] = curve[0];
+    args[na++] = o.tmp;
+    args[na++] = title[0];
+    for (size_t e = 1; e < p->nexp; e++) {
+      args[na++] = frames[e];
+      args[na++] = curve[e];
+      args[na++] = title[e];
+    }
+    args[na] = NULL;
     rc = hb_out_plot(&o, "hyperbubble fit", args);
   }
-  remove(frames);
-  remove(curve);
+  for (size_t e = 0; e < made; e++) {
+    remove(frames[e]);
+    remove(curve[e]);
+  }
   rmdir(dir);
+  free(frames);
   return rc;
 }
 
@@ -356,8 +466,99 @@ static int parse_window(const char *s, double *t0, double *t1) {
   return *e1 == '\0' && *e2 == '\0' && isfinite(*t0) && isfinite(*t1) ? 0 : -1;
 }
 
+/* --data FILE or FILE:SCENE: the text after the last ':' is a scene when it ends in ".toml"
+ * (and FILE is not empty); otherwise the whole argument is the frames file, colons and all.
+ * The rule reads only the text, never the file system, so it means the same whatever exists;
+ * a frames file whose name ends in ".toml" after a colon, or a scene path with a colon, cannot
+ * be named (docs/fitting.md).  0, or 2 (out of memory). */
+static int split_inputs(fit_inputs *in) {
+  for (size_t e = 0; e < in->n; e++) {
+    const char *a = in->arg[e];
+    const char *c = strrchr(a, ':');
+    size_t ls = c != NULL ? strlen(c + 1) : 0;
+    if (c != NULL && c > a && ls > 5 && strcmp(c + 1 + ls - 5, ".toml") == 0) {
+      in->file[e] = strndup(a, (size_t)(c - a));
+      in->scene[e] = strdup(c + 1);
+      if (in->scene[e] == NULL) {
+        return 2;
+      }
+    } else {
+      in->file[e] = strdup(a);
+    }
+    if (in->file[e] == NULL) {
+      fprintf(stderr, "hyperbubble fit: out of memory\n");
+      return 2;
+    }
+  }
+  return 0;
+}
+
+/* Before any work: every frames file exists and is given once, every per-experiment scene
+ * loads (with the --set overrides), and no output is an input.  0, or 2 with a message. */
+static int check_inputs(const fit_inputs *in, const char *scene_path, const hb_scene *scene,
+                        const char *out, const char *png, int nset, char **sets) {
+  struct stat st[FIT_MAX_EXPERIMENTS];
+  const hb_cli_file outs[] = {{out, "-o"}, {png, "--plot"}};
+  for (size_t e = 0; e < in->n; e++) {
+    if (stat(in->file[e], &st[e]) != 0) {
+      if (in->scene[e] == NULL && strchr(in->arg[e], ':') != NULL) {
+        fprintf(stderr,
+                "hyperbubble fit: --data %s: no such frames file (FILE:SCENE names a "
+                "per-experiment scene only when SCENE ends in .toml)\n",
+                in->arg[e]);
+        return 2;
+      }
+      st[e].st_dev = 0; /* fit_data_read says why it cannot be read */
+      st[e].st_ino = 0;
+      continue;
+    }
+    for (size_t f = 0; f < e; f++) {
+      if (st[e].st_ino != 0 && st[f].st_dev == st[e].st_dev && st[f].st_ino == st[e].st_ino) {
+        fprintf(stderr,
+                "hyperbubble fit: --data %s: the same frames file as --data %s (experiment "
+                "%zu): an experiment given twice\n",
+                in->arg[e], in->arg[f], f + 1);
+        return 2;
+      }
+    }
+  }
+  hb_cli_file ins[1 + 2 * FIT_MAX_EXPERIMENTS];
+  size_t nin = 0;
+  ins[nin++] = (hb_cli_file){scene_path, "the scene"};
+  for (size_t e = 0; e < in->n; e++) {
+    ins[nin++] = (hb_cli_file){in->file[e], "--data"};
+    if (in->scene[e] == NULL) {
+      continue;
+    }
+    ins[nin++] = (hb_cli_file){in->scene[e], "a --data scene"};
+    char err[1024];
+    hb_scene *s = NULL;
+    int rc = hb_scene_load(in->scene[e], &s, err, sizeof err);
+    for (int i = 0; rc == 0 && i < nset; i++) {
+      rc = hb_scene_set(s, sets[i], err, sizeof err);
+    }
+    if (rc != 0) {
+      fprintf(stderr, "hyperbubble fit: --data %s: its scene: %s\n", in->arg[e], err);
+      hb_scene_free(s);
+      return 2;
+    }
+    rc = hb_cli_check_scene_outputs("fit", in->scene[e], s, outs, 2);
+    hb_scene_free(s);
+    if (rc != 0) {
+      return 2;
+    }
+  }
+  if (hb_cli_check_scene_outputs("fit", scene_path, scene, outs, 2) != 0 ||
+      hb_cli_check_outputs("fit", ins, nin, outs, 2) != 0) {
+    return 2;
+  }
+  return 0;
+}
+
 int hb_cli_fit(int argc, char **argv) {
-  const char *scene_path = NULL, *data_path = NULL, *out = NULL, *window = NULL, *png = NULL;
+  const char *scene_path = NULL, *out = NULL, *window = NULL, *png = NULL;
+  fit_inputs in;
+  memset(&in, 0, sizeof in);
   const char *jac = "auto";
   char *frees[MAX_FREE + 1];
   char *sets[FIT_MAX_SETS];
@@ -370,12 +571,11 @@ int hb_cli_fit(int argc, char **argv) {
       fit_help(stdout);
       return 0;
     } else if (strcmp(a, "--data") == 0 && more) {
-      if (data_path != NULL) {
-        fprintf(stderr, "hyperbubble fit: --data given twice: fitting several experiments at "
-                        "once is not implemented yet (docs/fitting.md)\n");
+      if (in.n == FIT_MAX_EXPERIMENTS) {
+        fprintf(stderr, "hyperbubble fit: at most %d --data experiments\n", FIT_MAX_EXPERIMENTS);
         return 2;
       }
-      data_path = argv[++i];
+      in.arg[in.n++] = argv[++i];
     } else if (strcmp(a, "--free") == 0 && more) {
       if (nfree == MAX_FREE) {
         fprintf(stderr, "hyperbubble fit: at most %d --free keys\n", MAX_FREE);
@@ -418,7 +618,7 @@ int hb_cli_fit(int argc, char **argv) {
       return 2;
     }
   }
-  if (scene_path == NULL || data_path == NULL) {
+  if (scene_path == NULL || in.n == 0) {
     fprintf(stderr, "hyperbubble fit: %s\n",
             scene_path == NULL ? "no scene given" : "no --data FILE given");
     fit_help(stderr);
@@ -453,68 +653,91 @@ int hb_cli_fit(int argc, char **argv) {
   if (rc != 0) {
     return rc;
   }
-  const hb_cli_file ins[] = {{scene_path, "the scene"}, {data_path, "--data"}};
-  const hb_cli_file outs[] = {{out, "-o"}, {png, "--plot"}};
-  if (hb_cli_check_scene_outputs("fit", scene_path, scene, outs, 2) != 0 ||
-      hb_cli_check_outputs("fit", ins, 2, outs, 2) != 0) {
-    hb_scene_free(scene);
-    return 2;
+  fit_data data[FIT_MAX_EXPERIMENTS];
+  memset(data, 0, sizeof data);
+  fit_problem *p = NULL;
+  fit_result *res = NULL;
+  rc = split_inputs(&in);
+  if (rc == 0) {
+    rc = check_inputs(&in, scene_path, scene, out, png, nset, sets);
   }
   char err[1024];
-  if (strchr(data_path, ':') != NULL && access(data_path, F_OK) != 0) {
-    fprintf(stderr,
-            "hyperbubble fit: --data %s: no such file; a per-experiment scene "
-            "(--data FILE:SCENE) is not implemented yet (docs/fitting.md)\n",
-            data_path);
-    hb_scene_free(scene);
-    return 2;
-  }
-  fit_data data;
-  if (fit_data_read(data_path, &data, err, sizeof err) != 0) {
-    fprintf(stderr, "hyperbubble fit: %s\n", err);
-    hb_scene_free(scene);
-    return 2;
-  }
-  if (window != NULL && fit_data_window(&data, w0, w1, window, err, sizeof err) != 0) {
-    fprintf(stderr, "hyperbubble fit: %s\n", err);
-    fit_data_free(&data);
-    hb_scene_free(scene);
-    return 2;
-  }
-  fit_problem *p = malloc(sizeof *p);
-  fit_result *res = malloc(sizeof *res);
-  rc = p == NULL || res == NULL ? 2 : 0;
-  if (rc != 0) {
-    snprintf(err, sizeof err, "out of memory");
-  }
-  if (rc == 0) {
-    rc = fit_problem_init(p, scene_path, sets, nset, &data, err, sizeof err);
-  }
-  for (int i = 0; rc == 0 && i < nfree; i++) {
-    rc = fit_add_key(p, scene, frees[i], err, sizeof err);
-  }
-  if (rc == 0) {
-    rc = fit_check(p, err, sizeof err);
-  }
-  if (rc == 0) {
-    rc = fit_run(p, (int)starts, jk, res, err, sizeof err);
-  }
-  if (rc != 0) {
-    fprintf(stderr, "hyperbubble fit: %s\n", err);
-  } else {
-    int ok = strcmp(res->status, "ok") == 0;
-    write_table(stderr, p, res, ok);
-    rc = write_report(out, p, res, scene_path, data_path, window, ok);
-    if (rc == 0 && ok && png != NULL) {
-      rc = plot(p, res, png, scene_path);
+  for (size_t e = 0; rc == 0 && e < in.n; e++) {
+    if (fit_data_read(in.file[e], &data[e], err, sizeof err) != 0) {
+      fprintf(stderr, "hyperbubble fit: %s\n", err);
+      rc = 2;
+    } else if (window != NULL && fit_data_window(&data[e], w0, w1, window, err, sizeof err) != 0) {
+      if (in.n > 1) {
+        fprintf(stderr, "hyperbubble fit: --data %s: %s\n", in.file[e], err);
+      } else {
+        fprintf(stderr, "hyperbubble fit: %s\n", err);
+      }
+      rc = 2;
     }
-    if (rc == 0 && !ok) {
-      rc = 1;
+  }
+  if (rc == 0) {
+    p = malloc(sizeof *p);
+    res = malloc(sizeof *res);
+    if (p == NULL || res == NULL) {
+      fprintf(stderr, "hyperbubble fit: out of memory\n");
+      rc = 2;
+    }
+  }
+  /* the first experiment's own scene, when it has one, gives the defaults of the free keys */
+  hb_scene *first = NULL;
+  if (rc == 0 && in.scene[0] != NULL) {
+    rc = hb_cli_load_scene(in.scene[0], nset, sets, &first);
+    const char *m0 = rc == 0 ? hb_scene_config(first)->model->name : "";
+    const char *m = hb_scene_config(scene)->model->name;
+    if (rc == 0 && strcmp(m0, m) != 0) {
+      fprintf(stderr,
+              "hyperbubble fit: --data %s: %s: key 'medium.model': expected \"%s\" as in the "
+              "main scene %s (the experiments share the material), got \"%s\"\n",
+              in.file[0], in.scene[0], m, scene_path, m0);
+      rc = 2;
+    }
+  }
+  if (rc == 0) {
+    rc = fit_problem_init(p, in.scene[0] != NULL ? in.scene[0] : scene_path, sets, nset, &data[0],
+                          err, sizeof err);
+    if (rc == 0 && in.n > 1) {
+      p->exp[0].data_path = in.file[0];
+    }
+    for (size_t e = 1; rc == 0 && e < in.n; e++) {
+      rc = fit_add_experiment(p, in.scene[e] != NULL ? in.scene[e] : scene_path, in.file[e],
+                              &data[e], err, sizeof err);
+    }
+    for (int i = 0; rc == 0 && i < nfree; i++) {
+      rc = fit_add_key(p, first != NULL ? first : scene, frees[i], err, sizeof err);
+    }
+    if (rc == 0) {
+      rc = fit_check(p, err, sizeof err);
+    }
+    if (rc == 0) {
+      rc = fit_run(p, (int)starts, jk, res, err, sizeof err);
+    }
+    if (rc != 0) {
+      fprintf(stderr, "hyperbubble fit: %s\n", err);
+    } else {
+      int ok = strcmp(res->status, "ok") == 0;
+      write_table(stderr, p, res, ok);
+      rc = write_report(out, p, res, scene_path, &in, window, ok);
+      if (rc == 0 && ok && png != NULL) {
+        rc = plot(p, res, png, scene_path, &in);
+      }
+      if (rc == 0 && !ok) {
+        rc = 1;
+      }
     }
   }
   free(p);
   free(res);
-  fit_data_free(&data);
+  hb_scene_free(first);
+  for (size_t e = 0; e < in.n; e++) {
+    fit_data_free(&data[e]);
+    free(in.file[e]);
+    free(in.scene[e]);
+  }
   hb_scene_free(scene);
   return rc;
 }

@@ -83,7 +83,7 @@ static int parse_num(const char *s, const char *end, double *x) {
 }
 
 /* what the key is: its unit, documented range and value in the scene.  0, or 2 + message */
-static int resolve_key(const fit_problem *p, const hb_scene *scene, const char *key, fit_key *k,
+static int resolve_key(const fit_data *d, const hb_scene *scene, const char *key, fit_key *k,
                        double *value, double *dlo, double *dhi, char *err, size_t errlen) {
   const hb_config *cfg = hb_scene_config(scene);
   snprintf(k->key, sizeof k->key, "%s", key);
@@ -93,7 +93,7 @@ static int resolve_key(const fit_problem *p, const hb_scene *scene, const char *
     *value = 0.0;
     /* a tenth of the record either way; a shift that puts a frame before t = 0 is a failed
      * trial point (fit_residuals) */
-    double span = p->data->t[p->data->n - 1] - p->data->t[0];
+    double span = d->t[d->n - 1] - d->t[0];
     *dlo = -0.1 * span;
     *dhi = 0.1 * span;
     return 0;
@@ -150,6 +150,43 @@ static int resolve_key(const fit_problem *p, const hb_scene *scene, const char *
   return 2;
 }
 
+int fit_scene_key(const hb_scene *scene, const char *opt, const char *key, double *value,
+                  char *unit, size_t unitlen, char *err, size_t errlen) {
+  fit_key k;
+  double dlo, dhi;
+  char msg[768];
+  if (strcmp(key, "data.time_shift") == 0) {
+    snprintf(err, errlen, "%s %s: not a scene key (it belongs to fitted frames)", opt, key);
+    return 2;
+  }
+  memset(&k, 0, sizeof k);
+  if (resolve_key(NULL, scene, key, &k, value, &dlo, &dhi, msg, sizeof msg) != 0) {
+    /* resolve_key words its messages for --free */
+    const char *rest = strncmp(msg, "--free ", 7) == 0 ? msg + 7 : msg;
+    snprintf(err, errlen, "%s %s", opt, rest);
+    return 2;
+  }
+  snprintf(unit, unitlen, "%s", k.unit);
+  return 0;
+}
+
+/* the scene of experiment e with the --set overrides, for the defaults of its keys */
+static hb_scene *exp_scene(const fit_problem *p, size_t e, char *err, size_t errlen) {
+  hb_scene *s = NULL;
+  int rc = hb_scene_load(p->exp[e].scene_path, &s, err, errlen);
+  for (int i = 0; rc == 0 && i < p->nset; i++) {
+    rc = hb_scene_set(s, p->sets[i], err, errlen);
+  }
+  if (rc != 0) {
+    hb_scene_free(s);
+    return NULL;
+  }
+  return s;
+}
+
+static int add_one_key(fit_problem *p, const hb_scene *scene, const char *key, const char *eq,
+                       const fit_data *d, int exp, char *err, size_t errlen);
+
 int fit_add_key(fit_problem *p, const hb_scene *scene, const char *arg, char *err, size_t errlen) {
   const char *eq = strchr(arg, '=');
   size_t kl = eq != NULL ? (size_t)(eq - arg) : strlen(arg);
@@ -170,12 +207,50 @@ int fit_add_key(fit_problem *p, const hb_scene *scene, const char *arg, char *er
       return 2;
     }
   }
+  /* several experiments: the bubble and the camera clock are each experiment's own, the
+   * material is shared */
+  int per_exp =
+      p->nexp > 1 && (strncmp(key, "bubble.", 7) == 0 || strcmp(key, "data.time_shift") == 0);
+  if (!per_exp) {
+    return add_one_key(p, scene, key, eq, p->data, -1, err, errlen);
+  }
+  if (p->nkeys + p->nexp > FIT_MAX_KEYS) {
+    snprintf(err, errlen, "--free %s: one copy per experiment makes more than %d free keys in all",
+             key, FIT_MAX_KEYS);
+    return 2;
+  }
+  int rc = 0;
+  for (size_t e = 0; rc == 0 && e < p->nexp; e++) {
+    hb_scene *own = NULL;
+    if (strcmp(p->exp[e].scene_path, p->scene_path) != 0) {
+      char msg[512];
+      own = exp_scene(p, e, msg, sizeof msg);
+      if (own == NULL) {
+        snprintf(err, errlen, "--free %s: %s", key, msg);
+        return 2;
+      }
+    }
+    rc = add_one_key(p, own != NULL ? own : scene, key, eq, p->exp[e].data, (int)e, err, errlen);
+    hb_scene_free(own);
+  }
+  return rc;
+}
+
+/* one fitted key: for every experiment (exp = -1) or experiment exp's own copy */
+static int add_one_key(fit_problem *p, const hb_scene *scene, const char *key, const char *eq,
+                       const fit_data *d, int exp, char *err, size_t errlen) {
   fit_key k;
   memset(&k, 0, sizeof k);
   double value, dlo, dhi;
-  int rc = resolve_key(p, scene, key, &k, &value, &dlo, &dhi, err, errlen);
+  int rc = resolve_key(d, scene, key, &k, &value, &dlo, &dhi, err, errlen);
   if (rc != 0) {
     return rc;
+  }
+  k.exp = exp;
+  if (exp < 0) {
+    snprintf(k.label, sizeof k.label, "%s", key);
+  } else {
+    snprintf(k.label, sizeof k.label, "%s[%d]", key, exp + 1);
   }
   double init = value, lo = NAN, hi = NAN;
   if (eq != NULL) {
@@ -187,8 +262,8 @@ int fit_add_key(fit_problem *p, const hb_scene *scene, const char *arg, char *er
          (c2 == NULL || strchr(c2 + 1, ':') != NULL || parse_num(c1 + 1, c2, &lo) != 0 ||
           parse_num(c2 + 1, c2 + 1 + strlen(c2 + 1), &hi) != 0))) {
       snprintf(err, errlen,
-               "--free %s: expected KEY=INIT or KEY=INIT:LO:HI with finite numbers, got '%s'", key,
-               eq + 1);
+               "--free %s: expected KEY=INIT or KEY=INIT:LO:HI with finite numbers, got '%s'",
+               k.label, eq + 1);
       return 2;
     }
   }
@@ -208,28 +283,30 @@ int fit_add_key(fit_problem *p, const hb_scene *scene, const char *arg, char *er
       snprintf(err, errlen,
                "--free %s: the key's range [%g, %g] is not bounded: give "
                "--free %s=INIT:LO:HI",
-               key, dlo, dhi, key);
+               k.label, dlo, dhi, key);
       return 2;
     }
   }
   if (!(lo < hi)) {
-    snprintf(err, errlen, "--free %s: expected LO < HI, got LO = %.17g, HI = %.17g", key, lo, hi);
+    snprintf(err, errlen, "--free %s: expected LO < HI, got LO = %.17g, HI = %.17g", k.label, lo,
+             hi);
     return 2;
   }
   if (given && !k.shift && (lo < dlo || hi > dhi)) { /* a shift has defaults, no range */
-    snprintf(err, errlen, "--free %s: LO:HI = %.17g:%.17g leaves the key's range [%g, %g]", key, lo,
-             hi, dlo, dhi);
+    snprintf(err, errlen, "--free %s: LO:HI = %.17g:%.17g leaves the key's range [%g, %g]", k.label,
+             lo, hi, dlo, dhi);
     return 2;
   }
   if (k.log && !(lo > 0.0)) {
-    snprintf(err, errlen, "--free %s: fitted in log space, so LO must be > 0, got %.17g", key, lo);
+    snprintf(err, errlen, "--free %s: fitted in log space, so LO must be > 0, got %.17g", k.label,
+             lo);
     return 2;
   }
   if (!(init > lo && init < hi)) {
     snprintf(err, errlen,
              "--free %s: INIT = %.17g must lie strictly inside LO:HI = %.17g:%.17g (the bound "
              "transform cannot start on a bound)",
-             key, init, lo, hi);
+             k.label, init, lo, hi);
     return 2;
   }
   k.init = init;
@@ -256,10 +333,10 @@ static double median(double *x, size_t n) {
 /* the continuation's stages (one_start): sigma_t in multiples of the median frame interval;
  * the noise floor of frames without sigma_m from the median absolute second difference
  * (for white noise of sd s, R_{i-1} - 2 R_i + R_{i+1} has sd s sqrt(6); 1.4826 MAD = sd) */
-static void set_stages(fit_problem *p) {
-  const fit_data *d = p->data;
-  p->n_stages = 0;
-  p->noise_floor = 0.0;
+static void exp_stages(fit_experiment *ex, double wscale) {
+  const fit_data *d = ex->data;
+  ex->noise_floor = 0.0;
+  ex->frame_dt = 0.0;
   if (d->n < 3) {
     return;
   }
@@ -270,18 +347,28 @@ static void set_stages(fit_problem *p) {
   for (size_t i = 0; i + 1 < d->n; i++) {
     x[i] = d->t[i + 1] - d->t[i];
   }
-  double dt = median(x, d->n - 1);
+  ex->frame_dt = median(x, d->n - 1);
   for (size_t i = 0; i + 2 < d->n; i++) {
     x[i] = fabs(d->R[i] - 2.0 * d->R[i + 1] + d->R[i + 2]);
   }
-  p->noise_floor = 1.4826 * median(x, d->n - 2) / sqrt(6.0);
+  ex->noise_floor = 1.4826 * median(x, d->n - 2) / sqrt(6.0);
   free(x);
-  if (!(p->noise_floor > 0.0)) {
-    p->noise_floor = 1e-3 * p->wscale; /* noise-free frames: a thousandth of the radius */
+  if (!(ex->noise_floor > 0.0)) {
+    ex->noise_floor = 1e-3 * wscale; /* noise-free frames: a thousandth of the radius */
+  }
+}
+
+static void set_stages(fit_problem *p) {
+  fit_experiment *ex = &p->exp[0];
+  exp_stages(ex, p->wscale);
+  p->n_stages = 0;
+  p->noise_floor = ex->noise_floor;
+  if (!(ex->frame_dt > 0.0)) {
+    return;
   }
   static const double mult[] = {FIT_STAGES};
   for (size_t i = 0; i < sizeof mult / sizeof mult[0]; i++) {
-    p->stages[p->n_stages++] = mult[i] * dt;
+    p->stages[p->n_stages++] = mult[i] * ex->frame_dt;
   }
 }
 
@@ -292,6 +379,10 @@ int fit_problem_init(fit_problem *p, const char *scene_path, char **sets, int ns
   p->sets = sets;
   p->nset = nset;
   p->data = data;
+  p->nexp = 1;
+  p->exp[0].scene_path = scene_path;
+  p->exp[0].data = data;
+  p->n_points = data->n;
   p->sigma_known = data->sigma != NULL;
   double rmax = 0.0;
   for (size_t i = 0; i < data->n; i++) {
@@ -321,10 +412,65 @@ int fit_problem_init(fit_problem *p, const char *scene_path, char **sets, int ns
     }
   }
   p->scene_t_end = cfg->t_end;
+  p->exp[0].scene_t_end = cfg->t_end;
+  snprintf(p->model_name, sizeof p->model_name, "%s", cfg->model->name);
   if (cfg->n_profile_times > 0 || cfg->emitted_pressure_distance > 0.0) {
     /* harmless, but the fit never writes them */
   }
   hb_scene_free(s);
+  return 0;
+}
+
+int fit_add_experiment(fit_problem *p, const char *scene_path, const char *data_path,
+                       const fit_data *data, char *err, size_t errlen) {
+  if (p->nkeys > 0) {
+    snprintf(err, errlen, "fit_add_experiment: the experiments come before the free keys");
+    return 2;
+  }
+  if (p->nexp == FIT_MAX_EXPERIMENTS) {
+    snprintf(err, errlen, "--data %s: at most %d experiments", data_path, FIT_MAX_EXPERIMENTS);
+    return 2;
+  }
+  if ((data->sigma != NULL) != p->sigma_known) {
+    snprintf(err, errlen,
+             "--data %s: %s a sigma_m column and the first experiment's frames %s: either every "
+             "experiment gives sigma_m or none does (then one common sigma is estimated)",
+             data_path, data->sigma != NULL ? "has" : "has no", p->sigma_known ? "have" : "do not");
+    return 2;
+  }
+  fit_experiment *ex = &p->exp[p->nexp];
+  memset(ex, 0, sizeof *ex);
+  ex->scene_path = scene_path;
+  ex->data_path = data_path;
+  ex->data = data;
+  char msg[768];
+  hb_scene *s = exp_scene(p, p->nexp, msg, sizeof msg);
+  if (s == NULL) {
+    snprintf(err, errlen, "--data %s: its scene: %s", data_path, msg);
+    return 2;
+  }
+  const hb_config *cfg = hb_scene_config(s);
+  int same = strcmp(cfg->model->name, p->model_name) == 0;
+  if (!same) {
+    snprintf(err, errlen,
+             "--data %s: %s: key 'medium.model': expected \"%s\" as in the main scene %s (the "
+             "experiments share the material), got \"%s\"",
+             data_path, scene_path, p->model_name, p->scene_path, cfg->model->name);
+  }
+  ex->scene_t_end = cfg->t_end;
+  hb_scene_free(s);
+  if (!same) {
+    return 2;
+  }
+  double rmax = p->wscale;
+  for (size_t i = 0; i < data->n; i++) {
+    rmax = fmax(rmax, data->R[i]);
+  }
+  p->wscale = rmax; /* one common weight: sigma is estimated in common */
+  exp_stages(ex, p->wscale);
+  ex->off = p->n_points;
+  p->n_points += data->n;
+  p->nexp++;
   return 0;
 }
 
@@ -338,9 +484,14 @@ static double key_value(const fit_key *k, double u) {
   return k->log ? exp(u) : u;
 }
 
-static double shift_of(const fit_problem *p, const double *u) {
+/* the key enters experiment e: shared, or its own copy */
+static int key_in(const fit_key *k, size_t e) {
+  return k->exp < 0 || (size_t)k->exp == e;
+}
+
+static double shift_of(const fit_problem *p, size_t e, const double *u) {
   for (size_t j = 0; j < p->nkeys; j++) {
-    if (p->keys[j].shift) {
+    if (p->keys[j].shift && key_in(&p->keys[j], e)) {
       return u[j];
     }
   }
@@ -349,10 +500,10 @@ static double shift_of(const fit_problem *p, const double *u) {
 
 /* the scene of one evaluation: loaded afresh, the free keys and the solve's settings set.
  * NULL with p->last_fail set when a value is refused by the scene's validation */
-static hb_scene *eval_scene(fit_problem *p, const double *u, const double *tm, size_t n) {
+static hb_scene *eval_scene(fit_problem *p, size_t e, const double *u, const double *tm, size_t n) {
   char err[512];
   hb_scene *s = NULL;
-  if (hb_scene_load(p->scene_path, &s, err, sizeof err) != 0) {
+  if (hb_scene_load(p->exp[e].scene_path, &s, err, sizeof err) != 0) {
     snprintf(p->last_fail, sizeof p->last_fail, "%.300s", err);
     return NULL;
   }
@@ -362,7 +513,7 @@ static hb_scene *eval_scene(fit_problem *p, const double *u, const double *tm, s
     rc = hb_scene_set(s, p->sets[i], err, sizeof err);
   }
   for (size_t j = 0; rc == 0 && j < p->nkeys; j++) {
-    if (!p->keys[j].shift) {
+    if (!p->keys[j].shift && key_in(&p->keys[j], e)) {
       snprintf(buf, sizeof buf, "%s=%.17g", p->keys[j].key, key_value(&p->keys[j], u[j]));
       rc = hb_scene_set(s, buf, err, sizeof err);
     }
@@ -395,7 +546,7 @@ static hb_scene *eval_scene(fit_problem *p, const double *u, const double *tm, s
     snprintf(times + at, cap - at, "]");
     double t_last = tm[n - 1];
     snprintf(buf, sizeof buf, "solve.t_end=%.17g", t_last);
-    if (t_last > p->scene_t_end) {
+    if (t_last > p->exp[e].scene_t_end) {
       rc = hb_scene_set(s, buf, err, sizeof err);
       if (rc == 0) {
         rc = hb_scene_set(s, times, err, sizeof err);
@@ -418,10 +569,10 @@ static hb_scene *eval_scene(fit_problem *p, const double *u, const double *tm, s
 
 /* R (and Rdot) of the model at u at the model times tm[0..n-1] (increasing, >= 0): one solve.
  * 0, or 1 with p->last_fail set */
-static int solve_at(fit_problem *p, const double *u, const double *tm, size_t n, double *R,
-                    double *Rdot) {
+static int solve_at(fit_problem *p, size_t e, const double *u, const double *tm, size_t n,
+                    double *R, double *Rdot) {
   p->solves++;
-  hb_scene *s = eval_scene(p, u, tm, n);
+  hb_scene *s = eval_scene(p, e, u, tm, n);
   if (s == NULL) {
     p->failed_solves++;
     return 1;
@@ -462,15 +613,33 @@ static int solve_at(fit_problem *p, const double *u, const double *tm, size_t n,
   return out;
 }
 
-int fit_residuals(fit_problem *p, const double *u, double *r) {
-  const fit_data *d = p->data;
+/* the weight of frame i of experiment e: sigma_i or the common scale, widened in a
+ * continuation stage by the timing uncertainty (fit_run's stages): the effective variance
+ * sigma_i^2 + (Rdot sigma_t)^2, in units of the noise floor; each experiment's sigma_t is the
+ * stage's multiple of its own frame interval */
+static double weight(const fit_problem *p, size_t e, size_t i, double Rdot) {
+  const fit_experiment *ex = &p->exp[e];
+  const fit_data *d = ex->data;
+  double w = p->sigma_known ? d->sigma[i] : p->wscale;
+  if (p->sigma_t > 0.0) {
+    double st = e == 0 ? p->sigma_t : p->sigma_t * ex->frame_dt / p->exp[0].frame_dt;
+    double q = Rdot * st / (p->sigma_known ? d->sigma[i] : ex->noise_floor);
+    w *= sqrt(1.0 + q * q);
+  }
+  return w;
+}
+
+/* the residuals of experiment e's frames (its n values).  0, or 1 (p->last_fail) */
+static int residuals_exp(fit_problem *p, size_t e, const double *u, double *r) {
+  const fit_data *d = p->exp[e].data;
   const size_t n = d->n;
-  double shift = shift_of(p, u);
+  double shift = shift_of(p, e, u);
   if (d->t[0] - shift < 0.0) {
     snprintf(p->last_fail, sizeof p->last_fail,
-             "data.time_shift = %.9g s puts the frame at t = %.9g s (line %ld) before the "
+             "%s%sdata.time_shift = %.9g s puts the frame at t = %.9g s (line %ld) before the "
              "model's t = 0",
-             shift, d->t[0], d->line[0]);
+             p->exp[e].data_path != NULL ? p->exp[e].data_path : "",
+             p->exp[e].data_path != NULL ? ": " : "", shift, d->t[0], d->line[0]);
     p->solves++;
     p->failed_solves++;
     return 1;
@@ -484,24 +653,26 @@ int fit_residuals(fit_problem *p, const double *u, double *r) {
   for (size_t i = 0; i < n; i++) {
     tm[i] = d->t[i] - shift;
   }
-  int out = solve_at(p, u, tm, n, R, Rdot);
+  int out = solve_at(p, e, u, tm, n, R, Rdot);
   for (size_t i = 0; out == 0 && i < n; i++) {
-    double w = p->sigma_known ? d->sigma[i] : p->wscale;
-    if (p->sigma_t > 0.0) {
-      /* effective variance of a frame with a timing uncertainty sigma_t:
-       * sigma_i^2 + (Rdot sigma_t)^2, in units of the noise floor (fit_run's stages) */
-      double q = Rdot[i] * p->sigma_t / (p->sigma_known ? d->sigma[i] : p->noise_floor);
-      w *= sqrt(1.0 + q * q);
-    }
-    r[i] = (R[i] - d->R[i]) / w;
+    r[i] = (R[i] - d->R[i]) / weight(p, e, i, Rdot[i]);
   }
   free(buf);
   return out;
 }
 
-int fit_curve(fit_problem *p, const double *u, size_t n, double *t, double *R) {
-  const fit_data *d = p->data;
-  double shift = shift_of(p, u);
+int fit_residuals(fit_problem *p, const double *u, double *r) {
+  for (size_t e = 0; e < p->nexp; e++) {
+    if (residuals_exp(p, e, u, r + p->exp[e].off) != 0) {
+      return 1;
+    }
+  }
+  return 0;
+}
+
+int fit_curve_exp(fit_problem *p, size_t e, const double *u, size_t n, double *t, double *R) {
+  const fit_data *d = p->exp[e].data;
+  double shift = shift_of(p, e, u);
   double t_end = d->t[d->n - 1] - shift;
   double *tm = calloc(2 * n, sizeof *tm);
   if (tm == NULL || n < 2 || !(t_end > 0.0)) {
@@ -512,7 +683,7 @@ int fit_curve(fit_problem *p, const double *u, size_t n, double *t, double *R) {
   for (size_t i = 0; i < n; i++) {
     tm[i] = t_end * (double)i / (double)(n - 1);
   }
-  int rc = solve_at(p, u, tm, n, R, tm + n);
+  int rc = solve_at(p, e, u, tm, n, R, tm + n);
   for (size_t i = 0; i < n; i++) {
     t[i] = tm[i] + shift;
   }
@@ -520,17 +691,22 @@ int fit_curve(fit_problem *p, const double *u, size_t n, double *t, double *R) {
   return rc;
 }
 
+int fit_curve(fit_problem *p, const double *u, size_t n, double *t, double *R) {
+  return fit_curve_exp(p, 0, u, n, t, R);
+}
+
 int fit_check(fit_problem *p, char *err, size_t errlen) {
-  const fit_data *d = p->data;
   if (p->nkeys == 0) {
     snprintf(err, errlen, "nothing to fit: give at least one --free KEY");
     return 2;
   }
-  if (d->n <= p->nkeys) {
+  const size_t np = p->n_points;
+  if (np <= p->nkeys) {
     snprintf(err, errlen,
-             "%zu frame%s (in the window) for %zu free key%s: a fit needs more frames than free "
-             "keys",
-             d->n, d->n == 1 ? "" : "s", p->nkeys, p->nkeys == 1 ? "" : "s");
+             "%zu frame%s (in the window%s) for %zu free key%s%s: a fit needs more frames than "
+             "free keys",
+             np, np == 1 ? "" : "s", p->nexp > 1 ? ", over every experiment" : "", p->nkeys,
+             p->nkeys == 1 ? "" : "s", p->nexp > 1 ? " (per-experiment copies included)" : "");
     return 2;
   }
   double u[FIT_MAX_KEYS];
@@ -538,25 +714,30 @@ int fit_check(fit_problem *p, char *err, size_t errlen) {
     const fit_key *k = &p->keys[j];
     u[j] = k->log ? log(k->init) : k->init;
   }
-  double shift = shift_of(p, u);
-  for (size_t i = 0; i < d->n; i++) {
-    double tm = d->t[i] - shift;
-    if (tm < 0.0) {
-      snprintf(err, errlen,
-               "frame at t_s = %.17g (line %ld) is at model time %.17g s, before t = 0 (shift %g "
-               "s): outside the simulated interval",
-               d->t[i], d->line[i], tm, shift);
-      return 2;
-    }
-    if (tm > p->scene_t_end) {
-      snprintf(err, errlen,
-               "frame at t_s = %.17g (line %ld) is at model time %.17g s, after the scene's "
-               "solve.t_end = %.17g s: outside the simulated interval",
-               d->t[i], d->line[i], tm, p->scene_t_end);
-      return 2;
+  for (size_t e = 0; e < p->nexp; e++) {
+    const fit_data *d = p->exp[e].data;
+    const char *dp = p->exp[e].data_path;
+    double shift = shift_of(p, e, u);
+    for (size_t i = 0; i < d->n; i++) {
+      double tm = d->t[i] - shift;
+      if (tm < 0.0) {
+        snprintf(err, errlen,
+                 "%s%sframe at t_s = %.17g (line %ld) is at model time %.17g s, before t = 0 "
+                 "(shift %g s): outside the simulated interval",
+                 dp != NULL ? dp : "", dp != NULL ? ": " : "", d->t[i], d->line[i], tm, shift);
+        return 2;
+      }
+      if (tm > p->exp[e].scene_t_end) {
+        snprintf(err, errlen,
+                 "%s%sframe at t_s = %.17g (line %ld) is at model time %.17g s, after the "
+                 "scene's solve.t_end = %.17g s: outside the simulated interval",
+                 dp != NULL ? dp : "", dp != NULL ? ": " : "", d->t[i], d->line[i], tm,
+                 p->exp[e].scene_t_end);
+        return 2;
+      }
     }
   }
-  double *r = malloc(d->n * sizeof *r);
+  double *r = malloc(np * sizeof *r);
   if (r == NULL) {
     snprintf(err, errlen, "out of memory");
     return 2;
@@ -601,48 +782,60 @@ static double fd_step(const fit_key *k, double u) {
 }
 
 /* dr/du by central differences in u (one-sided where one side fails).  J is n x k (row-major,
- * ldj = k).  0, or 1 when a column could not be formed (p->last_fail). */
+ * ldj = k).  A key moves only the experiments it enters: the rows of the others are 0 and
+ * their solves are not repeated.  0, or 1 when a column could not be formed (p->last_fail). */
 static int fd_jacobian(fit_problem *p, const double *u, double *J, double *rp, double *rm) {
-  const size_t n = p->data->n, k = p->nkeys;
+  const size_t k = p->nkeys;
   double uu[FIT_MAX_KEYS];
   memcpy(uu, u, k * sizeof *u);
   for (size_t j = 0; j < k; j++) {
     double h = fd_step(&p->keys[j], u[j]);
-    uu[j] = u[j] + h;
-    int okp = fit_residuals(p, uu, rp) == 0;
-    uu[j] = u[j] - h;
-    int okm = fit_residuals(p, uu, rm) == 0;
-    uu[j] = u[j];
-    if (okp && okm) {
-      for (size_t i = 0; i < n; i++) {
-        J[i * k + j] = (rp[i] - rm[i]) / (2.0 * h);
+    for (size_t e = 0; e < p->nexp; e++) {
+      const size_t n = p->exp[e].data->n, off = p->exp[e].off;
+      double *Je = J + off * k;
+      if (!key_in(&p->keys[j], e)) {
+        for (size_t i = 0; i < n; i++) {
+          Je[i * k + j] = 0.0;
+        }
+        continue;
       }
-      continue;
-    }
-    if (!okp && !okm) {
-      return 1;
-    }
-    /* one side only: first order against the centre (computed into the other buffer) */
-    double *side = okp ? rp : rm, *centre = okp ? rm : rp;
-    double sgn = okp ? 1.0 : -1.0;
-    if (fit_residuals(p, u, centre) != 0) {
-      return 1;
-    }
-    for (size_t i = 0; i < n; i++) {
-      J[i * k + j] = sgn * (side[i] - centre[i]) / h;
+      uu[j] = u[j] + h;
+      int okp = residuals_exp(p, e, uu, rp) == 0;
+      uu[j] = u[j] - h;
+      int okm = residuals_exp(p, e, uu, rm) == 0;
+      uu[j] = u[j];
+      if (okp && okm) {
+        for (size_t i = 0; i < n; i++) {
+          Je[i * k + j] = (rp[i] - rm[i]) / (2.0 * h);
+        }
+        continue;
+      }
+      if (!okp && !okm) {
+        return 1;
+      }
+      /* one side only: first order against the centre (computed into the other buffer) */
+      double *side = okp ? rp : rm, *centre = okp ? rm : rp;
+      double sgn = okp ? 1.0 : -1.0;
+      if (residuals_exp(p, e, u, centre) != 0) {
+        return 1;
+      }
+      for (size_t i = 0; i < n; i++) {
+        Je[i * k + j] = sgn * (side[i] - centre[i]) / h;
+      }
     }
   }
   return 0;
 }
 
-/* dr/du from the forward sensitivities (hb_sensitivities): one augmented solve.  The weights of
- * a continuation stage (sigma_t > 0) depend on Rdot; their derivative is left out (a
- * Gauss-Newton approximation of the early stages only: the final stage has sigma_t = 0 and its
- * Jacobian is exact).  dR/dshift = -Rdot at the frame.  0, or 1 (p->last_fail). */
-static int analytic_jacobian(fit_problem *p, const double *u, double *J) {
-  const fit_data *d = p->data;
+/* dr/du from the forward sensitivities (hb_sensitivities): one augmented solve per experiment,
+ * with the keys that enter it.  The weights of a continuation stage (sigma_t > 0) depend on
+ * Rdot; their derivative is left out (a Gauss-Newton approximation of the early stages only:
+ * the final stage has sigma_t = 0 and its Jacobian is exact).  dR/dshift = -Rdot at the frame.
+ * 0, or 1 (p->last_fail). */
+static int analytic_jacobian_exp(fit_problem *p, size_t e, const double *u, double *J) {
+  const fit_data *d = p->exp[e].data;
   const size_t n = d->n, k = p->nkeys;
-  const double shift = shift_of(p, u);
+  const double shift = shift_of(p, e, u);
   double *buf = calloc(3 * n + n * k, sizeof *buf);
   if (buf == NULL) {
     snprintf(p->last_fail, sizeof p->last_fail, "out of memory");
@@ -655,14 +848,14 @@ static int analytic_jacobian(fit_problem *p, const double *u, double *J) {
   const char *keys[FIT_MAX_KEYS];
   size_t col[FIT_MAX_KEYS], nk = 0;
   for (size_t j = 0; j < k; j++) {
-    if (!p->keys[j].shift) {
+    if (!p->keys[j].shift && key_in(&p->keys[j], e)) {
       col[nk] = j;
       keys[nk++] = p->keys[j].key;
     }
   }
   p->solves++;
   int out = 1;
-  hb_scene *s = tm[0] >= 0.0 ? eval_scene(p, u, tm, n) : NULL;
+  hb_scene *s = tm[0] >= 0.0 ? eval_scene(p, e, u, tm, n) : NULL;
   if (s != NULL) {
     char err[512];
     long nrhs = 0;
@@ -679,11 +872,7 @@ static int analytic_jacobian(fit_problem *p, const double *u, double *J) {
     snprintf(p->last_fail, sizeof p->last_fail, "data.time_shift puts a frame before t = 0");
   }
   for (size_t i = 0; out == 0 && i < n; i++) {
-    double w = p->sigma_known ? d->sigma[i] : p->wscale;
-    if (p->sigma_t > 0.0) {
-      double q = Rdot[i] * p->sigma_t / (p->sigma_known ? d->sigma[i] : p->noise_floor);
-      w *= sqrt(1.0 + q * q);
-    }
+    double w = weight(p, e, i, Rdot[i]);
     for (size_t j = 0; j < k; j++) {
       J[i * k + j] = 0.0;
     }
@@ -692,7 +881,7 @@ static int analytic_jacobian(fit_problem *p, const double *u, double *J) {
       J[i * k + col[m]] = dR[i * nk + m] * (fk->log ? key_value(fk, u[col[m]]) : 1.0) / w;
     }
     for (size_t j = 0; j < k; j++) {
-      if (p->keys[j].shift) {
+      if (p->keys[j].shift && key_in(&p->keys[j], e)) {
         J[i * k + j] = -Rdot[i] * (p->keys[j].log ? exp(u[j]) : 1.0) / w;
       }
     }
@@ -708,30 +897,41 @@ static int analytic_jacobian(fit_problem *p, const double *u, double *J) {
   return out;
 }
 
-/* Every free key has a forward sensitivity and the method is one of src/rk: 0, or 2 + message
- * (hb_sensitivities with no times only checks). */
-static int analytic_supported(fit_problem *p, char *err, size_t errlen) {
-  double u[FIT_MAX_KEYS], t = p->scene_t_end;
-  const char *keys[FIT_MAX_KEYS];
-  size_t nk = 0;
-  for (size_t j = 0; j < p->nkeys; j++) {
-    u[j] = p->keys[j].log ? log(p->keys[j].init) : p->keys[j].init;
-    if (!p->keys[j].shift) {
-      keys[nk++] = p->keys[j].key;
+static int analytic_jacobian(fit_problem *p, const double *u, double *J) {
+  for (size_t e = 0; e < p->nexp; e++) {
+    if (analytic_jacobian_exp(p, e, u, J + p->exp[e].off * p->nkeys) != 0) {
+      return 1;
     }
   }
-  hb_scene *s = eval_scene(p, u, &t, 1);
-  if (s == NULL) {
-    snprintf(err, errlen, "--jacobian analytic: %.400s", p->last_fail);
-    return 2;
-  }
-  char msg[512];
-  double R, Rdot, dR[FIT_MAX_KEYS];
-  int rc = hb_sensitivities(s, keys, nk, &t, 0, &R, &Rdot, dR, NULL, msg, sizeof msg);
-  hb_scene_free(s);
-  if (rc == 2) {
-    snprintf(err, errlen, "--jacobian analytic: %.400s", msg);
-    return 2;
+  return 0;
+}
+
+/* Every free key has a forward sensitivity and the method is one of src/rk, in every
+ * experiment's scene: 0, or 2 + message (hb_sensitivities with no times only checks). */
+static int analytic_supported(fit_problem *p, char *err, size_t errlen) {
+  for (size_t e = 0; e < p->nexp; e++) {
+    double u[FIT_MAX_KEYS], t = p->exp[e].scene_t_end;
+    const char *keys[FIT_MAX_KEYS];
+    size_t nk = 0;
+    for (size_t j = 0; j < p->nkeys; j++) {
+      u[j] = p->keys[j].log ? log(p->keys[j].init) : p->keys[j].init;
+      if (!p->keys[j].shift && key_in(&p->keys[j], e)) {
+        keys[nk++] = p->keys[j].key;
+      }
+    }
+    hb_scene *s = eval_scene(p, e, u, &t, 1);
+    if (s == NULL) {
+      snprintf(err, errlen, "--jacobian analytic: %.400s", p->last_fail);
+      return 2;
+    }
+    char msg[512];
+    double R, Rdot, dR[FIT_MAX_KEYS];
+    int rc = hb_sensitivities(s, keys, nk, &t, 0, &R, &Rdot, dR, NULL, msg, sizeof msg);
+    hb_scene_free(s);
+    if (rc == 2) {
+      snprintf(err, errlen, "--jacobian analytic: %.400s", msg);
+      return 2;
+    }
   }
   return 0;
 }
@@ -767,7 +967,7 @@ static int cb_f(const gsl_vector *z, void *params, gsl_vector *f) {
 
 static int cb_df(const gsl_vector *z, void *params, gsl_matrix *Jz) {
   gsl_ctx *c = params;
-  const size_t n = c->p->data->n, k = c->p->nkeys;
+  const size_t n = c->p->n_points, k = c->p->nkeys;
   double u[FIT_MAX_KEYS], dudz[FIT_MAX_KEYS];
   z_to_u(c->p, z, u, dudz);
   if (jacobian(c->p, u, c->J, c->rp, c->rm) != 0) {
@@ -807,8 +1007,9 @@ static double radical_inverse(unsigned long i, unsigned base) {
 /* point s >= 1 of the design in the box of u: Halton in the first primes, shifted modulo 1 by
  * a fixed random vector (Cranley-Patterson), kept off the bounds */
 static void design_point(const fit_problem *p, int s, double *u) {
-  static const unsigned primes[FIT_MAX_KEYS] = {2,  3,  5,  7,  11, 13, 17, 19,
-                                                23, 29, 31, 37, 41, 43, 47, 53};
+  static const unsigned primes[FIT_MAX_KEYS] = {2,  3,  5,  7,   11,  13,  17,  19,  23,  29, 31,
+                                                37, 41, 43, 47,  53,  59,  61,  67,  71,  73, 79,
+                                                83, 89, 97, 101, 103, 107, 109, 113, 127, 131};
   uint64_t seed = 20151u;
   for (size_t j = 0; j < p->nkeys; j++) {
     double shift = (double)(splitmix(&seed) >> 11) * 0x1.0p-53;
@@ -823,7 +1024,7 @@ static void design_point(const fit_problem *p, int s, double *u) {
 
 static void statistics(fit_problem *p, const double *u, const double *r, const double *J,
                        fit_result *res) {
-  const size_t n = p->data->n, k = p->nkeys;
+  const size_t n = p->n_points, k = p->nkeys;
   double chi2 = 0.0;
   for (size_t i = 0; i < n; i++) {
     chi2 += r[i] * r[i];
@@ -831,6 +1032,17 @@ static void statistics(fit_problem *p, const double *u, const double *r, const d
   res->n = n;
   res->k = k;
   res->dof = (long)n - (long)k;
+  for (size_t e = 0; e < p->nexp; e++) {
+    double c = 0.0, q = 0.0;
+    const fit_data *d = p->exp[e].data;
+    for (size_t i = 0; i < d->n; i++) {
+      double ri = r[p->exp[e].off + i], w = p->sigma_known ? d->sigma[i] : p->wscale;
+      c += ri * ri;
+      q += ri * w * ri * w;
+    }
+    res->exp_chi2[e] = c;
+    res->exp_rss[e] = q;
+  }
   double kk = (double)k, nn = (double)n;
   double s2 = 1.0;
   if (p->sigma_known) {
@@ -886,7 +1098,7 @@ static void statistics(fit_problem *p, const double *u, const double *r, const d
       size_t l = strlen(res->ident_message);
       snprintf(res->ident_message + l, sizeof res->ident_message - l,
                "%s%s does not change R at any frame: it is not identifiable from these data",
-               l ? "; " : "", p->keys[j].key);
+               l ? "; " : "", p->keys[j].label);
     }
   }
   if (m > 0) {
@@ -947,7 +1159,7 @@ static void statistics(fit_problem *p, const double *u, const double *r, const d
           }
           l += (size_t)snprintf(res->ident_message + l, sizeof res->ident_message - l,
                                 " %s %.3g %s%s%s", v < 0 ? "-" : "+", fabs(v),
-                                key->log ? "ln(" : "", key->key, key->log ? ")" : "");
+                                key->log ? "ln(" : "", key->label, key->log ? ")" : "");
         }
         if (l < sizeof res->ident_message) {
           snprintf(res->ident_message + l, sizeof res->ident_message - l,
@@ -995,7 +1207,7 @@ typedef struct start_out {
 } start_out;
 
 static void one_start(fit_problem *p, gsl_ctx *c, const double *u0, start_out *o) {
-  const size_t n = p->data->n, k = p->nkeys;
+  const size_t n = p->n_points, k = p->nkeys;
   memset(o, 0, sizeof *o);
   gsl_vector *z = gsl_vector_alloc(k);
   double *r0 = malloc(n * sizeof *r0);
@@ -1086,7 +1298,7 @@ int fit_run(fit_problem *p, int starts, fit_jacobian_kind jac, fit_result *res, 
     p->jac_analytic = 0;
     err[0] = '\0';
   }
-  const size_t n = p->data->n, k = p->nkeys;
+  const size_t n = p->n_points, k = p->nkeys;
   double t0 = now_s();
   gsl_ctx c = {p, malloc(n * k * sizeof(double)), malloc(n * sizeof(double)),
                malloc(n * sizeof(double))};

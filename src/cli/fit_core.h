@@ -18,8 +18,9 @@
 #include "fit_data.h"
 #include "hyperbubble.h"
 
-#define FIT_MAX_KEYS 16
+#define FIT_MAX_KEYS 32
 #define FIT_MAX_SETS 64
+#define FIT_MAX_EXPERIMENTS 16
 
 typedef struct fit_key {
   char key[128];       /* scene key, or "data.time_shift" */
@@ -28,7 +29,23 @@ typedef struct fit_key {
   int shift;           /* data.time_shift (not a scene key) */
   double init, lo, hi; /* SI */
   double a, b;         /* the bounds in u */
+  /* several experiments (fit_add_experiment): a bubble.* key or the time shift is fitted per
+   * experiment, one copy each: exp = its experiment (0-based), label = "KEY[e+1]"; a material
+   * key is shared, exp = -1.  With one experiment every key has exp = -1 and label = key. */
+  int exp;
+  char label[144]; /* the name in the report */
 } fit_key;
+
+/* One experiment: its frames and the scene that gives its fixed values. */
+typedef struct fit_experiment {
+  const char *scene_path; /* the main scene, or its own (--data FILE:SCENE) */
+  const char *data_path;  /* for messages; NULL with one experiment (fit_data names its file) */
+  const fit_data *data;
+  size_t off;         /* its first row in the residual vector */
+  double noise_floor; /* m, of its frames (the continuation's stages) */
+  double frame_dt;    /* its median frame interval, s */
+  double scene_t_end; /* solve.t_end of its scene, s */
+} fit_experiment;
 
 typedef struct fit_problem {
   const char *scene_path;
@@ -53,14 +70,31 @@ typedef struct fit_problem {
   long sens_rhs_evals; /* of them, augmented (sensitivity) RHS evaluations */
   int jac_analytic;    /* the Jacobian from hb_sensitivities (else central differences) */
   char last_fail[320]; /* why the last failed evaluation failed */
+  /* the experiments: exp[0] is the one of fit_problem_init (the fields above describe it),
+   * further ones come from fit_add_experiment; their frames are concatenated into one residual
+   * vector of n_points rows */
+  size_t nexp;
+  fit_experiment exp[FIT_MAX_EXPERIMENTS];
+  size_t n_points;
+  char model_name[64]; /* medium.model of the main scene: the material is shared */
 } fit_problem;
 
 /* Set up *p for the scene file and frames: method, tolerances, t_end.  0, or 2 + message. */
 int fit_problem_init(fit_problem *p, const char *scene_path, char **sets, int nset,
                      const fit_data *data, char *err, size_t errlen);
 
+/* One more experiment on the same material, after fit_problem_init and before fit_add_key:
+ * its frames and the scene of its fixed values (the --set overrides apply to it too).  Refused
+ * (2 + message naming the file): a scene that does not load, a medium.model other than the main
+ * scene's, frames with sigma_m where the others have none or the other way round (one common
+ * sigma is estimated over every experiment), more than FIT_MAX_EXPERIMENTS. */
+int fit_add_experiment(fit_problem *p, const char *scene_path, const char *data_path,
+                       const fit_data *data, char *err, size_t errlen);
+
 /* Add one `--free KEY[=INIT[:LO:HI]]`.  Checks the key (known, numeric, not repeated), INIT,
- * LO < INIT < HI, LO > 0 for a log-space key.  0, or 2 + message naming the key. */
+ * LO < INIT < HI, LO > 0 for a log-space key.  0, or 2 + message naming the key.  With several
+ * experiments a bubble.* key or data.time_shift becomes one key per experiment (INIT from each
+ * experiment's scene unless given; the same LO:HI). */
 int fit_add_key(fit_problem *p, const hb_scene *scene, const char *arg, char *err, size_t errlen);
 
 /* After the keys: more frames than keys, every frame inside [0, t_end] at the initial shift,
@@ -73,6 +107,13 @@ int fit_residuals(fit_problem *p, const double *u, double *r);
 /* The model at u on n equally spaced model times from 0 to the last frame: camera times t (s)
  * and R (m), for the plot.  0, or 1 when the solve failed (p->last_fail). */
 int fit_curve(fit_problem *p, const double *u, size_t n, double *t, double *R);
+/* the same for experiment e */
+int fit_curve_exp(fit_problem *p, size_t e, const double *u, size_t n, double *t, double *R);
+
+/* The value and unit of a numeric scene key (as --free accepts it, data.time_shift aside) in a
+ * scene: 0, or 2 + a message "OPT KEY: ..." (unknown, not numeric). */
+int fit_scene_key(const hb_scene *scene, const char *opt, const char *key, double *value,
+                  char *unit, size_t unitlen, char *err, size_t errlen);
 
 /* FIT_JAC_AUTO: analytic when every free key has a forward sensitivity, else fd */
 typedef enum fit_jacobian_kind { FIT_JAC_FD, FIT_JAC_ANALYTIC, FIT_JAC_AUTO } fit_jacobian_kind;
@@ -102,6 +143,9 @@ typedef struct fit_result {
   double weakest[FIT_MAX_KEYS];
   int identifiable;
   char ident_message[768];
+  /* per experiment: sum of r^2 over its frames (weighted: chi2 with sigma given), and the sum
+   * of (R_model - R)^2, m^2 */
+  double exp_chi2[FIT_MAX_EXPERIMENTS], exp_rss[FIT_MAX_EXPERIMENTS];
 } fit_result;
 
 /* Fit from INIT and from starts - 1 further points of a space-filling design of the box

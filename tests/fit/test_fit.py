@@ -415,11 +415,7 @@ class BadInput(unittest.TestCase):
             self.assertEqual(r.returncode, 2, r.stderr)
             self.assertIn("is the same file as --data", r.stderr)
             self.assertEqual(slurp(data), before)
-        self.check(self.FREE + ["--data", FRAMES], "--data given twice")
-        r = subprocess.run([CLI, "fit", SCENE, "--data", FRAMES + ":" + SCENE] + self.FREE,
-                           capture_output=True, text=True)
-        self.assertEqual(r.returncode, 2)
-        self.assertIn("--data FILE:SCENE) is not implemented yet", r.stderr)
+        self.check(self.FREE + ["--data", FRAMES], "the same frames file as --data")
 
     def test_not_built(self):
         self.check(self.FREE + ["--free", "medium.density", "--jacobian", "analytic"],
@@ -427,6 +423,196 @@ class BadInput(unittest.TestCase):
         self.check(self.FREE + ["--models", "neo_hookean"], "--models is not implemented yet")
         self.check(self.FREE + ["--jacobian", "exact"], "--jacobian exact: expected fd, analytic or auto")
         self.check(self.FREE + ["--starts", "0"], "--starts 0: expected an integer")
+
+
+def scene_with(path, **values):
+    """The gel scene with some [bubble]/[medium] lines replaced (key = value), written to path."""
+    import re
+    text = slurp(SCENE)
+    for key, value in values.items():
+        text, n = re.subn(r"(?m)^%s = [^#\n]*" % key, "%s = %s " % (key, value), text)
+        if n != 1:
+            raise AssertionError(key)
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
+def se_ln(d, key):
+    p = d["parameters"][key]
+    return p["stderr"] / p["value"]
+
+
+class Multi(unittest.TestCase):
+    """Several experiments on one material (--data FILE[:SCENE.toml] repeated): material keys
+    shared, bubble.* keys and the time shift per experiment, one residual vector."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        t = cls.tmp.name
+        # experiment 1: the gel scene (R_max = 225 um); experiment 2: R_max = 150 um (its own
+        # scene), frames every 0.33 us over its shorter collapses; both 1 % of R_max noise with
+        # the sigma column, the same G and mu
+        cls.s2 = scene_with(os.path.join(t, "rmax150.toml"), initial_radius="150.0e-6")
+        cls.a = os.path.join(t, "a.csv")
+        cls.b = os.path.join(t, "b.csv")
+        frames(cls.a, "--sigma-column", "--seed", "3")
+        r = subprocess.run([sys.executable, GEN, CLI, cls.s2, cls.b, "--sigma-column",
+                            "--seed", "4", "--dt", "3.3e-7"], capture_output=True, text=True)
+        assert r.returncode == 0, r.stderr
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def run_fit(self, *args):
+        r = fit(*args)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        d = json.loads(r.stdout)
+        self.assertEqual(d["status"], "ok")
+        return d, r.stderr
+
+    def test_joint_fit_information_adds(self):
+        free = ["--free", G + "=1e3", "--free", MU + "=0.05"]
+        one, _ = self.run_fit("--data", self.a, *free)
+        two, _ = self.run_fit("--data", self.b + ":" + self.s2, *free)
+        joint, table = self.run_fit("--data", self.a, "--data", self.b + ":" + self.s2, *free)
+        self.assertEqual(joint["n_points"], 200)
+        self.assertEqual(joint["dof"], 198)
+        self.assertEqual(joint["keys"], [G, MU])
+        self.assertAlmostEqual(joint["aic"], joint["chi2"] + 4, 9)
+        self.assertAlmostEqual(joint["bic"], joint["chi2"] + 2 * math.log(200), 9)
+        ex = joint["experiments"]
+        self.assertEqual([e["n_points"] for e in ex], [100, 100])
+        self.assertEqual(ex[1]["scene"], self.s2)
+        self.assertAlmostEqual(ex[0]["chi2"] + ex[1]["chi2"], joint["chi2"], 9)
+        self.assertIn("experiment 2: 100 frames", table)
+        for key, true in TRUTH.items():
+            lo, hi = joint["parameters"][key]["ci95"]
+            self.assertTrue(lo < true < hi, (key, joint["parameters"][key]))
+            # Fisher information adds: with sigma known the joint information matrix is
+            # F1 + F2, and the information on one coordinate, 1/[(F)^-1]_jj = min over x with
+            # x_j = 1 of x^T F x, is superadditive: 1/se_J^2 >= 1/se_1^2 + 1/se_2^2 (equality
+            # for equal experiments, the 1/sqrt(2)).  2 % for the three Jacobians being taken
+            # at three slightly different estimates
+            bound = (se_ln(one, key) ** -2 + se_ln(two, key) ** -2) ** -0.5
+            self.assertLess(se_ln(joint, key), 1.02 * bound, key)
+            self.assertLess(se_ln(joint, key), min(se_ln(one, key), se_ln(two, key)), key)
+
+    def test_equal_experiments_one_over_sqrt2(self):
+        # the same frames as two experiments (a copy: the same file twice is refused): the same
+        # optimum, chi2 doubled, J^T J doubled, so every stderr is exactly 1/sqrt(2) of the
+        # single fit's (to the solves' resolution: 1e-6)
+        copy = os.path.join(self.tmp.name, "a_copy.csv")
+        with open(copy, "w") as f:
+            f.write(slurp(self.a))
+        free = ["--free", G + "=1e3", "--free", MU + "=0.05"]
+        one, _ = self.run_fit("--data", self.a, *free)
+        both, _ = self.run_fit("--data", self.a, "--data", copy, *free)
+        self.assertAlmostEqual(both["chi2"] / one["chi2"], 2.0, delta=1e-6)
+        for key in TRUTH:
+            a, b = one["parameters"][key], both["parameters"][key]
+            self.assertLess(abs(b["value"] / a["value"] - 1.0), 1e-6, key)
+            self.assertLess(abs(b["stderr"] / a["stderr"] * math.sqrt(2.0) - 1.0), 1e-5, key)
+
+    def test_per_experiment_keys_analytic_equals_fd(self):
+        # bubble.initial_radius per experiment, its INIT from each experiment's scene; the
+        # analytic Jacobian (one sensitivity solve per experiment) against differences
+        free = ["--free", G + "=1e3", "--free", MU + "=0.05", "--free", "bubble.initial_radius"]
+        out = {}
+        for jac in ("fd", "analytic"):
+            d, _ = self.run_fit("--data", self.a, "--data", self.b + ":" + self.s2,
+                                "--jacobian", jac, *free)
+            self.assertEqual(d["jacobian"], jac)
+            out[jac] = d
+        fd, an = out["fd"], out["analytic"]
+        keys = [G, MU, "bubble.initial_radius[1]", "bubble.initial_radius[2]"]
+        self.assertEqual(an["keys"], keys)
+        self.assertEqual(an["parameters"]["bubble.initial_radius[1]"]["init"], 225e-6)
+        self.assertEqual(an["parameters"]["bubble.initial_radius[2]"]["init"], 150e-6)
+        self.assertEqual(an["experiments"][1]["keys"], ["bubble.initial_radius[2]"])
+        self.assertEqual(an["dof"], 196)  # k counts every copy
+        self.assertAlmostEqual(an["aic"], an["chi2"] + 8, 9)
+        for key in keys:
+            a, b = fd["parameters"][key], an["parameters"][key]
+            self.assertLess(abs(b["value"] / a["value"] - 1.0), 1e-6, (key, a, b))
+            self.assertLess(abs(b["stderr"] / a["stderr"] - 1.0), 1e-4, (key, a, b))
+        # R(0) of each experiment inside its interval around the truth
+        for key, true in (("bubble.initial_radius[1]", 225e-6), ("bubble.initial_radius[2]", 150e-6)):
+            lo, hi = an["parameters"][key]["ci95"]
+            self.assertTrue(lo < true < hi, (key, an["parameters"][key]))
+        self.assertLess(an["rhs_evals"], fd["rhs_evals"])
+
+    def test_time_shifts_recovered(self):
+        # noise-free frames, each experiment with its own camera offset (0.3 us and 0.7 us) and
+        # frame rate; G, mu, both shifts and both R_eq free
+        t = self.tmp.name
+        c, d = os.path.join(t, "c.csv"), os.path.join(t, "d.csv")
+        frames(c, "--noise", "0", "--t0", "5e-7", "--shift", "3e-7")
+        r = subprocess.run([sys.executable, GEN, CLI, self.s2, d, "--noise", "0", "--dt", "3.3e-7",
+                            "--t0", "1e-6", "--shift", "7e-7"], capture_output=True, text=True)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        free = ["--free", G + "=1e3", "--free", MU + "=0.05",
+                "--free", "data.time_shift=0:-2e-6:2e-6", "--free", "bubble.radius=40e-6"]
+        res, _ = self.run_fit("--data", c, "--data", d + ":" + self.s2, *free)
+        self.assertEqual(res["jacobian"], "analytic")
+        p = res["parameters"]
+        for key, true in (("data.time_shift[1]", 3e-7), ("data.time_shift[2]", 7e-7)):
+            # 1e-6 of the frame interval
+            self.assertLess(abs(p[key]["value"] - true), 5e-13, (key, p[key]))
+        truth = dict(TRUTH)
+        truth["bubble.radius[1]"] = truth["bubble.radius[2]"] = 37.5e-6
+        for key, true in truth.items():
+            self.assertLess(abs(p[key]["value"] / true - 1.0), 1e-6, (key, p[key]))
+
+    def check(self, args, needle):
+        with tempfile.TemporaryDirectory() as t:
+            out = os.path.join(t, "fit.json")
+            r = fit(*[x.replace("@", t) for x in args], "-o", out)
+            self.assertEqual(r.returncode, 2, (args, r.stderr))
+            self.assertIn(needle.replace("@", t), r.stderr, args)
+            self.assertNotIn("Traceback", r.stderr)
+            self.assertFalse(os.path.exists(out), args)
+
+    def test_bad_input(self):
+        t = self.tmp.name
+        bad = os.path.join(t, "bad.csv")
+        with open(bad, "w") as f:
+            f.write("t_s,R_m,sigma_m\n0,2.25e-4,1e-6\n1e-6,nan,1e-6\n")
+        nosig = os.path.join(t, "nosig.csv")
+        with open(nosig, "w") as f:
+            f.write("t_s,R_m\n0,2.25e-4\n1e-6,2.2e-4\n2e-6,2.1e-4\n")
+        two = os.path.join(t, "two.csv")
+        with open(two, "w") as f:
+            f.write("t_s,R_m,sigma_m\n0,2.25e-4,1e-6\n1e-6,2.2e-4,1e-6\n")
+        two2 = os.path.join(t, "two2.csv")
+        with open(two2, "w") as f:
+            f.write(slurp(two))
+        other = scene_with(os.path.join(t, "le.toml"), model='"linear_elastic"')
+        broken = os.path.join(t, "broken.toml")
+        with open(broken, "w") as f:
+            f.write("schema = 1\n[medium]\ndensity = -3\n")
+        c = self.check
+        free = ["--free", MU]
+        c(["--data", self.a, "--data", bad] + free, bad + ":3:6: column 'R_m'")
+        c(["--data", self.a, "--data", self.a + ":" + self.s2] + free,
+          "the same frames file as --data " + self.a + " (experiment 1)")
+        c(["--data", self.a, "--data", self.b + ":" + os.path.join(t, "none.toml")] + free,
+          "--data %s:%s: its scene: %s" % (self.b, os.path.join(t, "none.toml"),
+                                           os.path.join(t, "none.toml")))
+        c(["--data", self.a, "--data", self.b + ":" + broken] + free, broken + ":")
+        c(["--data", self.a, "--data", self.b + ":" + other] + free,
+          "key 'medium.model': expected \"neo_hookean\"")
+        c(["--data", other.replace(".toml", ".csv") + ":" + "x"] + free,
+          "FILE:SCENE names a per-experiment scene only when SCENE ends in .toml")
+        c(["--data", self.a, "--data", nosig] + free,
+          "either every experiment gives sigma_m or none does")
+        # 2 + 2 frames for G, mu and R_eq once per experiment: 4 keys
+        c(["--data", two, "--data", two2, "--free", MU, "--free", G, "--free", "bubble.radius"],
+          "4 frames (in the window, over every experiment) for 4 free keys")
+        c(["--data", self.a, "--data", self.b + ":" + self.s2, "--window", "4e-5:5e-5"] + free,
+          "--data %s: --window 4e-5:5e-5: no frame lies inside the window" % self.b)
 
 
 if __name__ == "__main__":

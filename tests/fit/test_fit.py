@@ -615,5 +615,66 @@ class Multi(unittest.TestCase):
           "--data %s: --window 4e-5:5e-5: no frame lies inside the window" % self.b)
 
 
+class RunSensitivities(unittest.TestCase):
+    """`hyperbubble run --sensitivities KEY,...`: the dR/dtheta columns of the series against
+    central differences of two runs."""
+    SOLVE = ["--set", "solve.method=dop853", "--set", "solve.rtol=1e-12",
+             "--set", "solve.atol=1e-14", "--set", "output.interval=2.5e-7"]
+
+    def series(self, t, *args):
+        path = os.path.join(t, "series.csv")
+        r = subprocess.run([CLI, "run", SCENE, "-o", path, "--summary", os.devnull] +
+                           self.SOLVE + list(args), capture_output=True, text=True)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(path) as f:
+            lines = [l.rstrip("\n").split(",") for l in f]
+        head = lines[0]
+        return {name: [float(row[i]) for row in lines[1:]] for i, name in enumerate(head)}
+
+    def test_columns_equal_central_differences(self):
+        with tempfile.TemporaryDirectory() as t:
+            keys = {G: 2500.0, "bubble.radius": 37.5e-6}
+            got = self.series(t, "--sensitivities", ",".join(keys) + ",bubble.initial_velocity")
+            # per theta where the scene's value is not > 0 (initial_velocity = 0)
+            self.assertIn("dR_d_bubble.initial_velocity", got)
+            self.assertEqual(len(got["t_s"]), 201)  # every 0.25 us over 50 us
+            for key, value in keys.items():
+                h = 1e-5  # relative step: theta (1 +- h), so (R+ - R-)/(2h) = dR/dln theta
+                rp = self.series(t, "--set", "%s=%r" % (key, value * (1 + h)))["R_m"]
+                rm = self.series(t, "--set", "%s=%r" % (key, value * (1 - h)))["R_m"]
+                fd = [(a - b) / (2 * h) for a, b in zip(rp, rm)]
+                an = got["dR_dln_" + key]
+                scale = max(abs(x) for x in an)
+                err = max(abs(a - b) for a, b in zip(an, fd)) / scale
+                # truncation h^2 ~ 1e-10; the solves' error (rtol 1e-12, accumulated over the
+                # collapses) divided by the step: ~1e-7 at most; measured ~1e-8
+                self.assertLess(err, 1e-6, key)
+
+    def check(self, args, needle):
+        with tempfile.TemporaryDirectory() as t:
+            out = os.path.join(t, "s.csv")
+            r = subprocess.run([CLI, "run", SCENE, "-o", out, "--summary",
+                                os.path.join(t, "sum.json")] + args,
+                               capture_output=True, text=True)
+            self.assertEqual(r.returncode, 2, (args, r.stderr))
+            self.assertIn(needle, r.stderr, args)
+            self.assertEqual(os.listdir(t), [], args)
+
+    def test_bad_keys(self):
+        c = self.check
+        c(["--sensitivities", "medium.nope"], "--sensitivities medium.nope: unknown key")
+        c(["--sensitivities", G + "," + G], "--sensitivities %s: the key is given twice" % G)
+        c(["--sensitivities", "medium.model"], "--sensitivities medium.model: not a numeric key")
+        c(["--sensitivities", MU + ",,"], "none empty")
+        c(["--sensitivities", "medium.density"],
+          "--sensitivities: key 'medium.density': no forward sensitivity")
+        c(["--sensitivities", MU, "--set", "solve.method=\"bsimp\""],
+          "key 'solve.method': \"bsimp\" is not a method of src/rk")
+        r = subprocess.run([CLI, "run", SCENE, "--sensitivities", MU], capture_output=True,
+                           text=True)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("give -o series.csv", r.stderr)
+
+
 if __name__ == "__main__":
     unittest.main()

@@ -227,12 +227,36 @@ def _free_arg(item):
     return f"{key}={nums[0]}" + (f":{nums[1]}:{nums[2]}" if len(nums) == 3 else "")
 
 
+def _frames_path(data, path):
+    """The CSV path of one experiment's frames: data itself, or (t, R[, sigma]) written to path."""
+    if isinstance(data, (str, os.PathLike)):
+        return os.fspath(data)
+    if isinstance(data, (tuple, list)) and len(data) in (2, 3):
+        cols = []
+        for name, col in zip(("t", "R", "sigma"), data):
+            a = np.asarray(col, dtype=float)
+            if a.ndim != 1:
+                raise ValueError(f"data: {name} must be a 1-d array, got shape {a.shape}")
+            cols.append(a)
+        if len({len(c) for c in cols}) != 1:
+            raise ValueError("data: t, R (and sigma) must have the same length")
+        with open(path, "w", encoding="utf-8") as f:
+            f.write("t_s,R_m" + (",sigma_m" if len(cols) == 3 else "") + "\n")
+            for row in zip(*cols):
+                f.write(",".join(repr(float(v)) for v in row) + "\n")
+        return path
+    raise TypeError("data: expected a CSV path or a (t, R[, sigma]) tuple of arrays, or a list "
+                    "of them (several experiments)")
+
+
 def fit(scene, data, free, *, window=None, starts=None, jacobian="auto", plot=None, timeout=None):
     """Fit free scene keys to a measured radius history with `hyperbubble fit` (docs/fitting.md).
 
     data: the path of a CSV with columns t_s, R_m[, sigma_m], or a (t, R) or (t, R, sigma)
-    tuple of 1-d arrays (written to a temporary CSV).  free: a list of 'key', ('key', init) or
-    ('key', init, lo, hi).  window: (t0, t1).  starts: the number of starts.  jacobian: 'auto'
+    tuple of 1-d arrays (written to a temporary CSV); or, for several experiments on the same
+    material (a repeated --data), a list of them, each optionally paired with its own Scene
+    for its fixed values: [path, (t, R), (path, scene2), ...] (docs/fitting.md, "Several
+    experiments").  free: a list of 'key', ('key', init) or ('key', init, lo, hi).  window: (t0, t1).  starts: the number of starts.  jacobian: 'auto'
     (forward sensitivities where every key has one, else fd), 'fd' or 'analytic'.
     plot: a path for the fit plot.  Returns the JSON report as a dict (status, parameters
     {key: {value, stderr, ci95}}, correlation, chi2, aic, bic, ...); a failed fit comes back
@@ -248,27 +272,31 @@ def fit(scene, data, free, *, window=None, starts=None, jacobian="auto", plot=No
         fargs += ["--free", _free_arg(item)]
     if jacobian not in ("fd", "analytic", "auto"):
         raise ValueError(f"jacobian: expected 'auto', 'fd' or 'analytic', got {jacobian!r}")
+    multi = isinstance(data, list) and any(isinstance(x, (str, os.PathLike, tuple)) for x in data)
     with tempfile.TemporaryDirectory(prefix="hyperbubble-fit-") as tmp:
-        if isinstance(data, (str, os.PathLike)):
-            dpath = os.fspath(data)
-        elif isinstance(data, (tuple, list)) and len(data) in (2, 3):
-            cols = []
-            for name, col in zip(("t", "R", "sigma"), data):
-                a = np.asarray(col, dtype=float)
-                if a.ndim != 1:
-                    raise ValueError(f"data: {name} must be a 1-d array, got shape {a.shape}")
-                cols.append(a)
-            if len({len(c) for c in cols}) != 1:
-                raise ValueError("data: t, R (and sigma) must have the same length")
-            dpath = os.path.join(tmp, "frames.csv")
-            with open(dpath, "w", encoding="utf-8") as f:
-                f.write("t_s,R_m" + (",sigma_m" if len(cols) == 3 else "") + "\n")
-                for row in zip(*cols):
-                    f.write(",".join(repr(float(v)) for v in row) + "\n")
+        dargs = []
+        own = False
+        for e, item in enumerate(data if multi else [data]):
+            escene = None
+            if multi and isinstance(item, tuple) and len(item) == 2 and isinstance(item[1], Scene):
+                item, escene = item
+            name = f"frames{e}.csv" if multi else "frames.csv"
+            dpath = _frames_path(item, os.path.join(tmp, name))
+            if escene is not None:
+                own = True
+                spath = os.path.join(tmp, f"scene{e}.toml")
+                with open(spath, "w", encoding="utf-8") as f:
+                    f.write(escene.to_toml())
+                dpath += ":" + spath
+            dargs += ["--data", dpath]
+        if own:  # the main scene's overrides would apply to every experiment's scene: none
+            sargs = [os.path.join(tmp, "scene.toml")]
+            with open(sargs[0], "w", encoding="utf-8") as f:
+                f.write(scene.to_toml())
         else:
-            raise TypeError("data: expected a CSV path or a (t, R[, sigma]) tuple of arrays")
+            sargs = _scene_file(scene, tmp)
         out = os.path.join(tmp, "fit.json")
-        args = ["fit", *_scene_file(scene, tmp), "--data", dpath, *fargs, "-o", out,
+        args = ["fit", *sargs, *dargs, *fargs, "-o", out,
                 "--jacobian", jacobian]
         if window is not None:
             if not (isinstance(window, (tuple, list)) and len(window) == 2):

@@ -491,6 +491,24 @@ def test_fit_from_arrays_equals_fit_from_file():
     assert a["parameters"] == b["parameters"]
 
 
+def test_fit_several_experiments(tmp_path):
+    # the bundled frames twice (a copy, with the scene given as the experiment's own): one
+    # optimum, chi2 doubled; sigma estimated in common, so each stderr is the single fit's times
+    # sqrt((n - k)/(2n - k)) = sqrt(98/198) exactly (J^T J doubles, s^2 = 2 RSS/(2n - k))
+    copy = tmp_path / "frames_copy.csv"
+    copy.write_text(FRAMES.read_text())
+    scene = hb.Scene.load(str(LASER))
+    free = [("medium.parameters.shear_modulus", 1000.0), ("medium.viscosity", 0.05)]
+    one = hb.fit(scene, str(FRAMES), free)
+    both = hb.fit(scene, [str(FRAMES), (str(copy), hb.Scene.load(str(LASER)))], free)
+    assert both["status"] == "ok" and both["n_points"] == 200
+    assert [e["n_points"] for e in both["experiments"]] == [100, 100]
+    for key in ("medium.parameters.shear_modulus", "medium.viscosity"):
+        a, b = one["parameters"][key], both["parameters"][key]
+        assert abs(b["value"] / a["value"] - 1) < 1e-6
+        assert abs(b["stderr"] / a["stderr"] / (98 / 198) ** 0.5 - 1) < 1e-5
+
+
 def test_fit_bad_arguments():
     scene = hb.Scene.load(str(LASER))
     with pytest.raises(TypeError, match="scene"):

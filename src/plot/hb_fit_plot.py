@@ -14,7 +14,12 @@ import sys
 import hb_plot_common  # sibling module (src/plot/, or PREFIX/share/hyperbubble/)
 
 
-def redef main(argv):
+def read(path):
+    with open(path, newline="") as fp:
+        return [{k: float(v) for k, v in r.items()} for r in csv.DictReader(fp)]
+
+
+def main(argv):
     if len(argv) < 5 or (len(argv) - 5) % 3 != 0:
         sys.stderr.write(__doc__)
         return 2
@@ -51,12 +56,6 @@ def redef main(argv):
                 [(r["R_m"] - r["R_model_m"]) / r["sigma_m"] for r in f], "o", ms=3, color="k")
         a2.set_ylabel("residual / sigma")
         a2.set_xlabel("t (us, camera time)")
-    hb_plot_common.save(fig, out, 120)
-    return 0
-
-
-   a2.set_ylabel("residual / sigma")
-    a2.set_xlabel("t (us, camera time)")
     hb_plot_common.save(fig, out, 120)
     return 0
 

@@ -33,6 +33,12 @@ def slurp(path):
         return f.read()
 
 
+def no_matplotlib(stderr):
+    """The plot could not be drawn for want of matplotlib (not: the script failed)."""
+    return ("hb_fit_plot.py: matplotlib is missing" in stderr or
+            "--plot needs Python 3 with matplotlib" in stderr)
+
+
 def frames(path, *args):
     r = subprocess.run([sys.executable, GEN, CLI, SCENE, path] + list(args),
                        capture_output=True, text=True)
@@ -245,7 +251,7 @@ class Plot(unittest.TestCase):
             png = os.path.join(t, "fit.png")
             r = fit("--data", FRAMES, "--free", G, "--free", MU, "--plot", png,
                     "-o", os.path.join(t, "fit.json"))
-            if r.returncode == 2 and "matplotlib" in r.stderr:
+            if r.returncode == 2 and no_matplotlib(r.stderr):
                 self.skipTest("no matplotlib")
             self.assertEqual(r.returncode, 0, r.stderr)
             with open(png, "rb") as f:
@@ -565,6 +571,22 @@ class Multi(unittest.TestCase):
         truth["bubble.radius[1]"] = truth["bubble.radius[2]"] = 37.5e-6
         for key, true in truth.items():
             self.assertLess(abs(p[key]["value"] / true - 1.0), 1e-6, (key, p[key]))
+
+    def test_plot_one_panel_pair_per_experiment(self):
+        with tempfile.TemporaryDirectory() as t:
+            png = os.path.join(t, "fit.png")
+            r = fit("--data", self.a, "--data", self.b + ":" + self.s2, "--free", G, "--free", MU,
+                    "--plot", png, "-o", os.path.join(t, "fit.json"))
+            if r.returncode == 2 and no_matplotlib(r.stderr):
+                self.skipTest("no matplotlib")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(png, "rb") as f:
+                head = f.read(24)
+            self.assertEqual(head[:8], b"\x89PNG\r\n\x1a\n")
+            # 7 x 6 inches a panel pair at 120 dpi (src/plot/hb_fit_plot.py): two pairs stacked
+            self.assertEqual(int.from_bytes(head[16:20], "big"), 840)
+            self.assertEqual(int.from_bytes(head[20:24], "big"), 1440)
+            self.assertEqual(sorted(os.listdir(t)), ["fit.json", "fit.png"])
 
     def check(self, args, needle):
         with tempfile.TemporaryDirectory() as t:

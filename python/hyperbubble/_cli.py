@@ -256,8 +256,9 @@ def fit(scene, data, free, *, window=None, starts=None, jacobian="auto", plot=No
     tuple of 1-d arrays (written to a temporary CSV); or, for several experiments on the same
     material (a repeated --data), a list of them, each optionally paired with its own Scene
     for its fixed values: [path, (t, R), (path, scene2), ...] (docs/fitting.md, "Several
-    experiments").  free: a list of 'key', ('key', init) or ('key', init, lo, hi).  window: (t0, t1).  starts: the number of starts.  jacobian: 'auto'
-    (forward sensitivities where every key has one, else fd), 'fd' or 'analytic'.
+    experiments").  free: a list of 'key', ('key', init) or ('key', init, lo, hi).
+    window: (t0, t1).  starts: the number of starts.  jacobian: 'auto' (forward
+    sensitivities where every key has one, else fd), 'fd' or 'analytic'.
     plot: a path for the fit plot.  Returns the JSON report as a dict (status, parameters
     {key: {value, stderr, ci95}}, correlation, chi2, aic, bic, ...); a failed fit comes back
     with its status, bad input raises ValueError/TypeError (SceneError for the scene)."""

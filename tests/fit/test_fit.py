@@ -545,7 +545,8 @@ class Multi(unittest.TestCase):
             self.assertLess(abs(b["value"] / a["value"] - 1.0), 1e-6, (key, a, b))
             self.assertLess(abs(b["stderr"] / a["stderr"] - 1.0), 1e-4, (key, a, b))
         # R(0) of each experiment inside its interval around the truth
-        for key, true in (("bubble.initial_radius[1]", 225e-6), ("bubble.initial_radius[2]", 150e-6)):
+        for key, true in (("bubble.initial_radius[1]", 225e-6),
+                          ("bubble.initial_radius[2]", 150e-6)):
             lo, hi = an["parameters"][key]["ci95"]
             self.assertTrue(lo < true < hi, (key, an["parameters"][key]))
         self.assertLess(an["rhs_evals"], fd["rhs_evals"])

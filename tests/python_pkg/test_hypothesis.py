@@ -30,12 +30,16 @@ keys = st.sampled_from(["medium.density", "medium.viscosity", "bubble.radius",
 @given(keys, scalars)
 def test_set_any_value(key, value):
     s = hb.Scene.load(str(COLLAPSE))
+    # an accepted value may make the run long (solve.t_end = 1e19 s runs to max_steps: 50 s);
+    # the test is about the status, so it caps the steps (the scene needs 1402)
+    s.set("solve.max_steps", 20000)
+    before = s.overrides
     try:
         s.set(key, value)
     except (hb.SceneError, TypeError):
-        assert s.overrides == []
+        assert s.overrides == before
         return
-    assert s.overrides and isinstance(hb.run(s, series=False).status, str)
+    assert len(s.overrides) == len(before) + 1 and isinstance(hb.run(s, series=False).status, str)
 
 
 @FAST

@@ -228,6 +228,14 @@ static int compile_scene(const char *scene_path, char **sets, int nset, const ch
     }
   }
   const hb_config *cfg = hb_scene_config(scene);
+  if (cfg->thermal) {
+    fprintf(stderr,
+            "hyperbubble compile: %s: key 'thermal.gas': \"heat_transfer\" is not supported "
+            "for thermal scenes yet (docs/thermal.md); use hyperbubble run\n",
+            scene_path);
+    hb_scene_free(scene);
+    return 2;
+  }
   if (method == NULL)
     method = hb_cli_compiled_method(cfg->method) ? cfg->method : "dop853";
   if (!hb_cli_compiled_method(method)) {

@@ -534,6 +534,14 @@ static int check_outputs(const sweep_grid *sw, const char *out, const char *png,
       break; /* sweep_finish reported it */
     }
   }
+  if (sc != NULL && hb_scene_config(sc)->thermal) {
+    fprintf(stderr,
+            "hyperbubble sweep: %s: key 'thermal.gas': \"heat_transfer\" is not supported for "
+            "thermal scenes yet (docs/thermal.md); run the points with hyperbubble run\n",
+            sw->scene_path);
+    hb_scene_free(sc);
+    return 2;
+  }
   const hb_cli_file outs[] = {{out, "-o"}, {jpath, "the journal"}, {png, "--plot"}};
   int rc = hb_cli_check_scene_outputs("sweep", sw->scene_path, sc, outs, 3);
   hb_scene_free(sc);

@@ -311,6 +311,14 @@ int fit_problem_init(fit_problem *p, const char *scene_path, char **sets, int ns
     return 2;
   }
   const hb_config *cfg = hb_scene_config(s);
+  if (cfg->thermal) {
+    snprintf(err, errlen,
+             "%s: key 'thermal.gas': \"heat_transfer\" is not supported for thermal scenes "
+             "yet (docs/thermal.md)",
+             scene_path);
+    hb_scene_free(s);
+    return 2;
+  }
   /* the fit reads R at the frame times from dense output: a src/rk pair has it (the GSL
    * steppers would re-step to each frame) */
   const char *dense[] = {"dopri5", "tsit5", "vern65", "dop853"};

@@ -8,6 +8,7 @@
 #include <math.h>
 
 #include "hb_internal.h"
+#include "hb_thermal.h"
 
 void hb_rhs_setup(hb_rhs_ctx *c, const hb_config *cfg, hb_forcing *f) {
   c->model = cfg->model;
@@ -29,6 +30,7 @@ void hb_rhs_setup(hb_rhs_ctx *c, const hb_config *cfg, hb_forcing *f) {
   c->pv_h = cfg->vapour_pressure / c->p0;
   c->pG_h = cfg->gas_pressure / c->p0;
   c->k3 = 3.0 * cfg->polytropic_exponent;
+  c->th = NULL;
   c->nrhs = 0;
   c->n_domain = 0;
   c->last_fail = HB_RHS_OK;
@@ -131,6 +133,58 @@ int hb_rhs(double tau, const double y[], double dydt[], void *vctx) {
   return HB_RHS_OK;
 }
 
+/* (2.19)-(2.20) as km_rddot with p_B = p (no vapour: a thermal gas is dry) and dp_B/dtau from
+ * (T1) of hb_thermal.c instead of (2.13). */
+static double km_rddot_thermal(const hb_rhs_ctx *c, double tau, double x, double v, double pB,
+                               double dpB, double *lhs_out) {
+  hb_elastic el;
+  c->model->elastic(x, c->params, &el);
+  double pinf, dpinf;
+  hb_forcing_eval(c->forcing, tau * c->tscale, &pinf, &dpinf);
+  const double E = el.E / c->p0, dE = el.dE_dL / c->p0;
+  const double pinf_h = pinf / c->p0, dpinf_h = dpinf * c->tscale / c->p0;
+  const double pa = pB - 2.0 * c->S_h / x - 4.0 * c->mu_h * v / x - E; /* (2.20), fixed */
+  const double ic = c->inv_c;
+  *lhs_out = (1.0 - v * ic) * x + 4.0 * c->mu_h * ic;
+  return (1.0 + v * ic) * (pa - pinf_h) - 1.5 * (1.0 - v * ic / 3.0) * v * v +
+         x * ic *
+             (dpB + 2.0 * c->S_h * v / (x * x) + 4.0 * c->mu_h * v * v / (x * x) - dE * v -
+              dpinf_h);
+}
+
+int hb_rhs_thermal(double tau, const double y[], double dydt[], void *vctx) {
+  hb_rhs_ctx *c = vctx;
+  c->nrhs++;
+  const double x = y[0], v = y[1];
+  if (!isfinite(x) || !isfinite(v)) {
+    return reject(c, HB_RHS_NONFINITE);
+  }
+  if (!(x > 0.0)) {
+    return reject(c, HB_RHS_NONPOSITIVE);
+  }
+  if (!(x > c->L_min && x < c->L_max)) {
+    return reject(c, HB_RHS_DOMAIN);
+  }
+  double dp = 0.0;
+  if (hb_thermal_rhs(c->th, y, &dp, dydt) != 0) {
+    return reject(c, HB_RHS_NONFINITE);
+  }
+  double lhs;
+  const double rhs = km_rddot_thermal(c, tau, x, v, y[2], dp, &lhs);
+  dydt[0] = v;
+  dydt[1] = rhs / lhs;
+  dydt[2] = dp;
+  for (size_t i = 0; i < c->th->dim; i++) {
+    if (!isfinite(dydt[i])) {
+      return reject(c, HB_RHS_NONFINITE);
+    }
+  }
+  if (!(lhs > 0.0)) {
+    return reject(c, HB_RHS_NONFINITE);
+  }
+  return HB_RHS_OK;
+}
+
 double hb_rhs_rounding_scale(const hb_rhs_ctx *c, double tau, const double y[], double *lhs) {
   double scale = 0.0;
   (void)km_rddot(c, tau, y[0], y[1], lhs, &scale);
@@ -145,6 +199,7 @@ void hb_rhs_pressures(const hb_rhs_ctx *c, double tau, const double y[], double 
     c->model->elastic(y[0], c->params, &el);
   }
   hb_forcing_eval(c->forcing, tau * c->tscale, pinf, &dp);
-  *pB = c->p0 * (c->pv_h + c->pG_h * pow(y[0], -c->k3)); /* (2.13) */
+  *pB = c->th != NULL ? c->p0 * y[2] /* (T1): y is the whole thermal state */
+                      : c->p0 * (c->pv_h + c->pG_h * pow(y[0], -c->k3)); /* (2.13) */
   *E = el.E;
 }

@@ -66,12 +66,16 @@ typedef struct hb_rhs_ctx {
   double R0, U, tscale, p0; /* m, m/s, s, Pa */
   /* dimensionless constants: pressures / p0, mu_h = mu/(rho U R0), inv_c = U/c */
   double inv_c, mu_h, S_h, pv_h, pG_h, k3;
+  struct hb_thermal *th; /* thermal scenes: the gas field (hb_thermal.h); NULL: (2.13) */
   long nrhs;
   long n_domain; /* evaluations rejected for leaving the domain */
   int last_fail; /* HB_RHS_* of the last failed evaluation */
 } hb_rhs_ctx;
 void hb_rhs_setup(hb_rhs_ctx *c, const hb_config *cfg, hb_forcing *f);
 int hb_rhs(double tau, const double y[], double dydt[], void *ctx);
+/* Thermal scenes (c->th set): the whole state (x, v, p, theta_1..; hb_thermal.h), p_B = p p0
+ * from (T1) in (2.19); the same codes as hb_rhs. */
+int hb_rhs_thermal(double tau, const double y[], double dydt[], void *ctx);
 /* For a state hb_rhs accepts: the largest magnitude among the terms of hb_rhs's sum (the scale
  * of its rounding error) and, in *lhs, the factor Rddot is divided by (hb_equations.c). */
 double hb_rhs_rounding_scale(const hb_rhs_ctx *c, double tau, const double y[], double *lhs);

@@ -43,6 +43,10 @@ int hb_summary_write_json_data(FILE *fp, const hb_scene *sc, const hb_summary *u
   json_num(fp, "R_final", u->R_final, 0);
   json_num(fp, "t_final", u->t_final, 0);
   json_num(fp, "collapse_time", u->has_min_first ? u->t_min_first : NAN, 0);
+  if (cfg->thermal) {
+    json_num(fp, "T_max", u->T_max, 0);
+    json_num(fp, "gas_mass_drift", u->gas_mass_drift, 0);
+  }
   fprintf(fp, "  \"n_minima\": %zu,\n  \"n_maxima\": %zu,\n", u->n_minima, u->n_maxima);
   fprintf(fp, "  \"steps\": %ld,\n  \"rejected_steps\": %ld,\n  \"rhs_evals\": %ld,\n", u->steps,
           u->rejected_steps, u->rhs_evals);
@@ -89,15 +93,18 @@ int hb_summary_write_json(const hb_solver *solver, FILE *fp, double time_per_sol
 
 int hb_series_write_csv(const hb_solver *solver, FILE *fp) {
   const hb_config *cfg = hb_solver_config_(solver);
-  int emit = cfg->emitted_pressure_distance > 0.0;
-  fprintf(fp, "t_s,R_m,Rdot_m_per_s,Rddot_m_per_s2,pB_Pa,pinf_Pa,E_Pa%s\n",
-          emit ? ",p_emit_Pa" : "");
+  int emit = cfg->emitted_pressure_distance > 0.0, th = cfg->thermal;
+  fprintf(fp, "t_s,R_m,Rdot_m_per_s,Rddot_m_per_s2,pB_Pa,pinf_Pa,E_Pa%s%s\n",
+          emit ? ",p_emit_Pa" : "", th ? ",T_wall_K,T_centre_K" : "");
   const hb_sample *p = hb_solver_series(solver);
   for (size_t i = 0; i < hb_solver_series_length(solver); i++) {
     fprintf(fp, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g", p[i].t, p[i].R, p[i].Rdot, p[i].Rddot,
             p[i].pB, p[i].pinf, p[i].E);
     if (emit) {
       fprintf(fp, ",%.17g", p[i].p_emit);
+    }
+    if (th) {
+      fprintf(fp, ",%.17g,%.17g", p[i].T_wall, p[i].T_centre);
     }
     fputc('\n', fp);
   }

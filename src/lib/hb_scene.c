@@ -18,6 +18,7 @@
 #include "hb_file.h"
 #include "hb_internal.h"
 #include "hb_registry.h"
+#include "hb_thermal.h"
 #ifdef HB_HAVE_RK
 #include "hb_rk.h" /* HB_RK_METHOD_NAMES */
 #endif
@@ -78,6 +79,12 @@ enum {
   P_TIMES,
   P_RMAX,
   P_POINTS,
+  T_GAS,
+  T_TINF,
+  T_KA,
+  T_KB,
+  T_GAMMA,
+  T_POINTS,
   NKEYS
 };
 
@@ -121,13 +128,20 @@ static const key_spec KEYS[NKEYS] = {
     [P_TIMES] = {"profiles.times", K_NUMS, NULL},
     [P_RMAX] = {"profiles.r_max", K_NUM, NULL},
     [P_POINTS] = {"profiles.points", K_INT, NULL},
+    [T_GAS] = {"thermal.gas", K_STR, NULL},
+    [T_TINF] = {"thermal.ambient_temperature", K_NUM, NULL},
+    [T_KA] = {"thermal.conductivity_a", K_NUM, NULL},
+    [T_KB] = {"thermal.conductivity_b", K_NUM, NULL},
+    [T_GAMMA] = {"thermal.gamma", K_NUM, NULL},
+    [T_POINTS] = {"thermal.bubble_points", K_INT, NULL},
 };
 
 /* The tables a scene may have; one may be empty ([output] with no keys). */
 static const char *const SECTIONS[] = {"medium", "medium.parameters", "bubble", "forcing", "solve",
-                                       "output", "profiles"};
+                                       "output", "profiles",          "thermal"};
 #define SECTIONS_EXPECTED                                                                          \
-  "[medium], [medium.parameters], [bubble], [forcing], [solve], [output] or [profiles]"
+  "[medium], [medium.parameters], [bubble], [forcing], [solve], [output], [profiles] or "          \
+  "[thermal]"
 
 static int known_section(const char *key) {
   for (size_t i = 0; i < sizeof SECTIONS / sizeof SECTIONS[0]; i++) {
@@ -153,6 +167,16 @@ static const char *const METHODS[] = {"rk2",
                                       HB_RK_METHOD_NAMES,
 #endif
                                       NULL};
+
+/* The GSL steppers: the first 10 of METHODS. */
+static int is_gsl_method(const char *m) {
+  for (int i = 0; i < 10; i++) {
+    if (strcmp(METHODS[i], m) == 0) {
+      return 1;
+    }
+  }
+  return 0;
+}
 
 /* Defaults when the scene gives none (they reproduce R_min
  * of the §4.1 reference to 1e-8 relative). */
@@ -328,6 +352,20 @@ static char *join_path(const char *dir, const char *file) {
   return p;
 }
 
+/* Parts of the thermal model (docs/thermal.md) that are named but not implemented yet: a
+ * scene that asks for them is refused as such, not as a typo. */
+static int thermal_not_implemented(const char *key) {
+  static const char *const parts[] = {"thermal.mass_transfer", "thermal.medium_conduction",
+                                      "thermal.medium_points"};
+  for (size_t i = 0; i < sizeof parts / sizeof parts[0]; i++) {
+    size_t n = strlen(parts[i]);
+    if (strncmp(key, parts[i], n) == 0 && (key[n] == '\0' || key[n] == '.')) {
+      return 1;
+    }
+  }
+  return 0;
+}
+
 /* 1. every key known, every type right */
 static int resolve_keys(ctx *c) {
   hb_scene *s = c->s;
@@ -349,6 +387,11 @@ static int resolve_keys(ctx *c) {
     }
     if (strncmp(v->key, "medium.parameters.", 18) == 0) {
       continue; /* after the model is known */
+    }
+    if (k < 0 && thermal_not_implemented(v->key)) {
+      return fail_at(c, v,
+                     "not implemented yet: [thermal] has heat transfer in the gas with a "
+                     "cold-liquid wall only (docs/thermal.md)");
     }
     if (k < 0) {
       return fail_at(c, v, "unknown key (see docs/scene-format.md)");
@@ -594,6 +637,93 @@ static int resolve_solve(ctx *c) {
   return 0;
 }
 
+/* Air defaults of [thermal] (docs/thermal.md): K(T) = A T + B of air as IMRv2 uses it
+ * (A = 5.28e-5 W/(m K^2), B = 1.165e-2 W/(m K): K(300 K) = 0.0275 W/(m K), against 0.0263 in
+ * the tables of Incropera & DeWitt), gamma = 1.4, T_inf = 298.15 K. */
+#define HB_THERMAL_TINF 298.15
+#define HB_THERMAL_KA 5.28e-5
+#define HB_THERMAL_KB 1.165e-2
+#define HB_THERMAL_GAMMA 1.4
+#define HB_THERMAL_POINTS 16
+
+/* 5b. thermal: the gas model and its properties (after solve: the method; before bubble: the
+ * fill).  No [thermal] leaves cfg->thermal = 0 and nothing else. */
+static int resolve_thermal(ctx *c) {
+  hb_scene *s = c->s;
+  hb_config *cfg = &s->cfg;
+  static const int keys[] = {T_TINF, T_KA, T_KB, T_GAMMA, T_POINTS};
+  int any = 0, rc;
+  for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++) {
+    any |= has(c, keys[i]);
+  }
+  if (!has(c, T_GAS)) {
+    if (any) {
+      return fail_at(c, NULL,
+                     "missing required key 'thermal.gas' (\"polytropic\" or \"heat_transfer\")");
+    }
+    return 0;
+  }
+  const char *g = c->slot[T_GAS]->str;
+  if (strcmp(g, "polytropic") == 0) {
+    for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++) {
+      if (has(c, keys[i])) {
+        return fail_at(c, c->slot[keys[i]],
+                       "thermal.gas = \"polytropic\" uses bubble.polytropic_exponent and no "
+                       "thermal properties (remove this key, or set gas = \"heat_transfer\")");
+      }
+    }
+    return 0;
+  }
+  if (strcmp(g, "heat_transfer") != 0) {
+    return fail_at(c, c->slot[T_GAS], "unknown gas \"%s\" (polytropic, heat_transfer)", g);
+  }
+  if ((rc = check_range(c, T_TINF, R_POS)) || (rc = check_range(c, T_KA, R_NONNEG)) ||
+      (rc = check_range(c, T_KB, R_NONNEG)) || (rc = check_range(c, T_GAMMA, R_POS))) {
+    return rc;
+  }
+  cfg->thermal = 1;
+  cfg->ambient_temperature = HB_THERMAL_TINF;
+  cfg->conductivity_a = HB_THERMAL_KA;
+  cfg->conductivity_b = HB_THERMAL_KB;
+  cfg->gamma = HB_THERMAL_GAMMA;
+  cfg->bubble_points = HB_THERMAL_POINTS;
+  num(c, T_TINF, &cfg->ambient_temperature);
+  num(c, T_KA, &cfg->conductivity_a);
+  num(c, T_KB, &cfg->conductivity_b);
+  num(c, T_GAMMA, &cfg->gamma);
+  if (!(cfg->conductivity_a * cfg->ambient_temperature + cfg->conductivity_b > 0.0)) {
+    return fail_at(c, has(c, T_KB) ? c->slot[T_KB] : c->slot[T_KA],
+                   "the conductivity K(T_inf) = a T_inf + b must be > 0");
+  }
+  if (!(cfg->gamma > 1.0)) {
+    return fail_at(c, c->slot[T_GAMMA], "must be > 1 (ratio of specific heats), got %g",
+                   cfg->gamma);
+  }
+  if (has(c, T_POINTS)) {
+    long long n = c->slot[T_POINTS]->ival;
+    if (n < 3 || n > HB_THERMAL_MAX_POINTS) {
+      return fail_at(c, c->slot[T_POINTS],
+                     "must be in [3, %d] (wall, centre and one more), got %lld",
+                     HB_THERMAL_MAX_POINTS, n);
+    }
+    cfg->bubble_points = (int)n;
+  }
+  if (has(c, B_PV) && c->slot[B_PV]->num != 0.0) {
+    return fail_at(c, c->slot[B_PV],
+                   "not implemented yet for thermal.gas = \"heat_transfer\": the gas is dry "
+                   "(vapour needs thermal.mass_transfer); set 0 or leave it out");
+  }
+  if (!has(c, S_METHOD)) {
+    snprintf(s->method, sizeof s->method, "%s", "msbdf"); /* the field is stiff */
+  } else if (!is_gsl_method(s->method)) {
+    return fail_at(c, c->slot[S_METHOD],
+                   "method \"%s\" is not supported for thermal scenes yet (use a GSL method: "
+                   "msbdf, rk4imp, rk2imp, bsimp, or an explicit rk8pd ...)",
+                   s->method);
+  }
+  return 0;
+}
+
 /* table forcing: read and validate the CSV now, so that nothing runs on a bad file */
 static int resolve_table(ctx *c) {
   hb_scene *s = c->s;
@@ -658,7 +788,9 @@ static int resolve_bubble(ctx *c) {
   }
   num(c, B_PV, &cfg->vapour_pressure);
   double p0 = cfg->ambient_pressure, pv = cfg->vapour_pressure, S = cfg->surface_tension;
-  double R0 = cfg->radius, k = cfg->polytropic_exponent;
+  /* a thermal scene fills its gas isothermally at T_inf: the amount the keys define is that of
+   * k = 1 (docs/thermal.md) */
+  double R0 = cfg->radius, k = cfg->thermal ? 1.0 : cfg->polytropic_exponent;
   if (has(c, B_REQ) && has(c, B_PG)) {
     return fail_at(c, c->slot[B_PG],
                    "give at most one of 'bubble.gas_pressure' and "
@@ -792,8 +924,8 @@ static int resolve_output(ctx *c) {
 static int resolve(ctx *c) {
   int rc;
   if ((rc = resolve_keys(c)) || (rc = resolve_required(c)) || (rc = resolve_medium(c)) ||
-      (rc = resolve_forcing(c)) || (rc = resolve_solve(c)) || (rc = resolve_table(c)) ||
-      (rc = resolve_bubble(c)) || (rc = resolve_output(c))) {
+      (rc = resolve_forcing(c)) || (rc = resolve_solve(c)) || (rc = resolve_thermal(c)) ||
+      (rc = resolve_table(c)) || (rc = resolve_bubble(c)) || (rc = resolve_output(c))) {
     return rc;
   }
   return 0;

@@ -276,6 +276,12 @@ int hb_sensitivities(const hb_scene *s, const char *const *keys, size_t nkeys, c
   const hb_config *cfg = &s->cfg;
   if (n_rhs != NULL)
     *n_rhs = 0;
+  if (cfg->thermal) {
+    snprintf(err, errlen,
+             "key 'thermal.gas': sensitivities are not supported for thermal scenes yet "
+             "(docs/thermal.md)");
+    return 2;
+  }
   if (nkeys > HB_SENS_MAX_KEYS) {
     snprintf(err, errlen, "at most %d keys", HB_SENS_MAX_KEYS);
     return 2;

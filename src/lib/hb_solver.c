@@ -29,12 +29,13 @@
 
 #include "hb_events.h"
 #include "hb_internal.h"
+#include "hb_thermal.h"
 #ifdef HB_HAVE_RK
 #include "hb_rk.h"
 #include "hb_rk_method.h"
 #endif
 
-typedef enum { PATH_GSL, PATH_GSL_EVOLVE, PATH_RK } step_path;
+typedef enum { PATH_GSL, PATH_GSL_EVOLVE, PATH_RK, PATH_THERMAL } step_path;
 
 struct hb_solver {
   const hb_scene *scene;
@@ -70,6 +71,11 @@ struct hb_solver {
   double h, hmin_user, tau_end;
   int started, stopped;
   double nat_period; /* natural_stop(): damped period at the state of rest, 0: no limit */
+  /* thermal scenes (PATH_THERMAL): the whole state at the step's ends (ev holds its first
+   * two components) and at the last re-step, tq_th */
+  hb_thermal *th;
+  double *th_a, *th_b, *th_q, *th_w, tq_th;
+  double mass0;
 };
 
 /* ------------------------------------------------------------- helpers */
@@ -225,6 +231,167 @@ static double natural_stop(hb_solver *s) {
   return s->ev.ta + HB_NATURAL_STEP_FRACTION * fmax(T, s->nat_period);
 }
 
+/* ------------------------------------------------------------- thermal scenes */
+
+/* Finite-difference Jacobian of the whole thermal state (docs/thermal.md: N + 3 evaluations of
+ * hb_rhs_thermal, each O(N^2); the symbolic one is not derived yet). */
+static int jacobian_thermal(double tau, const double y[], double *dfdy, double dfdt[], void *vctx) {
+  hb_rhs_ctx *c = vctx;
+  const size_t n = c->th->dim;
+  double buf[2 * (HB_THERMAL_MAX_DIM)];
+  double *f0 = buf, *f1 = buf + n, yy[HB_THERMAL_MAX_DIM];
+  int st = hb_rhs_thermal(tau, y, f0, vctx);
+  if (st != 0) {
+    return st;
+  }
+  memcpy(yy, y, n * sizeof *yy);
+  for (size_t j = 0; j < n; j++) {
+    const double h = sqrt(DBL_EPSILON) * fmax(fabs(y[j]), 1e-3);
+    yy[j] = y[j] + h;
+    st = hb_rhs_thermal(tau, yy, f1, vctx);
+    yy[j] = y[j];
+    if (st != 0) {
+      return st;
+    }
+    for (size_t i = 0; i < n; i++) {
+      dfdy[i * n + j] = (f1[i] - f0[i]) / h;
+    }
+  }
+  const double ht = sqrt(DBL_EPSILON) * fmax(fabs(tau), 1e-3);
+  st = hb_rhs_thermal(tau + ht, y, f1, vctx);
+  if (st != 0) {
+    return st;
+  }
+  for (size_t i = 0; i < n; i++) {
+    dfdt[i] = (f1[i] - f0[i]) / ht;
+  }
+  return 0;
+}
+
+/* The thermal stepper: the scene's GSL method on the whole state through
+ * gsl_odeiv2_evolve_apply (checked afterwards, as step_gsl_evolve), re-steps inside a step by
+ * an error-controlled driver (rk4imp for the implicit methods, else the method itself). */
+static int thermal_setup(hb_solver *s, int implicit, char *err, size_t errlen) {
+  if (s->gsl_type == NULL) {
+    if (err != NULL && errlen > 0) {
+      snprintf(err, errlen, "method \"%s\" is not supported for thermal scenes yet",
+               s->cfg->method);
+    }
+    return HB_E_ARG;
+  }
+  if (hb_thermal_alloc(s->cfg, s->rhs.R0, s->rhs.U, s->rhs.p0, &s->th) != 0) {
+    return HB_E_NOMEM;
+  }
+  const size_t n = s->th->dim;
+  s->th_a = calloc(4 * n, sizeof *s->th_a);
+  if (s->th_a == NULL) {
+    return HB_E_NOMEM;
+  }
+  s->th_b = s->th_a + n;
+  s->th_q = s->th_a + 2 * n;
+  s->th_w = s->th_a + 3 * n;
+  s->rhs.th = s->th;
+  s->sys.function = hb_rhs_thermal;
+  s->sys.jacobian = jacobian_thermal;
+  s->sys.dimension = n;
+  s->path = PATH_THERMAL;
+  s->drv = gsl_odeiv2_driver_alloc_standard_new(&s->sys, s->gsl_type, 1e-6, s->cfg->atol,
+                                                s->cfg->rtol, 1.0, 0.0);
+  s->restep_drv = gsl_odeiv2_driver_alloc_y_new(
+      &s->sys, implicit ? gsl_odeiv2_step_rk4imp : s->gsl_type, 1e-6, s->cfg->atol, s->cfg->rtol);
+  if (s->drv == NULL || s->restep_drv == NULL) {
+    return HB_E_NOMEM;
+  }
+  gsl_odeiv2_driver_set_nmax(s->restep_drv, 1000000);
+  if (implicit) {
+    natural_setup(s);
+  }
+  return 0;
+}
+
+/* One accepted step of the whole state from th_b (the state at ev.ta) towards tau_stop. */
+static int step_thermal(hb_solver *s, double tau_stop, double tau_end, double *h,
+                        double hmin_user) {
+  const size_t n = s->th->dim;
+  memcpy(s->th_a, s->th_b, n * sizeof *s->th_a);
+  s->tq_th = NAN; /* the re-step cache belongs to the previous step */
+  for (;;) {
+    double hmin = fmax(hmin_user, 4.0 * DBL_EPSILON * fmax(fabs(s->ev.ta), 1e-6 * tau_end));
+    if (*h < hmin) {
+      s->ev.sum.status = hb_ev_fail_status(s->rhs.last_fail);
+      snprintf(s->ev.sum.message, sizeof s->ev.sum.message,
+               "step size fell below the minimum at t = %.9g s, R/R0 = %.9g: %s",
+               s->ev.ta * s->rhs.tscale, s->ev.ya[0], hb_ev_fail_reason(s->rhs.last_fail));
+      return 1;
+    }
+    if (s->steps + s->rejected >= 20 * s->cfg->max_steps) {
+      s->ev.sum.status = HB_STATUS_MAX_STEPS;
+      snprintf(s->ev.sum.message, sizeof s->ev.sum.message, "too many trial steps");
+      return 1;
+    }
+    double t = s->ev.ta, *y = s->th_b;
+    memcpy(y, s->th_a, n * sizeof *y);
+    size_t failed0 = s->drv->e->failed_steps;
+    int rc = gsl_odeiv2_evolve_apply(s->drv->e, s->drv->c, s->drv->s, &s->sys, &t, tau_stop, h, y);
+    s->rejected += (long)(s->drv->e->failed_steps - failed0);
+    int ok = rc == GSL_SUCCESS && t > s->ev.ta && y[0] > 0.0;
+    for (size_t i = 0; ok && i < n; i++) {
+      ok = isfinite(y[i]);
+    }
+    if (ok && hb_rhs_thermal(t, y, s->th_w, &s->rhs) == 0) {
+      s->ev.tb = t;
+      memcpy(s->ev.yb, y, sizeof s->ev.yb);
+      memcpy(s->ev.fb, s->th_w, sizeof s->ev.fb);
+      return 0;
+    }
+    s->rejected++;
+    *h *= 0.5;
+    gsl_odeiv2_evolve_reset(s->drv->e);
+    gsl_odeiv2_step_reset(s->drv->s);
+  }
+}
+
+/* The whole thermal state at tq in [ev.ta, ev.tb] into yq (re-stepped from th_a, and kept in
+ * th_q for the series); 0 or an HB_RHS_* code. */
+static int thermal_state_at(hb_solver *s, double tq, double *yq) {
+  const size_t n = s->th->dim;
+  if (tq <= s->ev.ta || tq >= s->ev.tb) {
+    memcpy(yq, tq <= s->ev.ta ? s->th_a : s->th_b, n * sizeof *yq);
+    return 0;
+  }
+  if (yq != s->th_q && tq == s->tq_th) {
+    memcpy(yq, s->th_q, n * sizeof *yq);
+    return 0;
+  }
+  double t = s->ev.ta;
+  memcpy(yq, s->th_a, n * sizeof *yq);
+  gsl_odeiv2_driver_reset_hstart(s->restep_drv, (tq - t) / 16.0);
+  int st = gsl_odeiv2_driver_apply(s->restep_drv, &t, tq, yq);
+  for (size_t i = 0; st == GSL_SUCCESS && i < n; i++) {
+    if (!isfinite(yq[i])) {
+      st = HB_RHS_NONFINITE;
+    }
+  }
+  if (st != GSL_SUCCESS) {
+    s->tq_th = NAN;
+    return st > 0 && st <= HB_RHS_NONFINITE ? st : HB_RHS_NONFINITE;
+  }
+  if (yq != s->th_q) {
+    memcpy(s->th_q, yq, n * sizeof *yq);
+  }
+  s->tq_th = tq;
+  return 0;
+}
+
+/* Peak centre temperature and gas-amount drift (T4) over the accepted steps. */
+static void thermal_track(hb_solver *s) {
+  hb_summary *u = &s->ev.sum;
+  const double T = hb_thermal_centre(s->th, s->th_b) * s->cfg->ambient_temperature;
+  const double d = fabs(hb_thermal_mass(s->th, s->th_b) / s->mass0 - 1.0);
+  u->T_max = fmax(u->T_max, T);
+  u->gas_mass_drift = fmax(u->gas_mass_drift, d);
+}
+
 /* ------------------------------------------------------------- alloc */
 
 int hb_solver_alloc(const hb_scene *scene, unsigned record, hb_solver **out, char *err,
@@ -254,7 +421,13 @@ int hb_solver_alloc(const hb_scene *scene, unsigned record, hb_solver **out, cha
 
   int implicit = 0;
   s->gsl_type = gsl_type_find(s->cfg->method, &implicit);
-  if (s->gsl_type != NULL) {
+  if (s->cfg->thermal) {
+    int rc = thermal_setup(s, implicit, err, errlen);
+    if (rc != 0) {
+      hb_solver_free(s);
+      return rc;
+    }
+  } else if (s->gsl_type != NULL) {
     s->path = implicit == 2 ? PATH_GSL_EVOLVE : PATH_GSL;
     s->drv = gsl_odeiv2_driver_alloc_standard_new(&s->sys, s->gsl_type, 1e-6, s->cfg->atol,
                                                   s->cfg->rtol, 1.0, 0.0);
@@ -366,6 +539,8 @@ void hb_solver_free(hb_solver *s) {
   if (s == NULL) {
     return;
   }
+  hb_thermal_free(s->th);
+  free(s->th_a);
   free(s->own_times);
   if (s->drv != NULL) {
     gsl_odeiv2_driver_free(s->drv);
@@ -399,6 +574,18 @@ void hb_solver_free(hb_solver *s) {
  * step, for hb_loop_inline.h.  Returns 0 or an HB_RHS_* code. */
 static int state_inside(hb_solver *s, double tq, double y[2], double f[2]) {
   int st;
+  if (s->path == PATH_THERMAL) {
+    st = thermal_state_at(s, tq, s->th_q);
+    if (st != 0) {
+      return st;
+    }
+    memcpy(y, s->th_q, 2 * sizeof *y);
+    if (f != NULL) {
+      st = hb_rhs_thermal(tq, s->th_q, s->th_w, &s->rhs);
+      memcpy(f, s->th_w, 2 * sizeof *f);
+    }
+    return st;
+  }
 #ifdef HB_HAVE_RK
   if (s->path == PATH_RK) {
     st = hb_rk_dense(s->rk, tq, y);
@@ -455,7 +642,19 @@ static int add_sample(hb_solver *s, double tau, const double y[2], const double 
   p->R = y[0] * c->R0;
   p->Rdot = y[1] * c->U;
   p->Rddot = f[1] * c->U * c->U / c->R0;
-  hb_rhs_pressures(c, tau, y, &p->pB, &p->pinf, &p->E);
+  p->T_wall = p->T_centre = 0.0;
+  if (s->th != NULL) {
+    /* p_B and the temperatures from the whole state at tau (the step's ends, or the last
+     * re-step, which state_inside made for this tau) */
+    if (thermal_state_at(s, tau, s->th_w) != 0) {
+      return -2;
+    }
+    hb_rhs_pressures(c, tau, s->th_w, &p->pB, &p->pinf, &p->E);
+    p->T_wall = s->cfg->ambient_temperature; /* cold-liquid wall */
+    p->T_centre = hb_thermal_centre(s->th, s->th_w) * s->cfg->ambient_temperature;
+  } else {
+    hb_rhs_pressures(c, tau, y, &p->pB, &p->pinf, &p->E);
+  }
   p->p_emit = 0.0;
   double r = s->cfg->emitted_pressure_distance;
   if (r > 0.0) {
@@ -516,6 +715,9 @@ static int rt_state_at(hb_solver *s, double tq, double y[2], double f[2]);
 /* Outputs requested at times in (ta, tb]; the first call (ta = tb = 0) takes t = 0. */
 static int outputs_in_step(hb_solver *s) {
   const hb_config *cfg = s->cfg;
+  if (s->th != NULL) {
+    thermal_track(s);
+  }
   double ts = s->rhs.tscale;
   double y[2], f[2];
   if (s->record & HB_RECORD_SERIES) {
@@ -721,6 +923,8 @@ static int step_any(hb_solver *s, double tau_stop) {
     return step_gsl(s, tau_stop, s->tau_end, &s->h, s->hmin_user);
   case PATH_GSL_EVOLVE:
     return step_gsl_evolve(s, tau_stop, s->tau_end, &s->h, s->hmin_user);
+  case PATH_THERMAL:
+    return step_thermal(s, tau_stop, s->tau_end, &s->h, s->hmin_user);
   default:
 #ifdef HB_HAVE_RK
     return step_rk(s, tau_stop);
@@ -793,7 +997,20 @@ static void begin(hb_solver *s) {
   s->tau_end = cfg->t_end / c->tscale;
   s->hmin_user = cfg->h_min / c->tscale;
   s->h = cfg->h_init > 0.0 ? cfg->h_init / c->tscale : 1e-4 * fmin(s->tau_end, 1.0);
-  if (hb_rhs(0.0, s->ev.ya, s->ev.fa, c) != 0) {
+  int rc0;
+  if (s->th != NULL) {
+    s->th_b[0] = s->ev.ya[0];
+    s->th_b[1] = s->ev.ya[1];
+    hb_thermal_initial(s->th, cfg, s->th_b);
+    memcpy(s->th_a, s->th_b, s->th->dim * sizeof *s->th_a);
+    s->tq_th = NAN;
+    s->mass0 = hb_thermal_mass(s->th, s->th_b);
+    rc0 = hb_rhs_thermal(0.0, s->th_b, s->th_w, c);
+    memcpy(s->ev.fa, s->th_w, sizeof s->ev.fa);
+  } else {
+    rc0 = hb_rhs(0.0, s->ev.ya, s->ev.fa, c);
+  }
+  if (rc0 != 0) {
     u->status = hb_ev_fail_status(c->last_fail);
     snprintf(u->message, sizeof u->message, "the initial state is invalid: %s",
              hb_ev_fail_reason(c->last_fail));
@@ -803,7 +1020,7 @@ static void begin(hb_solver *s) {
   s->ev.tb = s->ev.ta;
   memcpy(s->ev.yb, s->ev.ya, sizeof s->ev.ya);
   memcpy(s->ev.fb, s->ev.fa, sizeof s->ev.fa);
-  if (s->path == PATH_GSL || s->path == PATH_GSL_EVOLVE) {
+  if (s->path == PATH_GSL || s->path == PATH_GSL_EVOLVE || s->path == PATH_THERMAL) {
     gsl_odeiv2_driver_reset(s->drv);
   }
 #ifdef HB_HAVE_RK

@@ -135,6 +135,14 @@ typedef struct hb_config {
   const double *profile_times; /* s */
   double profile_r_max;        /* outer radius in units of R(t) */
   int profile_points;
+  /* [thermal] (docs/thermal.md); thermal = 0 (no table, or gas = "polytropic"): the
+   * polytropic law (2.13) and nothing below is used */
+  int thermal;                /* 1: heat transfer in the gas, cold-liquid wall */
+  double ambient_temperature; /* T_inf, K */
+  double conductivity_a;      /* K(T) = a T + b: a in W/(m K^2) */
+  double conductivity_b;      /* b in W/(m K) */
+  double gamma;               /* ratio of specific heats */
+  int bubble_points;          /* Chebyshev nodes in [0, R], wall and centre included */
 } hb_config;
 
 typedef struct hb_scene hb_scene;
@@ -216,6 +224,9 @@ typedef struct hb_sample {
   double pinf;   /* far-field pressure p_inf(t), Pa */
   double E;      /* elastic term E(R/R0), Pa */
   double p_emit; /* emitted pressure at output.emitted_pressure_distance, Pa (0 if off) */
+
+  /* thermal scenes: gas temperature at r = R and r = 0, K (else 0); pB is then (T1) */
+  double T_wall, T_centre;
 } hb_sample;
 
 typedef enum hb_event_kind { HB_EVENT_MIN = -1, HB_EVENT_MAX = 1 } hb_event_kind;
@@ -251,6 +262,9 @@ typedef struct hb_summary {
   size_t n_minima, n_maxima;
   size_t n_warnings;
   char warnings[HB_MAX_WARNINGS][160];
+  /* thermal scenes (else 0): peak centre temperature over the accepted steps (K), and the
+   * largest relative drift of the gas amount p R^3 int y^2/T dy from its initial value */
+  double T_max, gas_mass_drift;
 } hb_summary;
 
 typedef struct hb_solver hb_solver;

@@ -123,7 +123,8 @@ static const bad_case CASES[] = {
      "",
      2,
      "hyperbubble: @F:25:1: key 'solver': unknown table (expected [medium], [medium.parameters], "
-     "[bubble], [forcing], [solve], [output] or [profiles]; see docs/scene-format.md)\n",
+     "[bubble], [forcing], [solve], [output], [profiles] or [thermal]; see "
+     "docs/scene-format.md)\n",
      0},
     {"unknown table with no keys inside a section",
      {"16:[bubble.gas]"},
@@ -132,8 +133,8 @@ static const bad_case CASES[] = {
      "",
      2,
      "hyperbubble: @F:16:1: key 'bubble.gas': unknown table (expected [medium], "
-     "[medium.parameters], [bubble], [forcing], [solve], [output] or [profiles]; see "
-     "docs/scene-format.md)\n",
+     "[medium.parameters], [bubble], [forcing], [solve], [output], [profiles] or [thermal]; "
+     "see docs/scene-format.md)\n",
      0},
     {"known sections with no keys are valid",
      {"21:[profiles]", "25:[output]"},

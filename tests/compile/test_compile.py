@@ -111,6 +111,9 @@ class CompileTests(unittest.TestCase):
     def test_bundled_scenes(self):
         for scene in sorted(glob.glob(os.path.join(ROOT, "examples", "*.toml"))):
             name = os.path.basename(scene)[:-5]
+            with open(scene, encoding="utf-8") as f:
+                if 'gas = "heat_transfer"' in f.read():
+                    continue  # compile refuses thermal scenes (docs/thermal.md); tests/thermal
             with self.subTest(scene=name):
                 exe = self._compile(scene, name)
                 r = run([exe, scene, "--check-rhs", "1000"])

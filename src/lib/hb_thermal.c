@@ -1,0 +1,230 @@
+/*
+ * hb_thermal.c — the gas temperature field of a thermal scene (hb_thermal.h, docs/thermal.md).
+ *
+ * Model (Prosperetti, Crum & Commander 1988, uniform pressure; ideal gas, so
+ * rho c_p = gamma p/((gamma - 1) T) and no gas constant is needed), in y = r/R:
+ *
+ *   dp/dt = (3/R) [(gamma - 1) K dT/dr|_R - gamma p Rdot]                          (T1)
+ *   u(r)  = [(gamma - 1) K dT/dr - r dp/dt/3] / (gamma p)                            (T2)
+ *   dT/dt|_y = (gamma - 1) T/(gamma p) [dp/dt + (1/r^2) d/dr(r^2 K dT/dr)]
+ *              - (u - y Rdot) dT/dr                                                  (T3)
+ *
+ * with T(R) = T_inf and dT/dr = 0 at r = 0.  (T2) is continuity with (T1) eliminating the
+ * density; u(R) = Rdot follows.  Dimensionless (hb_thermal.h), with chi = K_inf T_inf/(R0 U
+ * p0) and K~ = K/K_inf = ka theta + kb:
+ *
+ *   dp/dtau = (3/x) [(gamma - 1) chi theta'(1)/x - gamma p v]
+ *   u~ = [(gamma - 1) chi K~ theta'/x - x y dp/dtau/3] / (gamma p)
+ *   dtheta/dtau = (gamma - 1) theta/(gamma p) [dp/dtau + chi/x^2 (K~ (theta'' + 2 theta'/y)
+ *                 + ka theta'^2)] - (u~ - y v) theta'/x,
+ *
+ * (' = d/dy).  The state holds not theta but the Kirchhoff variable (as IMRv2 solves it)
+ *
+ *   phi = int_{T_inf}^{T} K dT' / (K_inf T_inf) = ka (theta^2 - 1)/2 + kb (theta - 1),      (T5)
+ *   theta = 1 + 2 phi / (1 + sqrt(1 + 2 ka phi))     (ka + kb = 1; no cancellation),
+ *
+ * for which the conduction terms are linear, K~ theta' = phi' and
+ * (1/y^2)(y^2 K~ theta')' = phi'' + 2 phi'/y (3 phi'' at the centre), and
+ *
+ *   dphi/dtau = K~ (gamma - 1) theta/(gamma p) [dp/dtau + chi/x^2 (phi'' + 2 phi'/y)]
+ *               - (u~ - y v) phi'/x,   u~ = [(gamma - 1) chi phi'/x - x y dp/dtau/3]/(gamma p).
+ *
+ * The gas amount m ~ p R^3 int_0^1 y^2/T dy (T4) is conserved by (T1)-(T3).
+ *
+ * Discretisation: theta is even in y, so it is collocated at the Chebyshev points
+ * cos(pi j/M), M = 2(N - 1), of [-1, 1] with the values at -y_j equal to those at y_j: the
+ * derivative matrices of the full grid (Trefethen 2000, Spectral Methods in MATLAB, cheb.m)
+ * folded onto the N nodes y_j >= 0.  Spectral accuracy for a smooth even field.
+ */
+#include "hb_thermal.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_math.h>
+
+void hb_thermal_free(hb_thermal *th) {
+  if (th == NULL) {
+    return;
+  }
+  free(th->y);
+  free(th->d1);
+  free(th->d2);
+  free(th->w);
+  free(th->tp);
+  free(th);
+}
+
+/* Full Chebyshev differentiation matrix on M + 1 points (cheb.m, with the negative-sum
+ * trick for the diagonal). */
+static void cheb_full(int M, const double *x, double *D) {
+  const int P = M + 1;
+  for (int i = 0; i < P; i++) {
+    double ci = (i == 0 || i == M) ? 2.0 : 1.0;
+    double sum = 0.0;
+    for (int j = 0; j < P; j++) {
+      if (i == j) {
+        continue;
+      }
+      double cj = (j == 0 || j == M) ? 2.0 : 1.0;
+      double sgn = ((i + j) % 2 == 0) ? 1.0 : -1.0;
+      D[i * P + j] = ci / cj * sgn / (x[i] - x[j]);
+      sum += D[i * P + j];
+    }
+    D[i * P + i] = -sum;
+  }
+}
+
+/* Clenshaw-Curtis weights on the M + 1 Chebyshev points (clencurt.m, M even). */
+static void clencurt(int M, double *w) {
+  for (int j = 0; j <= M; j++) {
+    if (j == 0 || j == M) {
+      w[j] = 1.0 / ((double)M * M - 1.0);
+      continue;
+    }
+    double th = M_PI * j / M, v = 1.0;
+    for (int k = 1; k < M / 2; k++) {
+      v -= 2.0 * cos(2.0 * k * th) / (4.0 * k * k - 1.0);
+    }
+    v -= cos(M * th) / ((double)M * M - 1.0);
+    w[j] = 2.0 * v / M;
+  }
+}
+
+int hb_thermal_alloc(const hb_config *cfg, double R0, double U, double p0, hb_thermal **out) {
+  *out = NULL;
+  const int N = cfg->bubble_points, M = 2 * (N - 1), P = M + 1;
+  hb_thermal *th = calloc(1, sizeof *th);
+  double *x = malloc((size_t)P * sizeof *x), *D = malloc((size_t)P * P * sizeof *D);
+  double *D2 = malloc((size_t)P * P * sizeof *D2), *wf = malloc((size_t)P * sizeof *wf);
+  if (th != NULL) {
+    th->y = malloc((size_t)N * sizeof *th->y);
+    th->d1 = malloc((size_t)N * N * sizeof *th->d1);
+    th->d2 = malloc((size_t)N * N * sizeof *th->d2);
+    th->w = malloc((size_t)N * sizeof *th->w);
+    th->tp = malloc((size_t)2 * N * sizeof *th->tp);
+  }
+  if (th == NULL || x == NULL || D == NULL || D2 == NULL || wf == NULL || th->y == NULL ||
+      th->d1 == NULL || th->d2 == NULL || th->w == NULL || th->tp == NULL) {
+    free(x);
+    free(D);
+    free(D2);
+    free(wf);
+    hb_thermal_free(th);
+    return HB_E_NOMEM;
+  }
+  th->tpp = th->tp + N;
+  th->n = N;
+  th->dim = (size_t)N + 2;
+  th->gamma = cfg->gamma;
+  const double Tinf = cfg->ambient_temperature;
+  const double Kinf = cfg->conductivity_a * Tinf + cfg->conductivity_b;
+  th->chi = Kinf * Tinf / (R0 * U * p0);
+  th->ka = cfg->conductivity_a * Tinf / Kinf;
+  th->kb = cfg->conductivity_b / Kinf;
+  for (int j = 0; j < P; j++) {
+    x[j] = cos(M_PI * j / M);
+  }
+  x[N - 1] = 0.0; /* exactly: cos(pi/2) is 6e-17 */
+  cheb_full(M, x, D);
+  for (int i = 0; i < P; i++) {
+    for (int j = 0; j < P; j++) {
+      double s = 0.0;
+      for (int k = 0; k < P; k++) {
+        s += D[i * P + k] * D[k * P + j];
+      }
+      D2[i * P + j] = s;
+    }
+  }
+  clencurt(M, wf);
+  /* fold: f(-y_k) = f(y_k), and -y_k is node M - k */
+  for (int i = 0; i < N; i++) {
+    th->y[i] = x[i];
+    for (int k = 0; k < N; k++) {
+      double a = D[i * P + k], b = D2[i * P + k];
+      if (k != N - 1) {
+        a += D[i * P + (M - k)];
+        b += D2[i * P + (M - k)];
+      }
+      th->d1[i * N + k] = a;
+      th->d2[i * N + k] = b;
+    }
+    /* int_0^1 y^2 f = 1/2 int_-1^1 y^2 f */
+    th->w[i] = (i == N - 1 ? 0.5 * wf[i] : wf[i]) * x[i] * x[i];
+  }
+  free(x);
+  free(D);
+  free(D2);
+  free(wf);
+  *out = th;
+  return 0;
+}
+
+void hb_thermal_initial(const hb_thermal *th, const hb_config *cfg, double *y) {
+  const double x0 = y[0];
+  y[2] = cfg->gas_pressure / cfg->ambient_pressure / (x0 * x0 * x0);
+  for (int j = 1; j < th->n; j++) {
+    y[2 + j] = 0.0; /* phi = 0: T = T_inf */
+  }
+}
+
+/* phi at node j (node 0: the wall, T = T_inf, phi = 0) */
+static inline double node(const double *y, int j) {
+  return j == 0 ? 0.0 : y[2 + j];
+}
+
+/* theta from phi (T5) */
+static inline double theta_of(const hb_thermal *th, double phi) {
+  return 1.0 + 2.0 * phi / (1.0 + sqrt(1.0 + 2.0 * th->ka * phi));
+}
+
+int hb_thermal_rhs(hb_thermal *th, const double *y, double *dp_out, double *dydt) {
+  const int N = th->n;
+  const double x = y[0], v = y[1], p = y[2], g = th->gamma, chi = th->chi;
+  if (!(p > 0.0) || !isfinite(p)) {
+    return -1;
+  }
+  for (int i = 0; i < N; i++) {
+    double a = 0.0, b = 0.0;
+    const double *r1 = th->d1 + (size_t)i * N, *r2 = th->d2 + (size_t)i * N;
+    for (int k = 0; k < N; k++) {
+      const double t = node(y, k);
+      a += r1[k] * t;
+      b += r2[k] * t;
+    }
+    th->tp[i] = a;
+    th->tpp[i] = b;
+  }
+  const double dp = 3.0 / x * ((g - 1.0) * chi * th->tp[0] / x - g * p * v); /* (T1) */
+  *dp_out = dp;
+  for (int j = 1; j < N; j++) {
+    const double phi = y[2 + j];
+    /* T > 0 needs 1 + 2 ka phi > 0 and phi > -(1 - ka/2) (T5) */
+    if (!isfinite(phi) || !(1.0 + 2.0 * th->ka * phi > 0.0)) {
+      return -1;
+    }
+    const double t = theta_of(th, phi);
+    if (!(t > 0.0)) {
+      return -1;
+    }
+    const double yj = th->y[j], fp = j == N - 1 ? 0.0 : th->tp[j], K = th->ka * t + th->kb;
+    const double lap = j == N - 1 ? 3.0 * th->tpp[j] : th->tpp[j] + 2.0 * fp / yj;
+    const double u = ((g - 1.0) * chi * fp / x - x * yj * dp / 3.0) / (g * p); /* (T2) */
+    dydt[2 + j] = K * (g - 1.0) * t / (g * p) * (dp + chi * lap / (x * x)) -
+                  (u - yj * v) * fp / x; /* (T3) in phi */
+  }
+  return 0;
+}
+
+double hb_thermal_centre(const hb_thermal *th, const double *y) {
+  return theta_of(th, y[2 + th->n - 1]);
+}
+
+double hb_thermal_mass(const hb_thermal *th, const double *y) {
+  double s = 0.0;
+  for (int j = 0; j < th->n; j++) {
+    s += th->w[j] / theta_of(th, node(y, j));
+  }
+  return y[2] * y[0] * y[0] * y[0] * s; /* (T4) */
+}

@@ -1,0 +1,56 @@
+/*
+ * hb_thermal.h — heat transfer in the bubble's gas (docs/thermal.md): the uniform-pressure
+ * ("homobaric") model of Prosperetti, Crum & Commander (1988), J. Acoust. Soc. Am. 83, 502,
+ * with a conductivity K(T) = A T + B and the cold-liquid wall T(R, t) = T_inf, discretised by
+ * Chebyshev collocation in y = r/R on the even functions of [-1, 1].
+ *
+ * Dimensionless as hb_equations.c: x = R/R0, v = Rdot/U, tau = t U/R0, p = p_B/p0,
+ * theta = T/T_inf, and the Kirchhoff variable phi = int_{T_inf}^T K dT'/(K(T_inf) T_inf)
+ * (hb_thermal.c (T5)).  State of a thermal scene: y = (x, v, p, phi_1 .. phi_{N-1}), the wall
+ * node phi_0 = 0 (T = T_inf) fixed; N = thermal.bubble_points, node j at y_j = cos(pi j/(2(N-1))),
+ * so j = 0 is the wall and j = N-1 the centre.
+ */
+#ifndef HB_THERMAL_H
+#define HB_THERMAL_H
+
+#include <stddef.h>
+
+#include "hyperbubble.h"
+
+/* thermal.bubble_points at most, and the longest state */
+#define HB_THERMAL_MAX_POINTS 256
+#define HB_THERMAL_MAX_DIM (HB_THERMAL_MAX_POINTS + 2)
+
+typedef struct hb_thermal {
+  int n;            /* N collocation nodes, wall and centre included */
+  size_t dim;       /* length of the whole state, N + 2 */
+  double gamma;     /* ratio of specific heats */
+  double chi;       /* K(T_inf) T_inf/(R0 U p0): the inverse of a Peclet number */
+  double ka, kb;    /* K/K(T_inf) = ka theta + kb, ka + kb = 1 */
+  double *y;        /* N nodes in [0, 1] */
+  double *d1;       /* N x N: d/dy on even functions (row-major) */
+  double *d2;       /* N x N: d^2/dy^2 on even functions */
+  double *w;        /* N weights: int_0^1 y^2 f dy = sum w_j f_j (Clenshaw-Curtis, folded) */
+  double *tp, *tpp; /* work: phi', phi'' at the nodes */
+} hb_thermal;
+
+/* For a thermal scene (cfg->thermal): the grid and constants, with R0 (m), U (m/s) and p0
+ * (Pa) of hb_rhs_setup.  0, or HB_E_NOMEM. */
+int hb_thermal_alloc(const hb_config *cfg, double R0, double U, double p0, hb_thermal **out);
+void hb_thermal_free(hb_thermal *th);
+
+/* Initial state after (x, v) (already in y[0], y[1]): the isothermal fill, p(0) =
+ * p_G0 (R0/R(0))^3 / p0 (p_G0 at T_inf), T = T_inf (phi = 0) throughout. */
+void hb_thermal_initial(const hb_thermal *th, const hb_config *cfg, double *y);
+
+/* At the state y (x = y[0], v = y[1]): dp/dtau in *dp and d phi_j/dtau in dydt[3 ..]
+ * (PCC 1988 (2.21)-(2.23), docs/thermal.md (T1)-(T3)).  0, or -1 where p or theta is not
+ * positive and finite. */
+int hb_thermal_rhs(hb_thermal *th, const double *y, double *dp, double *dydt);
+
+/* theta = T/T_inf at the centre (node N-1), and the gas amount p x^3 int_0^1 y^2/theta dy
+ * (T4). */
+double hb_thermal_centre(const hb_thermal *th, const double *y);
+double hb_thermal_mass(const hb_thermal *th, const double *y);
+
+#endif

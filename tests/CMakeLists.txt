@@ -4,6 +4,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/python.cmake)     # derive/ unit tests, fres
 include(${CMAKE_CURRENT_SOURCE_DIR}/c/models.cmake)   # generated models vs oracles
 include(${CMAKE_CURRENT_SOURCE_DIR}/c/rk.cmake)       # stepper order tests
 include(${CMAKE_CURRENT_SOURCE_DIR}/c/runtime.cmake)  # solver, scenes, CLI
+include(${CMAKE_CURRENT_SOURCE_DIR}/thermal/thermal.cmake) # heat transfer in the gas
 include(${CMAKE_CURRENT_SOURCE_DIR}/c/sweep.cmake)    # sweeps: resume, MPI, resonance
 include(${CMAKE_CURRENT_SOURCE_DIR}/c/sweep_kernel.cmake) # sweeps' compiled kernels
 include(${CMAKE_CURRENT_SOURCE_DIR}/c/robust.cmake)    # stress suite, bad input

@@ -1,0 +1,119 @@
+/*
+ * test_peer.c — IMRv2's published trajectories (../shared/peer-references/imrv2, set-ups in
+ * its README): the polytropic control ref_km_nhkv.csv (examples/laser_cavitation_gel.toml to
+ * 120 us) and gas heat transfer with a cold wall, ref_bubtherm.csv
+ * (examples/imrv2_bubtherm.toml).  R/R_max at 300 times; docs/thermal.md discusses the numbers.
+ * Skipped (77) where the references are not checked out.
+ */
+#include <gsl/gsl_errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "hyperbubble.h"
+
+#define NREF 300
+
+static int read_col(const char *name, double *v) {
+  char path[4096];
+  snprintf(path, sizeof path, "%s/%s", HB_PEER_DIR, name);
+  FILE *fp = fopen(path, "r");
+  if (fp == NULL) {
+    return -1;
+  }
+  int n = 0;
+  while (n < NREF && fscanf(fp, "%lf", &v[n]) == 1) {
+    n++;
+  }
+  fclose(fp);
+  return n == NREF ? 0 : -2;
+}
+
+/* R/R_max (R_max = 225 um) at the reference times; 0 or -1. */
+static int run(const char *scene, const char *const *sets, const double *t, double *R,
+               hb_summary *u) {
+  char path[4096], err[1024];
+  snprintf(path, sizeof path, "%s/examples/%s", HB_SOURCE_DIR, scene);
+  hb_scene *s = NULL;
+  hb_solver *v = NULL;
+  int rc = hb_scene_load(path, &s, err, sizeof err);
+  for (size_t i = 0; rc == 0 && sets != NULL && sets[i] != NULL; i++) {
+    rc = hb_scene_set(s, sets[i], err, sizeof err);
+  }
+  if (rc == 0) {
+    rc = hb_solver_alloc(s, HB_RECORD_SERIES, &v, err, sizeof err);
+  }
+  if (rc == 0) {
+    rc = hb_solver_set_output_times(v, t, NREF, err, sizeof err);
+  }
+  if (rc != 0) {
+    fprintf(stderr, "%s: %s\n", scene, err);
+  } else if (hb_solver_run(v) != HB_STATUS_OK || hb_solver_series_length(v) != NREF) {
+    rc = -1;
+  } else {
+    for (int i = 0; i < NREF; i++) {
+      R[i] = hb_solver_series(v)[i].R / 225e-6;
+    }
+    *u = *hb_solver_summary(v);
+  }
+  hb_solver_free(v);
+  hb_scene_free(s);
+  return rc == 0 ? 0 : -1;
+}
+
+static int cmp_dbl(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+static void dev(const double *a, const double *b, double *max, double *med) {
+  double d[NREF];
+  for (int i = 0; i < NREF; i++) {
+    d[i] = fabs(a[i] - b[i]);
+  }
+  qsort(d, NREF, sizeof d[0], cmp_dbl);
+  *max = d[NREF - 1];
+  *med = d[NREF / 2];
+}
+
+int main(void) {
+  gsl_set_error_handler_off();
+  double t[NREF], km[NREF], bt[NREF], R[NREF], R64[NREF], mx, md;
+  hb_summary u, u64;
+  if (read_col("ref_t.csv", t) != 0 || read_col("ref_km_nhkv.csv", km) != 0 ||
+      read_col("ref_bubtherm.csv", bt) != 0) {
+    printf("no peer references under %s: skipped\n", HB_PEER_DIR);
+    return 77;
+  }
+  t[NREF - 1] = fmin(t[NREF - 1], 120e-6);
+  int fail = 0;
+  /* polytropic control: the existing model; PyIMR's port matched to 8.6e-6 */
+  const char *km_sets[] = {"solve.t_end=120e-6", NULL};
+  if (run("laser_cavitation_gel.toml", km_sets, t, R, &u) != 0) {
+    return 1;
+  }
+  dev(R, km, &mx, &md);
+  printf("ref_km_nhkv: max |dR/R_max| = %.3e, median %.3e\n", mx, md);
+  fail |= !(mx < 2e-5);
+
+  /* heat transfer: ours at N = 32 and 64 (converged to < 5e-4), and against IMRv2 */
+  const char *n64[] = {"thermal.bubble_points=64", NULL};
+  if (run("imrv2_bubtherm.toml", NULL, t, R, &u) != 0 ||
+      run("imrv2_bubtherm.toml", n64, t, R64, &u64) != 0) {
+    return 1;
+  }
+  dev(R, R64, &mx, &md);
+  printf("bubtherm: N = 32 against N = 64: max %.3e, median %.3e\n", mx, md);
+  fail |= !(mx < 5e-4);
+  dev(R64, bt, &mx, &md);
+  printf("ref_bubtherm: max |dR/R_max| = %.3e, median %.3e (N = 64)\n", mx, md);
+  fail |= !(mx < 5e-2 && md < 3e-3);
+  /* the gas amount: at rest at T_inf the bubble returns to R_eq = R_max/6 exactly; ours does
+   * to its mass drift, IMRv2's settles 1.2% lower (3.7% of the gas lost by its grid) */
+  double ours = R64[NREF - 1] * 6.0 - 1.0, theirs = bt[NREF - 1] * 6.0 - 1.0;
+  printf("R(120 us)/R_eq - 1: ours %.2e (N = 64, gas drift %.1e), IMRv2 %.2e\n", ours,
+         u64.gas_mass_drift, theirs);
+  fail |= !(fabs(ours) < 1e-3 && theirs < -1e-2);
+  return fail;
+}

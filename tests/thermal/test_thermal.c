@@ -1,0 +1,287 @@
+/*
+ * test_thermal.c — heat transfer in the gas (docs/thermal.md) against the numbers its limits,
+ * its conservation law, its discretisation and a peer code fix.
+ *
+ * The base scene: an air bubble of R0 = 10 um in water, released at rest from R(0) = 1.5 R0
+ * (Rayleigh-Plesset, Newtonian, no surface tension), 10 us; its gas is filled isothermally, so
+ * p_B(0) = p_G0 (R0/R(0))^3 with p_G0 = p0.  The Peclet number Pe = R0 U / D with
+ * D = K (gamma - 1) T_inf/(gamma p0) the gas's thermal diffusivity at rest: 4.4 with air's K.
+ */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include <cmocka.h>
+#include <gsl/gsl_errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "hyperbubble.h"
+
+#define NT 201                                           /* sample times, every 50 ns */
+static const double K_AIR = 5.28e-5 * 298.15 + 1.165e-2; /* K(T_inf), W/(m K) */
+
+static const char *BASE = "schema = 1\n"
+                          "[medium]\nmodel = \"newtonian\"\ndensity = 1000.0\n"
+                          "sound_speed = 1500.0\nviscosity = 1.0e-3\nsurface_tension = 0.0\n"
+                          "[bubble]\nradius = 10.0e-6\ninitial_radius = 15.0e-6\n"
+                          "initial_velocity = 0.0\npolytropic_exponent = 1.4\n"
+                          "[forcing]\ntype = \"constant\"\nambient_pressure = 101325.0\n"
+                          "[solve]\nequation = \"rayleigh_plesset\"\nt_end = 10.0e-6\n"
+                          "rtol = 1e-10\natol = 1e-12\n";
+
+static hb_scene *scene(const char *extra, const char *const *sets) {
+  char text[4096], err[1024];
+  snprintf(text, sizeof text, "%s%s", BASE, extra);
+  hb_scene *s = NULL;
+  if (hb_scene_load_string(text, "thermal-test", &s, err, sizeof err) != 0) {
+    print_error("scene: %s\n", err);
+    return NULL;
+  }
+  for (size_t i = 0; sets != NULL && sets[i] != NULL; i++) {
+    if (hb_scene_set(s, sets[i], err, sizeof err) != 0) {
+      print_error("scene: %s\n", err);
+      hb_scene_free(s);
+      return NULL;
+    }
+  }
+  return s;
+}
+
+/* R/R0 at the NT sample times; the summary into *u if u != NULL.  0 or -1. */
+static int solve(hb_scene *s, double *R, hb_summary *u) {
+  hb_solver *v = NULL;
+  char err[512];
+  double t[NT];
+  const hb_config *c = hb_scene_config(s);
+  for (int i = 0; i < NT; i++) {
+    t[i] = c->t_end * i / (NT - 1);
+  }
+  if (s == NULL || hb_solver_alloc(s, HB_RECORD_SERIES, &v, err, sizeof err) != 0 ||
+      hb_solver_set_output_times(v, t, NT, err, sizeof err) != 0) {
+    hb_solver_free(v);
+    return -1;
+  }
+  hb_status st = hb_solver_run(v);
+  const hb_sample *p = hb_solver_series(v);
+  int ok = st == HB_STATUS_OK && hb_solver_series_length(v) == NT;
+  for (int i = 0; ok && i < NT; i++) {
+    R[i] = p[i].R / c->radius;
+  }
+  if (u != NULL) {
+    *u = *hb_solver_summary(v);
+  }
+  hb_solver_free(v);
+  return ok ? 0 : -1;
+}
+
+static double maxdiff(const double *a, const double *b, int n) {
+  double d = 0.0;
+  for (int i = 0; i < n; i++) {
+    d = fmax(d, fabs(a[i] - b[i]));
+  }
+  return d;
+}
+
+/* The thermal scene with K = f K_air (constant: A = 0), N points. */
+static int thermal_run(double f, int N, double *R, hb_summary *u) {
+  char extra[256];
+  snprintf(extra, sizeof extra,
+           "[thermal]\ngas = \"heat_transfer\"\nconductivity_a = 0.0\nconductivity_b = %.17g\n"
+           "bubble_points = %d\n",
+           f * K_AIR, N);
+  hb_scene *s = scene(extra, NULL);
+  int rc = s != NULL ? solve(s, R, u) : -1;
+  hb_scene_free(s);
+  return rc;
+}
+
+/* (a) Small Peclet number: the isothermal polytropic solve (k = 1, the same p_B(0)).  The
+ * deviation is first order in 1/Pe (measured: 9.2e-3, 9.4e-4, 9.4e-5 in R/R0 at
+ * K = 1e2, 1e3, 1e4 K_air): at 1e3 and 1e4 it must be below 2e-3 and 2e-4 and fall tenfold. */
+static void test_small_peclet_isothermal(void **state) {
+  (void)state;
+  double iso[NT], r3[NT], r4[NT];
+  const char *sets[] = {"bubble.polytropic_exponent=1", NULL};
+  hb_scene *s = scene("", sets);
+  assert_int_equal(solve(s, iso, NULL), 0);
+  hb_scene_free(s);
+  assert_int_equal(thermal_run(1e3, 12, r3, NULL), 0);
+  assert_int_equal(thermal_run(1e4, 12, r4, NULL), 0);
+  double d3 = maxdiff(r3, iso, NT), d4 = maxdiff(r4, iso, NT);
+  print_message("Pe = 4.4e-3: max |dR/R0| = %.3e; Pe = 4.4e-4: %.3e (ratio %.2f)\n", d3, d4,
+                d3 / d4);
+  assert_true(d3 < 2e-3 && d4 < 2e-4);
+  assert_true(d3 / d4 > 8.0 && d3 / d4 < 12.0);
+}
+
+/* (a) Large Peclet number: the adiabatic polytropic solve (k = gamma = 1.4) holding the same
+ * p_B(0): p_G0 = p0 (R(0)/R0)^(3 gamma - 3).  The heat lost through the thin layer at the cold
+ * wall goes as Pe^(-1/2) (measured 3.9e-2, 1.5e-2, 5.4e-3 at K = 1e-3, 1e-4, 1e-5 K_air; the
+ * last resolved at N = 24 to 7e-4, 13%): below 2e-2 at 1e-4 and 7e-3 at 1e-5, falling by 2 to 4.
+ */
+static void test_large_peclet_adiabatic(void **state) {
+  (void)state;
+  double ad[NT], r4[NT], r5[NT], r5b[NT];
+  char pg[64];
+  snprintf(pg, sizeof pg, "bubble.gas_pressure=%.17g", 101325.0 * pow(1.5, 3.0 * 1.4 - 3.0));
+  const char *sets[] = {pg, NULL};
+  hb_scene *s = scene("", sets);
+  assert_int_equal(solve(s, ad, NULL), 0);
+  hb_scene_free(s);
+  assert_int_equal(thermal_run(1e-4, 24, r4, NULL), 0);
+  assert_int_equal(thermal_run(1e-5, 24, r5, NULL), 0);
+  assert_int_equal(thermal_run(1e-5, 32, r5b, NULL), 0);
+  double d4 = maxdiff(r4, ad, NT), d5 = maxdiff(r5, ad, NT), dn = maxdiff(r5, r5b, NT);
+  print_message("Pe = 4.4e4: max |dR/R0| = %.3e; Pe = 4.4e5: %.3e (ratio %.2f; N 24 vs 32: "
+                "%.1e)\n",
+                d4, d5, d4 / d5, dn);
+  assert_true(d4 < 2e-2 && d5 < 7e-3);
+  assert_true(d4 / d5 > 2.0 && d4 / d5 < 4.0);
+  assert_true(dn < 0.2 * d5);
+}
+
+/* (b) The gas amount p R^3 int y^2/T dy is conserved by (T1)-(T3); its discrete drift falls
+ * with N spectrally (measured 3e-4, 1.6e-5, 7e-7 at N = 6, 8, 10 with air) to the time
+ * integration's level: at N = 16 and rtol = 1e-12 below 1e-9 (measured 2e-10). */
+static void test_gas_mass_conserved(void **state) {
+  (void)state;
+  const char *sets[] = {"solve.rtol=1e-12", "solve.atol=1e-14", NULL};
+  hb_scene *s = scene("[thermal]\ngas = \"heat_transfer\"\nbubble_points = 16\n", sets);
+  assert_non_null(s);
+  double R[NT];
+  hb_summary u;
+  assert_int_equal(solve(s, R, &u), 0);
+  print_message("gas amount drift %.2e, T_max %.2f K\n", u.gas_mass_drift, u.T_max);
+  assert_true(u.gas_mass_drift < 1e-9);
+  assert_true(u.T_max > 298.15 && u.T_max < 1000.0);
+  hb_scene_free(s);
+}
+
+/* (c) Spectral convergence in thermal.bubble_points: a collapse from R(0) = 2.5 R0 (T_max
+ * 2450 K), R(t) against N = 48.  Measured 9.3e-2, 1.35e-2, 1.35e-3 at N = 8, 16, 24: a
+ * factor 7 to 10 for every 8 more points, geometric.  A method of order q would gain only
+ * (16/24)^q from 16 to 24 (0.44 for q = 2, 0.2 for q = 4): asserted, a factor 5 each. */
+static void test_spectral_convergence(void **state) {
+  (void)state;
+  static const int Ns[] = {8, 16, 24, 48};
+  double R[4][NT], e[3];
+  for (int k = 0; k < 4; k++) {
+    char extra[128];
+    snprintf(extra, sizeof extra, "[thermal]\ngas = \"heat_transfer\"\nbubble_points = %d\n",
+             Ns[k]);
+    const char *sets[] = {"bubble.initial_radius=25e-6", NULL};
+    hb_scene *s = scene(extra, sets);
+    assert_int_equal(solve(s, R[k], NULL), 0);
+    hb_scene_free(s);
+  }
+  for (int k = 0; k < 3; k++) {
+    e[k] = maxdiff(R[k], R[3], NT);
+    print_message("N = %d: max |R - R_48|/R0 = %.3e\n", Ns[k], e[k]);
+  }
+  assert_true(e[1] < 0.2 * e[0]);
+  assert_true(e[2] < 0.2 * e[1]);
+  assert_true(e[2] < 2e-3);
+}
+
+/* Keller-Miksis, a harmonic drive, a neo-Hookean medium, events: a thermal scene runs with
+ * every part of the runtime, and its gas heats when compressed. */
+static void test_composes(void **state) {
+  (void)state;
+  const char *text =
+      "schema = 1\n[medium]\nmodel = \"neo_hookean\"\ndensity = 1000.0\nsound_speed = 1500.0\n"
+      "viscosity = 1.0e-3\nsurface_tension = 0.07\n[medium.parameters]\nshear_modulus = 1e4\n"
+      "[bubble]\nradius = 5.0e-6\npolytropic_exponent = 1.4\n"
+      "[forcing]\ntype = \"harmonic\"\nambient_pressure = 101325.0\namplitude = 1.5e5\n"
+      "frequency = 2e5\n[thermal]\ngas = \"heat_transfer\"\nbubble_points = 12\n"
+      "[solve]\nequation = \"keller_miksis\"\ncycles = 3\n";
+  hb_scene *s = NULL;
+  char err[512];
+  assert_int_equal(hb_scene_load_string(text, "km", &s, err, sizeof err), 0);
+  hb_solver *v = NULL;
+  assert_int_equal(hb_solver_alloc(s, HB_RECORD_SERIES | HB_RECORD_EVENTS, &v, err, sizeof err), 0);
+  assert_int_equal(hb_solver_run(v), HB_STATUS_OK);
+  const hb_summary *u = hb_solver_summary(v);
+  print_message("KM harmonic: %zu minima, T_max %.1f K, drift %.1e\n", u->n_minima, u->T_max,
+                u->gas_mass_drift);
+  assert_true(u->n_minima >= 3 && hb_solver_event_count(v) == u->n_minima + u->n_maxima);
+  assert_true(u->T_max > 400.0);
+  const hb_sample *p = hb_solver_series(v);
+  assert_true(p[0].T_wall == 298.15 && p[0].T_centre == 298.15);
+  hb_solver_free(v);
+  hb_scene_free(s);
+}
+
+/* Bad input: named key, a clear reason. */
+static void test_bad_input(void **state) {
+  (void)state;
+  static const struct {
+    const char *extra, *want;
+  } cases[] = {
+      {"[thermal]\ngas = \"heat_transfer\"\nambient_temperature = -3.0\n",
+       "key 'thermal.ambient_temperature': must be finite and > 0"},
+      {"[thermal]\ngas = \"heat_transfer\"\nconductivity_b = -0.01\n",
+       "key 'thermal.conductivity_b': must be finite and >= 0"},
+      {"[thermal]\ngas = \"heat_transfer\"\nconductivity_a = -1e-5\n",
+       "key 'thermal.conductivity_a': must be finite and >= 0"},
+      {"[thermal]\ngas = \"heat_transfer\"\nbubble_points = 2\n",
+       "key 'thermal.bubble_points': must be in [3, 256]"},
+      {"[thermal]\ngas = \"heat_transfer\"\ngamma = 1.0\n", "key 'thermal.gamma': must be > 1"},
+      {"[thermal]\ngas = \"polytropic\"\nconductivity_b = 0.02\n",
+       "key 'thermal.conductivity_b': thermal.gas = \"polytropic\" uses"},
+      {"[thermal]\ngas = \"ideal\"\n", "key 'thermal.gas': unknown gas \"ideal\""},
+      {"[thermal]\nbubble_points = 8\n", "missing required key 'thermal.gas'"},
+      {"[thermal]\ngas = \"heat_transfer\"\nmass_transfer = true\n",
+       "key 'thermal.mass_transfer': not implemented yet"},
+      {"[thermal]\ngas = \"heat_transfer\"\n[thermal.medium_conduction]\nconductivity = 0.6\n",
+       "key 'thermal.medium_conduction.conductivity': not implemented yet"},
+      {"[thermal]\ngas = \"heat_transfer\"\nmedium_points = 25\n",
+       "key 'thermal.medium_points': not implemented yet"},
+      {"[thermal]\ngas = \"heat_transfer\"\n[solve]\nmethod = \"dop853\"\n", NULL},
+  };
+  for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+    char text[4096], err[1024] = "";
+    hb_scene *s = NULL;
+    if (cases[i].want == NULL) {
+      /* [solve] twice is a TOML error: the method goes in by override instead */
+      snprintf(text, sizeof text, "%s[thermal]\ngas = \"heat_transfer\"\n", BASE);
+      assert_int_equal(hb_scene_load_string(text, "bad", &s, err, sizeof err), 0);
+      assert_int_equal(hb_scene_set(s, "solve.method=dop853", err, sizeof err), HB_E_SCENE);
+      assert_non_null(strstr(err, "not supported for thermal scenes yet"));
+      hb_scene_free(s);
+      continue;
+    }
+    snprintf(text, sizeof text, "%s%s", BASE, cases[i].extra);
+    assert_int_equal(hb_scene_load_string(text, "bad", &s, err, sizeof err), HB_E_SCENE);
+    if (strstr(err, cases[i].want) == NULL) {
+      print_error("case %zu: got \"%s\", want \"%s\"\n", i, err, cases[i].want);
+    }
+    assert_non_null(strstr(err, cases[i].want));
+  }
+  /* vapour: not in a dry thermal gas */
+  {
+    char text[4096], err[1024] = "";
+    hb_scene *s = NULL;
+    snprintf(text, sizeof text, "%s[thermal]\ngas = \"heat_transfer\"\n", BASE);
+    assert_int_equal(hb_scene_load_string(text, "bad", &s, err, sizeof err), 0);
+    assert_int_equal(hb_scene_set(s, "bubble.vapour_pressure=2300", err, sizeof err), HB_E_SCENE);
+    assert_non_null(strstr(err, "bubble.vapour_pressure: not implemented yet"));
+    hb_scene_free(s);
+  }
+}
+
+int main(void) {
+  gsl_set_error_handler_off();
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_small_peclet_isothermal),
+      cmocka_unit_test(test_large_peclet_adiabatic),
+      cmocka_unit_test(test_gas_mass_conserved),
+      cmocka_unit_test(test_spectral_convergence),
+      cmocka_unit_test(test_composes),
+      cmocka_unit_test(test_bad_input),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}

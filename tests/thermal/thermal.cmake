@@ -1,0 +1,25 @@
+# Heat transfer in the gas (docs/thermal.md): limits, conservation, convergence, bad input, and
+# IMRv2's trajectories (../shared/peer-references next to the checkout; skipped without them).
+set(_hb_th_tests ${CMAKE_CURRENT_LIST_DIR})
+set(_hb_th_root ${CMAKE_CURRENT_LIST_DIR}/../..)
+if(TARGET hb_models)
+  foreach(_t test_thermal test_peer)
+    add_executable(${_t} ${_hb_th_tests}/${_t}.c)
+    target_link_libraries(${_t} PRIVATE hb_runtime_obj hb_models ${CMOCKA_LIBRARIES} m)
+    target_include_directories(${_t} PRIVATE ${CMOCKA_INCLUDE_DIR} ${_hb_th_root}/src/lib)
+    target_compile_options(${_t} PRIVATE ${HB_WARNINGS})
+    target_compile_definitions(${_t} PRIVATE HB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                               HB_PEER_DIR="${PROJECT_SOURCE_DIR}/../shared/peer-references/imrv2")
+    set_target_properties(${_t} PROPERTIES LINKER_LANGUAGE CXX)
+    add_test(NAME thermal.${_t} COMMAND ${_t})
+    set_tests_properties(thermal.${_t} PROPERTIES TIMEOUT 120 LABELS "thermal;runtime"
+                         SKIP_RETURN_CODE 77)
+  endforeach()
+endif()
+# A refusal from the CLI: exit status 2, file and key named.
+if(TARGET hyperbubble)
+  add_test(NAME thermal.cli_refusals
+           COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:hyperbubble> -DROOT=${PROJECT_SOURCE_DIR}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/thermal_cli -P ${_hb_th_tests}/cli_refusals.cmake)
+  set_tests_properties(thermal.cli_refusals PROPERTIES TIMEOUT 60 LABELS "thermal;runtime")
+endif()

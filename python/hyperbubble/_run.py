@@ -10,7 +10,8 @@ from ._scene import Scene, SceneError
 
 # hb_sample and hb_event of hyperbubble.h
 SAMPLE_DTYPE = np.dtype([(n, "<f8") for n in
-                         ("t", "R", "Rdot", "Rddot", "pB", "pinf", "E", "p_emit")])
+                         ("t", "R", "Rdot", "Rddot", "pB", "pinf", "E", "p_emit", "T_wall",
+                          "T_centre")])
 EVENT_DTYPE = np.dtype({"names": ["kind", "t", "R"], "formats": ["<i4", "<f8", "<f8"],
                         "offsets": [0, 8, 16], "itemsize": 24})
 
@@ -132,7 +133,8 @@ class Result:
 
     @functools.cached_property
     def series(self):
-        """The series as one structured array (fields t, R, Rdot, Rddot, pB, pinf, E, p_emit)."""
+        """The series as one structured array (fields t, R, Rdot, Rddot, pB, pinf, E, p_emit,
+        T_wall, T_centre)."""
         return _records(self._solver, lib.hb_solver_series_length, lib.hb_solver_series,
                         SAMPLE_DTYPE)
 
@@ -144,6 +146,10 @@ class Result:
     pinf = property(lambda self: self.series["pinf"], doc="far-field pressure, Pa")
     E = property(lambda self: self.series["E"], doc="elastic term E(R/R0), Pa")
     p_emit = property(lambda self: self.series["p_emit"], doc="emitted pressure, Pa")
+    T_wall = property(lambda self: self.series["T_wall"],
+                      doc="gas temperature at the wall, K (thermal scenes; else 0)")
+    T_centre = property(lambda self: self.series["T_centre"],
+                        doc="gas temperature at the centre, K (thermal scenes; else 0)")
 
     @functools.cached_property
     def summary(self):

@@ -85,6 +85,7 @@ enum {
   T_KB,
   T_GAMMA,
   T_POINTS,
+  T_GRID,
   NKEYS
 };
 
@@ -134,6 +135,7 @@ static const key_spec KEYS[NKEYS] = {
     [T_KB] = {"thermal.conductivity_b", K_NUM, NULL},
     [T_GAMMA] = {"thermal.gamma", K_NUM, NULL},
     [T_POINTS] = {"thermal.bubble_points", K_INT, NULL},
+    [T_GRID] = {"thermal.grid", K_STR, NULL},
 };
 
 /* The tables a scene may have; one may be empty ([output] with no keys). */
@@ -651,7 +653,7 @@ static int resolve_solve(ctx *c) {
 static int resolve_thermal(ctx *c) {
   hb_scene *s = c->s;
   hb_config *cfg = &s->cfg;
-  static const int keys[] = {T_TINF, T_KA, T_KB, T_GAMMA, T_POINTS};
+  static const int keys[] = {T_TINF, T_KA, T_KB, T_GAMMA, T_POINTS, T_GRID};
   int any = 0, rc;
   for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++) {
     any |= has(c, keys[i]);
@@ -707,6 +709,14 @@ static int resolve_thermal(ctx *c) {
                      HB_THERMAL_MAX_POINTS, n);
     }
     cfg->bubble_points = (int)n;
+  }
+  if (has(c, T_GRID)) {
+    const char *gr = c->slot[T_GRID]->str;
+    if (strcmp(gr, "fd2") == 0) {
+      cfg->thermal_fd2 = 1;
+    } else if (strcmp(gr, "chebyshev") != 0) {
+      return fail_at(c, c->slot[T_GRID], "unknown grid \"%s\" (chebyshev, fd2)", gr);
+    }
   }
   if (has(c, B_PV) && c->slot[B_PV]->num != 0.0) {
     return fail_at(c, c->slot[B_PV],

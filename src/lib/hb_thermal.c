@@ -92,6 +92,30 @@ static void clencurt(int M, double *w) {
   }
 }
 
+/* thermal.grid = "fd2": the discretisation of IMRv2 (f_imr_fd.m, as the peer references'
+ * README describes it), for comparing with its trajectories: N nodes uniform in y (node j at
+ * 1 - j/(N - 1)), second-order central differences inside, a three-point one-sided gradient
+ * at the wall, and at the centre the Laplacian 6 (phi_1 - phi_0)/dy^2; trapezoidal weights. */
+static void fd2_grid(hb_thermal *th) {
+  const int N = th->n;
+  const double h = 1.0 / (N - 1);
+  memset(th->d1, 0, (size_t)N * N * sizeof *th->d1);
+  memset(th->d2, 0, (size_t)N * N * sizeof *th->d2);
+  for (int i = 0; i < N; i++) {
+    th->y[i] = i == N - 1 ? 0.0 : 1.0 - i * h;
+    double *r1 = th->d1 + (size_t)i * N, *r2 = th->d2 + (size_t)i * N;
+    if (i == 0) { /* y decreases with j */
+      r1[0] = 1.5 / h, r1[1] = -2.0 / h, r1[2] = 0.5 / h;
+    } else if (i == N - 1) {
+      r2[N - 2] = 2.0 / (h * h), r2[N - 1] = -2.0 / (h * h); /* 3 phi'' = 6 (phi_1 - phi_0)/h^2 */
+    } else {
+      r1[i - 1] = 0.5 / h, r1[i + 1] = -0.5 / h;
+      r2[i - 1] = 1.0 / (h * h), r2[i] = -2.0 / (h * h), r2[i + 1] = 1.0 / (h * h);
+    }
+    th->w[i] = (i == 0 || i == N - 1 ? 0.5 : 1.0) * h * th->y[i] * th->y[i];
+  }
+}
+
 int hb_thermal_alloc(const hb_config *cfg, double R0, double U, double p0, hb_thermal **out) {
   *out = NULL;
   const int N = cfg->bubble_points, M = 2 * (N - 1), P = M + 1;
@@ -157,6 +181,9 @@ int hb_thermal_alloc(const hb_config *cfg, double R0, double U, double p0, hb_th
   free(D);
   free(D2);
   free(wf);
+  if (cfg->thermal_fd2) {
+    fd2_grid(th);
+  }
   *out = th;
   return 0;
 }

@@ -143,6 +143,7 @@ typedef struct hb_config {
   double conductivity_b;      /* b in W/(m K) */
   double gamma;               /* ratio of specific heats */
   int bubble_points;          /* Chebyshev nodes in [0, R], wall and centre included */
+  int thermal_fd2;            /* thermal.grid = "fd2": IMRv2's uniform second-order grid instead */
 } hb_config;
 
 typedef struct hb_scene hb_scene;

@@ -2,7 +2,8 @@
  * test_peer.c — IMRv2's published trajectories (../shared/peer-references/imrv2, set-ups in
  * its README): the polytropic control ref_km_nhkv.csv (examples/laser_cavitation_gel.toml to
  * 120 us) and gas heat transfer with a cold wall, ref_bubtherm.csv
- * (examples/imrv2_bubtherm.toml).  R/R_max at 300 times; docs/thermal.md discusses the numbers.
+ * (examples/imrv2_bubtherm.toml), on our Chebyshev grid converged and on IMRv2's own
+ * second-order grid.  R/R_max at 300 times; docs/thermal.md discusses the numbers.
  * Skipped (77) where the references are not checked out.
  */
 #include <gsl/gsl_errno.h>
@@ -109,6 +110,17 @@ int main(void) {
   dev(R64, bt, &mx, &md);
   printf("ref_bubtherm: max |dR/R_max| = %.3e, median %.3e (N = 64)\n", mx, md);
   fail |= !(mx < 5e-2 && md < 3e-3);
+  /* the same model on IMRv2's own grid (thermal.grid = "fd2", 25 points): IMRv2 to the size of
+   * its Kirchhoff-inverse defect (README defect 1: PyIMR's corrected model is 2.35e-4 off) */
+  const char *fd2[] = {"thermal.grid=fd2", "thermal.bubble_points=25", NULL};
+  double Rfd[NREF];
+  hb_summary ufd;
+  if (run("imrv2_bubtherm.toml", fd2, t, Rfd, &ufd) != 0) {
+    return 1;
+  }
+  dev(Rfd, bt, &mx, &md);
+  printf("ref_bubtherm against fd2, N = 25: max %.3e, median %.3e\n", mx, md);
+  fail |= !(mx < 5e-4 && md < 2e-5);
   /* the gas amount: at rest at T_inf the bubble returns to R_eq = R_max/6 exactly; ours does
    * to its mass drift, IMRv2's settles 1.2% lower (3.7% of the gas lost by its grid) */
   double ours = R64[NREF - 1] * 6.0 - 1.0, theirs = bt[NREF - 1] * 6.0 - 1.0;

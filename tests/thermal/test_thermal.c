@@ -233,6 +233,8 @@ static void test_bad_input(void **state) {
       {"[thermal]\ngas = \"polytropic\"\nconductivity_b = 0.02\n",
        "key 'thermal.conductivity_b': thermal.gas = \"polytropic\" uses"},
       {"[thermal]\ngas = \"ideal\"\n", "key 'thermal.gas': unknown gas \"ideal\""},
+      {"[thermal]\ngas = \"heat_transfer\"\ngrid = \"fd4\"\n",
+       "key 'thermal.grid': unknown grid \"fd4\""},
       {"[thermal]\nbubble_points = 8\n", "missing required key 'thermal.gas'"},
       {"[thermal]\ngas = \"heat_transfer\"\nmass_transfer = true\n",
        "key 'thermal.mass_transfer': not implemented yet"},

@@ -215,8 +215,8 @@ int hb_thermal_rhs(hb_thermal *th, const double *y, double *dp_out, double *dydt
   for (int i = 0; i < N; i++) {
     double a = 0.0, b = 0.0;
     const double *r1 = th->d1 + (size_t)i * N, *r2 = th->d2 + (size_t)i * N;
-    for (int k = 0; k < N; k++) {
-      const double t = node(y, k);
+    for (int k = 1; k < N; k++) { /* node 0, the wall, has phi = 0 */
+      const double t = y[2 + k];
       a += r1[k] * t;
       b += r2[k] * t;
     }

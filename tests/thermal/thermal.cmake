@@ -23,3 +23,14 @@ if(TARGET hyperbubble)
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/thermal_cli -P ${_hb_th_tests}/cli_refusals.cmake)
   set_tests_properties(thermal.cli_refusals PROPERTIES TIMEOUT 60 LABELS "thermal;runtime")
 endif()
+# Ring-down of a small perturbation against Prosperetti's (1977) linear theory, R0 = 1 um ... 1 mm
+# (tests/thermal/ringdown.py; the matrix-pencil reading of the series needs numpy).
+if(TARGET hyperbubble AND HB_PACKAGE_PYTHON)
+  add_test(NAME thermal.ringdown
+           COMMAND ${HB_PACKAGE_PYTHON} ${_hb_th_tests}/ringdown.py $<TARGET_FILE:hyperbubble>
+                   ${CMAKE_CURRENT_BINARY_DIR}/thermal_ringdown)
+  add_test(NAME thermal.linear_theory_oracle
+           COMMAND ${HB_PACKAGE_PYTHON} ${_hb_th_tests}/prosperetti_linear.py)
+  set_tests_properties(thermal.ringdown thermal.linear_theory_oracle PROPERTIES TIMEOUT 120
+                       LABELS "thermal;runtime")
+endif()

@@ -35,9 +35,10 @@ import sympy as sp
 from sympy.codegen.ast import CodeBlock, Declaration, FunctionCall, Pointer, Type, Variable, real, value_const
 
 from derive.cescape import c_comment_text, c_string_literal
-from derive.cprinter import (AddressOf, Guard, Index, InlineFunction, Member, OrderedMul, c_statement,
-                             OutCall, ReturnValue, Store, Unused, const_double, cse_block, drop_unused,
-                             isfinite, statement_uses)
+from derive.cprinter import (AddressOf, Guard, HbCPrinter, Index, InlineFunction, Member, OrderedMul,
+                             c_statement, OutCall, ReturnValue, Store, Unused, const_double, cse_block,
+                             drop_unused, isfinite, statement_uses)
+from sympy.codegen.ast import String, Token
 
 GENERATOR = "hyperbubble derive scene_rhs 0.1.0 (python3 -m derive.scene_rhs)"
 
@@ -114,6 +115,25 @@ def km_lhs_rhs(x, v, ic, mu, S, pv, gas, k3, E, dE, pinf, dpinf):
     return lhs, rhs
 
 
+class _Raw(Token):
+    """A C statement written out (the lane RHS's model-parameter array); defines and uses nothing
+    that drop_unused tracks."""
+    __slots__ = _fields = ("text",)
+    _construct_text = String
+
+
+class _LanePrinter(HbCPrinter):
+    """The lane RHS (hbs_rhs_lane): a refusal is accumulated instead of returned, so that the
+    body is straight-line code a loop over SIMD lanes vectorises (the first failed guard wins,
+    as the early return of the scalar RHS)."""
+
+    def _print_Guard(self, g):  # noqa: N802
+        return f"why_ = why_ != HB_RHS_OK ? why_ : ({self._print(g.ok)}) ? HB_RHS_OK : {self._print(g.fail)};"
+
+    def _print__Raw(self, r):  # noqa: N802
+        return r.text.text
+
+
 class _Emitter:
     """Builds one specialised RHS (prefix PFX) from a resolved scene."""
 
@@ -141,20 +161,32 @@ class _Emitter:
         self.consts[name] = val
         return sp.Symbol(f"{self.pfx}c_{name}", real=True)
 
-    def build(self) -> str:
+    def build(self, lane: bool = False) -> str:
         """The RHS as a codegen AST (derive/cprinter.py's tokens), unused statements dropped on
-        the AST, printed by HbCPrinter."""
+        the AST, printed by HbCPrinter.  lane: the same RHS as {pfx}rhs_lane(tau, x, v, g_, m_,
+        st_, dx, dv) for one SIMD lane of a batch (src/specialise/hb_compile_lanes.h): the free
+        groups and model parameters are read as g_[G * st_] and m_[k * st_] (struct of arrays,
+        st_ lanes), refusals are accumulated (_LanePrinter), the returned value is the first
+        refusal's code.  None when the forcing is not specialised (no lane RHS)."""
         s = self.s
         pfx = self.pfx
         x, v, tau = sp.symbols("x v tau", real=True)
         F, y, dy, vp = sp.symbols("F y dy vp")
-        fail = {code: FunctionCall("hb_cs_fail", [F, sp.Symbol(code)])
-                for code in ("HB_RHS_NONFINITE", "HB_RHS_NONPOSITIVE", "HB_RHS_DOMAIN")}
-        st: list = [Declaration(Pointer(F, type=Type("hb_cs_params"), value=vp)),
-                    const_double(x, Index(y, 0)), const_double(v, Index(y, 1))]
+        x_in, v_in, g_in, m_in, dx_out, dv_out = sp.symbols("x_ v_ g_ m_ dx_ dv_")
+        if lane and s["forcing"] not in SPECIALISED_FORCING:
+            return None
+        if lane:
+            fail = {code: sp.Symbol(code) for code in ("HB_RHS_NONFINITE", "HB_RHS_NONPOSITIVE", "HB_RHS_DOMAIN")}
+            st: list = [const_double(x, x_in), const_double(v, v_in)]
+        else:
+            fail = {code: FunctionCall("hb_cs_fail", [F, sp.Symbol(code)])
+                    for code in ("HB_RHS_NONFINITE", "HB_RHS_NONPOSITIVE", "HB_RHS_DOMAIN")}
+            st = [Declaration(Pointer(F, type=Type("hb_cs_params"), value=vp)),
+                  const_double(x, Index(y, 0)), const_double(v, Index(y, 1))]
         for gname in sorted(self.free):
-            st.append(const_double(sp.Symbol(f"f_{gname}", real=True),
-                                   Index(Member.make(F, "g", arrow=True), sp.Symbol(ENUM[gname]))))
+            src = (Index(g_in, sp.Symbol(f"{ENUM[gname]} * st_")) if lane
+                   else Index(Member.make(F, "g", arrow=True), sp.Symbol(ENUM[gname])))
+            st.append(const_double(sp.Symbol(f"f_{gname}", real=True), src))
         # guards, as hb_rhs: non-finite, R <= 0, outside the model's domain
         dom = []
         for name, op in (("L_min", sp.StrictGreaterThan), ("L_max", sp.StrictLessThan)):
@@ -172,6 +204,11 @@ class _Emitter:
             E = dE = sp.Integer(0)
         else:
             P = Member.make(F, "model", arrow=True) if self.free_params else sp.Symbol(f"{pfx}model")
+            if lane and self.free_params:
+                vals = ", ".join(f"m_[{k} * st_]" if k in self.free_params else f"{pfx}model[{k}]"
+                                 for k in range(len(s["params"])))
+                st.append(_Raw(f"const double mp_[HB_MODEL_MAX_PARAMS] = {{{vals}}};"))
+                P = sp.Symbol("mp_")
             ip0 = self.g("inv_p0")
             el = sp.Symbol("el_")
             E, dE = sp.symbols("E dE", real=True)
@@ -188,7 +225,8 @@ class _Emitter:
             # the argument exactly as hb_forcing_eval forms it: w (tau t*) + phi
             arg, sn, cs = sp.symbols("arg_ sn_ cs_", real=True)
             st.append(const_double(arg, OrderedMul(self.g("w"), OrderedMul(tau, self.g("tscale"))) + self.g("phase")))
-            st.append(OutCall("double", [sn, cs], FunctionCall("hbs_sincos_", [arg, AddressOf(sn), AddressOf(cs)])))
+            st.append(OutCall("double", [sn, cs], FunctionCall("hbs_sincos_lane_" if lane else "hbs_sincos_",
+                                                               [arg, AddressOf(sn), AddressOf(cs)])))
             self.uses_sincos = True
             pinf = 1 - self.g("sA_h") * sn
             dpinf = -self.g("sAw_h") * cs
@@ -226,15 +264,38 @@ class _Emitter:
         reps, (lhs_r, rhs_r) = cse_block([lhs, rhs], prefix="t")
         st += [const_double(sym, e) for sym, e in reps]
         lhs_s, rhs_s = sp.symbols("lhs_ rhs_", real=True)
+        d0, d1 = (Index(dx_out, 0), Index(dv_out, 0)) if lane else (Index(dy, 0), Index(dy, 1))
         st += [const_double(lhs_s, lhs_r), const_double(rhs_s, rhs_r),
-               Store(Index(dy, 0), v), Store(Index(dy, 1), rhs_s / lhs_s)]
-        ok = isfinite(Index(dy, 1))
+               Store(d0, v), Store(d1, rhs_s / lhs_s)]
+        ok = isfinite(d1)
         if lhs != x:
             ok = sp.And(ok, sp.StrictGreaterThan(lhs_s, 0))
-        st += [Guard(ok, fail["HB_RHS_NONFINITE"]), ReturnValue(sp.Symbol("HB_RHS_OK"))]
+        why = sp.Symbol("why_")
+        st += [Guard(ok, fail["HB_RHS_NONFINITE"]), ReturnValue(why if lane else sp.Symbol("HB_RHS_OK"))]
         st = drop_unused(st)
         used = set().union(*(statement_uses(t) for t in st))
-        self.consts = {k: c for k, c in self.consts.items() if sp.Symbol(f"{pfx}c_{k}", real=True) in used}
+        kept = getattr(self, "_scalar_consts", set())  # the lane build keeps the scalar one's too
+        self.consts = {k: c for k, c in self.consts.items()
+                       if k in kept or sp.Symbol(f"{pfx}c_{k}", real=True) in used}
+        if not lane:
+            self._scalar_consts = set(self.consts)
+        if lane:
+            st.insert(0, Declaration(Variable(why, type=Type("int"), value=sp.Symbol("HB_RHS_OK"))))
+            if tau not in used:
+                st.insert(1, Unused(tau))
+            if not self.free:
+                st.insert(1, Unused(g_in))
+            if not self.free_params or (s["elastic_zero"] and not self.free_params):
+                st.insert(1, Unused(m_in))
+            if not self.free and not self.free_params:
+                st.insert(1, Unused(sp.Symbol("st_")))
+            fn = InlineFunction("int", f"{pfx}rhs_lane",
+                                [Variable(tau, type=real), Variable(x_in, type=real), Variable(v_in, type=real),
+                                 Pointer(g_in, type=real, attrs={value_const}),
+                                 Pointer(m_in, type=real, attrs={value_const}), Variable(sp.Symbol("st_"), type=Type("int")),
+                                 Pointer(dx_out, type=real), Pointer(dv_out, type=real)],
+                                CodeBlock(*st))
+            return _LanePrinter()._print(fn)
         if tau not in used:
             st.insert(1, Unused(tau))
         fn = InlineFunction("int", f"{pfx}rhs", [Variable(tau, type=real),
@@ -291,6 +352,10 @@ def _banner(inputs: list[str], what: str) -> str:
 def emit_solver(scene: dict, json_name: str) -> str:
     e = _Emitter(scene, "hbs_")
     rhs = e.build()
+    lane = e.build(lane=True)  # after build(): the folded constants are the scalar RHS's
+    if lane is not None:
+        rhs += ("\n/* the same RHS for one lane of a batch (src/specialise/hb_compile_lanes.h) */\n"
+                "#define HBS_HAVE_LANE_RHS 1\n" + lane)
     return (_banner([json_name], "Specialised solver for one scene.")
             + "#define _POSIX_C_SOURCE 200809L\n#include <math.h>\n#include <stddef.h>\n\n"
             + "#include \"hb_specialised.h\"\n"

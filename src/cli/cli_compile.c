@@ -37,7 +37,8 @@
 #define HB_COMPILE_INCLUDES ""
 #endif
 #ifndef HB_KERNEL_CFLAGS
-#define HB_KERNEL_CFLAGS "-DHBS_KERNEL -fPIC -shared"
+#define HB_KERNEL_CFLAGS                                                                           \
+  "-DHBS_KERNEL -fPIC -shared -fopenmp-simd -fno-trapping-math -fno-math-errno"
 #endif
 /* A kernel runs one stepper, the one it was compiled for: -DHBS_ONLY=I (its index in
  * HB_RK_METHOD_NAMES) instantiates only that one (hb_compile_driver.h), a third of the

@@ -82,6 +82,11 @@ static void sweep_help(FILE *fp) {
       "  --kernel K    auto (default): compile the scene once with the varied keys left free\n"
       "                (`hyperbubble compile --free`, cached) and solve the points with it,\n"
       "                else the generic runtime; compiled: fail if it cannot; generic: never\n"
+      "  --lanes L     auto (default): with a compiled kernel, solve 8 (AVX-512F) or 4 (AVX2)\n"
+      "                points at a time in SIMD lanes where the CPU, the forcing (constant,\n"
+      "                step, harmonic) and the measures (all from the solve) allow, else one\n"
+      "                at a time; 4 or 8: that width or fail; off: one at a time.  Lanes and\n"
+      "                one at a time agree to the tolerance, each is the same for any -j\n"
       "  --quiet       no progress line\n"
       "Exit status: 0 every point ok, 1 some points failed (their rows say why),\n"
       "2 bad arguments or I/O error, 130 interrupted (resume with --resume).\n");
@@ -447,10 +452,118 @@ static void progress(size_t done, size_t total, double t0, size_t done0) {
   fprintf(stderr, "\r  %zu/%zu points  %.1f points/s  ETA %.0f s   ", done, total, rate, eta);
 }
 
+/* The lane path's host side (hb_kernel_next_fn, hb_kernel_done_fn): the points of todo[] are
+ * handed out one by one from a shared counter (as schedule(dynamic, 1)), each thread's kernel
+ * call keeps its lanes full, and each row is journaled as its point ends. */
+typedef struct lane_point {
+  hb_amplitude acc; /* first: the kernel's event ctx is the point (hb_amplitude_add) */
+  size_t index;
+  hb_scene *scene;
+} lane_point;
+
+typedef struct lane_host {
+  const sweep_grid *sw;
+  const size_t *todo;
+  size_t ntodo, *next, *done, done_before, total, fails;
+  char **rows;
+  journal *j;
+  int *io_err, show;
+  double t0, *last;
+} lane_host;
+
+static void lane_record(lane_host *h, size_t index, char *row, int ok) {
+  h->fails += !ok;
+#ifdef _OPENMP
+#pragma omp critical(sweep_journal)
+#endif
+  {
+    h->rows[index] = row;
+    if (row == NULL || journal_add(h->j, row) != 0) {
+      *h->io_err = 1;
+    }
+    (*h->done)++;
+    if (h->show && (now_s() - *h->last > 0.25 || *h->done == h->total)) {
+      *h->last = now_s();
+      progress(*h->done, h->total, h->t0, h->done_before);
+    }
+  }
+}
+
+static const hb_scene *lane_next(void *host, void **token) {
+  lane_host *h = host;
+  for (;;) {
+    size_t k;
+    int stop;
+#ifdef _OPENMP
+#pragma omp atomic capture
+#endif
+    k = (*h->next)++;
+#ifdef _OPENMP
+#pragma omp atomic read
+#endif
+    stop = *h->io_err;
+    if (k >= h->ntodo || g_interrupted || stop) {
+      return NULL;
+    }
+    const size_t index = h->todo[k];
+    lane_point *p = malloc(sizeof *p);
+    if (p != NULL && sweep_point_scene(h->sw, index, &p->scene) == HB_OK) {
+      p->index = index;
+      hb_amplitude_init(&p->acc, hb_scene_config(p->scene));
+      *token = p;
+      return p->scene;
+    }
+    free(p); /* a scene error (or no memory): sweep_point reports it in the row */
+    int ok = 0;
+    char *row = sweep_point(h->sw, index, &ok);
+    lane_record(h, index, row, ok);
+  }
+}
+
+static void lane_done(void *host, void *token, int code, const hb_summary *sum) {
+  lane_host *h = host;
+  lane_point *p = token;
+  int ok = 0;
+  char *row = code == HB_KERNEL_SOLVED
+                  ? sweep_point_solved(h->sw, p->index, p->scene, sum, &p->acc, &ok)
+                  : sweep_point(h->sw, p->index, &ok); /* not for lanes: the scalar kernel */
+  hb_scene_free(p->scene);
+  lane_record(h, p->index, row, ok);
+  free(p);
+}
+
+static int compute_lanes(const sweep_grid *sw, const size_t *todo, size_t ntodo, char **rows,
+                         journal *j, int show, size_t done_before, size_t total, size_t *nfail) {
+  size_t next = 0, done = done_before, fails = 0;
+  int io_err = 0;
+  double last = 0.0;
+  const double t0 = now_s();
+#ifdef _OPENMP
+#pragma omp parallel reduction(+ : fails)
+#endif
+  {
+    lane_host h = {sw, todo, ntodo, &next,   &done, done_before, total,
+                   0,  rows, j,     &io_err, show,  t0,          &last};
+    sw->lanes(sw->lane_width, lane_next, lane_done, hb_amplitude_add, &h);
+    fails += h.fails;
+  }
+  if (journal_flush(j) != 0) {
+    io_err = 1;
+  }
+  if (show) {
+    fprintf(stderr, "\n");
+  }
+  *nfail = fails;
+  return io_err ? 2 : 0;
+}
+
 /* Solve the points of todo[0..ntodo) into rows[], journaling each; returns 0, or 2 on a
  * journal write error. */
 static int compute(const sweep_grid *sw, const size_t *todo, size_t ntodo, char **rows, journal *j,
                    int show, size_t done_before, size_t total, size_t *nfail) {
+  if (sw->lane_width > 0) {
+    return compute_lanes(sw, todo, ntodo, rows, j, show, done_before, total, nfail);
+  }
   double t0 = now_s();
   size_t done = done_before;
   double last = 0.0;
@@ -559,7 +672,7 @@ static int count_failed(char **rows, size_t n, size_t nmeasures, size_t naxes) {
 /* What one sweep invocation holds between its stages (hb_cli_sweep). */
 typedef struct sweep_cli {
   sweep_grid sw;
-  const char *out, *png, *kernel_mode;
+  const char *out, *png, *kernel_mode, *lanes_mode;
   int resume, quiet, rank, nranks;
   long threads;
   void *kernel_handle;
@@ -605,6 +718,13 @@ static int sweep_parse_args(sweep_cli *c, int argc, char **argv, char *err, size
       if (strcmp(c->kernel_mode, "auto") != 0 && strcmp(c->kernel_mode, "compiled") != 0 &&
           strcmp(c->kernel_mode, "generic") != 0) {
         snprintf(err, errlen, "--kernel %s: expected auto, compiled or generic", c->kernel_mode);
+        rc = 2;
+      }
+    } else if (strcmp(a, "--lanes") == 0 && more) {
+      c->lanes_mode = argv[++i];
+      if (strcmp(c->lanes_mode, "auto") != 0 && strcmp(c->lanes_mode, "off") != 0 &&
+          strcmp(c->lanes_mode, "4") != 0 && strcmp(c->lanes_mode, "8") != 0) {
+        snprintf(err, errlen, "--lanes %s: expected auto, off, 4 or 8", c->lanes_mode);
         rc = 2;
       }
     } else if (strcmp(a, "-j") == 0 && more) {
@@ -688,6 +808,44 @@ static int sweep_open_journal(sweep_cli *c) {
   return status;
 }
 
+/* Stage 3b: the kernel's lane path (--lanes): points in SIMD lanes, 4 (AVX2) or 8 (AVX-512F)
+ * at a time, where the kernel has one (a lane RHS: constant, step or harmonic forcing), the
+ * CPU has the instructions and every measure comes from the solve.  The lane width enters the
+ * journal's fingerprint with the kernel's identity: lanes and scalar agree to the tolerance,
+ * not bit for bit, and a resumed journal is finished by the path that began it. */
+static int sweep_choose_lanes(sweep_cli *c, int status, int loaded) {
+  sweep_grid *sw = &c->sw;
+  sw->lane_width = 0;
+  if (status != 0 || strcmp(c->lanes_mode, "off") == 0) {
+    return status;
+  }
+  const int want = strcmp(c->lanes_mode, "auto") == 0 ? 0 : atoi(c->lanes_mode);
+  const char *why = NULL;
+  if (!loaded || sw->kernel == NULL) {
+    why = "no compiled kernel";
+  } else if (sw->lanes == NULL) {
+    why = "the kernel has no lane path (forcing not constant, step or harmonic)";
+  } else if (sw->analyze) {
+    why = "a measure needs no solve (f_peak, f_natural, omega2_natural)";
+  } else if ((sw->lane_width = sw->lanes(want, NULL, NULL, NULL, NULL)) == 0) {
+    why = want == 8 ? "this CPU has no AVX-512F" : "this CPU has no AVX2";
+  }
+  if (why != NULL && want != 0) {
+    if (c->rank == 0) {
+      fprintf(stderr, "hyperbubble sweep: --lanes %s: no lane path: %s\n", c->lanes_mode, why);
+    }
+    return 2;
+  }
+  if (sw->lane_width > 0) {
+    size_t n = strlen(sw->kernel_id);
+    snprintf(sw->kernel_id + n, sizeof sw->kernel_id - n, "; lanes");
+    if (c->rank == 0 && !c->quiet) {
+      fprintf(stderr, "hyperbubble sweep: %d points at a time in SIMD lanes\n", sw->lane_width);
+    }
+  }
+  return status;
+}
+
 /* Stage 3: the compiled kernel, built by rank 0 (into the cache), then loaded by every rank; all
  * ranks use it or none does, so that the CSV is the serial one.  Returns the exit status. */
 static int sweep_open_kernel(sweep_cli *c, int status) {
@@ -738,7 +896,7 @@ static int sweep_open_kernel(sweep_cli *c, int status) {
   if (!loaded && strcmp(c->kernel_mode, "compiled") == 0 && krc <= 128) {
     status = 2;
   }
-  return status;
+  return sweep_choose_lanes(c, status, loaded);
 }
 
 /* Stage 4: with --resume, the journal's rows that pass the checks go into rows[]; the journal
@@ -985,6 +1143,7 @@ int hb_cli_sweep(int argc, char **argv) {
   memset(&c, 0, sizeof c);
   sweep_init(&c.sw);
   c.kernel_mode = "auto";
+  c.lanes_mode = "off";
   c.rank = rank;
   c.nranks = nranks;
   c.j.fd = -1;

@@ -114,6 +114,7 @@ int sweep_kernel_open(sweep_grid *sw, void **handle, char *why, size_t whylen) {
   snprintf(sw->kernel_id, sizeof sw->kernel_id, "%s", id);
   snprintf(why, whylen, "%s %.3000s", cached ? "from the cache" : "built now", so);
   sw->kernel = solve;
+  *(void **)&sw->lanes = dlsym(h, "hb_kernel_lanes"); /* optional: kernels with a lane RHS */
   *handle = h;
   return 0;
 #endif
@@ -121,6 +122,8 @@ int sweep_kernel_open(sweep_grid *sw, void **handle, char *why, size_t whylen) {
 
 void sweep_kernel_close(sweep_grid *sw, void *handle) {
   sw->kernel = NULL;
+  sw->lanes = NULL;
+  sw->lane_width = 0;
   sw->kernel_id[0] = '\0';
   if (handle != NULL) {
     dlclose(handle);

@@ -589,6 +589,43 @@ static const char *solved_point(const sweep_grid *sw, const hb_summary *sm, cons
   return "ok";
 }
 
+static char *point_row(const sweep_grid *sw, size_t index, const size_t *coords, const char *status,
+                       const double *values, const int *have, const char *err, const char *note);
+
+int sweep_point_scene(const sweep_grid *sw, size_t index, hb_scene **out) {
+  size_t coords[SWEEP_MAX_AXES];
+  sweep_coords(sw, index, coords);
+  char err[512];
+  *out = NULL;
+  int rc = sw->base != NULL ? hb_scene_clone(sw->base, out, err, sizeof err)
+                            : base_scene(sw, out, err, sizeof err);
+  for (size_t a = 0; rc == HB_OK && a < sw->naxes; a++) {
+    char buf[512];
+    snprintf(buf, sizeof buf, "%s=%s", sw->axes[a].key, sw->axes[a].text[coords[a]]);
+    rc = hb_scene_set(*out, buf, err, sizeof err);
+  }
+  if (rc != HB_OK) {
+    hb_scene_free(*out);
+    *out = NULL;
+  }
+  return rc;
+}
+
+char *sweep_point_solved(const sweep_grid *sw, size_t index, const hb_scene *scene,
+                         const hb_summary *sm, const hb_amplitude *acc, int *ok) {
+  size_t coords[SWEEP_MAX_AXES];
+  sweep_coords(sw, index, coords);
+  char err[512] = "", note[512] = "";
+  double values[SWEEP_MAX_MEASURES];
+  int have[SWEEP_MAX_MEASURES] = {0};
+  hb_analysis an;
+  memset(&an, 0, sizeof an);
+  *ok = 0;
+  const char *status = solved_point(sw, sm, hb_scene_config(scene), acc, &an, err, sizeof err, note,
+                                    sizeof note, values, have, ok);
+  return point_row(sw, index, coords, status, values, have, err, note);
+}
+
 char *sweep_point(const sweep_grid *sw, size_t index, int *ok) {
   size_t coords[SWEEP_MAX_AXES];
   sweep_coords(sw, index, coords);
@@ -659,7 +696,12 @@ char *sweep_point(const sweep_grid *sw, size_t index, int *ok) {
   }
   hb_solver_free(solver);
   hb_scene_free(scene);
+  return point_row(sw, index, coords, status, values, have, err, note);
+}
 
+/* The CSV row of a point from its status, measures, error and note. */
+static char *point_row(const sweep_grid *sw, size_t index, const size_t *coords, const char *status,
+                       const double *values, const int *have, const char *err, const char *note) {
   sbuf b = {0};
   sb_add(&b, "%zu", index);
   for (size_t a = 0; a < sw->naxes; a++) {

@@ -14,6 +14,7 @@
 
 #include <stddef.h>
 
+#include "hb_events.h"
 #include "hb_kernel.h"
 #include "hyperbubble.h"
 
@@ -75,6 +76,10 @@ typedef struct sweep_grid {
    * row says so. */
   hb_kernel_solve_fn kernel;
   char kernel_id[1200];
+  /* The kernel's lane path (hb_kernel_lanes) and the width the sweep runs it at (0: the scalar
+   * path); set by the CLI (--lanes), only for sweeps whose measures all come from a solve. */
+  hb_kernel_lanes_fn lanes;
+  int lane_width;
 } sweep_grid;
 
 /* Column name of a measure in the CSV (units in the name, as in the series CSV). */
@@ -109,6 +114,13 @@ void sweep_fingerprint(const sweep_grid *sw, char out[17]);
  * memory).  A point that fails keeps its status and message in the row; *ok is set to 1 when
  * the status is "ok". */
 char *sweep_point(const sweep_grid *sw, size_t index, int *ok);
+
+/* The lane path's parts of sweep_point: the point's scene (0, or an hb_error: the point is
+ * then for sweep_point, which reports it), and the row of a point the kernel solved (sm, and
+ * the amplitude accumulated from its events; needs sw->analyze == 0). */
+int sweep_point_scene(const sweep_grid *sw, size_t index, hb_scene **out);
+char *sweep_point_solved(const sweep_grid *sw, size_t index, const hb_scene *scene,
+                         const hb_summary *sm, const hb_amplitude *acc, int *ok);
 
 /* Index at the start of a row ("12,..."), or (size_t)-1 if the text does not start so. */
 size_t sweep_row_index(const char *row, size_t len);

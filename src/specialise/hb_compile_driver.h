@@ -187,4 +187,63 @@ int hb_kernel_solve(const hb_scene *scene, hb_kernel_event_fn on_event, void *ct
                     char *err, size_t errlen) {
   return hbs_solve(scene, NULL, 1, NULL, on_event, ctx, 0, sum, err, errlen);
 }
+
+/* The lane path (hb_compile_lanes.h): x86-64 with GCC or Clang, a lane RHS, one stepper. */
+#if defined(HBS_HAVE_LANE_RHS) && HBS_ONLY >= 0 && defined(__x86_64__) &&                          \
+    (defined(__GNUC__) || defined(__clang__))
+#if HBS_ONLY == 0
+#define HBL_M dopri5
+#elif HBS_ONLY == 1
+#define HBL_M tsit5
+#elif HBS_ONLY == 2
+#define HBL_M vern65
+#else
+#define HBL_M dop853
+#endif
+#ifdef __clang__
+#pragma clang attribute push(__attribute__((target("avx2,fma"))), apply_to = function)
+#else
+#pragma GCC push_options
+#pragma GCC target("avx2,fma")
+#endif
+#define HBL_W 4
+#include "hb_compile_lanes.h"
+#ifdef __clang__
+#pragma clang attribute pop
+#pragma clang attribute push(__attribute__((target("avx512f,avx2,fma"))), apply_to = function)
+#else
+#pragma GCC pop_options
+#pragma GCC push_options
+#pragma GCC target("avx512f,avx2,fma,prefer-vector-width=512")
+#endif
+#define HBL_W 8
+#include "hb_compile_lanes.h"
+#ifdef __clang__
+#pragma clang attribute pop
+#else
+#pragma GCC pop_options
+#endif
+
+int hb_kernel_lanes(int width, hb_kernel_next_fn next, hb_kernel_done_fn done,
+                    hb_kernel_event_fn on_event, void *host);
+
+int hb_kernel_lanes(int width, hb_kernel_next_fn next, hb_kernel_done_fn done,
+                    hb_kernel_event_fn on_event, void *host) {
+  __builtin_cpu_init();
+  const int has8 = __builtin_cpu_supports("avx512f"), has4 = __builtin_cpu_supports("avx2");
+  const int w = width == 8   ? (has8 ? 8 : 0)
+                : width == 4 ? (has4 ? 4 : 0)
+                : width == 0 ? (has8   ? 8
+                                : has4 ? 4
+                                       : 0)
+                             : 0;
+  if (w == 0 || next == NULL)
+    return w;
+  if (w == 8)
+    hbl_run_w8(next, done, on_event, host);
+  else
+    hbl_run_w4(next, done, on_event, host);
+  return w;
+}
+#endif
 #endif /* HBS_KERNEL */

@@ -18,16 +18,12 @@
 
 #include <math.h>
 
-static inline void hbs_sincos_(double x, double *sn, double *cs) {
-  if (!(fabs(x) < 1.6e6)) {
-    *sn = sin(x);
-    *cs = cos(x);
-    return;
-  }
+/* The polynomial part of hbs_sincos_ for |x| < 1.6e6: sin and cos of r = x - k pi/2 and k. */
+static inline double hbs_sincos_core_(double x, double *s_out, double *c_out) {
   const double k = (x * 0x1.45f306dc9c883p-1 + 0x1.8p52) - 0x1.8p52; /* rint(x 2/pi) */
   const double r = (x - k * 0x1.921fb544p0) - k * 0x1.0b4611a626331p-34;
   const double z = r * r;
-  const double s =
+  *s_out =
       r + r * z *
               (-1.66666666666666324348e-01 +
                z * (8.33333333332248946124e-03 +
@@ -35,7 +31,7 @@ static inline void hbs_sincos_(double x, double *sn, double *cs) {
                          z * (2.75573137070700676789e-06 + z * (-2.50507602534068634195e-08 +
                                                                 z * 1.58969099521155010221e-10)))));
   const double hz = 0.5 * z, w = 1.0 - hz;
-  const double c =
+  *c_out =
       w +
       (((1.0 - w) - hz) +
        z * z *
@@ -44,6 +40,17 @@ static inline void hbs_sincos_(double x, double *sn, double *cs) {
                  z * (2.48015872894767294178e-05 +
                       z * (-2.75573143513906633035e-07 +
                            z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11))))));
+  return k;
+}
+
+static inline void hbs_sincos_(double x, double *sn, double *cs) {
+  if (!(fabs(x) < 1.6e6)) {
+    *sn = sin(x);
+    *cs = cos(x);
+    return;
+  }
+  double s, c;
+  const double k = hbs_sincos_core_(x, &s, &c);
   switch ((int)((long)k & 3)) {
   case 0:
     *sn = s;
@@ -62,6 +69,18 @@ static inline void hbs_sincos_(double x, double *sn, double *cs) {
     *cs = s;
     break;
   }
+}
+
+/* The same values for one SIMD lane (hbs_rhs_lane): no branch, no libm fallback, so a loop
+ * over lanes vectorises; only for |x| < 1.6e6 (the lane path keeps larger phases scalar,
+ * hb_compile_lanes.h).  The quadrant as selects: k mod 4 = 1, 3 swap sin and cos, 2, 3 negate
+ * sin, 1, 2 negate cos. */
+static inline void hbs_sincos_lane_(double x, double *sn, double *cs) {
+  double s, c;
+  const int q = (int)hbs_sincos_core_(x, &s, &c) & 3;
+  const double a = (q & 1) ? c : s, b = (q & 1) ? s : c;
+  *sn = (q & 2) ? -a : a;
+  *cs = ((q + 1) & 2) ? -b : b;
 }
 
 #endif

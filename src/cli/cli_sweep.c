@@ -851,7 +851,7 @@ static int sweep_choose_lanes(sweep_cli *c, int status, int loaded) {
 static int sweep_open_kernel(sweep_cli *c, int status) {
   int rank = c->rank, nranks = c->nranks;
   if (strcmp(c->kernel_mode, "generic") == 0 || !(status == 0 || nranks > 1)) {
-    return status;
+    return sweep_choose_lanes(c, status, 0);
   }
   char why[4200] = "";
   int loaded = 0;
@@ -1143,7 +1143,7 @@ int hb_cli_sweep(int argc, char **argv) {
   memset(&c, 0, sizeof c);
   sweep_init(&c.sw);
   c.kernel_mode = "auto";
-  c.lanes_mode = "off";
+  c.lanes_mode = "auto";
   c.rank = rank;
   c.nranks = nranks;
   c.j.fd = -1;

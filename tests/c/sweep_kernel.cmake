@@ -21,7 +21,12 @@ if(TARGET hyperbubble AND HB_PYTHON)
                    $<TARGET_FILE:hyperbubble> ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/sweep_fig4_tolerance)
   set_tests_properties(sweep.fig4_tolerance PROPERTIES TIMEOUT 300 LABELS sweep)
-  foreach(_t sweep.kill sweep.sigint sweep.threads sweep.failed sweep.resonance sweep.plot
+  # the lane path (--lanes) against the scalar path, -j 1 against -j 2, and its refusals
+  add_test(NAME sweep.lanes
+           COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/../sweep/lanes_test.sh $<TARGET_FILE:hyperbubble>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_lanes)
+  set_tests_properties(sweep.lanes PROPERTIES TIMEOUT 120 LABELS sweep SKIP_RETURN_CODE 77)
+  foreach(_t sweep.lanes sweep.kill sweep.sigint sweep.threads sweep.failed sweep.resonance sweep.plot
              sweep.mpi sweep.figures_coarse sweep.fig4_tolerance)
     if(TEST ${_t})
       set_property(TEST ${_t} APPEND PROPERTY ENVIRONMENT HB_KERNEL_CACHE=${_hb_kcache})

@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# The lane path of a sweep kernel (tests/c/sweep_kernel.cmake): lanes_test.sh HYPERBUBBLE SOURCE_DIR WORK_DIR
+# Points solved in SIMD lanes (--lanes, src/specialise/hb_compile_lanes.h) agree with the same
+# points solved one at a time within 10 rtol per point, and each path writes the same bytes at
+# -j 1 and -j 2; a width the CPU lacks, a scene without a lane RHS or no kernel is refused
+# under an explicit width (exit 2) and falls back under auto.  Exit 77 (skip) without AVX2.
+set -u
+hb=$1 src=$2 work=$3
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 2
+export HB_KERNEL_CACHE=${HB_KERNEL_CACHE:-$work/cache}
+fail() { echo "FAIL: $*" >&2; exit 1; }
+SCENE=$src/examples/fig4_neo_hookean.toml
+RTOL=5e-8 # the scene's solve.rtol = solve.atol
+# the map's corners and middle: violent low-frequency points (G = 1 Pa, 10 kHz), stiff ones
+# (G = 10 MPa, 10 MHz) and the resonance band
+A=(--vary medium.parameters.shear_modulus=1:1e7:4:log --vary forcing.frequency=1e4:1e7:6:log
+   --measure amplitude --measure R_max --measure R_min --measure Rdot_max_abs --measure n_maxima
+   --measure rhs_evals --kernel compiled)
+
+"$hb" sweep "$SCENE" "${A[@]}" --lanes off -j 1 -o off1.csv 2>off1.err || fail "scalar sweep: $(cat off1.err)"
+grep -q "SIMD lanes" off1.err && fail "--lanes off used lanes: $(cat off1.err)"
+"$hb" sweep "$SCENE" "${A[@]}" --lanes off -j 2 -o off2.csv 2>off2.err || fail "scalar -j 2"
+cmp off1.csv off2.csv || fail "scalar path: -j 1 and -j 2 differ"
+"$hb" sweep "$SCENE" "${A[@]}" --lanes 4 -j 1 -o l4.csv 2>l4.err
+rc=$?
+if [ $rc -eq 2 ] && grep -q "no AVX2" l4.err; then
+  echo "SKIP: this CPU has no AVX2"
+  exit 77
+fi
+[ $rc -eq 0 ] || fail "--lanes 4: exit $rc: $(cat l4.err)"
+grep -q "4 points at a time in SIMD lanes" l4.err || fail "--lanes 4 did not use lanes: $(cat l4.err)"
+"$hb" sweep "$SCENE" "${A[@]}" -j 1 -o auto1.csv 2>auto1.err || fail "--lanes auto (default)"
+grep -q "points at a time in SIMD lanes" auto1.err || fail "the default did not use lanes: $(cat auto1.err)"
+"$hb" sweep "$SCENE" "${A[@]}" -j 2 -o auto2.csv 2>auto2.err || fail "--lanes auto -j 2"
+cmp auto1.csv auto2.csv || fail "lane path: -j 1 and -j 2 differ"
+widths="4"
+if "$hb" sweep "$SCENE" "${A[@]}" --lanes 8 -j 2 -o l8.csv 2>l8.err; then
+  widths="4 8"
+else
+  grep -q "no AVX-512F" l8.err || fail "--lanes 8 failed otherwise: $(cat l8.err)"
+fi
+for w in $widths; do
+  "${HB_PYTHON:-python3}" - off1.csv "l$w.csv" "$RTOL" <<'PY' || fail "lanes $w and scalar disagree"
+import csv, sys
+a = list(csv.DictReader(open(sys.argv[1])))
+b = list(csv.DictReader(open(sys.argv[2])))
+tol = 10.0 * float(sys.argv[3])
+assert len(a) == len(b) == 24, (len(a), len(b))
+worst = 0.0
+for x, y in zip(a, b):
+    assert x["index"] == y["index"] and x["status"] == y["status"] == "ok", (x, y)
+    for k in ("amplitude", "R_max_over_R0", "R_min_over_R0"):  # dimensionless, O(0.01 .. 10)
+        d = abs(float(x[k]) - float(y[k])) / max(1.0, abs(float(x[k])))
+        worst = max(worst, d)
+        assert d <= tol, (x["index"], k, x[k], y[k])
+    d = abs(float(x["Rdot_max_abs_m_per_s"]) - float(y["Rdot_max_abs_m_per_s"])) / float(x["Rdot_max_abs_m_per_s"])
+    assert d <= tol, (x["index"], "Rdot_max_abs", x["Rdot_max_abs_m_per_s"], y["Rdot_max_abs_m_per_s"])
+    assert x["n_maxima"] == y["n_maxima"], (x["index"], x["n_maxima"], y["n_maxima"])
+print(f"{sys.argv[2]}: 24 points within 10 rtol of the scalar path (worst {worst:.2e})")
+PY
+done
+
+# refusals: a bad value, an explicit width without a kernel or without a lane RHS
+"$hb" sweep "$SCENE" "${A[@]}" --lanes 3 -o bad.csv 2>bad.err
+[ $? -eq 2 ] && grep -q -- "--lanes 3: expected auto, off, 4 or 8" bad.err || fail "--lanes 3: $(cat bad.err)"
+B=(--vary forcing.frequency=1e5:2e5:2 --measure amplitude)
+"$hb" sweep "$SCENE" "${B[@]}" --kernel generic --lanes 4 -o gen.csv 2>gen.err
+[ $? -eq 2 ] && grep -q -- "--lanes 4: no lane path: no compiled kernel" gen.err || fail "generic + --lanes 4: $(cat gen.err)"
+"$hb" sweep "$SCENE" "${B[@]}" --kernel generic -o gen2.csv 2>gen2.err || fail "generic + auto: $(cat gen2.err)"
+H=$src/examples/histotripsy_neo_hookean.toml
+C=(--vary medium.parameters.shear_modulus=1e3,1e4 --measure R_max --set solve.t_end=2e-6)
+"$hb" sweep "$H" "${C[@]}" --lanes 4 -o h.csv 2>h.err
+[ $? -eq 2 ] && grep -q "no lane path: the kernel has no lane path" h.err || fail "histotripsy + --lanes 4: $(cat h.err)"
+echo "lanes agree with the scalar path; each path is the same at -j 1 and -j 2; refusals exit 2"

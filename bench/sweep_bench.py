@@ -46,14 +46,35 @@ GOAL_ERROR = 1e-5
 GOAL_EFFICIENCY = 0.9
 
 
-def sweep_cmd(hb: str, n: int, out: str, threads: int, sets: list[str]) -> list[str]:
+def sweep_cmd(hb: str, n: int, out: str, threads: int, sets: list[str],
+              lanes: str | None = None) -> list[str]:
     cmd = [hb, "sweep", SCENE,
            "--vary", f"medium.parameters.shear_modulus=1:1e7:{n}:log",
            "--vary", f"forcing.frequency=1e4:1e7:{n}:log",
            "--measure", "amplitude", "-o", out, "-j", str(threads), "--quiet"]
     for s in sets:
         cmd += ["--set", s]
+    if lanes is not None:
+        cmd += ["--lanes", lanes]
     return cmd
+
+
+def lane_width(hb: str, out: str, env: dict) -> int:
+    """The lane width a default sweep uses here (its 'N points at a time' line), 0: none."""
+    cmd = sweep_cmd(hb, 1, out, 1, [])
+    cmd.remove("--quiet")
+    p = subprocess.run(cmd, capture_output=True, text=True, env=env)
+    for line in p.stderr.splitlines():
+        if "points at a time in SIMD lanes" in line:
+            return int(line.split("sweep: ")[1].split()[0])
+    return 0
+
+
+def max_diff(p1: str, p2: str) -> float:
+    """max abs amplitude difference between two maps (lanes against scalar)."""
+    a, b = read_map(p1), read_map(p2)
+    return max((abs(v - b[i][0]) for i, (v, _) in a.items()
+                if v is not None and b.get(i, (None, ""))[0] is not None), default=0.0)
 
 
 def timed(cmd: list[str], env: dict | None = None) -> tuple[float, float, str]:
@@ -216,13 +237,17 @@ def main() -> int:
         build1, _, _ = timed(sweep_cmd(hb, 1, one, 1, a.set), env1)
         warm1 = min(timed(sweep_cmd(hb, 1, one, 1, a.set), env1)[0] for _ in range(3))
         print(f"sweep_bench: 1-point sweep cold {build1:.2f} s, warm {warm1:.3f} s", flush=True)
-        t = {"j1": [], "j2": [], "base": []}
-        cpu = {"j1": [], "j2": [], "base": []}
+        width = lane_width(hb, one, env1)
+        print(f"sweep_bench: lane width {width}", flush=True)
+        # the default (lanes where the CPU has them) and the scalar path (--lanes off)
+        t = {"j1": [], "j2": [], "s1": [], "s2": [], "base": []}
+        cpu = {"j1": [], "j2": [], "s1": [], "s2": [], "base": []}
         base_json = {}
         for r in range(a.repeat):
-            for key, threads in (("j1", 1), ("j2", 2)):
+            for key, threads, lanes in (("j1", 1, None), ("j2", 2, None), ("s1", 1, "off"),
+                                        ("s2", 2, "off")):
                 o = os.path.join(work, f"map_{key}.csv")
-                w, c, _ = timed(sweep_cmd(hb, a.n, o, threads, a.set), env)
+                w, c, _ = timed(sweep_cmd(hb, a.n, o, threads, a.set, lanes), env)
                 t[key].append(w)
                 cpu[key].append(c)
             w, c, so = timed([base, "dop853", "1e-8", os.path.join(work, "base.csv"),
@@ -231,10 +256,17 @@ def main() -> int:
             cpu["base"].append(c)
             base_json = json.loads(so.strip().splitlines()[-1])
             print(f"sweep_bench: round {r + 1}: -j 1 {t['j1'][-1]:.2f} s, -j 2 {t['j2'][-1]:.2f} s, "
+                  f"scalar -j 1 {t['s1'][-1]:.2f} s, -j 2 {t['s2'][-1]:.2f} s, "
                   f"baseline {t['base'][-1]:.2f} s", flush=True)
-        with open(os.path.join(work, "map_j1.csv"), "rb") as f1, \
-                open(os.path.join(work, "map_j2.csv"), "rb") as f2:
-            identical = f1.read() == f2.read()
+
+        def same(k1: str, k2: str) -> bool:
+            with open(os.path.join(work, f"map_{k1}.csv"), "rb") as f1, \
+                    open(os.path.join(work, f"map_{k2}.csv"), "rb") as f2:
+                return f1.read() == f2.read()
+        identical = same("j1", "j2")
+        identical_scalar = same("s1", "s2")
+        lane_scalar_same = same("j2", "s2")
+        lane_scalar_diff = max_diff(os.path.join(work, "map_j2.csv"), os.path.join(work, "map_s2.csv"))
         err, npts, bad, where = map_error(os.path.join(work, "map_j2.csv"), ref)
         study = tolerance_study(hb, a.n, ref, env, work) if a.study else []
         if a.study_from:
@@ -244,6 +276,7 @@ def main() -> int:
         shutil.rmtree(work, ignore_errors=True)
 
     j1, j2, b = min(t["j1"]), min(t["j2"]), min(t["base"])
+    s1, s2 = min(t["s1"]), min(t["s2"])
     res = {
         "n": a.n, "tolerances": scene_tolerances(a.set), "cold_j2_s": cold,
         "warm_j1_s": j1, "warm_j2_s": j2, "baseline_s": b,
@@ -253,6 +286,12 @@ def main() -> int:
         "cold_extra_s": cold - j2, "one_point_cold_s": build1, "one_point_warm_s": warm1, "map_error": err, "points": npts, "not_ok": bad,
         "worst": where, "j1_j2_identical": identical, "repeat": a.repeat,
         "load": os.getloadavg()[0], "study": study,
+        "lane_width": width, "scalar_j1_s": s1, "scalar_j2_s": s2,
+        "scalar_j1_cpu_s": min(cpu["s1"]), "scalar_j2_cpu_s": min(cpu["s2"]),
+        "lanes_speedup_j1": s1 / j1, "lanes_speedup_j2": s2 / j2,
+        "lanes_speedup_cpu": min(cpu["s1"]) / min(cpu["j1"]),
+        "scalar_ratio_j2": b / s2, "scalar_identical": identical_scalar,
+        "lane_scalar_identical": lane_scalar_same, "lane_scalar_diff": lane_scalar_diff,
     }
     print(json.dumps(res, indent=1))
     print(f"\nfig-4 map {a.n}x{a.n}, {res['tolerances']}:\n"
@@ -261,7 +300,11 @@ def main() -> int:
           f"(goal >= {GOAL_RATIO:g})\n"
           f"  map error {err:.2e} (goal <= {GOAL_ERROR:g}), points not ok: {bad}\n"
           f"  1->2 thread efficiency {res['efficiency']:.2f} (goal >= {GOAL_EFFICIENCY:g}); "
-          f"-j 1 and -j 2 CSV identical: {identical}")
+          f"-j 1 and -j 2 CSV identical: {identical}\n"
+          f"  lanes ({width} wide) against the scalar path (--lanes off): -j 1 {s1:.2f} / {j1:.2f} s "
+          f"= {s1 / j1:.2f}x, -j 2 {s2:.2f} / {j2:.2f} s = {s2 / j2:.2f}x, CPU-s "
+          f"{res['lanes_speedup_cpu']:.2f}x; max amplitude difference {lane_scalar_diff:.1e}, "
+          f"bit-identical: {lane_scalar_same}")
     if a.json:
         with open(a.json, "w") as f:
             json.dump(res, f, indent=1)
@@ -315,6 +358,9 @@ def write_doc(r: dict) -> None:
         fig, ax = plt.subplots(figsize=(6, 3))
         names = ["baseline (1 core)", "ours -j 1", "ours -j 2", "ours cold -j 2"]
         vals = [r["baseline_s"], r["warm_j1_s"], r["warm_j2_s"], r["cold_j2_s"]]
+        if "scalar_j1_s" in r:
+            names[1:3] = ["lanes -j 1", "lanes -j 2", "scalar -j 1", "scalar -j 2"]
+            vals[1:3] = [r["warm_j1_s"], r["warm_j2_s"], r["scalar_j1_s"], r["scalar_j2_s"]]
         ax.barh(names, vals)
         ax.axvline(r["baseline_s"] / GOAL_RATIO, ls="--", c="k", label="goal")
         ax.set_xlabel("wall [s]")
@@ -352,7 +398,20 @@ def write_doc(r: dict) -> None:
           f"≤ {GOAL_ERROR:g} |\n")
         w(f"| points not ok | {r['not_ok']} of {r['points']} | 0 |\n")
         w(f"| 1 → 2 thread efficiency T1 / (2 T2) | {r['efficiency']:.2f} | ≥ {GOAL_EFFICIENCY:g} |\n")
-        w(f"| -j 1 and -j 2 CSV bit-identical | {'yes' if r['j1_j2_identical'] else 'NO'} | yes |\n\n")
+        w(f"| -j 1 and -j 2 CSV bit-identical | {'yes' if r['j1_j2_identical'] else 'NO'} | yes |\n")
+        if "lane_width" in r:
+            w(f"| SIMD lanes (default `--lanes auto`) | {r['lane_width'] or 'none'} points at a time | |\n")
+            w(f"| scalar path (`--lanes off`), warm -j 2 | {r['scalar_j2_s']:.2f} s "
+              f"({r['scalar_j2_cpu_s']:.2f} CPU-s) | |\n")
+            w(f"| scalar path, warm -j 1 | {r['scalar_j1_s']:.2f} s ({r['scalar_j1_cpu_s']:.2f} CPU-s) | |\n")
+            w(f"| lanes / scalar speed-up: -j 1, -j 2, CPU-s (-j 1) | {r['lanes_speedup_j1']:.2f}, "
+              f"{r['lanes_speedup_j2']:.2f}, {r['lanes_speedup_cpu']:.2f} | |\n")
+            w(f"| baseline / scalar path (-j 2) | {r['scalar_ratio_j2']:.2f} | |\n")
+            w(f"| lanes against scalar: max abs amplitude difference | {r['lane_scalar_diff']:.1e} "
+              f"(bit-identical: {'yes' if r['lane_scalar_identical'] else 'no'}) | ≤ 10 rtol |\n")
+            w(f"| scalar path -j 1 and -j 2 CSV bit-identical | "
+              f"{'yes' if r['scalar_identical'] else 'NO'} | yes |\n")
+        w("\n")
         if png:
             w("![sweep times](../bench/sweep_bench.png)\n\n")
         if r.get("study"):

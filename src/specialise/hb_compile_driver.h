@@ -188,8 +188,13 @@ int hb_kernel_solve(const hb_scene *scene, hb_kernel_event_fn on_event, void *ct
   return hbs_solve(scene, NULL, 1, NULL, on_event, ctx, 0, sum, err, errlen);
 }
 
-/* The lane path (hb_compile_lanes.h): x86-64 with GCC or Clang, a lane RHS, one stepper. */
-#if defined(HBS_HAVE_LANE_RHS) && HBS_ONLY >= 0 && defined(__x86_64__) &&                          \
+/* The lane path (hb_compile_lanes.h): x86-64 with GCC or Clang, a lane RHS, one stepper.
+ * -DHBL_WIDTHS=4 or 8 compiles that width only (a sweep's cached kernel: the widest its CPU
+ * has), 0 none; by default both. */
+#ifndef HBL_WIDTHS
+#define HBL_WIDTHS 12
+#endif
+#if defined(HBS_HAVE_LANE_RHS) && HBS_ONLY >= 0 && HBL_WIDTHS != 0 && defined(__x86_64__) &&       \
     (defined(__GNUC__) || defined(__clang__))
 #if HBS_ONLY == 0
 #define HBL_M dopri5
@@ -200,6 +205,7 @@ int hb_kernel_solve(const hb_scene *scene, hb_kernel_event_fn on_event, void *ct
 #else
 #define HBL_M dop853
 #endif
+#if HBL_WIDTHS == 4 || HBL_WIDTHS == 12
 #ifdef __clang__
 #pragma clang attribute push(__attribute__((target("avx2,fma"))), apply_to = function)
 #else
@@ -210,9 +216,14 @@ int hb_kernel_solve(const hb_scene *scene, hb_kernel_event_fn on_event, void *ct
 #include "hb_compile_lanes.h"
 #ifdef __clang__
 #pragma clang attribute pop
-#pragma clang attribute push(__attribute__((target("avx512f,avx2,fma"))), apply_to = function)
 #else
 #pragma GCC pop_options
+#endif
+#endif
+#if HBL_WIDTHS == 8 || HBL_WIDTHS == 12
+#ifdef __clang__
+#pragma clang attribute push(__attribute__((target("avx512f,avx2,fma"))), apply_to = function)
+#else
 #pragma GCC push_options
 #pragma GCC target("avx512f,avx2,fma,prefer-vector-width=512")
 #endif
@@ -223,6 +234,7 @@ int hb_kernel_solve(const hb_scene *scene, hb_kernel_event_fn on_event, void *ct
 #else
 #pragma GCC pop_options
 #endif
+#endif
 
 int hb_kernel_lanes(int width, hb_kernel_next_fn next, hb_kernel_done_fn done,
                     hb_kernel_event_fn on_event, void *host);
@@ -230,7 +242,8 @@ int hb_kernel_lanes(int width, hb_kernel_next_fn next, hb_kernel_done_fn done,
 int hb_kernel_lanes(int width, hb_kernel_next_fn next, hb_kernel_done_fn done,
                     hb_kernel_event_fn on_event, void *host) {
   __builtin_cpu_init();
-  const int has8 = __builtin_cpu_supports("avx512f"), has4 = __builtin_cpu_supports("avx2");
+  const int has8 = (HBL_WIDTHS == 8 || HBL_WIDTHS == 12) && __builtin_cpu_supports("avx512f");
+  const int has4 = (HBL_WIDTHS == 4 || HBL_WIDTHS == 12) && __builtin_cpu_supports("avx2");
   const int w = width == 8   ? (has8 ? 8 : 0)
                 : width == 4 ? (has4 ? 4 : 0)
                 : width == 0 ? (has8   ? 8
@@ -239,10 +252,14 @@ int hb_kernel_lanes(int width, hb_kernel_next_fn next, hb_kernel_done_fn done,
                              : 0;
   if (w == 0 || next == NULL)
     return w;
+#if HBL_WIDTHS == 8 || HBL_WIDTHS == 12
   if (w == 8)
     hbl_run_w8(next, done, on_event, host);
-  else
+#endif
+#if HBL_WIDTHS == 4 || HBL_WIDTHS == 12
+  if (w == 4)
     hbl_run_w4(next, done, on_event, host);
+#endif
   return w;
 }
 #endif

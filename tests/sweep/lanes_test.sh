@@ -2,7 +2,7 @@
 # The lane path of a sweep kernel (tests/c/sweep_kernel.cmake): lanes_test.sh HYPERBUBBLE SOURCE_DIR WORK_DIR
 # Points solved in SIMD lanes (--lanes, src/specialise/hb_compile_lanes.h) agree with the same
 # points solved one at a time within 10 rtol per point, and each path writes the same bytes at
-# -j 1 and -j 2; a width the CPU lacks, a scene without a lane RHS or no kernel is refused
+# -j 1 and -j 2; a width the kernel lacks, a scene without a lane RHS or no kernel is refused
 # under an explicit width (exit 2) and falls back under auto.  Exit 77 (skip) without AVX2.
 set -u
 hb=$1 src=$2 work=$3
@@ -21,26 +21,23 @@ A=(--vary medium.parameters.shear_modulus=1:1e7:4:log --vary forcing.frequency=1
 grep -q "SIMD lanes" off1.err && fail "--lanes off used lanes: $(cat off1.err)"
 "$hb" sweep "$SCENE" "${A[@]}" --lanes off -j 2 -o off2.csv 2>off2.err || fail "scalar -j 2"
 cmp off1.csv off2.csv || fail "scalar path: -j 1 and -j 2 differ"
-"$hb" sweep "$SCENE" "${A[@]}" --lanes 4 -j 1 -o l4.csv 2>l4.err
-rc=$?
-if [ $rc -eq 2 ] && grep -q "no AVX2" l4.err; then
-  echo "SKIP: this CPU has no AVX2"
-  exit 77
-fi
-[ $rc -eq 0 ] || fail "--lanes 4: exit $rc: $(cat l4.err)"
-grep -q "4 points at a time in SIMD lanes" l4.err || fail "--lanes 4 did not use lanes: $(cat l4.err)"
-"$hb" sweep "$SCENE" "${A[@]}" -j 1 -o auto1.csv 2>auto1.err || fail "--lanes auto (default)"
-grep -q "points at a time in SIMD lanes" auto1.err || fail "the default did not use lanes: $(cat auto1.err)"
+"$hb" sweep "$SCENE" "${A[@]}" -j 1 -o auto1.csv 2>auto1.err || fail "--lanes auto (default): $(cat auto1.err)"
+grep -q "points at a time in SIMD lanes" auto1.err || { echo "SKIP: no SIMD lanes on this CPU"; exit 77; }
+w=$(sed -n 's/.*sweep: \([48]\) points at a time in SIMD lanes.*/\1/p' auto1.err)
+[ -n "$w" ] || fail "no lane width in: $(cat auto1.err)"
 "$hb" sweep "$SCENE" "${A[@]}" -j 2 -o auto2.csv 2>auto2.err || fail "--lanes auto -j 2"
 cmp auto1.csv auto2.csv || fail "lane path: -j 1 and -j 2 differ"
-widths="4"
-if "$hb" sweep "$SCENE" "${A[@]}" --lanes 8 -j 2 -o l8.csv 2>l8.err; then
-  widths="4 8"
-else
-  grep -q "no AVX-512F" l8.err || fail "--lanes 8 failed otherwise: $(cat l8.err)"
-fi
-for w in $widths; do
-  "${HB_PYTHON:-python3}" - off1.csv "l$w.csv" "$RTOL" <<'PY' || fail "lanes $w and scalar disagree"
+"$hb" sweep "$SCENE" "${A[@]}" --lanes "$w" -j 2 -o "l$w.csv" 2>"l$w.err" || fail "--lanes $w: $(cat "l$w.err")"
+cmp auto1.csv "l$w.csv" || fail "--lanes $w differs from the default"
+# the other width: a kernel has the widest lanes its CPU has, so it is refused (exit 2)
+o=$((12 - w))
+"$hb" sweep "$SCENE" "${A[@]}" --lanes "$o" -o "l$o.csv" 2>"l$o.err"
+rc=$?
+[ $rc -eq 0 ] || { [ $rc -eq 2 ] && grep -q "no $o-wide lanes" "l$o.err"; } || fail "--lanes $o: exit $rc: $(cat "l$o.err")"
+widths=$w
+[ $rc -eq 0 ] && widths="$w $o"
+for lw in $widths; do
+  "${HB_PYTHON:-python3}" - off1.csv "l$lw.csv" "$RTOL" <<'PY' || fail "lanes $lw and scalar disagree"
 import csv, sys
 a = list(csv.DictReader(open(sys.argv[1])))
 b = list(csv.DictReader(open(sys.argv[2])))
@@ -64,11 +61,12 @@ done
 "$hb" sweep "$SCENE" "${A[@]}" --lanes 3 -o bad.csv 2>bad.err
 [ $? -eq 2 ] && grep -q -- "--lanes 3: expected auto, off, 4 or 8" bad.err || fail "--lanes 3: $(cat bad.err)"
 B=(--vary forcing.frequency=1e5:2e5:2 --measure amplitude)
-"$hb" sweep "$SCENE" "${B[@]}" --kernel generic --lanes 4 -o gen.csv 2>gen.err
-[ $? -eq 2 ] && grep -q -- "--lanes 4: no lane path: no compiled kernel" gen.err || fail "generic + --lanes 4: $(cat gen.err)"
+"$hb" sweep "$SCENE" "${B[@]}" --kernel generic --lanes "$w" -o gen.csv 2>gen.err
+[ $? -eq 2 ] && grep -q -- "--lanes $w: no lane path: no compiled kernel" gen.err || fail "generic + --lanes $w: $(cat gen.err)"
 "$hb" sweep "$SCENE" "${B[@]}" --kernel generic -o gen2.csv 2>gen2.err || fail "generic + auto: $(cat gen2.err)"
 H=$src/examples/histotripsy_neo_hookean.toml
 C=(--vary medium.parameters.shear_modulus=1e3,1e4 --measure R_max --set solve.t_end=2e-6)
-"$hb" sweep "$H" "${C[@]}" --lanes 4 -o h.csv 2>h.err
-[ $? -eq 2 ] && grep -q "no lane path: the kernel has no lane path" h.err || fail "histotripsy + --lanes 4: $(cat h.err)"
+"$hb" sweep "$H" "${C[@]}" --lanes "$w" -o h.csv 2>h.err
+[ $? -eq 2 ] && grep -q "no lane path: the kernel has no lane path" h.err || fail "histotripsy + --lanes $w: $(cat h.err)"
+ls ./*.partial* 2>/dev/null && fail "a refused sweep left its journal behind"
 echo "lanes agree with the scalar path; each path is the same at -j 1 and -j 2; refusals exit 2"

@@ -315,7 +315,12 @@ mpi)
     || fail "mpirun -np 2"
   cmp serial.csv mpi.csv || fail "MPI CSV differs from the serial one"
   ls mpi.csv.partial* 2>/dev/null && fail "journals left"
-  echo "2-rank MPI sweep: byte-identical to the serial CSV" ;;
+  # the same for the scalar path (the default takes SIMD lanes where the CPU has them)
+  "$hb" sweep "$SCENE" "${A[@]}" --lanes off -o serial_off.csv || fail "serial --lanes off"
+  "$mpiexec" --allow-run-as-root --oversubscribe -np 2 "$hbmpi" sweep "$SCENE" "${A[@]}" \
+    --lanes off -o mpi_off.csv || fail "mpirun -np 2 --lanes off"
+  cmp serial_off.csv mpi_off.csv || fail "MPI CSV differs from the serial one (--lanes off)"
+  echo "2-rank MPI sweep: byte-identical to the serial CSV (default and --lanes off)" ;;
 mpi_kill) mpi_kill_resume "$1" "$2" ;;
 mpi_np) mpi_np_mismatch "$1" "$2" ;;
 csv_pandas)

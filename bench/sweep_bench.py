@@ -332,15 +332,30 @@ NOTES = """## What the numbers say
   10 s); the progress line is off with --quiet.  On a quiet machine the 1 -> 2 efficiency is
   >= 0.9 (0.97 and 1.1 in two runs of 2026-12-17 at load ~1); under load from other jobs on the 2 cores, -j 2 gets one core's worth
   and shows no speed-up (the CPU-s stay the same).
-- **Where the rest of the time goes** (perf, warm cache, -j 1): about 68 % in the dop853 step
-  loop with the inlined RHS, 13 % locating extrema (the Rdot extrema that only Rdot_max_abs
-  needs are 2 % of it: not worth a kernel option), and the per-point setup, cut from 66 to
-  28 us a point by cloning the parsed base scene (hb_scene_clone).  The kernel allocates
-  nothing per point.  Per RHS call the sweep costs 1.4-1.7x the hand-written baseline
-  (runs of 2026-12-17: 38-45 ns against 26-35 ns; the baseline's RHS is hand-simplified in
-  dimensionless form, and its map needs 10 % more calls at its rtol 1e-8).  The 6x goal is
-  4-6x away: it needs lanes (several points per SIMD vector) and a cheaper RHS; neither is
-  done.
+- **Lanes.** By default (`--lanes auto`) the kernel solves 8 points at a time (AVX-512F; 4 with
+  AVX2) in SIMD lanes (src/specialise/hb_compile_lanes.h): the trial step (11 RHS calls of
+  dop853, the new state, the error and stiffness estimates) runs in the lanes with a generated
+  lane RHS, the rest (accept/reject, controller, step loop, extrema) stays scalar per lane.  The
+  lanes do the scalar kernel's operations in its order, so the map is bit-identical to
+  `--lanes off` (the table's difference row).  In the run above (load ~10 on 2 cores) lanes
+  took 1.96x fewer CPU-s than the scalar path at -j 1 (2.74 against 5.37 s) and 1.36x fewer
+  than the baseline's one core (3.72 CPU-s): the goal of 3x per core is 2.2x away.  Where the
+  lane path's time goes (perf, 40 x 40, -j 1): 35 % the trial steps in the lanes, 28 % locating
+  extrema on the dense output (scalar: the extra dense stages, Anderson-Bjorck iterations, the
+  polynomial roots of a ripple step), 10 % the step-size controller's log2/exp2 (scalar per
+  lane; a branch-free lane version did not vectorise and gained nothing), 7 % the per-step
+  screen for extrema (inlined: the calls were 12 %), the rest per-point setup.  What limits it
+  is that scalar remainder (Amdahl: 8 lanes make the trial step ~3x cheaper per point, not 8x,
+  and leave 60 % scalar); next would be the dense output's extra stages and the controller in
+  lanes.  With 4 lanes (AVX2) the gain was 1.2x in CPU-s (50 x 50, -j 1).  A kernel compiles
+  only the widest lane width of its CPU (-DHBL_WIDTHS, in the cache key); the lane code doubles
+  the kernel's compile time (the cold-cache row).
+- **Where the scalar path's time goes** (perf, warm cache, -j 1, `--lanes off`): about 68 % in
+  the dop853 step loop with the inlined RHS, 13 % locating extrema, and the per-point setup
+  (28 us a point, hb_scene_clone).  The kernel allocates nothing per point.  Per RHS call the
+  scalar sweep costs 1.4-1.7x the hand-written baseline (38-45 ns against 26-35 ns; the
+  baseline's RHS is hand-simplified in dimensionless form, and its map needs 10 % more calls at
+  its rtol 1e-8).
 - **Kernel build.** A kernel instantiates only its own stepper (-DHBS_ONLY): compiling
   1.4 s instead of 3.7 s; generation (Python, sympy) is the rest of the cold 1-point sweep.
 - **Shared machine.** The times are minima over interleaved rounds, but when another job holds

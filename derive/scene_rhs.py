@@ -283,12 +283,8 @@ class _Emitter:
             st.insert(0, Declaration(Variable(why, type=Type("int"), value=sp.Symbol("HB_RHS_OK"))))
             if tau not in used:
                 st.insert(1, Unused(tau))
-            if not self.free:
-                st.insert(1, Unused(g_in))
-            if not self.free_params or (s["elastic_zero"] and not self.free_params):
-                st.insert(1, Unused(m_in))
-            if not self.free and not self.free_params:
-                st.insert(1, Unused(sp.Symbol("st_")))
+            # the struct-of-arrays inputs, whichever of them the folded RHS still reads
+            st[1:1] = [Unused(g_in), Unused(m_in), Unused(sp.Symbol("st_"))]
             fn = InlineFunction("int", f"{pfx}rhs_lane",
                                 [Variable(tau, type=real), Variable(x_in, type=real), Variable(v_in, type=real),
                                  Pointer(g_in, type=real, attrs={value_const}),

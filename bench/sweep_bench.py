@@ -337,9 +337,11 @@ NOTES = """## What the numbers say
   dop853, the new state, the error and stiffness estimates) runs in the lanes with a generated
   lane RHS, the rest (accept/reject, controller, step loop, extrema) stays scalar per lane.  The
   lanes do the scalar kernel's operations in its order, so the map is bit-identical to
-  `--lanes off` (the table's difference row).  In the run above (load ~10 on 2 cores) lanes
-  took 1.96x fewer CPU-s than the scalar path at -j 1 (2.74 against 5.37 s) and 1.36x fewer
-  than the baseline's one core (3.72 CPU-s): the goal of 3x per core is 2.2x away.  Where the
+  `--lanes off` (the table's difference row).  In the run above (load 6-13 on 2 cores from
+  other jobs, so the wall times and the thread efficiency say little) lanes took 1.79x fewer
+  CPU-s than the scalar path at -j 1 (3.08 against 5.50 s) and 1.45x fewer than the
+  baseline's one core (4.45 CPU-s); an earlier run of 2026-12-17 gave 1.96x and 1.36x.  The
+  goal of 3x per core is about 2x away.  Where the
   lane path's time goes (perf, 40 x 40, -j 1): 35 % the trial steps in the lanes, 28 % locating
   extrema on the dense output (scalar: the extra dense stages, Anderson-Bjorck iterations, the
   polynomial roots of a ripple step), 10 % the step-size controller's log2/exp2 (scalar per
@@ -347,9 +349,9 @@ NOTES = """## What the numbers say
   screen for extrema (inlined: the calls were 12 %), the rest per-point setup.  What limits it
   is that scalar remainder (Amdahl: 8 lanes make the trial step ~3x cheaper per point, not 8x,
   and leave 60 % scalar); next would be the dense output's extra stages and the controller in
-  lanes.  With 4 lanes (AVX2) the gain was 1.2x in CPU-s (50 x 50, -j 1).  A kernel compiles
-  only the widest lane width of its CPU (-DHBL_WIDTHS, in the cache key); the lane code doubles
-  the kernel's compile time (the cold-cache row).
+  lanes.  With 4 lanes (AVX2) the gain was 1.2x in CPU-s (50 x 50, -j 1).  The lane code
+  doubles the kernel's compile time (1.5 -> 2.8-3.1 CPU-s, both widths or one alike); the
+  cold-cache rows above were measured at load ~12, where the 1-point kernel build took 14 s.
 - **Where the scalar path's time goes** (perf, warm cache, -j 1, `--lanes off`): about 68 % in
   the dop853 step loop with the inlined RHS, 13 % locating extrema, and the per-point setup
   (28 us a point, hb_scene_clone).  The kernel allocates nothing per point.  Per RHS call the

@@ -421,15 +421,6 @@ int hb_compile_kernel(const char *scene_path, char **sets, int nset, const char 
   kernel_only_flag(method, only, sizeof only);
   if (only[0])
     hb_argv_add(&flags, only);
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-  /* the lane path of the widest SIMD this CPU has, only (hb_compile_lanes.h: each width
-   * doubles its compile time); the flag is part of the cache key, so a cache shared with
-   * another CPU builds that CPU's own */
-  __builtin_cpu_init();
-  hb_argv_add(&flags, __builtin_cpu_supports("avx512f") ? "-DHBL_WIDTHS=8"
-                      : __builtin_cpu_supports("avx2")  ? "-DHBL_WIDTHS=4"
-                                                        : "-DHBL_WIDTHS=0");
-#endif
   for (size_t i = 0; i < inc.n; i++)
     hb_argv_add(&flags, inc.v[i]);
   hb_argv py = {0};

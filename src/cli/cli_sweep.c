@@ -85,8 +85,7 @@ static void sweep_help(FILE *fp) {
       "  --lanes L     auto (default): with a compiled kernel, solve 8 (AVX-512F) or 4 (AVX2)\n"
       "                points at a time in SIMD lanes where the CPU, the forcing (constant,\n"
       "                step, harmonic) and the measures (all from the solve) allow, else one\n"
-      "                at a time; 4 or 8: that width or fail (a kernel has the widest its\n"
-      "                CPU has); off: one at a time.  Lanes and\n"
+      "                at a time; 4 or 8: that width or fail; off: one at a time.  Lanes and\n"
       "                one at a time agree to the tolerance, each is the same for any -j\n"
       "  --quiet       no progress line\n"
       "Exit status: 0 every point ok, 1 some points failed (their rows say why),\n"
@@ -829,9 +828,8 @@ static int sweep_choose_lanes(sweep_cli *c, int status, int loaded) {
   } else if (sw->analyze) {
     why = "a measure needs no solve (f_peak, f_natural, omega2_natural)";
   } else if ((sw->lane_width = sw->lanes(want, NULL, NULL, NULL, NULL)) == 0) {
-    why = want == 8 ? "no 8-wide lanes (AVX-512F) on this CPU with this kernel"
-                    : "no 4-wide lanes (AVX2) on this CPU with this kernel (a sweep's kernel "
-                      "has the widest lanes its CPU has)";
+    why = want == 8 ? "no 8-wide lanes: this CPU has no AVX-512F"
+                    : "no 4-wide lanes: this CPU has no AVX2";
   }
   if (why != NULL && want != 0) {
     if (c->rank == 0) {

@@ -189,8 +189,9 @@ int hb_kernel_solve(const hb_scene *scene, hb_kernel_event_fn on_event, void *ct
 }
 
 /* The lane path (hb_compile_lanes.h): x86-64 with GCC or Clang, a lane RHS, one stepper.
- * -DHBL_WIDTHS=4 or 8 compiles that width only (a sweep's cached kernel: the widest its CPU
- * has), 0 none; by default both. */
+ * Both widths by default (-DHBL_WIDTHS=4 or 8: that one only, 0: none); compiling only the
+ * CPU's widest saved nothing measurable (2.8-3.1 CPU-s against 2.8-3.0 for both, 1.5 without
+ * lanes: the shared lane code dominates). */
 #ifndef HBL_WIDTHS
 #define HBL_WIDTHS 12
 #endif

@@ -29,13 +29,16 @@ w=$(sed -n 's/.*sweep: \([48]\) points at a time in SIMD lanes.*/\1/p' auto1.err
 cmp auto1.csv auto2.csv || fail "lane path: -j 1 and -j 2 differ"
 "$hb" sweep "$SCENE" "${A[@]}" --lanes "$w" -j 2 -o "l$w.csv" 2>"l$w.err" || fail "--lanes $w: $(cat "l$w.err")"
 cmp auto1.csv "l$w.csv" || fail "--lanes $w differs from the default"
-# the other width: a kernel has the widest lanes its CPU has, so it is refused (exit 2)
+# the other width: the same bytes, or (AVX2 only) refused with exit 2
 o=$((12 - w))
 "$hb" sweep "$SCENE" "${A[@]}" --lanes "$o" -o "l$o.csv" 2>"l$o.err"
 rc=$?
 [ $rc -eq 0 ] || { [ $rc -eq 2 ] && grep -q "no $o-wide lanes" "l$o.err"; } || fail "--lanes $o: exit $rc: $(cat "l$o.err")"
 widths=$w
-[ $rc -eq 0 ] && widths="$w $o"
+if [ $rc -eq 0 ]; then
+  widths="$w $o"
+  cmp auto1.csv "l$o.csv" || echo "note: --lanes $o and --lanes $w differ (both are checked against the scalar path)"
+fi
 for lw in $widths; do
   "${HB_PYTHON:-python3}" - off1.csv "l$lw.csv" "$RTOL" <<'PY' || fail "lanes $lw and scalar disagree"
 import csv, sys

@@ -1,6 +1,7 @@
 /*
  * hb_analyze.c — closed-form analysis of a scene, Gaudron et al. (2015) §3–§4.
  */
+#include <complex.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -121,6 +122,76 @@ static double wright_omega(double z) {
   return w;
 }
 
+/* Prosperetti's (1977) Phi(w) of a gas bubble with conduction in the gas and a cold-liquid
+ * wall (PCC 1988, eqs. 13-16; docs/thermal.md "Linear theory"):
+ *   Phi = 3 gamma / (1 - 3 (gamma - 1) i chi [sqrt(i/chi) coth sqrt(i/chi) - 1]),
+ *   chi = D/(w R0^2), w complex. */
+static double complex prosperetti_phi(double complex w, double R0, double D, double gamma) {
+  const double complex chi = D / (w * R0 * R0);
+  const double complex z = csqrt(I / chi);
+  double complex g;
+  if (cabs(z) < 1e-3) { /* z coth z - 1 = z^2/3 - z^4/45 + ...: no cancellation */
+    g = z * z / 3.0 - z * z * z * z / 45.0;
+  } else if (creal(z) > 350.0) { /* coth z = 1 to double precision */
+    g = z - 1.0;
+  } else {
+    g = z / ctanh(z) - 1.0;
+  }
+  return 3.0 * gamma / (1.0 - 3.0 * (gamma - 1.0) * I * chi * g);
+}
+
+typedef struct lin_ctx {
+  double rho, R0, mu, S, pB0, D, gamma, k_el;
+} lin_ctx;
+
+/* -rho R0^2 w^2 + 4 i mu w + p_B0 Phi(w) - 2S/R0 + dE/dL(1): the linearised (2.17) with the
+ * gas pressure perturbation -p_B0 Phi(w) x of the thermal gas */
+static double complex lin_residual(const lin_ctx *q, double complex w) {
+  return -q->rho * q->R0 * q->R0 * w * w + 4.0 * I * q->mu * w +
+         q->pB0 * prosperetti_phi(w, q->R0, q->D, q->gamma) - 2.0 * q->S / q->R0 + q->k_el;
+}
+
+/* The ring-down root of lin_residual by Newton's method in complex arithmetic from the
+ * adiabatic undamped guess (as tests/thermal/prosperetti_linear.py).  0, or -1. */
+static int thermal_linear(const hb_config *c, hb_analysis *a) {
+  hb_elastic el;
+  c->model->elastic(1.0, c->params, &el);
+  const double Kinf = c->conductivity_a * c->ambient_temperature + c->conductivity_b;
+  lin_ctx q = {c->density,      c->radius, c->viscosity, c->surface_tension,
+               c->gas_pressure, 0.0,       c->gamma,     el.dE_dL};
+  if (!(q.pB0 > 0.0) || !(Kinf > 0.0)) {
+    return -1;
+  }
+  q.D = Kinf * (q.gamma - 1.0) * c->ambient_temperature / (q.gamma * q.pB0);
+  const double w2 = (3.0 * q.gamma * q.pB0 - 2.0 * q.S / q.R0 + q.k_el) / (q.rho * q.R0 * q.R0);
+  double complex w = sqrt(fmax(w2, 1e-300));
+  for (int it = 0; it < 100; it++) {
+    const double h = 1e-7 * cabs(w);
+    /* lin_residual is analytic in w: a real step gives its derivative */
+    const double complex df = (lin_residual(&q, w + h) - lin_residual(&q, w - h)) / (2.0 * h);
+    const double complex step = lin_residual(&q, w) / df;
+    w -= step;
+    if (!isfinite(creal(w)) || !isfinite(cimag(w))) {
+      return -1;
+    }
+    if (cabs(step) <= 1e-12 * cabs(w)) {
+      const double wr = creal(w);
+      const double complex ph = prosperetti_phi(wr, q.R0, q.D, q.gamma);
+      a->has_thermal = wr > 0.0;
+      a->thermal_omega = wr;
+      a->thermal_f = wr / (2.0 * M_PI);
+      a->thermal_decay_rate = cimag(w);
+      a->thermal_phi_re = creal(ph);
+      a->thermal_phi_im = cimag(ph);
+      a->thermal_k_eff = creal(ph) / 3.0;
+      a->thermal_diffusivity = q.D;
+      a->thermal_peclet = wr * q.R0 * q.R0 / q.D;
+      return a->has_thermal ? 0 : -1;
+    }
+  }
+  return -1;
+}
+
 int hb_analyze(const hb_scene *scene, hb_analysis *a, char *err, size_t errlen) {
   const hb_config *c = hb_scene_config(scene);
   memset(a, 0, sizeof *a);
@@ -184,6 +255,16 @@ int hb_analyze(const hb_scene *scene, hb_analysis *a, char *err, size_t errlen) 
                "(3.10) assumes isothermal gas (k = 1); the scene has k = %g", k);
     }
   }
+  if (c->thermal) {
+    if (thermal_linear(c, a) != 0) {
+      snprintf(a->note, sizeof a->note,
+               "thermal gas: no oscillating root of Prosperetti's (1977) linear theory at R0");
+    } else if (a->note[0] == '\0') {
+      snprintf(a->note, sizeof a->note,
+               "thermal gas (heat_transfer): the thermal_linear_theory block holds the linear "
+               "theory of the gas field; the polytropic keys use bubble.polytropic_exponent");
+    }
+  }
   (void)err;
   (void)errlen;
   return 0;
@@ -217,6 +298,19 @@ int hb_analysis_write_json(const hb_scene *scene, const hb_analysis *a, FILE *fp
           a->blake_lhs, a->blake_rhs_derived, a->blake_rhs_printed);
   jn(fp, "equilibrium_radius_after_step_m", a->R_eq_after, a->has_equilibrium_after, ",");
   jn(fp, "collapse_radius_estimate_3_10_m", a->R_min_estimate, a->has_collapse_estimate, ",");
+  if (c->thermal && a->has_thermal) {
+    fprintf(fp,
+            "  \"thermal_linear_theory\": {\"natural_frequency_Hz\": %.17g, "
+            "\"decay_rate_per_s\": %.17g, \"omega_rad_per_s\": %.17g, "
+            "\"effective_polytropic_exponent\": %.17g, \"phi_real\": %.17g, "
+            "\"phi_imag\": %.17g, \"thermal_diffusivity_m2_per_s\": %.17g, "
+            "\"peclet_number\": %.17g, \"source\": \"Prosperetti (1977): root of -rho R0^2 w^2 "
+            "+ 4 i mu w + p_B0 Phi(w) - 2S/R0 + dE/dL(1) = 0\"},\n",
+            a->thermal_f, a->thermal_decay_rate, a->thermal_omega, a->thermal_k_eff,
+            a->thermal_phi_re, a->thermal_phi_im, a->thermal_diffusivity, a->thermal_peclet);
+  } else if (c->thermal) {
+    fprintf(fp, "  \"thermal_linear_theory\": null,\n");
+  }
   fprintf(fp, "  \"note\": ");
   hb_json_write_string(fp, a->note);
   fprintf(fp, "\n}\n");

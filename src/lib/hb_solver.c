@@ -30,6 +30,7 @@
 #include "hb_events.h"
 #include "hb_internal.h"
 #include "hb_thermal.h"
+#include "hb_thermal_jac.h"
 #ifdef HB_HAVE_RK
 #include "hb_rk.h"
 #include "hb_rk_method.h"
@@ -292,7 +293,8 @@ static int thermal_setup(hb_solver *s, int implicit, char *err, size_t errlen) {
   s->th_w = s->th_a + 3 * n;
   s->rhs.th = s->th;
   s->sys.function = hb_rhs_thermal;
-  s->sys.jacobian = jacobian_thermal;
+  /* the hand-derived Jacobian where it holds for the model, else N + 3 differences */
+  s->sys.jacobian = hb_thermal_jac_covers(s->th) ? hb_thermal_jacobian : jacobian_thermal;
   s->sys.dimension = n;
   s->path = PATH_THERMAL;
   s->drv = gsl_odeiv2_driver_alloc_standard_new(&s->sys, s->gsl_type, 1e-6, s->cfg->atol,

@@ -355,6 +355,16 @@ typedef struct hb_analysis {
   int has_collapse_estimate;
   double R_min_estimate;
   char note[256];
+  /* thermal scenes (gas = "heat_transfer"): Prosperetti's (1977) linear theory at R0
+   * (docs/thermal.md), the complex root omega of
+   * -rho R0^2 omega^2 + 4 i mu omega + p_B0 Phi(omega) - 2S/R0 + dE/dL(1) = 0 */
+  int has_thermal;
+  double thermal_omega, thermal_f;       /* Re omega, rad/s and Hz */
+  double thermal_decay_rate;             /* Im omega, 1/s: viscous and thermal damping */
+  double thermal_k_eff;                  /* Re Phi(Re omega)/3, the effective polytropic exponent */
+  double thermal_phi_re, thermal_phi_im; /* Phi(Re omega) */
+  double thermal_diffusivity;            /* D = K(T_inf)(gamma - 1) T_inf/(gamma p_B0), m^2/s */
+  double thermal_peclet;                 /* Re omega R0^2/D */
 } hb_analysis;
 
 /* Fill *out for the scene.  0, or an error with a message. */

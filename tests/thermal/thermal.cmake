@@ -3,7 +3,7 @@
 set(_hb_th_tests ${CMAKE_CURRENT_LIST_DIR})
 set(_hb_th_root ${CMAKE_CURRENT_LIST_DIR}/../..)
 if(TARGET hb_models)
-  foreach(_t test_thermal test_peer)
+  foreach(_t test_thermal test_peer test_thermal_jac)
     add_executable(${_t} ${_hb_th_tests}/${_t}.c)
     target_link_libraries(${_t} PRIVATE hb_runtime_obj hb_models ${CMOCKA_LIBRARIES} m)
     target_include_directories(${_t} PRIVATE ${CMOCKA_INCLUDE_DIR} ${_hb_th_root}/src/lib)
@@ -33,4 +33,12 @@ if(TARGET hyperbubble AND HB_PACKAGE_PYTHON)
            COMMAND ${HB_PACKAGE_PYTHON} ${_hb_th_tests}/prosperetti_linear.py)
   set_tests_properties(thermal.ringdown thermal.linear_theory_oracle PROPERTIES TIMEOUT 120
                        LABELS "thermal;runtime")
+endif()
+# `hyperbubble analyze` on thermal scenes: the C port of Prosperetti's (1977) linear theory
+# against the same oracle (tests/thermal/analyze_thermal.py; standard library only).
+if(TARGET hyperbubble AND HB_PACKAGE_PYTHON)
+  add_test(NAME thermal.analyze
+           COMMAND ${HB_PACKAGE_PYTHON} ${_hb_th_tests}/analyze_thermal.py $<TARGET_FILE:hyperbubble>
+                   ${CMAKE_CURRENT_BINARY_DIR}/thermal_analyze)
+  set_tests_properties(thermal.analyze PROPERTIES TIMEOUT 60 LABELS "thermal;runtime;analyze")
 endif()

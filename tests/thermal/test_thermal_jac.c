@@ -1,0 +1,118 @@
+/*
+ * test_thermal_jac.c — the Jacobian of a thermal scene (src/lib/hb_thermal_jac.c) against
+ * central differences of hb_rhs_thermal, on the Chebyshev and the fd2 grid, Rayleigh-Plesset
+ * and Keller-Miksis (with a harmonic drive, so the tau column matters), at a state away from
+ * rest: a compressed hot bubble moving inwards with a non-trivial temperature field.
+ *
+ * Tolerance: central differences with step h ~ eps^(1/3) |y| have truncation error
+ * O(h^2 |f'''|) and rounding O(eps |f|/h), about 1e-10 relative to the row's scale here
+ * (the rows reach |J| ~ N^4 chi from D2); a wrong term of the chain rule is O(1) relative.
+ * Asserted: |J - J_fd| <= 1e-8 (max |row| + 1) in the hand-derived rows, 1e-6 in the row of v.
+ */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include <cmocka.h>
+#include <float.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "hb_internal.h"
+#include "hb_thermal.h"
+#include "hb_thermal_jac.h"
+#include "hyperbubble.h"
+
+static const char *SCENE =
+    "schema = 1\n"
+    "[medium]\nmodel = \"neo_hookean\"\ndensity = 1064.0\nsound_speed = 1484.0\n"
+    "viscosity = 0.1\nsurface_tension = 0.07\n[medium.parameters]\nshear_modulus = 2.5e3\n"
+    "[bubble]\nradius = 37.5e-6\ninitial_radius = 225.0e-6\ninitial_velocity = 0.0\n"
+    "polytropic_exponent = 1.4\n"
+    "[forcing]\ntype = \"harmonic\"\nambient_pressure = 101325.0\namplitude = 5e4\n"
+    "frequency = 1e5\n"
+    "[thermal]\ngas = \"heat_transfer\"\nbubble_points = 12\n"
+    "[solve]\nequation = \"%s\"\nt_end = 120.0e-6\n";
+
+/* the largest deviation over the hand-derived rows (all but 1), and over row 1 (v, itself
+ * forward differences with step sqrt(eps): O(1e-8)) in *dv */
+static double check(const char *equation, const char *grid, double *dv) {
+  char text[2048], err[512];
+  snprintf(text, sizeof text, SCENE, equation);
+  hb_scene *sc = NULL;
+  assert_int_equal(hb_scene_load_string(text, "jac-test", &sc, err, sizeof err), 0);
+  if (grid != NULL) {
+    assert_int_equal(hb_scene_set(sc, grid, err, sizeof err), 0);
+  }
+  const hb_config *cfg = hb_scene_config(sc);
+  hb_forcing f;
+  assert_int_equal(hb_forcing_init(&f, cfg, 0), 0);
+  hb_rhs_ctx c;
+  hb_rhs_setup(&c, cfg, &f);
+  hb_thermal *th = NULL;
+  assert_int_equal(hb_thermal_alloc(cfg, c.R0, c.U, c.p0, &th), 0);
+  c.th = th;
+  assert_true(hb_thermal_jac_covers(th));
+  const size_t n = th->dim;
+  const int N = th->n;
+  double y[HB_THERMAL_MAX_DIM], J[HB_THERMAL_MAX_DIM * 24], Jt[HB_THERMAL_MAX_DIM];
+  double fp[HB_THERMAL_MAX_DIM], fm[HB_THERMAL_MAX_DIM], yy[HB_THERMAL_MAX_DIM];
+  assert_true(n <= 24);
+  y[0] = 0.4, y[1] = -0.8, y[2] = 30.0;
+  for (int k = 1; k < N; k++) { /* hot core, cold wall: phi = 3 (1 - y^2) + (1 - y^4) */
+    const double r = th->y[k];
+    y[2 + k] = 3.0 * (1.0 - r * r) + (1.0 - r * r * r * r);
+  }
+  const double tau = 0.37;
+  assert_int_equal(hb_thermal_jacobian(tau, y, J, Jt, &c), 0);
+  double worst = 0.0;
+  *dv = 0.0;
+  for (size_t i = 0; i < n; i++) {
+    double scale = 1.0, dev = 0.0;
+    for (size_t j = 0; j <= n; j++) { /* j = n: the tau column */
+      const double base = j < n ? y[j] : tau;
+      const double h = cbrt(DBL_EPSILON) * fmax(fabs(base), 1e-2);
+      memcpy(yy, y, n * sizeof *yy);
+      if (j < n) {
+        yy[j] = base + h;
+      }
+      assert_int_equal(hb_rhs_thermal(j < n ? tau : tau + h, yy, fp, &c), 0);
+      if (j < n) {
+        yy[j] = base - h;
+      }
+      assert_int_equal(hb_rhs_thermal(j < n ? tau : tau - h, yy, fm, &c), 0);
+      const double fd = (fp[i] - fm[i]) / (2.0 * h), an = j < n ? J[i * n + j] : Jt[i];
+      scale = fmax(scale, fabs(fd));
+      dev = fmax(dev, fabs(an - fd));
+    }
+    if (i == 1) {
+      *dv = dev / scale;
+    } else {
+      worst = fmax(worst, dev / scale);
+    }
+  }
+  print_message("%s %s: max |J - J_fd| / row scale = %.2e (row of v: %.2e)\n", equation,
+                grid != NULL ? grid : "chebyshev", worst, *dv);
+  hb_thermal_free(th);
+  hb_forcing_free(&f);
+  hb_scene_free(sc);
+  return worst;
+}
+
+static void test_jacobian(void **state) {
+  (void)state;
+  double dv;
+  assert_true(check("rayleigh_plesset", NULL, &dv) < 1e-8);
+  assert_true(dv < 1e-6);
+  assert_true(check("keller_miksis", NULL, &dv) < 1e-8);
+  assert_true(dv < 1e-6);
+  assert_true(check("keller_miksis", "thermal.grid=\"fd2\"", &dv) < 1e-8);
+  assert_true(dv < 1e-6);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {cmocka_unit_test(test_jacobian)};
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}

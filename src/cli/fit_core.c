@@ -402,14 +402,6 @@ int fit_problem_init(fit_problem *p, const char *scene_path, char **sets, int ns
     return 2;
   }
   const hb_config *cfg = hb_scene_config(s);
-  if (cfg->thermal) {
-    snprintf(err, errlen,
-             "%s: key 'thermal.gas': \"heat_transfer\" is not supported for thermal scenes "
-             "yet (docs/thermal.md)",
-             scene_path);
-    hb_scene_free(s);
-    return 2;
-  }
   /* the fit reads R at the frame times from dense output: a src/rk pair has it (the GSL
    * steppers would re-step to each frame) */
   const char *dense[] = {"dopri5", "tsit5", "vern65", "dop853"};
@@ -418,6 +410,11 @@ int fit_problem_init(fit_problem *p, const char *scene_path, char **sets, int ns
     if (cfg->method != NULL && strcmp(cfg->method, dense[i]) == 0) {
       snprintf(p->method, sizeof p->method, "%s", dense[i]);
     }
+  }
+  if (cfg->thermal && cfg->method != NULL) {
+    /* a thermal scene steps its whole state with its GSL method (docs/thermal.md), re-stepped
+     * to each frame; hb_sensitivities refuses it, so --jacobian auto takes differences */
+    snprintf(p->method, sizeof p->method, "%s", cfg->method);
   }
   p->scene_t_end = cfg->t_end;
   p->exp[0].scene_t_end = cfg->t_end;
@@ -937,7 +934,8 @@ static int analytic_supported(fit_problem *p, char *err, size_t errlen) {
     int rc = hb_sensitivities(s, keys, nk, &t, 0, &R, &Rdot, dR, NULL, msg, sizeof msg);
     hb_scene_free(s);
     if (rc == 2) {
-      snprintf(err, errlen, "--jacobian analytic: %.400s", msg);
+      snprintf(err, errlen, "%.300s: --jacobian analytic: %.400s",
+               p->exp[e].scene_path != NULL ? p->exp[e].scene_path : p->scene_path, msg);
       return 2;
     }
   }

@@ -6,6 +6,7 @@ the source tree.  python3 -m unittest tests/fit/test_fit.py -v also works with b
 import json
 import math
 import os
+import random
 import subprocess
 import sys
 import tempfile
@@ -697,6 +698,61 @@ class RunSensitivities(unittest.TestCase):
                            text=True)
         self.assertEqual(r.returncode, 2)
         self.assertIn("give -o series.csv", r.stderr)
+
+
+class Thermal(unittest.TestCase):
+    """A thermal scene (docs/thermal.md): the gas temperature field's states have no forward
+    sensitivities, so --jacobian auto takes finite differences and analytic is refused."""
+
+    # examples/imrv2_bubtherm.toml (the gel scene with heat transfer, Rayleigh-Plesset) on a
+    # coarse grid and to the second collapse, so that each solve is a few ms
+    SETS = ["--set", "thermal.bubble_points=12", "--set", "solve.t_end=5e-5",
+            "--set", "solve.rtol=1e-7", "--set", "solve.atol=1e-9"]
+
+    def test_recovers_g_and_mu_inside_ci(self):
+        scene = os.path.join(SRC, "examples", "imrv2_bubtherm.toml")
+        with tempfile.TemporaryDirectory() as t:
+            csv = os.path.join(t, "thermal.csv")
+            # the frames: the same grid solved tightly (msbdf, the thermal scenes' method; the
+            # generator's dop853 is not offered for them) at 80 camera times, with 1% of R_max
+            # Gaussian noise from random.Random(3)
+            series = os.path.join(t, "series.csv")
+            times = [k * 5e-7 for k in range(80)]
+            r = subprocess.run([CLI, "run", scene, "-o", series, "--summary", os.devnull,
+                                "--set", "thermal.bubble_points=12", "--set", "solve.rtol=1e-11",
+                                "--set", "solve.atol=1e-13", "--set", "solve.t_end=5e-5",
+                                "--set", "output.times=[" + ",".join(map(repr, times)) + "]"],
+                               capture_output=True, text=True, timeout=60)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(series) as f:
+                rows = [ln.split(",") for ln in f.read().splitlines()[1:] if ln]
+            radius = [float(row[1]) for row in rows]
+            self.assertEqual(len(radius), 80)
+            rng = random.Random(3)
+            sd = 0.01 * max(radius)
+            with open(csv, "w") as f:
+                f.write("t_s,R_m\n")
+                for tk, rk in zip(times, radius):
+                    f.write(f"{tk!r},{rk + rng.gauss(0.0, sd)!r}\n")
+            r = subprocess.run([CLI, "fit", scene, "--data", csv, "--free", G + "=1e3",
+                                "--free", MU + "=0.05"] + self.SETS,
+                               capture_output=True, text=True, timeout=120)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            d = json.loads(r.stdout)
+            self.assertEqual(d["status"], "ok")
+            self.assertEqual(d["jacobian"], "fd")
+            self.assertEqual(d["method"], "msbdf")
+            print("thermal fit:", {k: (v["value"], v["ci95"]) for k, v in d["parameters"].items()},
+                  d["iterations"], "iterations", d["wall_s"], "s", file=sys.stderr)
+            for key, true in TRUTH.items():
+                lo, hi = d["parameters"][key]["ci95"]
+                self.assertTrue(lo < true < hi, (key, d["parameters"][key]))
+            r = subprocess.run([CLI, "fit", scene, "--data", csv, "--free", MU + "=0.05",
+                                "--jacobian", "analytic"] + self.SETS,
+                               capture_output=True, text=True, timeout=60)
+            self.assertEqual(r.returncode, 2)
+            self.assertIn("imrv2_bubtherm.toml: --jacobian analytic: key 'thermal.gas': "
+                          "sensitivities are not supported", r.stderr)
 
 
 if __name__ == "__main__":

@@ -1,4 +1,4 @@
-# hyperbubble run / compile / sweep / fit on thermal scenes: exit 2 and a message naming the
+# hyperbubble run / compile / sweep / fit --jacobian analytic on thermal scenes: exit 2 and a message naming the
 # file and the key.
 file(MAKE_DIRECTORY ${WORK})
 file(READ ${ROOT}/examples/imrv2_bubtherm.toml _scene)
@@ -22,5 +22,7 @@ expect_2("compile" "imrv2_bubtherm.toml: key 'thermal.gas'.*not supported for th
 expect_2("sweep" "imrv2_bubtherm.toml: key 'thermal.gas'.*not supported for thermal scenes yet"
          sweep ${ROOT}/examples/imrv2_bubtherm.toml --vary medium.viscosity=0.05:0.1:2 --measure R_max -o ${WORK}/s.csv)
 file(WRITE ${WORK}/frames.csv "t_s,R_m\n0,225e-6\n1e-5,200e-6\n2e-5,100e-6\n")
-expect_2("fit" "imrv2_bubtherm.toml: key 'thermal.gas'.*not supported for thermal scenes yet"
-         fit ${ROOT}/examples/imrv2_bubtherm.toml --data ${WORK}/frames.csv --free medium.viscosity)
+# fit takes thermal scenes with finite differences (tests/fit); the sensitivities are refused
+expect_2("fit --jacobian analytic" "imrv2_bubtherm.toml: --jacobian analytic: key 'thermal.gas': sensitivities are not supported for thermal scenes"
+         fit ${ROOT}/examples/imrv2_bubtherm.toml --data ${WORK}/frames.csv --free medium.viscosity
+         --jacobian analytic)

@@ -38,6 +38,9 @@
 
 typedef enum { PATH_GSL, PATH_GSL_EVOLVE, PATH_RK, PATH_THERMAL } step_path;
 
+/* re-stepped states kept per accepted thermal step (root finding revisits the step ~10 times) */
+#define HB_TH_CACHE 8
+
 struct hb_solver {
   const hb_scene *scene;
   const hb_config *cfg;
@@ -77,6 +80,10 @@ struct hb_solver {
   hb_thermal *th;
   double *th_a, *th_b, *th_q, *th_w, tq_th;
   double mass0;
+  /* the states re-stepped inside the current step (thermal_state_at starts from the latest
+   * of them before tq): times th_ct, states th_c (HB_TH_CACHE x dim), th_cn of them valid */
+  double *th_c, th_ct[HB_TH_CACHE];
+  int th_cn, th_ci;
 };
 
 /* ------------------------------------------------------------- helpers */
@@ -284,13 +291,14 @@ static int thermal_setup(hb_solver *s, int implicit, char *err, size_t errlen) {
     return HB_E_NOMEM;
   }
   const size_t n = s->th->dim;
-  s->th_a = calloc(4 * n, sizeof *s->th_a);
+  s->th_a = calloc((4 + HB_TH_CACHE) * n, sizeof *s->th_a);
   if (s->th_a == NULL) {
     return HB_E_NOMEM;
   }
   s->th_b = s->th_a + n;
   s->th_q = s->th_a + 2 * n;
   s->th_w = s->th_a + 3 * n;
+  s->th_c = s->th_a + 4 * n;
   s->rhs.th = s->th;
   s->sys.function = hb_rhs_thermal;
   /* the hand-derived Jacobian where it holds for the model, else N + 3 differences */
@@ -317,6 +325,7 @@ static int step_thermal(hb_solver *s, double tau_stop, double tau_end, double *h
   const size_t n = s->th->dim;
   memcpy(s->th_a, s->th_b, n * sizeof *s->th_a);
   s->tq_th = NAN; /* the re-step cache belongs to the previous step */
+  s->th_cn = 0;
   for (;;) {
     double hmin = fmax(hmin_user, 4.0 * DBL_EPSILON * fmax(fabs(s->ev.ta), 1e-6 * tau_end));
     if (*h < hmin) {
@@ -353,8 +362,12 @@ static int step_thermal(hb_solver *s, double tau_stop, double tau_end, double *h
   }
 }
 
-/* The whole thermal state at tq in [ev.ta, ev.tb] into yq (re-stepped from th_a, and kept in
- * th_q for the series); 0 or an HB_RHS_* code. */
+/* The whole thermal state at tq in [ev.ta, ev.tb] into yq (re-stepped, and kept in th_q for
+ * the series); 0 or an HB_RHS_* code.  The re-step starts from the latest state already
+ * re-stepped inside this step before tq (th_c), else from th_a: locating an event evaluates
+ * the step ~10 times at converging times, and re-stepping each from ta cost 70% of a run
+ * (docs/thermal_performance.md).  Each re-step is rk4imp under the run's tolerances, so a
+ * state from the cache carries that error, as one from ta does. */
 static int thermal_state_at(hb_solver *s, double tq, double *yq) {
   const size_t n = s->th->dim;
   if (tq <= s->ev.ta || tq >= s->ev.tb) {
@@ -366,17 +379,29 @@ static int thermal_state_at(hb_solver *s, double tq, double *yq) {
     return 0;
   }
   double t = s->ev.ta;
-  memcpy(yq, s->th_a, n * sizeof *yq);
-  gsl_odeiv2_driver_reset_hstart(s->restep_drv, (tq - t) / 16.0);
-  int st = gsl_odeiv2_driver_apply(s->restep_drv, &t, tq, yq);
-  for (size_t i = 0; st == GSL_SUCCESS && i < n; i++) {
-    if (!isfinite(yq[i])) {
-      st = HB_RHS_NONFINITE;
+  const double *from = s->th_a;
+  for (int i = 0; i < s->th_cn; i++) {
+    if (s->th_ct[i] <= tq && s->th_ct[i] > t) {
+      t = s->th_ct[i];
+      from = s->th_c + (size_t)i * n;
     }
   }
-  if (st != GSL_SUCCESS) {
-    s->tq_th = NAN;
-    return st > 0 && st <= HB_RHS_NONFINITE ? st : HB_RHS_NONFINITE;
+  memcpy(yq, from, n * sizeof *yq);
+  if (t < tq) {
+    gsl_odeiv2_driver_reset_hstart(s->restep_drv, (tq - t) / (from == s->th_a ? 16.0 : 2.0));
+    int st = gsl_odeiv2_driver_apply(s->restep_drv, &t, tq, yq);
+    for (size_t i = 0; st == GSL_SUCCESS && i < n; i++) {
+      if (!isfinite(yq[i])) {
+        st = HB_RHS_NONFINITE;
+      }
+    }
+    if (st != GSL_SUCCESS) {
+      s->tq_th = NAN;
+      return st > 0 && st <= HB_RHS_NONFINITE ? st : HB_RHS_NONFINITE;
+    }
+    const int slot = s->th_cn < HB_TH_CACHE ? s->th_cn++ : (s->th_ci++ % HB_TH_CACHE);
+    s->th_ct[slot] = tq;
+    memcpy(s->th_c + (size_t)slot * n, yq, n * sizeof *yq);
   }
   if (yq != s->th_q) {
     memcpy(s->th_q, yq, n * sizeof *yq);
@@ -1006,6 +1031,7 @@ static void begin(hb_solver *s) {
     hb_thermal_initial(s->th, cfg, s->th_b);
     memcpy(s->th_a, s->th_b, s->th->dim * sizeof *s->th_a);
     s->tq_th = NAN;
+    s->th_cn = 0;
     s->mass0 = hb_thermal_mass(s->th, s->th_b);
     rc0 = hb_rhs_thermal(0.0, s->th_b, s->th_w, c);
     memcpy(s->ev.fa, s->th_w, sizeof s->ev.fa);

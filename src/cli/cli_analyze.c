@@ -13,7 +13,12 @@ static void analyze_help(FILE *fp) {
               "  natural, peak (3.5) and damped ring-down frequencies from the model's\n"
               "  linear shear modulus; the equilibrium radius after a step (4.1) for any\n"
               "  model; the stability condition (3.7) as derived (the printed form is\n"
-              "  misprinted); the neo-Hookean collapse-radius estimate (3.10).\n");
+              "  misprinted); the neo-Hookean collapse-radius estimate (3.10).\n"
+              "A thermal scene ([thermal] gas = \"heat_transfer\") adds thermal_linear_theory:\n"
+              "  Prosperetti's (1977) natural frequency and decay rate (the complex root of\n"
+              "  -rho R0^2 w^2 + 4 i mu w + p_B0 Phi(w) - 2S/R0 + dE/dL(1) = 0), the effective\n"
+              "  polytropic exponent Re Phi/3, the gas's thermal diffusivity and the Peclet\n"
+              "  number w R0^2/D (docs/thermal.md); the other keys keep the polytropic k.\n");
 }
 
 int hb_cli_analyze(int argc, char **argv) {

@@ -307,6 +307,9 @@ static int thermal_setup(hb_solver *s, int implicit, char *err, size_t errlen) {
   s->path = PATH_THERMAL;
   s->drv = gsl_odeiv2_driver_alloc_standard_new(&s->sys, s->gsl_type, 1e-6, s->cfg->atol,
                                                 s->cfg->rtol, 1.0, 0.0);
+  /* re-steps of the implicit methods: rk4imp (rk2imp, with Newton solves half as wide, ran
+   * imrv2_bubtherm 1.2-1.5x faster but failed its re-steps on the 1 and 10 um ring-downs of
+   * thermal.ringdown and on thermal.test_thermal's collapse) */
   s->restep_drv = gsl_odeiv2_driver_alloc_y_new(
       &s->sys, implicit ? gsl_odeiv2_step_rk4imp : s->gsl_type, 1e-6, s->cfg->atol, s->cfg->rtol);
   if (s->drv == NULL || s->restep_drv == NULL) {
@@ -366,8 +369,8 @@ static int step_thermal(hb_solver *s, double tau_stop, double tau_end, double *h
  * the series); 0 or an HB_RHS_* code.  The re-step starts from the latest state already
  * re-stepped inside this step before tq (th_c), else from th_a: locating an event evaluates
  * the step ~10 times at converging times, and re-stepping each from ta cost 70% of a run
- * (docs/thermal_performance.md).  Each re-step is rk4imp under the run's tolerances, so a
- * state from the cache carries that error, as one from ta does. */
+ * (docs/thermal_performance.md).  Each re-step is under the run's tolerances, so a state from
+ * the cache carries that error, as one from ta does. */
 static int thermal_state_at(hb_solver *s, double tq, double *yq) {
   const size_t n = s->th->dim;
   if (tq <= s->ev.ta || tq >= s->ev.tb) {
@@ -388,7 +391,7 @@ static int thermal_state_at(hb_solver *s, double tq, double *yq) {
   }
   memcpy(yq, from, n * sizeof *yq);
   if (t < tq) {
-    gsl_odeiv2_driver_reset_hstart(s->restep_drv, (tq - t) / (from == s->th_a ? 16.0 : 2.0));
+    gsl_odeiv2_driver_reset_hstart(s->restep_drv, (tq - t) / (from == s->th_a ? 16.0 : 1.0));
     int st = gsl_odeiv2_driver_apply(s->restep_drv, &t, tq, yq);
     for (size_t i = 0; st == GSL_SUCCESS && i < n; i++) {
       if (!isfinite(yq[i])) {

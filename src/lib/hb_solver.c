@@ -391,7 +391,9 @@ static int thermal_state_at(hb_solver *s, double tq, double *yq) {
   }
   memcpy(yq, from, n * sizeof *yq);
   if (t < tq) {
-    gsl_odeiv2_driver_reset_hstart(s->restep_drv, (tq - t) / (from == s->th_a ? 16.0 : 1.0));
+    /* the whole interval as the first try: it lies inside a step the run's method accepted
+     * (from the step's start with 1/16 of it, a 200-point series cost 1.7x the run's time) */
+    gsl_odeiv2_driver_reset_hstart(s->restep_drv, tq - t);
     int st = gsl_odeiv2_driver_apply(s->restep_drv, &t, tq, yq);
     for (size_t i = 0; st == GSL_SUCCESS && i < n; i++) {
       if (!isfinite(yq[i])) {

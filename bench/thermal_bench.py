@@ -147,7 +147,9 @@ def main() -> int:
         print(line)
         out.append(line)
 
-    say(f"Machine load {os.getloadavg()[0]:.1f} (2 shared cores); times are minima per solve.")
+    say(f"hyperbubble: `{os.path.relpath(cli, bench.ROOT) if a.cli is None else 'given by --cli'}`"
+        + (" with a baseline build (`--baseline-cli`)" if a.baseline_cli else "")
+        + f". Machine load {os.getloadavg()[0]:.1f} (2 shared cores); times are minima per solve.")
     say()
     say("**Cost at equal error** (the cheapest tolerance whose error meets the target; time "
         "with the 200-point series, and in brackets summary only; ratio = thermal / "

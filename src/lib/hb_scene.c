@@ -31,7 +31,7 @@
  * max_steps <= 1e12 the run could not reach it anyway) and t loses its last digits */
 #define HB_MAX_TIME_SCALES 1e12
 
-typedef enum { K_NUM, K_INT, K_STR, K_NUMS, K_NUM_OR_WORD } key_kind;
+typedef enum { K_NUM, K_INT, K_STR, K_NUMS, K_NUM_OR_WORD, K_BOOL } key_kind;
 
 typedef struct key_spec {
   const char *key;
@@ -86,6 +86,11 @@ enum {
   T_GAMMA,
   T_POINTS,
   T_GRID,
+  T_MCOND,
+  T_MK,
+  T_MD,
+  T_MPOINTS,
+  T_MLEN,
   NKEYS
 };
 
@@ -136,6 +141,11 @@ static const key_spec KEYS[NKEYS] = {
     [T_GAMMA] = {"thermal.gamma", K_NUM, NULL},
     [T_POINTS] = {"thermal.bubble_points", K_INT, NULL},
     [T_GRID] = {"thermal.grid", K_STR, NULL},
+    [T_MCOND] = {"thermal.medium_conduction", K_BOOL, NULL},
+    [T_MK] = {"thermal.medium_conductivity", K_NUM, NULL},
+    [T_MD] = {"thermal.medium_diffusivity", K_NUM, NULL},
+    [T_MPOINTS] = {"thermal.medium_points", K_INT, NULL},
+    [T_MLEN] = {"thermal.medium_length", K_NUM, NULL},
 };
 
 /* The tables a scene may have; one may be empty ([output] with no keys). */
@@ -357,8 +367,7 @@ static char *join_path(const char *dir, const char *file) {
 /* Parts of the thermal model (docs/thermal.md) that are named but not implemented yet: a
  * scene that asks for them is refused as such, not as a typo. */
 static int thermal_not_implemented(const char *key) {
-  static const char *const parts[] = {"thermal.mass_transfer", "thermal.medium_conduction",
-                                      "thermal.medium_points"};
+  static const char *const parts[] = {"thermal.mass_transfer"};
   for (size_t i = 0; i < sizeof parts / sizeof parts[0]; i++) {
     size_t n = strlen(parts[i]);
     if (strncmp(key, parts[i], n) == 0 && (key[n] == '\0' || key[n] == '.')) {
@@ -392,8 +401,8 @@ static int resolve_keys(ctx *c) {
     }
     if (k < 0 && thermal_not_implemented(v->key)) {
       return fail_at(c, v,
-                     "not implemented yet: [thermal] has heat transfer in the gas with a "
-                     "cold-liquid wall only (docs/thermal.md)");
+                     "not implemented yet: [thermal] has heat transfer in the gas and in the "
+                     "medium, no mass transfer (docs/thermal.md)");
     }
     if (k < 0) {
       return fail_at(c, v, "unknown key (see docs/scene-format.md)");
@@ -409,6 +418,11 @@ static int resolve_keys(ctx *c) {
     case K_INT:
       if (v->type != HB_TV_INT) {
         return fail_at(c, v, "must be an integer, got %s", type_name(v->type));
+      }
+      break;
+    case K_BOOL:
+      if (v->type != HB_TV_BOOL) {
+        return fail_at(c, v, "must be a boolean (true or false), got %s", type_name(v->type));
       }
       break;
     case K_STR:
@@ -648,12 +662,61 @@ static int resolve_solve(ctx *c) {
 #define HB_THERMAL_GAMMA 1.4
 #define HB_THERMAL_POINTS 16
 
+/* Water defaults of the medium (docs/thermal.md): K_m = 0.55 W/(m K) (IMRv2; 0.598 at 20 C,
+ * 0.607 at 25 C in the tables of Incropera & DeWitt), c_p,m = 4181 J/(kg K) (water at 20-25 C,
+ * as IMRv2), so D_m = K_m/(rho c_p,m) with the scene's medium.density; M = 16 nodes; the map's
+ * L = 2 (IMRv2's L_t). */
+#define HB_THERMAL_MEDIUM_K 0.55
+#define HB_THERMAL_MEDIUM_CP 4181.0
+#define HB_THERMAL_MEDIUM_POINTS 16
+#define HB_THERMAL_MEDIUM_L 2.0
+
+/* thermal.medium_*: conduction in the medium, or none (the cold-liquid wall) */
+static int resolve_medium_conduction(ctx *c) {
+  hb_config *cfg = &c->s->cfg;
+  static const int mkeys[] = {T_MK, T_MD, T_MPOINTS, T_MLEN};
+  int on = has(c, T_MCOND) && c->slot[T_MCOND]->ival != 0, rc;
+  for (size_t i = 0; !on && i < sizeof mkeys / sizeof mkeys[0]; i++) {
+    if (has(c, mkeys[i])) {
+      return fail_at(c, c->slot[mkeys[i]],
+                     "is a property of the medium's heat equation: set "
+                     "thermal.medium_conduction = true, or remove this key");
+    }
+  }
+  if (!on) {
+    return 0;
+  }
+  if ((rc = check_range(c, T_MK, R_POS)) || (rc = check_range(c, T_MD, R_POS)) ||
+      (rc = check_range(c, T_MLEN, R_POS))) {
+    return rc;
+  }
+  cfg->medium_conduction = 1;
+  cfg->medium_conductivity = HB_THERMAL_MEDIUM_K;
+  cfg->medium_points = HB_THERMAL_MEDIUM_POINTS;
+  cfg->medium_length = HB_THERMAL_MEDIUM_L;
+  num(c, T_MK, &cfg->medium_conductivity);
+  cfg->medium_diffusivity = cfg->medium_conductivity / (cfg->density * HB_THERMAL_MEDIUM_CP);
+  num(c, T_MD, &cfg->medium_diffusivity);
+  num(c, T_MLEN, &cfg->medium_length);
+  if (has(c, T_MPOINTS)) {
+    long long n = c->slot[T_MPOINTS]->ival;
+    if (n < 4 || n > HB_THERMAL_MAX_POINTS) {
+      return fail_at(c, c->slot[T_MPOINTS],
+                     "must be in [4, %d] (wall, infinity and two more), got %lld",
+                     HB_THERMAL_MAX_POINTS, n);
+    }
+    cfg->medium_points = (int)n;
+  }
+  return 0;
+}
+
 /* 5b. thermal: the gas model and its properties (after solve: the method; before bubble: the
  * fill).  No [thermal] leaves cfg->thermal = 0 and nothing else. */
 static int resolve_thermal(ctx *c) {
   hb_scene *s = c->s;
   hb_config *cfg = &s->cfg;
-  static const int keys[] = {T_TINF, T_KA, T_KB, T_GAMMA, T_POINTS, T_GRID};
+  static const int keys[] = {T_TINF,  T_KA, T_KB, T_GAMMA,   T_POINTS, T_GRID,
+                             T_MCOND, T_MK, T_MD, T_MPOINTS, T_MLEN};
   int any = 0, rc;
   for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++) {
     any |= has(c, keys[i]);
@@ -717,6 +780,9 @@ static int resolve_thermal(ctx *c) {
     } else if (strcmp(gr, "chebyshev") != 0) {
       return fail_at(c, c->slot[T_GRID], "unknown grid \"%s\" (chebyshev, fd2)", gr);
     }
+  }
+  if ((rc = resolve_medium_conduction(c)) != 0) {
+    return rc;
   }
   if (has(c, B_PV) && c->slot[B_PV]->num != 0.0) {
     return fail_at(c, c->slot[B_PV],

@@ -650,7 +650,7 @@ static int add_sample(hb_solver *s, double tau, const double y[2], const double 
       return -2;
     }
     hb_rhs_pressures(c, tau, s->th_w, &p->pB, &p->pinf, &p->E);
-    p->T_wall = s->cfg->ambient_temperature; /* cold-liquid wall */
+    p->T_wall = hb_thermal_wall(s->th, s->th_w) * s->cfg->ambient_temperature;
     p->T_centre = hb_thermal_centre(s->th, s->th_w) * s->cfg->ambient_temperature;
   } else {
     hb_rhs_pressures(c, tau, y, &p->pB, &p->pinf, &p->E);

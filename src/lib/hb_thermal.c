@@ -53,6 +53,9 @@ void hb_thermal_free(hb_thermal *th) {
   free(th->d2);
   free(th->w);
   free(th->tp);
+  free(th->s);
+  free(th->e1);
+  free(th->e2);
   free(th);
 }
 
@@ -114,6 +117,68 @@ static void fd2_grid(hb_thermal *th) {
     }
     th->w[i] = (i == 0 || i == N - 1 ? 0.5 : 1.0) * h * th->y[i] * th->y[i];
   }
+}
+
+/* The medium grid (docs/thermal.md (M4)): M nodes in xi in [1, -1] (node 0 the wall, node M-1
+ * at r = infinity), Chebyshev cos(pi j/(M - 1)) or, with thermal.grid = "fd2", uniform with
+ * IMRv2's second-order stencils (three-point one-sided at the wall); mapped by
+ * s = r/R = 1 + L (2/(1 + xi) - 1), so d/ds = xi' d/dxi and d^2/ds^2 = xi'^2 d^2/dxi^2 +
+ * xi'' d/dxi with xi' = -(1 + xi)^2/(2 L), xi'' = (1 + xi)^3/(2 L^2). */
+static int medium_grid(hb_thermal *th, int fd2, double L) {
+  const int M = th->m, Mm = M - 1;
+  double *xi = malloc((size_t)M * sizeof *xi), *D = malloc((size_t)M * M * sizeof *D);
+  double *D2 = malloc((size_t)M * M * sizeof *D2);
+  th->s = malloc((size_t)M * sizeof *th->s);
+  th->e1 = malloc((size_t)M * M * sizeof *th->e1);
+  th->e2 = malloc((size_t)M * M * sizeof *th->e2);
+  if (xi == NULL || D == NULL || D2 == NULL || th->s == NULL || th->e1 == NULL || th->e2 == NULL) {
+    free(xi);
+    free(D);
+    free(D2);
+    return HB_E_NOMEM;
+  }
+  if (fd2) {
+    const double h = 2.0 / Mm;
+    memset(D, 0, (size_t)M * M * sizeof *D);
+    memset(D2, 0, (size_t)M * M * sizeof *D2);
+    for (int i = 0; i < M; i++) {
+      xi[i] = i == Mm ? -1.0 : 1.0 - i * h;
+      double *r1 = D + (size_t)i * M, *r2 = D2 + (size_t)i * M;
+      if (i == 0) { /* xi decreases with j */
+        r1[0] = 1.5 / h, r1[1] = -2.0 / h, r1[2] = 0.5 / h;
+      } else if (i < Mm) {
+        r1[i - 1] = 0.5 / h, r1[i + 1] = -0.5 / h;
+        r2[i - 1] = 1.0 / (h * h), r2[i] = -2.0 / (h * h), r2[i + 1] = 1.0 / (h * h);
+      }
+    }
+  } else {
+    for (int j = 0; j < M; j++) {
+      xi[j] = cos(M_PI * j / Mm);
+    }
+    xi[Mm] = -1.0;
+    cheb_full(Mm, xi, D);
+    for (int i = 0; i < M; i++) {
+      for (int j = 0; j < M; j++) {
+        double a = 0.0;
+        for (int k = 0; k < M; k++) {
+          a += D[i * M + k] * D[k * M + j];
+        }
+        D2[i * M + j] = a;
+      }
+    }
+  }
+  for (int i = 0; i < M; i++) {
+    const double z = 1.0 + xi[i], d1 = -z * z / (2.0 * L), d2 = z * z * z / (2.0 * L * L);
+    th->s[i] = i == Mm ? 0.0 : 1.0 + L * (2.0 / z - 1.0);
+    for (int k = 0; k < M; k++) {
+      th->e1[i * M + k] = d1 * D[i * M + k];
+      th->e2[i * M + k] = d1 * d1 * D2[i * M + k] + d2 * D[i * M + k];
+    }
+  }
+  free(xi);
+  free(D);
+  free(D2);
+  return 0;
 }
 
 int hb_thermal_alloc(const hb_config *cfg, double R0, double U, double p0, hb_thermal **out) {
@@ -184,6 +249,18 @@ int hb_thermal_alloc(const hb_config *cfg, double R0, double U, double p0, hb_th
   if (cfg->thermal_fd2) {
     fd2_grid(th);
   }
+  if (cfg->medium_conduction) {
+    th->m = cfg->medium_points;
+    th->dim += (size_t)th->m - 2;
+    th->km = cfg->medium_conductivity / Kinf;
+    th->chim = cfg->medium_diffusivity / (R0 * U);
+    th->qv = 12.0 * cfg->viscosity * U * cfg->medium_diffusivity /
+             (R0 * cfg->medium_conductivity * Tinf);
+    if (medium_grid(th, cfg->thermal_fd2, cfg->medium_length) != 0) {
+      hb_thermal_free(th);
+      return HB_E_NOMEM;
+    }
+  }
   *out = th;
   return 0;
 }
@@ -191,14 +268,38 @@ int hb_thermal_alloc(const hb_config *cfg, double R0, double U, double p0, hb_th
 void hb_thermal_initial(const hb_thermal *th, const hb_config *cfg, double *y) {
   const double x0 = y[0];
   y[2] = cfg->gas_pressure / cfg->ambient_pressure / (x0 * x0 * x0);
-  for (int j = 1; j < th->n; j++) {
-    y[2 + j] = 0.0; /* phi = 0: T = T_inf */
+  for (size_t j = 3; j < th->dim; j++) {
+    y[j] = 0.0; /* phi = 0, psi = 0: T = T_inf */
   }
 }
 
-/* phi at node j (node 0: the wall, T = T_inf, phi = 0) */
-static inline double node(const double *y, int j) {
-  return j == 0 ? 0.0 : y[2 + j];
+/* phi at node j (node 0: the wall, phi_w: 0 on the cold-liquid wall) */
+static inline double node(const double *y, int j, double phi_w) {
+  return j == 0 ? phi_w : y[2 + j];
+}
+
+/* The wall (docs/thermal.md (M3)): K(T_w) dT/dr|gas = K_m dT_m/dr at r = R with T continuous.
+ * With e = theta_w - 1, phi_w = e (1 + ka e/2) (T5) and psi_0 = e, the discrete condition
+ * d1[0].phi = km e1[0].psi is the quadratic a2 e^2 + a1 e + a0 = 0 (a1 > 0: the wall row's
+ * own coefficients, d1_00 > 0 > e1_00); the root near e = -a0/a1, in the form without
+ * cancellation.  0, or -1 where it has no real root. */
+static int wall_solve(const hb_thermal *th, const double *y, double *e_out) {
+  const int N = th->n, M = th->m;
+  const double *psi = y + 2 + N - 1; /* psi_k = psi[k], k = 1 .. M-2 */
+  double G = 0.0, H = 0.0;
+  for (int k = 1; k < N; k++) {
+    G += th->d1[k] * y[2 + k];
+  }
+  for (int k = 1; k < M - 1; k++) {
+    H += th->e1[k] * psi[k];
+  }
+  const double a2 = 0.5 * th->d1[0] * th->ka, a1 = th->d1[0] - th->km * th->e1[0];
+  const double a0 = G - th->km * H, disc = a1 * a1 - 4.0 * a2 * a0;
+  if (!(disc >= 0.0) || !(a1 > 0.0)) {
+    return -1;
+  }
+  *e_out = -2.0 * a0 / (a1 + sqrt(disc));
+  return 0;
 }
 
 /* theta from phi (T5) */
@@ -207,15 +308,22 @@ static inline double theta_of(const hb_thermal *th, double phi) {
 }
 
 int hb_thermal_rhs(hb_thermal *th, const double *y, double *dp_out, double *dydt) {
-  const int N = th->n;
+  const int N = th->n, M = th->m;
   const double x = y[0], v = y[1], p = y[2], g = th->gamma, chi = th->chi;
   if (!(p > 0.0) || !isfinite(p)) {
     return -1;
   }
+  double ew = 0.0, phi_w = 0.0; /* the wall: theta_w - 1 and phi_w, 0 on the cold wall */
+  if (M > 0) {
+    if (wall_solve(th, y, &ew) != 0 || !(ew > -1.0)) {
+      return -1;
+    }
+    phi_w = ew * (1.0 + 0.5 * th->ka * ew); /* (T5) */
+  }
   for (int i = 0; i < N; i++) {
-    double a = 0.0, b = 0.0;
     const double *r1 = th->d1 + (size_t)i * N, *r2 = th->d2 + (size_t)i * N;
-    for (int k = 1; k < N; k++) { /* node 0, the wall, has phi = 0 */
+    double a = M > 0 ? r1[0] * phi_w : 0.0, b = M > 0 ? r2[0] * phi_w : 0.0;
+    for (int k = 1; k < N; k++) { /* node 0, the wall, has phi = phi_w */
       const double t = y[2 + k];
       a += r1[k] * t;
       b += r2[k] * t;
@@ -241,6 +349,21 @@ int hb_thermal_rhs(hb_thermal *th, const double *y, double *dp_out, double *dydt
     dydt[2 + j] = K * (g - 1.0) * t / (g * p) * (dp + chi * lap / (x * x)) -
                   (u - yj * v) * fp / x; /* (T3) in phi */
   }
+  /* the medium (M1)-(M2) in s = r/R: dpsi/dtau = (v/x)(s - 1/s^2) psi_s
+   * + chim/x^2 (psi_ss + 2 psi_s/s) + qv v^2/(x^2 s^6) */
+  const double *psi = y + 2 + N - 1;
+  for (int i = 1; i < M - 1; i++) {
+    const double *r1 = th->e1 + (size_t)i * M, *r2 = th->e2 + (size_t)i * M;
+    double a = r1[0] * ew, b = r2[0] * ew;
+    for (int k = 1; k < M - 1; k++) { /* node M-1, r = infinity, has psi = 0 */
+      a += r1[k] * psi[k];
+      b += r2[k] * psi[k];
+    }
+    const double si = th->s[i], s3 = si * si * si;
+    dydt[2 + N - 1 + i] = v / x * (si - 1.0 / (si * si)) * a +
+                          th->chim / (x * x) * (b + 2.0 * a / si) +
+                          th->qv * v * v / (x * x * s3 * s3);
+  }
   return 0;
 }
 
@@ -248,10 +371,22 @@ double hb_thermal_centre(const hb_thermal *th, const double *y) {
   return theta_of(th, y[2 + th->n - 1]);
 }
 
+double hb_thermal_wall(const hb_thermal *th, const double *y) {
+  double e = 0.0;
+  if (th->m > 0 && wall_solve(th, y, &e) != 0) {
+    return NAN;
+  }
+  return 1.0 + e;
+}
+
 double hb_thermal_mass(const hb_thermal *th, const double *y) {
-  double s = 0.0;
+  double s = 0.0, e = 0.0;
+  if (th->m > 0 && wall_solve(th, y, &e) != 0) {
+    return NAN;
+  }
+  const double phi_w = e * (1.0 + 0.5 * th->ka * e);
   for (int j = 0; j < th->n; j++) {
-    s += th->w[j] / theta_of(th, node(y, j));
+    s += th->w[j] / theta_of(th, node(y, j, phi_w));
   }
   return y[2] * y[0] * y[0] * y[0] * s; /* (T4) */
 }

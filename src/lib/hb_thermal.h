@@ -9,6 +9,13 @@
  * (hb_thermal.c (T5)).  State of a thermal scene: y = (x, v, p, phi_1 .. phi_{N-1}), the wall
  * node phi_0 = 0 (T = T_inf) fixed; N = thermal.bubble_points, node j at y_j = cos(pi j/(2(N-1))),
  * so j = 0 is the wall and j = N-1 the centre.
+ *
+ * With thermal.medium_conduction the wall temperature is free (docs/thermal.md (M1)-(M4)):
+ * the medium's psi = T_m/T_inf - 1 on M = thermal.medium_points nodes in xi (node 0 the wall,
+ * node M-1 at r = infinity, psi = 0), r/R = 1 + L (2/(1 + xi) - 1), and the state gains
+ * psi_1 .. psi_{M-2} after phi: y = (x, v, p, phi_1 .. phi_{N-1}, psi_1 .. psi_{M-2}).  The
+ * wall value (phi_0 = phi(theta_w), psi_0 = theta_w - 1) is solved from the flux condition at
+ * every call, so a scene without medium conduction keeps the layout above unchanged.
  */
 #ifndef HB_THERMAL_H
 #define HB_THERMAL_H
@@ -19,7 +26,7 @@
 
 /* thermal.bubble_points at most, and the longest state */
 #define HB_THERMAL_MAX_POINTS 256
-#define HB_THERMAL_MAX_DIM (HB_THERMAL_MAX_POINTS + 2)
+#define HB_THERMAL_MAX_DIM (2 * HB_THERMAL_MAX_POINTS + 2)
 
 typedef struct hb_thermal {
   int n;            /* N collocation nodes, wall and centre included */
@@ -32,6 +39,14 @@ typedef struct hb_thermal {
   double *d2;       /* N x N: d^2/dy^2 on even functions */
   double *w;        /* N weights: int_0^1 y^2 f dy = sum w_j f_j (Clenshaw-Curtis, folded) */
   double *tp, *tpp; /* work: phi', phi'' at the nodes */
+  /* medium conduction (m = 0: the cold-liquid wall, T(R) = T_inf) */
+  int m;       /* M medium nodes, wall and r = infinity included */
+  double km;   /* K_m/K(T_inf): the flux ratio at the wall (M3) */
+  double chim; /* D_m/(R0 U) */
+  double qv;   /* 12 mu U D_m/(R0 K_m T_inf): viscous heating (M1) */
+  double *s;   /* M nodes r/R (node M-1: infinity, stored as 0 and never used) */
+  double *e1;  /* M x M: d/ds, s = r/R (the map folded in) */
+  double *e2;  /* M x M: d^2/ds^2 */
 } hb_thermal;
 
 /* For a thermal scene (cfg->thermal): the grid and constants, with R0 (m), U (m/s) and p0
@@ -51,6 +66,8 @@ int hb_thermal_rhs(hb_thermal *th, const double *y, double *dp, double *dydt);
 /* theta = T/T_inf at the centre (node N-1), and the gas amount p x^3 int_0^1 y^2/theta dy
  * (T4). */
 double hb_thermal_centre(const hb_thermal *th, const double *y);
+/* theta = T/T_inf at the wall: 1 on the cold-liquid wall, else from the flux condition (M3) */
+double hb_thermal_wall(const hb_thermal *th, const double *y);
 double hb_thermal_mass(const hb_thermal *th, const double *y);
 
 #endif

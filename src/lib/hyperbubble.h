@@ -144,6 +144,11 @@ typedef struct hb_config {
   double gamma;               /* ratio of specific heats */
   int bubble_points;          /* Chebyshev nodes in [0, R], wall and centre included */
   int thermal_fd2;            /* thermal.grid = "fd2": IMRv2's uniform second-order grid instead */
+  int medium_conduction;      /* 1: heat equation in the medium, T and flux continuous at R */
+  double medium_conductivity; /* K_m, W/(m K) */
+  double medium_diffusivity;  /* D_m = K_m/(rho c_p,m), m^2/s */
+  int medium_points;          /* nodes in xi, wall and r = infinity included */
+  double medium_length;       /* L of the map r/R = 1 + L (2/(1 + xi) - 1) */
 } hb_config;
 
 typedef struct hb_scene hb_scene;

@@ -665,11 +665,12 @@ static int resolve_solve(ctx *c) {
 /* Water defaults of the medium (docs/thermal.md): K_m = 0.55 W/(m K) (IMRv2; 0.598 at 20 C,
  * 0.607 at 25 C in the tables of Incropera & DeWitt), c_p,m = 4181 J/(kg K) (water at 20-25 C,
  * as IMRv2), so D_m = K_m/(rho c_p,m) with the scene's medium.density; M = 16 nodes; the map's
- * L = 2 (IMRv2's L_t). */
+ * L = 0.05, which puts the nodes into the medium's thin thermal layer (IMRv2's L_t = 2 needs
+ * many more: docs/thermal.md). */
 #define HB_THERMAL_MEDIUM_K 0.55
 #define HB_THERMAL_MEDIUM_CP 4181.0
 #define HB_THERMAL_MEDIUM_POINTS 16
-#define HB_THERMAL_MEDIUM_L 2.0
+#define HB_THERMAL_MEDIUM_L 0.05
 
 /* thermal.medium_*: conduction in the medium, or none (the cold-liquid wall) */
 static int resolve_medium_conduction(ctx *c) {

@@ -3,7 +3,8 @@
  * its README): the polytropic control ref_km_nhkv.csv (examples/laser_cavitation_gel.toml to
  * 120 us) and gas heat transfer with a cold wall, ref_bubtherm.csv
  * (examples/imrv2_bubtherm.toml), on our Chebyshev grid converged and on IMRv2's own
- * second-order grid.  R/R_max at 300 times; docs/thermal.md discusses the numbers.
+ * second-order grid, and with conduction in the medium, ref_medtherm.csv
+ * (examples/imrv2_medtherm.toml).  R/R_max at 300 times; docs/thermal.md discusses the numbers.
  * Skipped (77) where the references are not checked out.
  */
 #include <gsl/gsl_errno.h>
@@ -127,5 +128,33 @@ int main(void) {
   printf("R(120 us)/R_eq - 1: ours %.2e (N = 64, gas drift %.1e), IMRv2 %.2e\n", ours,
          u64.gas_mass_drift, theirs);
   fail |= !(fabs(ours) < 1e-3 && theirs < -1e-2);
+
+  /* conduction in the medium (examples/imrv2_medtherm.toml): on IMRv2's grids (fd2, N = M = 25,
+   * L = 2) to the size of its Kirchhoff-inverse defect (PyIMR's corrected model: 2.07e-4);
+   * ours converged (N = 64, M = 32, L = 0.05: 7e-5 from N = 96) differs by IMRv2's grid */
+  double mt[NREF], Rm[NREF];
+  hb_summary um;
+  if (read_col("ref_medtherm.csv", mt) != 0) {
+    return 1;
+  }
+  const char *mfd2[] = {"thermal.grid=fd2", "thermal.bubble_points=25", "thermal.medium_points=25",
+                        "thermal.medium_length=2", NULL};
+  if (run("imrv2_medtherm.toml", mfd2, t, Rm, &um) != 0) {
+    return 1;
+  }
+  dev(Rm, mt, &mx, &md);
+  printf("ref_medtherm against fd2, N = M = 25: max %.3e, median %.3e\n", mx, md);
+  fail |= !(mx < 5e-4 && md < 2e-5);
+  const char *mconv[] = {"thermal.bubble_points=64", "thermal.medium_points=32", NULL};
+  if (run("imrv2_medtherm.toml", mconv, t, Rm, &um) != 0) {
+    return 1;
+  }
+  dev(Rm, mt, &mx, &md);
+  printf("ref_medtherm: max |dR/R_max| = %.3e, median %.3e (N = 64, M = 32)\n", mx, md);
+  fail |= !(mx < 5e-2 && md < 5e-3);
+  /* the medium matters: IMRv2's own medtherm and bubtherm differ by 1.7e-2 */
+  dev(Rm, R64, &mx, &md);
+  printf("medtherm against bubtherm (ours, N = 64): max %.3e\n", mx);
+  fail |= !(mx > 5e-3);
   return fail;
 }

@@ -91,6 +91,14 @@ enum {
   T_MD,
   T_MPOINTS,
   T_MLEN,
+  T_MT,
+  T_VD,
+  T_PSA,
+  T_PSB,
+  T_MV,
+  T_MG,
+  T_KVA,
+  T_KVB,
   NKEYS
 };
 
@@ -146,6 +154,14 @@ static const key_spec KEYS[NKEYS] = {
     [T_MD] = {"thermal.medium_diffusivity", K_NUM, NULL},
     [T_MPOINTS] = {"thermal.medium_points", K_INT, NULL},
     [T_MLEN] = {"thermal.medium_length", K_NUM, NULL},
+    [T_MT] = {"thermal.mass_transfer", K_BOOL, NULL},
+    [T_VD] = {"thermal.vapour_diffusivity", K_NUM, NULL},
+    [T_PSA] = {"thermal.saturation_a", K_NUM, NULL},
+    [T_PSB] = {"thermal.saturation_b", K_NUM, NULL},
+    [T_MV] = {"thermal.vapour_molar_mass", K_NUM, NULL},
+    [T_MG] = {"thermal.gas_molar_mass", K_NUM, NULL},
+    [T_KVA] = {"thermal.vapour_conductivity_a", K_NUM, NULL},
+    [T_KVB] = {"thermal.vapour_conductivity_b", K_NUM, NULL},
 };
 
 /* The tables a scene may have; one may be empty ([output] with no keys). */
@@ -367,7 +383,7 @@ static char *join_path(const char *dir, const char *file) {
 /* Parts of the thermal model (docs/thermal.md) that are named but not implemented yet: a
  * scene that asks for them is refused as such, not as a typo. */
 static int thermal_not_implemented(const char *key) {
-  static const char *const parts[] = {"thermal.mass_transfer"};
+  static const char *const parts[] = {"thermal.latent_heat"};
   for (size_t i = 0; i < sizeof parts / sizeof parts[0]; i++) {
     size_t n = strlen(parts[i]);
     if (strncmp(key, parts[i], n) == 0 && (key[n] == '\0' || key[n] == '.')) {
@@ -401,8 +417,8 @@ static int resolve_keys(ctx *c) {
     }
     if (k < 0 && thermal_not_implemented(v->key)) {
       return fail_at(c, v,
-                     "not implemented yet: [thermal] has heat transfer in the gas and in the "
-                     "medium, no mass transfer (docs/thermal.md)");
+                     "not implemented yet: mass transfer has the cold-liquid wall only, where "
+                     "no latent heat enters (docs/thermal.md)");
     }
     if (k < 0) {
       return fail_at(c, v, "unknown key (see docs/scene-format.md)");
@@ -711,6 +727,67 @@ static int resolve_medium_conduction(ctx *c) {
   return 0;
 }
 
+/* Water vapour in air (docs/thermal.md), as IMRv2: D = 24.2e-6 m^2/s, M_v = 18.01528e-3 and
+ * M_g = 28.966e-3 kg/mol, K_v(T) = 3.30e-5 T + 1.742e-2 W/(m K).  The saturation law has no
+ * default: a scene with mass transfer names its own. */
+#define HB_THERMAL_VAP_D 24.2e-6
+#define HB_THERMAL_VAP_M 18.01528e-3
+#define HB_THERMAL_GAS_M 28.966e-3
+#define HB_THERMAL_VAP_KA 3.30e-5
+#define HB_THERMAL_VAP_KB 1.742e-2
+
+/* thermal.mass_transfer and the vapour's properties */
+static int resolve_mass_transfer(ctx *c) {
+  hb_config *cfg = &c->s->cfg;
+  static const int vkeys[] = {T_VD, T_PSA, T_PSB, T_MV, T_MG, T_KVA, T_KVB};
+  int on = has(c, T_MT) && c->slot[T_MT]->ival != 0, rc;
+  for (size_t i = 0; !on && i < sizeof vkeys / sizeof vkeys[0]; i++) {
+    if (has(c, vkeys[i])) {
+      return fail_at(c, c->slot[vkeys[i]],
+                     "is a property of the vapour: set thermal.mass_transfer = true, or "
+                     "remove this key");
+    }
+  }
+  if (!on) {
+    return 0;
+  }
+  if (cfg->medium_conduction) {
+    return fail_at(c, c->slot[T_MT],
+                   "not implemented yet together with thermal.medium_conduction (the wall "
+                   "energy balance with latent heat); use the cold-liquid wall");
+  }
+  if (!has(c, T_PSA) || !has(c, T_PSB)) {
+    return fail_at(c, c->slot[T_MT],
+                   "needs the saturation law p_v,sat(T) = a exp(-b/T): give "
+                   "thermal.saturation_a (Pa) and thermal.saturation_b (K), e.g. 1.17e11 "
+                   "and 5200 for water");
+  }
+  if ((rc = check_range(c, T_VD, R_POS)) || (rc = check_range(c, T_PSA, R_POS)) ||
+      (rc = check_range(c, T_PSB, R_NONNEG)) || (rc = check_range(c, T_MV, R_POS)) ||
+      (rc = check_range(c, T_MG, R_POS)) || (rc = check_range(c, T_KVA, R_NONNEG)) ||
+      (rc = check_range(c, T_KVB, R_NONNEG))) {
+    return rc;
+  }
+  cfg->mass_transfer = 1;
+  cfg->vapour_diffusivity = HB_THERMAL_VAP_D;
+  cfg->vapour_molar_mass = HB_THERMAL_VAP_M;
+  cfg->gas_molar_mass = HB_THERMAL_GAS_M;
+  cfg->vapour_conductivity_a = HB_THERMAL_VAP_KA;
+  cfg->vapour_conductivity_b = HB_THERMAL_VAP_KB;
+  num(c, T_VD, &cfg->vapour_diffusivity);
+  num(c, T_PSA, &cfg->saturation_a);
+  num(c, T_PSB, &cfg->saturation_b);
+  num(c, T_MV, &cfg->vapour_molar_mass);
+  num(c, T_MG, &cfg->gas_molar_mass);
+  num(c, T_KVA, &cfg->vapour_conductivity_a);
+  num(c, T_KVB, &cfg->vapour_conductivity_b);
+  if (!(cfg->vapour_conductivity_a * cfg->ambient_temperature + cfg->vapour_conductivity_b > 0.0)) {
+    return fail_at(c, has(c, T_KVB) ? c->slot[T_KVB] : c->slot[T_KVA],
+                   "the vapour's conductivity K_v(T_inf) = a T_inf + b must be > 0");
+  }
+  return 0;
+}
+
 /* 5b. thermal: the gas model and its properties (after solve: the method; before bubble: the
  * fill).  No [thermal] leaves cfg->thermal = 0 and nothing else. */
 static int resolve_thermal(ctx *c) {
@@ -782,8 +859,13 @@ static int resolve_thermal(ctx *c) {
       return fail_at(c, c->slot[T_GRID], "unknown grid \"%s\" (chebyshev, fd2)", gr);
     }
   }
-  if ((rc = resolve_medium_conduction(c)) != 0) {
+  if ((rc = resolve_medium_conduction(c)) != 0 || (rc = resolve_mass_transfer(c)) != 0) {
     return rc;
+  }
+  if (has(c, B_PV) && c->slot[B_PV]->num != 0.0 && cfg->mass_transfer) {
+    return fail_at(c, c->slot[B_PV],
+                   "must be 0 with thermal.mass_transfer: the vapour is a field at saturation "
+                   "at the wall (thermal.saturation_a, saturation_b); set 0 or leave it out");
   }
   if (has(c, B_PV) && c->slot[B_PV]->num != 0.0) {
     return fail_at(c, c->slot[B_PV],
@@ -865,6 +947,9 @@ static int resolve_bubble(ctx *c) {
   }
   num(c, B_PV, &cfg->vapour_pressure);
   double p0 = cfg->ambient_pressure, pv = cfg->vapour_pressure, S = cfg->surface_tension;
+  if (cfg->mass_transfer) { /* the vapour at saturation at T_inf shares the equilibrium */
+    pv = cfg->saturation_a * exp(-cfg->saturation_b / cfg->ambient_temperature);
+  }
   /* a thermal scene fills its gas isothermally at T_inf: the amount the keys define is that of
    * k = 1 (docs/thermal.md) */
   double R0 = cfg->radius, k = cfg->thermal ? 1.0 : cfg->polytropic_exponent;

@@ -56,6 +56,7 @@ void hb_thermal_free(hb_thermal *th) {
   free(th->s);
   free(th->e1);
   free(th->e2);
+  free(th->f);
   free(th);
 }
 
@@ -261,6 +262,24 @@ int hb_thermal_alloc(const hb_config *cfg, double R0, double U, double p0, hb_th
       return HB_E_NOMEM;
     }
   }
+  if (cfg->mass_transfer) {
+    th->mt = 1;
+    th->dim += (size_t)N - 1;
+    th->delta = cfg->vapour_diffusivity / (R0 * U);
+    th->rv = cfg->gas_molar_mass / cfg->vapour_molar_mass;
+    th->psa = cfg->saturation_a / p0;
+    th->psb = cfg->saturation_b / Tinf;
+    th->kva = cfg->vapour_conductivity_a * Tinf / Kinf;
+    th->kvb = cfg->vapour_conductivity_b / Kinf;
+    th->f = malloc((size_t)4 * N * sizeof *th->f);
+    if (th->f == NULL) {
+      hb_thermal_free(th);
+      return HB_E_NOMEM;
+    }
+    th->fp = th->f + N;
+    th->cp = th->f + 2 * N;
+    th->cpp = th->f + 3 * N;
+  }
   *out = th;
   return 0;
 }
@@ -271,6 +290,29 @@ void hb_thermal_initial(const hb_thermal *th, const hb_config *cfg, double *y) {
   for (size_t j = 3; j < th->dim; j++) {
     y[j] = 0.0; /* phi = 0, psi = 0: T = T_inf */
   }
+  if (th->mt) {
+    /* (V5): the gas's partial pressure p_G0 (R0/R(0))^3 and vapour at saturation at T_inf,
+     * k = 1/(1 + (R_v/R_g) p_g/p_v) uniform */
+    const double pv = th->psa * exp(-th->psb), pg = y[2];
+    y[2] = pg + pv;
+    for (int j = 1; j < th->n; j++) {
+      y[1 + th->n + j] = 1.0 / (1.0 + th->rv * pg / pv);
+    }
+  }
+}
+
+/* (V3): vapour at saturation at the wall temperature theta_w, k_w = 1/(1 + (R_v/R_g)
+ * (p/p_sat(T_w) - 1)); NAN where p <= p_sat (no gas fraction left) */
+static double wall_vapour(const hb_thermal *th, double p, double theta_w) {
+  const double ps = th->psa * exp(-th->psb / theta_w);
+  if (!(p > ps)) {
+    return NAN;
+  }
+  return 1.0 / (1.0 + th->rv * (p / ps - 1.0));
+}
+
+double hb_thermal_wall_vapour(const hb_thermal *th, const double *y) {
+  return th->mt ? wall_vapour(th, y[2], 1.0) : 0.0;
 }
 
 /* phi at node j (node 0: the wall, phi_w: 0 on the cold-liquid wall) */
@@ -307,7 +349,76 @@ static inline double theta_of(const hb_thermal *th, double phi) {
   return 1.0 + 2.0 * phi / (1.0 + sqrt(1.0 + 2.0 * th->ka * phi));
 }
 
+/* The gas with vapour (docs/thermal.md (V1)-(V4)), cold-liquid wall, in y = r/R with
+ * m = R_mix/R_g = 1 + k (r_v - 1), f = K_mix/K_gas, F = K_mix theta' = f phi':
+ *   dp/dtau = (3/x)[-g p v + (g-1) chi F_w/x + g p delta (r_v/m_w) k'_w/(x (1 - k_w))]     (V1)
+ *   u~ = [(g-1) chi F/x - x y dp/3]/(g p) + delta (r_v - 1)/m k'/x                        (V2)
+ *   dtheta/dtau = (g-1) theta/(g p)[dp + chi/x^2 (f lap phi + f' phi')]
+ *                 + delta (r_v - 1)/m k' theta'/x^2 - (u~ - y v) theta'/x                  (V4)
+ *   dk/dtau = delta/x^2 [lap k - ((r_v - 1)/m k' + theta'/theta) k'] - (u~ - y v) k'/x   (V4)
+ * phi stays the gas's Kirchhoff variable (T5): dphi = K~_gas(theta) dtheta. */
+static int rhs_vapour(hb_thermal *th, const double *y, double *dp_out, double *dydt) {
+  const int N = th->n;
+  const double x = y[0], v = y[1], p = y[2], g = th->gamma, chi = th->chi, dl = th->delta;
+  const double rv = th->rv;
+  const double *kk = y + 1 + N; /* k_j = kk[j], j = 1 .. N-1 */
+  const double kw = wall_vapour(th, p, 1.0);
+  if (!(p > 0.0) || !isfinite(p) || !(kw >= 0.0 && kw < 1.0)) {
+    return -1;
+  }
+  for (int j = 0; j < N; j++) {
+    const double phi = j == 0 ? 0.0 : y[2 + j], k = j == 0 ? kw : kk[j];
+    if (!isfinite(phi) || !(1.0 + 2.0 * th->ka * phi > 0.0) || !(k >= -1e-3 && k < 1.0)) {
+      return -1;
+    }
+    const double t = theta_of(th, phi), Kg = th->ka * t + th->kb, Kv = th->kva * t + th->kvb;
+    th->f[j] = (k * Kv + (1.0 - k) * Kg) / Kg;
+  }
+  for (int i = 0; i < N; i++) {
+    const double *r1 = th->d1 + (size_t)i * N, *r2 = th->d2 + (size_t)i * N;
+    double a = 0.0, b = 0.0, c1 = r1[0] * kw, c2 = r2[0] * kw, fa = 0.0;
+    for (int k = 0; k < N; k++) {
+      fa += r1[k] * th->f[k];
+    }
+    for (int k = 1; k < N; k++) {
+      a += r1[k] * y[2 + k];
+      b += r2[k] * y[2 + k];
+      c1 += r1[k] * kk[k];
+      c2 += r2[k] * kk[k];
+    }
+    th->tp[i] = a, th->tpp[i] = b, th->cp[i] = c1, th->cpp[i] = c2, th->fp[i] = fa;
+  }
+  const double mw = 1.0 + kw * (rv - 1.0);
+  const double dp = 3.0 / x *
+                    (-g * p * v + (g - 1.0) * chi * th->f[0] * th->tp[0] / x +
+                     g * p * dl * rv / mw * th->cp[0] / (x * (1.0 - kw))); /* (V1) */
+  *dp_out = dp;
+  for (int j = 1; j < N; j++) {
+    const int c = j == N - 1;
+    const double t = theta_of(th, y[2 + j]), Kg = th->ka * t + th->kb, k = kk[j];
+    if (!(t > 0.0)) {
+      return -1;
+    }
+    const double yj = th->y[j], fp = c ? 0.0 : th->tp[j], kp = c ? 0.0 : th->cp[j];
+    const double m = 1.0 + k * (rv - 1.0), tp = fp / Kg;
+    const double lap = c ? 3.0 * th->tpp[j] : th->tpp[j] + 2.0 * fp / yj;
+    const double lapk = c ? 3.0 * th->cpp[j] : th->cpp[j] + 2.0 * kp / yj;
+    const double div = th->f[j] * lap + (c ? 0.0 : th->fp[j]) * fp;
+    const double u = ((g - 1.0) * chi * th->f[j] * fp / x - x * yj * dp / 3.0) / (g * p) +
+                     dl * (rv - 1.0) / m * kp / x; /* (V2) */
+    const double dth = (g - 1.0) * t / (g * p) * (dp + chi * div / (x * x)) +
+                       dl * (rv - 1.0) / m * kp * tp / (x * x) - (u - yj * v) * tp / x;
+    dydt[2 + j] = Kg * dth;
+    dydt[1 + N + j] = dl / (x * x) * (lapk - ((rv - 1.0) / m * kp + tp / t) * kp) -
+                      (u - yj * v) * kp / x; /* (V4) */
+  }
+  return 0;
+}
+
 int hb_thermal_rhs(hb_thermal *th, const double *y, double *dp_out, double *dydt) {
+  if (th->mt) {
+    return rhs_vapour(th, y, dp_out, dydt);
+  }
   const int N = th->n, M = th->m;
   const double x = y[0], v = y[1], p = y[2], g = th->gamma, chi = th->chi;
   if (!(p > 0.0) || !isfinite(p)) {
@@ -385,6 +496,14 @@ double hb_thermal_mass(const hb_thermal *th, const double *y) {
     return NAN;
   }
   const double phi_w = e * (1.0 + 0.5 * th->ka * e);
+  if (th->mt) { /* (V6): the non-condensable gas, p x^3 int y^2 (1 - k)/(m theta) dy */
+    const double kw = wall_vapour(th, y[2], 1.0);
+    for (int j = 0; j < th->n; j++) {
+      const double k = j == 0 ? kw : y[1 + th->n + j];
+      s += th->w[j] * (1.0 - k) / ((1.0 + k * (th->rv - 1.0)) * theta_of(th, node(y, j, 0.0)));
+    }
+    return y[2] * y[0] * y[0] * y[0] * s;
+  }
   for (int j = 0; j < th->n; j++) {
     s += th->w[j] / theta_of(th, node(y, j, phi_w));
   }

@@ -47,6 +47,15 @@ typedef struct hb_thermal {
   double *s;   /* M nodes r/R (node M-1: infinity, stored as 0 and never used) */
   double *e1;  /* M x M: d/ds, s = r/R (the map folded in) */
   double *e2;  /* M x M: d^2/ds^2 */
+  /* mass transfer (mt = 0: a dry gas); state (x, v, p, phi_1 .. phi_{N-1}, k_1 .. k_{N-1}),
+   * the wall's k_0 at saturation from p (docs/thermal.md (V1)-(V6)) */
+  int mt;
+  double delta;     /* D/(R0 U) */
+  double rv;        /* R_v/R_g = M_g/M_v */
+  double psa, psb;  /* p_sat/p0 = psa exp(-psb/theta) */
+  double kva, kvb;  /* K_v/K(T_inf) = kva theta + kvb */
+  double *f, *fp;   /* work: K_mix/K_gas and its y-derivative */
+  double *cp, *cpp; /* work: k', k'' */
 } hb_thermal;
 
 /* For a thermal scene (cfg->thermal): the grid and constants, with R0 (m), U (m/s) and p0
@@ -66,6 +75,8 @@ int hb_thermal_rhs(hb_thermal *th, const double *y, double *dp, double *dydt);
 /* theta = T/T_inf at the centre (node N-1), and the gas amount p x^3 int_0^1 y^2/theta dy
  * (T4). */
 double hb_thermal_centre(const hb_thermal *th, const double *y);
+/* the vapour mass fraction at the wall (0 for a dry gas) */
+double hb_thermal_wall_vapour(const hb_thermal *th, const double *y);
 /* theta = T/T_inf at the wall: 1 on the cold-liquid wall, else from the flux condition (M3) */
 double hb_thermal_wall(const hb_thermal *th, const double *y);
 double hb_thermal_mass(const hb_thermal *th, const double *y);

@@ -149,6 +149,14 @@ typedef struct hb_config {
   double medium_diffusivity;  /* D_m = K_m/(rho c_p,m), m^2/s */
   int medium_points;          /* nodes in xi, wall and r = infinity included */
   double medium_length;       /* L of the map r/R = 1 + L (2/(1 + xi) - 1) */
+  int mass_transfer;          /* 1: vapour mass fraction field, saturation at the wall */
+  double vapour_diffusivity;  /* D, m^2/s, binary vapour-gas */
+  double saturation_a;        /* p_v,sat(T) = a exp(-b/T): a in Pa */
+  double saturation_b;        /* b in K */
+  double vapour_molar_mass;   /* kg/mol */
+  double gas_molar_mass;      /* kg/mol, the non-condensable gas */
+  double vapour_conductivity_a; /* K_v(T) = a T + b, W/(m K^2) */
+  double vapour_conductivity_b; /* W/(m K) */
 } hb_config;
 
 typedef struct hb_scene hb_scene;

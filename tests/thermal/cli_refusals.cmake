@@ -15,7 +15,7 @@ function(expect_2 what regex)
 endfunction()
 expect_2("too few points" "bad_points.toml:[0-9]+:[0-9]+: key 'thermal.bubble_points': must be in \\[3, 256\\]"
          run ${WORK}/bad_points.toml)
-expect_2("mass transfer" "mass.toml:[0-9]+:[0-9]+: key 'thermal.mass_transfer': not implemented yet"
+expect_2("mass transfer" "mass.toml:[0-9]+:[0-9]+: key 'thermal.mass_transfer': needs the saturation law"
          run ${WORK}/mass.toml)
 expect_2("compile" "imrv2_bubtherm.toml: key 'thermal.gas'.*not supported for thermal scenes yet"
          compile ${ROOT}/examples/imrv2_bubtherm.toml -o ${WORK}/x)

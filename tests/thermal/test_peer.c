@@ -131,7 +131,7 @@ int main(void) {
 
   /* conduction in the medium (examples/imrv2_medtherm.toml): on IMRv2's grids (fd2, N = M = 25,
    * L = 2) to the size of its Kirchhoff-inverse defect (PyIMR's corrected model: 2.07e-4);
-   * ours converged (N = 64, M = 32, L = 0.05: 7e-5 from N = 96) differs by IMRv2's grid */
+   * ours (N = 48, M = 24, L = 0.05: 3e-4 from N = 96, M = 32) differs by IMRv2's grid */
   double mt[NREF], Rm[NREF];
   hb_summary um;
   if (read_col("ref_medtherm.csv", mt) != 0) {
@@ -145,16 +145,42 @@ int main(void) {
   dev(Rm, mt, &mx, &md);
   printf("ref_medtherm against fd2, N = M = 25: max %.3e, median %.3e\n", mx, md);
   fail |= !(mx < 5e-4 && md < 2e-5);
-  const char *mconv[] = {"thermal.bubble_points=64", "thermal.medium_points=32", NULL};
+  const char *mconv[] = {"thermal.bubble_points=48", "thermal.medium_points=24", NULL};
   if (run("imrv2_medtherm.toml", mconv, t, Rm, &um) != 0) {
     return 1;
   }
   dev(Rm, mt, &mx, &md);
-  printf("ref_medtherm: max |dR/R_max| = %.3e, median %.3e (N = 64, M = 32)\n", mx, md);
+  printf("ref_medtherm: max |dR/R_max| = %.3e, median %.3e (N = 48, M = 24)\n", mx, md);
   fail |= !(mx < 5e-2 && md < 5e-3);
   /* the medium matters: IMRv2's own medtherm and bubtherm differ by 1.7e-2 */
   dev(Rm, R64, &mx, &md);
   printf("medtherm against bubtherm (ours, N = 64): max %.3e\n", mx);
   fail |= !(mx > 5e-3);
+
+  /* vapour, cold wall (examples/imrv2_masstrans.toml), docs/thermal.md: ours converged
+   * (N = 48) and on IMRv2's grid (fd2, N = 25) */
+  double mv[NREF];
+  if (read_col("ref_masstrans.csv", mv) != 0) {
+    return 1;
+  }
+  const char *v64[] = {"thermal.bubble_points=48", NULL};
+  if (run("imrv2_masstrans.toml", v64, t, Rm, &um) != 0) {
+    return 1;
+  }
+  dev(Rm, mv, &mx, &md);
+  printf("ref_masstrans: max |dR/R_max| = %.3e, median %.3e (N = 48, gas drift %.1e)\n", mx, md,
+         um.gas_mass_drift);
+  fail |= !(mx < 8e-2 && md < 1e-2);
+  /* at rest, at T_inf, with vapour at saturation: back to R_eq (the fill's equilibrium) */
+  printf("masstrans R(120 us)/R_eq - 1: ours %.2e, IMRv2 %.2e\n", Rm[NREF - 1] * 6.0 - 1.0,
+         mv[NREF - 1] * 6.0 - 1.0);
+  fail |= !(fabs(Rm[NREF - 1] * 6.0 - 1.0) < 1e-3);
+  const char *vfd2[] = {"thermal.grid=fd2", "thermal.bubble_points=25", NULL};
+  if (run("imrv2_masstrans.toml", vfd2, t, Rm, &um) != 0) {
+    return 1;
+  }
+  dev(Rm, mv, &mx, &md);
+  printf("ref_masstrans against fd2, N = 25: max %.3e, median %.3e\n", mx, md);
+  fail |= !(mx < 1e-2 && md < 4e-3);
   return fail;
 }

@@ -215,6 +215,40 @@ static void test_composes(void **state) {
   hb_scene_free(s);
 }
 
+/* Mass transfer (docs/thermal.md (V1)-(V6)): the non-condensable gas amount (V6) is conserved
+ * to 1e-10 at rtol 1e-13 (measured 8.3e-11; 6.9e-10 at rtol 1e-12 for N = 16 ... 32, the
+ * time integration's floor), the fill is p_B(0) = p_g + p_v,sat(T_inf), and vapour damps the
+ * rebound: the first minimum is deeper without it. */
+static void test_vapour(void **state) {
+  (void)state;
+  static const char *vap = "[thermal]\ngas = \"heat_transfer\"\nbubble_points = 16\n"
+                           "mass_transfer = true\nsaturation_a = 1.17e11\nsaturation_b = 5200.0\n";
+  const char *fine[] = {"solve.rtol=1e-13", "solve.atol=1e-16", NULL};
+  double R[NT], Rd[NT];
+  hb_summary u, ud;
+  hb_scene *s = scene(vap, fine);
+  assert_non_null(s);
+  assert_int_equal(solve(s, R, &u), 0);
+  hb_scene_free(s);
+  assert_int_equal(thermal_run(1.0, 16, Rd, &ud), 0); /* dry, K constant: only a sanity pair */
+  print_message("vapour: non-condensable gas drift %.2e, T_max %.1f K (dry %.1f K)\n",
+                u.gas_mass_drift, u.T_max, ud.T_max);
+  assert_true(u.gas_mass_drift < 1e-10);
+  assert_true(u.T_max > 300.0 && u.T_max < ud.T_max);
+  /* the fill: p_B(0) = p0 (R0/R(0))^3 + p_sat(T_inf) (the gas at R0 in equilibrium with the
+   * saturated vapour: p_g0 = p0 - p_sat) */
+  s = scene(vap, NULL);
+  hb_solver *v = NULL;
+  char err[512];
+  assert_int_equal(hb_solver_alloc(s, HB_RECORD_SERIES, &v, err, sizeof err), 0);
+  assert_int_equal(hb_solver_run(v), HB_STATUS_OK);
+  const double ps = 1.17e11 * exp(-5200.0 / 298.15);
+  const double want = (101325.0 - ps) / (1.5 * 1.5 * 1.5) + ps;
+  assert_true(fabs(hb_solver_series(v)[0].pB / want - 1.0) < 1e-14);
+  hb_solver_free(v);
+  hb_scene_free(s);
+}
+
 /* Bad input: named key, a clear reason. */
 static void test_bad_input(void **state) {
   (void)state;
@@ -237,7 +271,22 @@ static void test_bad_input(void **state) {
        "key 'thermal.grid': unknown grid \"fd4\""},
       {"[thermal]\nbubble_points = 8\n", "missing required key 'thermal.gas'"},
       {"[thermal]\ngas = \"heat_transfer\"\nmass_transfer = true\n",
-       "key 'thermal.mass_transfer': not implemented yet"},
+       "key 'thermal.mass_transfer': needs the saturation law"},
+      {"[thermal]\ngas = \"heat_transfer\"\nmass_transfer = true\nsaturation_a = 1.17e11\n",
+       "key 'thermal.mass_transfer': needs the saturation law"},
+      {"[thermal]\ngas = \"heat_transfer\"\nsaturation_a = 1.17e11\n",
+       "key 'thermal.saturation_a': is a property of the vapour: set thermal.mass_transfer = true"},
+      {"[thermal]\ngas = \"heat_transfer\"\nmass_transfer = true\nsaturation_a = 1.17e11\n"
+       "saturation_b = 5200.0\nvapour_diffusivity = -1e-5\n",
+       "key 'thermal.vapour_diffusivity': must be finite and > 0"},
+      {"[thermal]\ngas = \"heat_transfer\"\nmass_transfer = true\nsaturation_a = 1.17e11\n"
+       "saturation_b = 5200.0\nvapour_conductivity_b = -0.01\n",
+       "key 'thermal.vapour_conductivity_b': must be finite and >= 0"},
+      {"[thermal]\ngas = \"heat_transfer\"\nmass_transfer = true\nsaturation_a = 1.17e11\n"
+       "saturation_b = 5200.0\nmedium_conduction = true\n",
+       "key 'thermal.mass_transfer': not implemented yet together with thermal.medium_conduction"},
+      {"[thermal]\ngas = \"heat_transfer\"\nlatent_heat = 2.26e6\n",
+       "key 'thermal.latent_heat': not implemented yet"},
       {"[thermal]\ngas = \"heat_transfer\"\n[thermal.medium_conduction]\nconductivity = 0.6\n",
        "key 'thermal.medium_conduction.conductivity': unknown key"},
       {"[thermal]\ngas = \"heat_transfer\"\nmedium_points = 25\n",
@@ -287,6 +336,15 @@ static void test_bad_input(void **state) {
     assert_int_equal(hb_scene_set(s, "bubble.vapour_pressure=2300", err, sizeof err), HB_E_SCENE);
     assert_non_null(strstr(err, "bubble.vapour_pressure: not implemented yet"));
     hb_scene_free(s);
+    /* and with mass transfer the vapour is a field */
+    snprintf(text, sizeof text,
+             "%s[thermal]\ngas = \"heat_transfer\"\nmass_transfer = true\n"
+             "saturation_a = 1.17e11\nsaturation_b = 5200.0\n",
+             BASE);
+    assert_int_equal(hb_scene_load_string(text, "bad", &s, err, sizeof err), 0);
+    assert_int_equal(hb_scene_set(s, "bubble.vapour_pressure=2300", err, sizeof err), HB_E_SCENE);
+    assert_non_null(strstr(err, "bubble.vapour_pressure: must be 0 with thermal.mass_transfer"));
+    hb_scene_free(s);
   }
 }
 
@@ -298,6 +356,7 @@ int main(void) {
       cmocka_unit_test(test_gas_mass_conserved),
       cmocka_unit_test(test_spectral_convergence),
       cmocka_unit_test(test_composes),
+      cmocka_unit_test(test_vapour),
       cmocka_unit_test(test_bad_input),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

@@ -11,7 +11,7 @@ from ._scene import Scene, SceneError
 # hb_sample and hb_event of hyperbubble.h
 SAMPLE_DTYPE = np.dtype([(n, "<f8") for n in
                          ("t", "R", "Rdot", "Rddot", "pB", "pinf", "E", "p_emit", "T_wall",
-                          "T_centre")])
+                          "T_centre", "wall_vapour")])
 EVENT_DTYPE = np.dtype({"names": ["kind", "t", "R"], "formats": ["<i4", "<f8", "<f8"],
                         "offsets": [0, 8, 16], "itemsize": 24})
 
@@ -134,7 +134,7 @@ class Result:
     @functools.cached_property
     def series(self):
         """The series as one structured array (fields t, R, Rdot, Rddot, pB, pinf, E, p_emit,
-        T_wall, T_centre)."""
+        T_wall, T_centre, wall_vapour)."""
         return _records(self._solver, lib.hb_solver_series_length, lib.hb_solver_series,
                         SAMPLE_DTYPE)
 
@@ -150,6 +150,8 @@ class Result:
                       doc="gas temperature at the wall, K (thermal scenes; else 0)")
     T_centre = property(lambda self: self.series["T_centre"],
                         doc="gas temperature at the centre, K (thermal scenes; else 0)")
+    wall_vapour = property(lambda self: self.series["wall_vapour"],
+                           doc="vapour mass fraction at the wall (thermal.mass_transfer; else 0)")
 
     @functools.cached_property
     def summary(self):

@@ -93,9 +93,9 @@ int hb_summary_write_json(const hb_solver *solver, FILE *fp, double time_per_sol
 
 int hb_series_write_csv(const hb_solver *solver, FILE *fp) {
   const hb_config *cfg = hb_solver_config_(solver);
-  int emit = cfg->emitted_pressure_distance > 0.0, th = cfg->thermal;
-  fprintf(fp, "t_s,R_m,Rdot_m_per_s,Rddot_m_per_s2,pB_Pa,pinf_Pa,E_Pa%s%s\n",
-          emit ? ",p_emit_Pa" : "", th ? ",T_wall_K,T_centre_K" : "");
+  int emit = cfg->emitted_pressure_distance > 0.0, th = cfg->thermal, mt = cfg->mass_transfer;
+  fprintf(fp, "t_s,R_m,Rdot_m_per_s,Rddot_m_per_s2,pB_Pa,pinf_Pa,E_Pa%s%s%s\n",
+          emit ? ",p_emit_Pa" : "", th ? ",T_wall_K,T_centre_K" : "", mt ? ",wall_vapour" : "");
   const hb_sample *p = hb_solver_series(solver);
   for (size_t i = 0; i < hb_solver_series_length(solver); i++) {
     fprintf(fp, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g", p[i].t, p[i].R, p[i].Rdot, p[i].Rddot,
@@ -105,6 +105,9 @@ int hb_series_write_csv(const hb_solver *solver, FILE *fp) {
     }
     if (th) {
       fprintf(fp, ",%.17g,%.17g", p[i].T_wall, p[i].T_centre);
+    }
+    if (mt) {
+      fprintf(fp, ",%.17g", p[i].wall_vapour);
     }
     fputc('\n', fp);
   }

@@ -642,7 +642,7 @@ static int add_sample(hb_solver *s, double tau, const double y[2], const double 
   p->R = y[0] * c->R0;
   p->Rdot = y[1] * c->U;
   p->Rddot = f[1] * c->U * c->U / c->R0;
-  p->T_wall = p->T_centre = 0.0;
+  p->T_wall = p->T_centre = p->wall_vapour = 0.0;
   if (s->th != NULL) {
     /* p_B and the temperatures from the whole state at tau (the step's ends, or the last
      * re-step, which state_inside made for this tau) */
@@ -652,6 +652,7 @@ static int add_sample(hb_solver *s, double tau, const double y[2], const double 
     hb_rhs_pressures(c, tau, s->th_w, &p->pB, &p->pinf, &p->E);
     p->T_wall = hb_thermal_wall(s->th, s->th_w) * s->cfg->ambient_temperature;
     p->T_centre = hb_thermal_centre(s->th, s->th_w) * s->cfg->ambient_temperature;
+    p->wall_vapour = hb_thermal_wall_vapour(s->th, s->th_w);
   } else {
     hb_rhs_pressures(c, tau, y, &p->pB, &p->pinf, &p->E);
   }

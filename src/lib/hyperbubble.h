@@ -241,6 +241,8 @@ typedef struct hb_sample {
 
   /* thermal scenes: gas temperature at r = R and r = 0, K (else 0); pB is then (T1) */
   double T_wall, T_centre;
+  /* thermal.mass_transfer: the vapour mass fraction at r = R (else 0) */
+  double wall_vapour;
 } hb_sample;
 
 typedef enum hb_event_kind { HB_EVENT_MIN = -1, HB_EVENT_MAX = 1 } hb_event_kind;

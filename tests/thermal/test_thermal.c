@@ -245,6 +245,10 @@ static void test_vapour(void **state) {
   const double ps = 1.17e11 * exp(-5200.0 / 298.15);
   const double want = (101325.0 - ps) / (1.5 * 1.5 * 1.5) + ps;
   assert_true(fabs(hb_solver_series(v)[0].pB / want - 1.0) < 1e-14);
+  /* the wall vapour fraction of the series: saturation, k = 1/(1 + (R_v/R_g) p_g/p_v) */
+  const double kv0 = 1.0 / (1.0 + 28.966 / 18.01528 * (want - ps) / ps);
+  assert_true(fabs(hb_solver_series(v)[0].wall_vapour / kv0 - 1.0) < 1e-13);
+  assert_true(hb_solver_series(v)[1].wall_vapour > 0.0);
   hb_solver_free(v);
   hb_scene_free(s);
 }

@@ -79,8 +79,12 @@ static void dev(const double *a, const double *b, double *max, double *med) {
   *med = d[NREF / 2];
 }
 
-int main(void) {
+/* argv[1]: "gas" (the control and bubtherm), "medium" (medtherm and masstrans), else both:
+ * two ctest entries, each under 30 s */
+int main(int argc, char **argv) {
   gsl_set_error_handler_off();
+  const int gas = argc < 2 || strcmp(argv[1], "medium") != 0;
+  const int medium = argc < 2 || strcmp(argv[1], "gas") != 0;
   double t[NREF], km[NREF], bt[NREF], R[NREF], R64[NREF], mx, md;
   hb_summary u, u64;
   if (read_col("ref_t.csv", t) != 0 || read_col("ref_km_nhkv.csv", km) != 0 ||
@@ -90,45 +94,49 @@ int main(void) {
   }
   t[NREF - 1] = fmin(t[NREF - 1], 120e-6);
   int fail = 0;
-  /* polytropic control: the existing model; PyIMR's port matched to 8.6e-6 */
-  const char *km_sets[] = {"solve.t_end=120e-6", NULL};
-  if (run("laser_cavitation_gel.toml", km_sets, t, R, &u) != 0) {
-    return 1;
-  }
-  dev(R, km, &mx, &md);
-  printf("ref_km_nhkv: max |dR/R_max| = %.3e, median %.3e\n", mx, md);
-  fail |= !(mx < 2e-5);
+  if (gas) {
+    /* polytropic control: the existing model; PyIMR's port matched to 8.6e-6 */
+    const char *km_sets[] = {"solve.t_end=120e-6", NULL};
+    if (run("laser_cavitation_gel.toml", km_sets, t, R, &u) != 0) {
+      return 1;
+    }
+    dev(R, km, &mx, &md);
+    printf("ref_km_nhkv: max |dR/R_max| = %.3e, median %.3e\n", mx, md);
+    fail |= !(mx < 2e-5);
 
-  /* heat transfer: ours at N = 32 and 64 (converged to < 5e-4), and against IMRv2 */
-  const char *n64[] = {"thermal.bubble_points=64", NULL};
-  if (run("imrv2_bubtherm.toml", NULL, t, R, &u) != 0 ||
-      run("imrv2_bubtherm.toml", n64, t, R64, &u64) != 0) {
-    return 1;
+    /* heat transfer: ours at N = 32 and 64 (converged to < 5e-4), and against IMRv2 */
+    const char *n64[] = {"thermal.bubble_points=64", NULL};
+    if (run("imrv2_bubtherm.toml", NULL, t, R, &u) != 0 ||
+        run("imrv2_bubtherm.toml", n64, t, R64, &u64) != 0) {
+      return 1;
+    }
+    dev(R, R64, &mx, &md);
+    printf("bubtherm: N = 32 against N = 64: max %.3e, median %.3e\n", mx, md);
+    fail |= !(mx < 5e-4);
+    dev(R64, bt, &mx, &md);
+    printf("ref_bubtherm: max |dR/R_max| = %.3e, median %.3e (N = 64)\n", mx, md);
+    fail |= !(mx < 5e-2 && md < 3e-3);
+    /* the same model on IMRv2's own grid (thermal.grid = "fd2", 25 points): IMRv2 to the size of
+     * its Kirchhoff-inverse defect (README defect 1: PyIMR's corrected model is 2.35e-4 off) */
+    const char *fd2[] = {"thermal.grid=fd2", "thermal.bubble_points=25", NULL};
+    double Rfd[NREF];
+    hb_summary ufd;
+    if (run("imrv2_bubtherm.toml", fd2, t, Rfd, &ufd) != 0) {
+      return 1;
+    }
+    dev(Rfd, bt, &mx, &md);
+    printf("ref_bubtherm against fd2, N = 25: max %.3e, median %.3e\n", mx, md);
+    fail |= !(mx < 5e-4 && md < 2e-5);
+    /* the gas amount: at rest at T_inf the bubble returns to R_eq = R_max/6 exactly; ours does
+     * to its mass drift, IMRv2's settles 1.2% lower (3.7% of the gas lost by its grid) */
+    double ours = R64[NREF - 1] * 6.0 - 1.0, theirs = bt[NREF - 1] * 6.0 - 1.0;
+    printf("R(120 us)/R_eq - 1: ours %.2e (N = 64, gas drift %.1e), IMRv2 %.2e\n", ours,
+           u64.gas_mass_drift, theirs);
+    fail |= !(fabs(ours) < 1e-3 && theirs < -1e-2);
   }
-  dev(R, R64, &mx, &md);
-  printf("bubtherm: N = 32 against N = 64: max %.3e, median %.3e\n", mx, md);
-  fail |= !(mx < 5e-4);
-  dev(R64, bt, &mx, &md);
-  printf("ref_bubtherm: max |dR/R_max| = %.3e, median %.3e (N = 64)\n", mx, md);
-  fail |= !(mx < 5e-2 && md < 3e-3);
-  /* the same model on IMRv2's own grid (thermal.grid = "fd2", 25 points): IMRv2 to the size of
-   * its Kirchhoff-inverse defect (README defect 1: PyIMR's corrected model is 2.35e-4 off) */
-  const char *fd2[] = {"thermal.grid=fd2", "thermal.bubble_points=25", NULL};
-  double Rfd[NREF];
-  hb_summary ufd;
-  if (run("imrv2_bubtherm.toml", fd2, t, Rfd, &ufd) != 0) {
-    return 1;
+  if (!medium) {
+    return fail;
   }
-  dev(Rfd, bt, &mx, &md);
-  printf("ref_bubtherm against fd2, N = 25: max %.3e, median %.3e\n", mx, md);
-  fail |= !(mx < 5e-4 && md < 2e-5);
-  /* the gas amount: at rest at T_inf the bubble returns to R_eq = R_max/6 exactly; ours does
-   * to its mass drift, IMRv2's settles 1.2% lower (3.7% of the gas lost by its grid) */
-  double ours = R64[NREF - 1] * 6.0 - 1.0, theirs = bt[NREF - 1] * 6.0 - 1.0;
-  printf("R(120 us)/R_eq - 1: ours %.2e (N = 64, gas drift %.1e), IMRv2 %.2e\n", ours,
-         u64.gas_mass_drift, theirs);
-  fail |= !(fabs(ours) < 1e-3 && theirs < -1e-2);
-
   /* conduction in the medium (examples/imrv2_medtherm.toml): on IMRv2's grids (fd2, N = M = 25,
    * L = 2) to the size of its Kirchhoff-inverse defect (PyIMR's corrected model: 2.07e-4);
    * ours (N = 48, M = 24, L = 0.05: 3e-4 from N = 96, M = 32) differs by IMRv2's grid */
@@ -153,8 +161,13 @@ int main(void) {
   printf("ref_medtherm: max |dR/R_max| = %.3e, median %.3e (N = 48, M = 24)\n", mx, md);
   fail |= !(mx < 5e-2 && md < 5e-3);
   /* the medium matters: IMRv2's own medtherm and bubtherm differ by 1.7e-2 */
-  dev(Rm, R64, &mx, &md);
-  printf("medtherm against bubtherm (ours, N = 64): max %.3e\n", mx);
+  double Rb[NREF]; /* ours without the medium, N = 32 (5e-4 from converged) */
+  hb_summary ub;
+  if (run("imrv2_bubtherm.toml", NULL, t, Rb, &ub) != 0) {
+    return 1;
+  }
+  dev(Rm, Rb, &mx, &md);
+  printf("medtherm against bubtherm (ours): max %.3e\n", mx);
   fail |= !(mx > 5e-3);
 
   /* vapour, cold wall (examples/imrv2_masstrans.toml), docs/thermal.md: ours converged

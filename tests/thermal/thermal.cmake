@@ -11,7 +11,15 @@ if(TARGET hb_models)
     target_compile_definitions(${_t} PRIVATE HB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                HB_PEER_DIR="${PROJECT_SOURCE_DIR}/../shared/peer-references/imrv2")
     set_target_properties(${_t} PROPERTIES LINKER_LANGUAGE CXX)
-    add_test(NAME thermal.${_t} COMMAND ${_t})
+    if(_t STREQUAL "test_peer")
+      # the gas-only cases and those with the medium or vapour, each under 30 s
+      add_test(NAME thermal.test_peer COMMAND ${_t} gas)
+      add_test(NAME thermal.test_peer_medium COMMAND ${_t} medium)
+      set_tests_properties(thermal.test_peer_medium PROPERTIES TIMEOUT 120
+                           LABELS "thermal;runtime" SKIP_RETURN_CODE 77)
+    else()
+      add_test(NAME thermal.${_t} COMMAND ${_t})
+    endif()
     set_tests_properties(thermal.${_t} PROPERTIES TIMEOUT 120 LABELS "thermal;runtime"
                          SKIP_RETURN_CODE 77)
   endforeach()

@@ -99,6 +99,7 @@ enum {
   T_MG,
   T_KVA,
   T_KVB,
+  T_LH,
   NKEYS
 };
 
@@ -162,6 +163,7 @@ static const key_spec KEYS[NKEYS] = {
     [T_MG] = {"thermal.gas_molar_mass", K_NUM, NULL},
     [T_KVA] = {"thermal.vapour_conductivity_a", K_NUM, NULL},
     [T_KVB] = {"thermal.vapour_conductivity_b", K_NUM, NULL},
+    [T_LH] = {"thermal.latent_heat", K_NUM, NULL},
 };
 
 /* The tables a scene may have; one may be empty ([output] with no keys). */
@@ -380,19 +382,6 @@ static char *join_path(const char *dir, const char *file) {
   return p;
 }
 
-/* Parts of the thermal model (docs/thermal.md) that are named but not implemented yet: a
- * scene that asks for them is refused as such, not as a typo. */
-static int thermal_not_implemented(const char *key) {
-  static const char *const parts[] = {"thermal.latent_heat"};
-  for (size_t i = 0; i < sizeof parts / sizeof parts[0]; i++) {
-    size_t n = strlen(parts[i]);
-    if (strncmp(key, parts[i], n) == 0 && (key[n] == '\0' || key[n] == '.')) {
-      return 1;
-    }
-  }
-  return 0;
-}
-
 /* 1. every key known, every type right */
 static int resolve_keys(ctx *c) {
   hb_scene *s = c->s;
@@ -414,11 +403,6 @@ static int resolve_keys(ctx *c) {
     }
     if (strncmp(v->key, "medium.parameters.", 18) == 0) {
       continue; /* after the model is known */
-    }
-    if (k < 0 && thermal_not_implemented(v->key)) {
-      return fail_at(c, v,
-                     "not implemented yet: mass transfer has the cold-liquid wall only, where "
-                     "no latent heat enters (docs/thermal.md)");
     }
     if (k < 0) {
       return fail_at(c, v, "unknown key (see docs/scene-format.md)");
@@ -735,11 +719,12 @@ static int resolve_medium_conduction(ctx *c) {
 #define HB_THERMAL_GAS_M 28.966e-3
 #define HB_THERMAL_VAP_KA 3.30e-5
 #define HB_THERMAL_VAP_KB 1.742e-2
+#define HB_THERMAL_VAP_L 2264.76e3 /* J/kg, water at 100 C (IMRv2) */
 
 /* thermal.mass_transfer and the vapour's properties */
 static int resolve_mass_transfer(ctx *c) {
   hb_config *cfg = &c->s->cfg;
-  static const int vkeys[] = {T_VD, T_PSA, T_PSB, T_MV, T_MG, T_KVA, T_KVB};
+  static const int vkeys[] = {T_VD, T_PSA, T_PSB, T_MV, T_MG, T_KVA, T_KVB, T_LH};
   int on = has(c, T_MT) && c->slot[T_MT]->ival != 0, rc;
   for (size_t i = 0; !on && i < sizeof vkeys / sizeof vkeys[0]; i++) {
     if (has(c, vkeys[i])) {
@@ -751,11 +736,6 @@ static int resolve_mass_transfer(ctx *c) {
   if (!on) {
     return 0;
   }
-  if (cfg->medium_conduction) {
-    return fail_at(c, c->slot[T_MT],
-                   "not implemented yet together with thermal.medium_conduction (the wall "
-                   "energy balance with latent heat); use the cold-liquid wall");
-  }
   if (!has(c, T_PSA) || !has(c, T_PSB)) {
     return fail_at(c, c->slot[T_MT],
                    "needs the saturation law p_v,sat(T) = a exp(-b/T): give "
@@ -765,10 +745,12 @@ static int resolve_mass_transfer(ctx *c) {
   if ((rc = check_range(c, T_VD, R_POS)) || (rc = check_range(c, T_PSA, R_POS)) ||
       (rc = check_range(c, T_PSB, R_NONNEG)) || (rc = check_range(c, T_MV, R_POS)) ||
       (rc = check_range(c, T_MG, R_POS)) || (rc = check_range(c, T_KVA, R_NONNEG)) ||
-      (rc = check_range(c, T_KVB, R_NONNEG))) {
+      (rc = check_range(c, T_KVB, R_NONNEG)) || (rc = check_range(c, T_LH, R_NONNEG))) {
     return rc;
   }
   cfg->mass_transfer = 1;
+  cfg->latent_heat = HB_THERMAL_VAP_L;
+  num(c, T_LH, &cfg->latent_heat);
   cfg->vapour_diffusivity = HB_THERMAL_VAP_D;
   cfg->vapour_molar_mass = HB_THERMAL_VAP_M;
   cfg->gas_molar_mass = HB_THERMAL_GAS_M;
@@ -793,8 +775,9 @@ static int resolve_mass_transfer(ctx *c) {
 static int resolve_thermal(ctx *c) {
   hb_scene *s = c->s;
   hb_config *cfg = &s->cfg;
-  static const int keys[] = {T_TINF,  T_KA, T_KB, T_GAMMA,   T_POINTS, T_GRID,
-                             T_MCOND, T_MK, T_MD, T_MPOINTS, T_MLEN};
+  static const int keys[] = {T_TINF, T_KA, T_KB,      T_GAMMA, T_POINTS, T_GRID, T_MCOND,
+                             T_MK,   T_MD, T_MPOINTS, T_MLEN,  T_MT,     T_VD,   T_PSA,
+                             T_PSB,  T_MV, T_MG,      T_KVA,   T_KVB,    T_LH};
   int any = 0, rc;
   for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++) {
     any |= has(c, keys[i]);

@@ -264,7 +264,11 @@ int hb_thermal_alloc(const hb_config *cfg, double R0, double U, double p0, hb_th
   }
   if (cfg->mass_transfer) {
     th->mt = 1;
+    th->koff = (int)th->dim;
     th->dim += (size_t)N - 1;
+    /* R_g = R_u/M_g, R_u = 8.3144598 J/(mol K) */
+    th->lam = cfg->latent_heat * p0 * cfg->vapour_diffusivity /
+              (8.3144598 / cfg->gas_molar_mass * Tinf * Kinf * Tinf);
     th->delta = cfg->vapour_diffusivity / (R0 * U);
     th->rv = cfg->gas_molar_mass / cfg->vapour_molar_mass;
     th->psa = cfg->saturation_a / p0;
@@ -296,7 +300,7 @@ void hb_thermal_initial(const hb_thermal *th, const hb_config *cfg, double *y) {
     const double pv = th->psa * exp(-th->psb), pg = y[2];
     y[2] = pg + pv;
     for (int j = 1; j < th->n; j++) {
-      y[1 + th->n + j] = 1.0 / (1.0 + th->rv * pg / pv);
+      y[th->koff + j - 1] = 1.0 / (1.0 + th->rv * pg / pv);
     }
   }
 }
@@ -309,10 +313,6 @@ static double wall_vapour(const hb_thermal *th, double p, double theta_w) {
     return NAN;
   }
   return 1.0 / (1.0 + th->rv * (p / ps - 1.0));
-}
-
-double hb_thermal_wall_vapour(const hb_thermal *th, const double *y) {
-  return th->mt ? wall_vapour(th, y[2], 1.0) : 0.0;
 }
 
 /* phi at node j (node 0: the wall, phi_w: 0 on the cold-liquid wall) */
@@ -349,6 +349,122 @@ static inline double theta_of(const hb_thermal *th, double phi) {
   return 1.0 + 2.0 * phi / (1.0 + sqrt(1.0 + 2.0 * th->ka * phi));
 }
 
+/* With vapour and medium conduction, the wall energy balance (M3'):
+ * K_m dT_m/dr = K_mix dT/dr + L rho D/(1 - k_w) dk/dr at r = R, with k_w at saturation at
+ * T_w (V3): km e1[0].psi - f_w d1[0].phi - lam p/(m_w theta_w) d1[0].k/(1 - k_w) = 0 in
+ * e = theta_w - 1, NAN where k_w is not defined. */
+static double wall_residual(const hb_thermal *th, const double *y, double e, double *kw_out) {
+  const int N = th->n, M = th->m;
+  const double *psi = y + 2 + N - 1, *kk = y + th->koff - 1, p = y[2], tw = 1.0 + e;
+  const double kw = wall_vapour(th, p, tw);
+  double G = 0.0, H = 0.0, Gk = 0.0;
+  for (int k = 1; k < N; k++) {
+    G += th->d1[k] * y[2 + k];
+    Gk += th->d1[k] * kk[k];
+  }
+  for (int k = 1; k < M - 1; k++) {
+    H += th->e1[k] * psi[k];
+  }
+  const double Kg = th->ka * tw + th->kb, Kv = th->kva * tw + th->kvb;
+  const double fw = (kw * Kv + (1.0 - kw) * Kg) / Kg, mw = 1.0 + kw * (th->rv - 1.0);
+  const double phiw = e * (1.0 + 0.5 * th->ka * e), kp = th->d1[0] * kw + Gk;
+  *kw_out = kw;
+  return th->km * (th->e1[0] * e + H) - fw * (th->d1[0] * phiw + G) -
+         th->lam * p / (mw * tw) * kp / (1.0 - kw);
+}
+
+/* The wall: e = theta_w - 1 and k_w (0 on a dry gas).  Cold liquid: e = 0; medium conduction,
+ * dry: the quadratic of wall_solve; with vapour: (M3') by the secant method from that root,
+ * to rounding.  0, or -1. */
+static int wall_state(const hb_thermal *th, const double *y, double *e_out, double *kw_out) {
+  double e = 0.0, kw = 0.0;
+  if (th->m > 0 && wall_solve(th, y, &e) != 0) {
+    return -1;
+  }
+  if (th->m > 0 && th->mt) {
+    double e0 = e, e1 = e + 1e-7, k0, k1;
+    double g0 = wall_residual(th, y, e0, &k0), g1 = wall_residual(th, y, e1, &k1);
+    for (int it = 0; it < 60 && isfinite(g1) && g1 != g0; it++) {
+      const double e2 = e1 - g1 * (e1 - e0) / (g1 - g0);
+      e0 = e1, g0 = g1, e1 = e2;
+      g1 = wall_residual(th, y, e1, &k1);
+      if (fabs(e1 - e0) <= 1e-15 * (1.0 + fabs(e1))) {
+        break;
+      }
+    }
+    if (!isfinite(g1) || !isfinite(e1) || fabs(e1 - e0) > 1e-12 * (1.0 + fabs(e1))) {
+      /* the secant left the domain (p_sat(T_w) >= p) or stalled: Illinois regula falsi on
+       * [theta = 0.1, the boiling point of p], where the residual decreases with e */
+      double lo = -0.9, hi = th->psb / log(th->psa / y[2]) - 1.0, klo, khi;
+      if (!(hi > lo)) {
+        return -1;
+      }
+      hi = lo + (hi - lo) * (1.0 - 1e-13);
+      double glo = wall_residual(th, y, lo, &klo), ghi = wall_residual(th, y, hi, &khi);
+      if (!(glo > 0.0) || !(ghi < 0.0)) {
+        return -1;
+      }
+      int side = 0;
+      for (int it = 0; it < 200 && hi - lo > 1e-15 * (1.0 + fabs(hi)); it++) {
+        e1 = (lo * ghi - hi * glo) / (ghi - glo);
+        g1 = wall_residual(th, y, e1, &k1);
+        if (!isfinite(g1)) {
+          return -1;
+        }
+        if (g1 > 0.0) {
+          lo = e1, glo = g1;
+          if (side == 1) {
+            ghi *= 0.5;
+          }
+          side = 1;
+        } else {
+          hi = e1, ghi = g1;
+          if (side == -1) {
+            glo *= 0.5;
+          }
+          side = -1;
+        }
+        if (g1 == 0.0) {
+          break;
+        }
+      }
+    }
+    e = e1, kw = k1;
+  } else if (th->mt) {
+    kw = wall_vapour(th, y[2], 1.0);
+  }
+  if (!(e > -1.0) || (th->mt && !(kw >= 0.0 && kw < 1.0))) {
+    return -1;
+  }
+  *e_out = e;
+  *kw_out = kw;
+  return 0;
+}
+
+double hb_thermal_wall_vapour(const hb_thermal *th, const double *y) {
+  double e, kw;
+  return wall_state(th, y, &e, &kw) == 0 ? kw : NAN;
+}
+
+/* the medium (M1)-(M2) in s = r/R: dpsi/dtau = (v/x)(s - 1/s^2) psi_s
+ * + chim/x^2 (psi_ss + 2 psi_s/s) + qv v^2/(x^2 s^6), the wall at psi_0 = ew */
+static void medium_rhs(const hb_thermal *th, const double *y, double ew, double *dydt) {
+  const int N = th->n, M = th->m;
+  const double x = y[0], v = y[1], *psi = y + 2 + N - 1;
+  for (int i = 1; i < M - 1; i++) {
+    const double *r1 = th->e1 + (size_t)i * M, *r2 = th->e2 + (size_t)i * M;
+    double a = r1[0] * ew, b = r2[0] * ew;
+    for (int k = 1; k < M - 1; k++) { /* node M-1, r = infinity, has psi = 0 */
+      a += r1[k] * psi[k];
+      b += r2[k] * psi[k];
+    }
+    const double si = th->s[i], s3 = si * si * si;
+    dydt[2 + N - 1 + i] = v / x * (si - 1.0 / (si * si)) * a +
+                          th->chim / (x * x) * (b + 2.0 * a / si) +
+                          th->qv * v * v / (x * x * s3 * s3);
+  }
+}
+
 /* The gas with vapour (docs/thermal.md (V1)-(V4)), cold-liquid wall, in y = r/R with
  * m = R_mix/R_g = 1 + k (r_v - 1), f = K_mix/K_gas, F = K_mix theta' = f phi':
  *   dp/dtau = (3/x)[-g p v + (g-1) chi F_w/x + g p delta (r_v/m_w) k'_w/(x (1 - k_w))]     (V1)
@@ -361,13 +477,14 @@ static int rhs_vapour(hb_thermal *th, const double *y, double *dp_out, double *d
   const int N = th->n;
   const double x = y[0], v = y[1], p = y[2], g = th->gamma, chi = th->chi, dl = th->delta;
   const double rv = th->rv;
-  const double *kk = y + 1 + N; /* k_j = kk[j], j = 1 .. N-1 */
-  const double kw = wall_vapour(th, p, 1.0);
-  if (!(p > 0.0) || !isfinite(p) || !(kw >= 0.0 && kw < 1.0)) {
+  const double *kk = y + th->koff - 1; /* k_j = kk[j], j = 1 .. N-1 */
+  double ew, kw;
+  if (!(p > 0.0) || !isfinite(p) || wall_state(th, y, &ew, &kw) != 0) {
     return -1;
   }
+  const double phi_w = ew * (1.0 + 0.5 * th->ka * ew);
   for (int j = 0; j < N; j++) {
-    const double phi = j == 0 ? 0.0 : y[2 + j], k = j == 0 ? kw : kk[j];
+    const double phi = j == 0 ? phi_w : y[2 + j], k = j == 0 ? kw : kk[j];
     if (!isfinite(phi) || !(1.0 + 2.0 * th->ka * phi > 0.0) || !(k >= -1e-3 && k < 1.0)) {
       return -1;
     }
@@ -376,7 +493,7 @@ static int rhs_vapour(hb_thermal *th, const double *y, double *dp_out, double *d
   }
   for (int i = 0; i < N; i++) {
     const double *r1 = th->d1 + (size_t)i * N, *r2 = th->d2 + (size_t)i * N;
-    double a = 0.0, b = 0.0, c1 = r1[0] * kw, c2 = r2[0] * kw, fa = 0.0;
+    double a = r1[0] * phi_w, b = r2[0] * phi_w, c1 = r1[0] * kw, c2 = r2[0] * kw, fa = 0.0;
     for (int k = 0; k < N; k++) {
       fa += r1[k] * th->f[k];
     }
@@ -409,9 +526,10 @@ static int rhs_vapour(hb_thermal *th, const double *y, double *dp_out, double *d
     const double dth = (g - 1.0) * t / (g * p) * (dp + chi * div / (x * x)) +
                        dl * (rv - 1.0) / m * kp * tp / (x * x) - (u - yj * v) * tp / x;
     dydt[2 + j] = Kg * dth;
-    dydt[1 + N + j] = dl / (x * x) * (lapk - ((rv - 1.0) / m * kp + tp / t) * kp) -
-                      (u - yj * v) * kp / x; /* (V4) */
+    dydt[th->koff + j - 1] = dl / (x * x) * (lapk - ((rv - 1.0) / m * kp + tp / t) * kp) -
+                             (u - yj * v) * kp / x; /* (V4) */
   }
+  medium_rhs(th, y, ew, dydt);
   return 0;
 }
 
@@ -460,21 +578,7 @@ int hb_thermal_rhs(hb_thermal *th, const double *y, double *dp_out, double *dydt
     dydt[2 + j] = K * (g - 1.0) * t / (g * p) * (dp + chi * lap / (x * x)) -
                   (u - yj * v) * fp / x; /* (T3) in phi */
   }
-  /* the medium (M1)-(M2) in s = r/R: dpsi/dtau = (v/x)(s - 1/s^2) psi_s
-   * + chim/x^2 (psi_ss + 2 psi_s/s) + qv v^2/(x^2 s^6) */
-  const double *psi = y + 2 + N - 1;
-  for (int i = 1; i < M - 1; i++) {
-    const double *r1 = th->e1 + (size_t)i * M, *r2 = th->e2 + (size_t)i * M;
-    double a = r1[0] * ew, b = r2[0] * ew;
-    for (int k = 1; k < M - 1; k++) { /* node M-1, r = infinity, has psi = 0 */
-      a += r1[k] * psi[k];
-      b += r2[k] * psi[k];
-    }
-    const double si = th->s[i], s3 = si * si * si;
-    dydt[2 + N - 1 + i] = v / x * (si - 1.0 / (si * si)) * a +
-                          th->chim / (x * x) * (b + 2.0 * a / si) +
-                          th->qv * v * v / (x * x * s3 * s3);
-  }
+  medium_rhs(th, y, ew, dydt);
   return 0;
 }
 
@@ -483,24 +587,23 @@ double hb_thermal_centre(const hb_thermal *th, const double *y) {
 }
 
 double hb_thermal_wall(const hb_thermal *th, const double *y) {
-  double e = 0.0;
-  if (th->m > 0 && wall_solve(th, y, &e) != 0) {
+  double e = 0.0, kw;
+  if (th->m > 0 && wall_state(th, y, &e, &kw) != 0) {
     return NAN;
   }
   return 1.0 + e;
 }
 
 double hb_thermal_mass(const hb_thermal *th, const double *y) {
-  double s = 0.0, e = 0.0;
-  if (th->m > 0 && wall_solve(th, y, &e) != 0) {
+  double s = 0.0, e = 0.0, kw = 0.0;
+  if ((th->m > 0 || th->mt) && wall_state(th, y, &e, &kw) != 0) {
     return NAN;
   }
   const double phi_w = e * (1.0 + 0.5 * th->ka * e);
   if (th->mt) { /* (V6): the non-condensable gas, p x^3 int y^2 (1 - k)/(m theta) dy */
-    const double kw = wall_vapour(th, y[2], 1.0);
     for (int j = 0; j < th->n; j++) {
-      const double k = j == 0 ? kw : y[1 + th->n + j];
-      s += th->w[j] * (1.0 - k) / ((1.0 + k * (th->rv - 1.0)) * theta_of(th, node(y, j, 0.0)));
+      const double k = j == 0 ? kw : y[th->koff + j - 1];
+      s += th->w[j] * (1.0 - k) / ((1.0 + k * (th->rv - 1.0)) * theta_of(th, node(y, j, phi_w)));
     }
     return y[2] * y[0] * y[0] * y[0] * s;
   }

@@ -50,6 +50,8 @@ typedef struct hb_thermal {
   /* mass transfer (mt = 0: a dry gas); state (x, v, p, phi_1 .. phi_{N-1}, k_1 .. k_{N-1}),
    * the wall's k_0 at saturation from p (docs/thermal.md (V1)-(V6)) */
   int mt;
+  int koff;         /* k_1 at y[koff] */
+  double lam;       /* L p0 D/(R_g T_inf K(T_inf) T_inf): latent heat at the wall (M3') */
   double delta;     /* D/(R0 U) */
   double rv;        /* R_v/R_g = M_g/M_v */
   double psa, psb;  /* p_sat/p0 = psa exp(-psb/theta) */

@@ -157,6 +157,7 @@ typedef struct hb_config {
   double gas_molar_mass;      /* kg/mol, the non-condensable gas */
   double vapour_conductivity_a; /* K_v(T) = a T + b, W/(m K^2) */
   double vapour_conductivity_b; /* W/(m K) */
+  double latent_heat;           /* L, J/kg (with medium_conduction) */
 } hb_config;
 
 typedef struct hb_scene hb_scene;

@@ -79,12 +79,13 @@ static void dev(const double *a, const double *b, double *max, double *med) {
   *med = d[NREF / 2];
 }
 
-/* argv[1]: "gas" (the control and bubtherm), "medium" (medtherm and masstrans), else both:
- * two ctest entries, each under 30 s */
+/* argv[1]: "gas" (the control and bubtherm), "medium" (medtherm), "vapour" (masstrans and
+ * masstrans_medtherm), else all: three ctest entries, each under 30 s */
 int main(int argc, char **argv) {
   gsl_set_error_handler_off();
-  const int gas = argc < 2 || strcmp(argv[1], "medium") != 0;
-  const int medium = argc < 2 || strcmp(argv[1], "gas") != 0;
+  const int gas = argc < 2 || strcmp(argv[1], "gas") == 0;
+  const int medium = argc < 2 || strcmp(argv[1], "medium") == 0;
+  const int vapour = argc < 2 || strcmp(argv[1], "vapour") == 0;
   double t[NREF], km[NREF], bt[NREF], R[NREF], R64[NREF], mx, md;
   hb_summary u, u64;
   if (read_col("ref_t.csv", t) != 0 || read_col("ref_km_nhkv.csv", km) != 0 ||
@@ -134,42 +135,44 @@ int main(int argc, char **argv) {
            u64.gas_mass_drift, theirs);
     fail |= !(fabs(ours) < 1e-3 && theirs < -1e-2);
   }
-  if (!medium) {
+  double Rm[NREF];
+  hb_summary um;
+  if (medium) {
+    /* conduction in the medium (examples/imrv2_medtherm.toml): on IMRv2's grids (fd2, N = M = 25,
+     * L = 2) to the size of its Kirchhoff-inverse defect (PyIMR's corrected model: 2.07e-4);
+     * ours (N = 48, M = 24, L = 0.05: 3e-4 from N = 96, M = 32) differs by IMRv2's grid */
+    double mt[NREF];
+    if (read_col("ref_medtherm.csv", mt) != 0) {
+      return 1;
+    }
+    const char *mfd2[] = {"thermal.grid=fd2", "thermal.bubble_points=25",
+                          "thermal.medium_points=25", "thermal.medium_length=2", NULL};
+    if (run("imrv2_medtherm.toml", mfd2, t, Rm, &um) != 0) {
+      return 1;
+    }
+    dev(Rm, mt, &mx, &md);
+    printf("ref_medtherm against fd2, N = M = 25: max %.3e, median %.3e\n", mx, md);
+    fail |= !(mx < 5e-4 && md < 2e-5);
+    const char *mconv[] = {"thermal.bubble_points=48", "thermal.medium_points=24", NULL};
+    if (run("imrv2_medtherm.toml", mconv, t, Rm, &um) != 0) {
+      return 1;
+    }
+    dev(Rm, mt, &mx, &md);
+    printf("ref_medtherm: max |dR/R_max| = %.3e, median %.3e (N = 48, M = 24)\n", mx, md);
+    fail |= !(mx < 5e-2 && md < 5e-3);
+    /* the medium matters: IMRv2's own medtherm and bubtherm differ by 1.7e-2 */
+    double Rb[NREF]; /* ours without the medium, N = 32 (5e-4 from converged) */
+    hb_summary ub;
+    if (run("imrv2_bubtherm.toml", NULL, t, Rb, &ub) != 0) {
+      return 1;
+    }
+    dev(Rm, Rb, &mx, &md);
+    printf("medtherm against bubtherm (ours): max %.3e\n", mx);
+    fail |= !(mx > 5e-3);
+  }
+  if (!vapour) {
     return fail;
   }
-  /* conduction in the medium (examples/imrv2_medtherm.toml): on IMRv2's grids (fd2, N = M = 25,
-   * L = 2) to the size of its Kirchhoff-inverse defect (PyIMR's corrected model: 2.07e-4);
-   * ours (N = 48, M = 24, L = 0.05: 3e-4 from N = 96, M = 32) differs by IMRv2's grid */
-  double mt[NREF], Rm[NREF];
-  hb_summary um;
-  if (read_col("ref_medtherm.csv", mt) != 0) {
-    return 1;
-  }
-  const char *mfd2[] = {"thermal.grid=fd2", "thermal.bubble_points=25", "thermal.medium_points=25",
-                        "thermal.medium_length=2", NULL};
-  if (run("imrv2_medtherm.toml", mfd2, t, Rm, &um) != 0) {
-    return 1;
-  }
-  dev(Rm, mt, &mx, &md);
-  printf("ref_medtherm against fd2, N = M = 25: max %.3e, median %.3e\n", mx, md);
-  fail |= !(mx < 5e-4 && md < 2e-5);
-  const char *mconv[] = {"thermal.bubble_points=48", "thermal.medium_points=24", NULL};
-  if (run("imrv2_medtherm.toml", mconv, t, Rm, &um) != 0) {
-    return 1;
-  }
-  dev(Rm, mt, &mx, &md);
-  printf("ref_medtherm: max |dR/R_max| = %.3e, median %.3e (N = 48, M = 24)\n", mx, md);
-  fail |= !(mx < 5e-2 && md < 5e-3);
-  /* the medium matters: IMRv2's own medtherm and bubtherm differ by 1.7e-2 */
-  double Rb[NREF]; /* ours without the medium, N = 32 (5e-4 from converged) */
-  hb_summary ub;
-  if (run("imrv2_bubtherm.toml", NULL, t, Rb, &ub) != 0) {
-    return 1;
-  }
-  dev(Rm, Rb, &mx, &md);
-  printf("medtherm against bubtherm (ours): max %.3e\n", mx);
-  fail |= !(mx > 5e-3);
-
   /* vapour, cold wall (examples/imrv2_masstrans.toml), docs/thermal.md: ours converged
    * (N = 48) and on IMRv2's grid (fd2, N = 25) */
   double mv[NREF];
@@ -195,5 +198,30 @@ int main(int argc, char **argv) {
   dev(Rm, mv, &mx, &md);
   printf("ref_masstrans against fd2, N = 25: max %.3e, median %.3e\n", mx, md);
   fail |= !(mx < 1e-2 && md < 4e-3);
+
+  /* vapour and medium conduction, latent heat at the wall (examples/imrv2_masstrans_medtherm
+   * .toml, N = 32, M = 24: 1.9e-4 from N = 48, M = 32).  IMRv2's grid is far from converged
+   * here (ours on it, fd2 N = M = 25, L = 2, is 0.31 from ours converged); on it we differ
+   * from IMRv2 by 3.4e-2, 4.9e-3 when we put in its T_inf/T_w factor (README defect 8) */
+  double mm[NREF];
+  if (read_col("ref_masstrans_medtherm.csv", mm) != 0) {
+    return 1;
+  }
+  if (run("imrv2_masstrans_medtherm.toml", NULL, t, Rm, &um) != 0) {
+    return 1;
+  }
+  dev(Rm, mm, &mx, &md);
+  printf("ref_masstrans_medtherm: max |dR/R_max| = %.3e, median %.3e (N = 32, M = 24)\n", mx, md);
+  printf("masstrans_medtherm R(120 us)/R_eq - 1: ours %.2e, IMRv2 %.2e\n", Rm[NREF - 1] * 6.0 - 1.0,
+         mm[NREF - 1] * 6.0 - 1.0);
+  fail |= !(mx < 0.4 && fabs(Rm[NREF - 1] * 6.0 - 1.0) < 1e-2);
+  const char *mmfd2[] = {"thermal.grid=fd2", "thermal.bubble_points=25", "thermal.medium_points=25",
+                         "thermal.medium_length=2", NULL};
+  if (run("imrv2_masstrans_medtherm.toml", mmfd2, t, Rm, &um) != 0) {
+    return 1;
+  }
+  dev(Rm, mm, &mx, &md);
+  printf("ref_masstrans_medtherm against fd2, N = M = 25: max %.3e, median %.3e\n", mx, md);
+  fail |= !(mx < 5e-2 && md < 1e-2);
   return fail;
 }

@@ -235,6 +235,18 @@ static void test_vapour(void **state) {
                 u.gas_mass_drift, u.T_max, ud.T_max);
   assert_true(u.gas_mass_drift < 1e-10);
   assert_true(u.T_max > 300.0 && u.T_max < ud.T_max);
+  /* and with conduction in the medium and latent heat at the wall (M3'): measured 7.7e-11 */
+  {
+    char both[1024];
+    snprintf(both, sizeof both, "%smedium_conduction = true\nlatent_heat = 2264.76e3\n", vap);
+    hb_summary um;
+    hb_scene *sm = scene(both, fine);
+    assert_non_null(sm);
+    assert_int_equal(solve(sm, R, &um), 0);
+    hb_scene_free(sm);
+    print_message("vapour + medium: gas drift %.2e\n", um.gas_mass_drift);
+    assert_true(um.gas_mass_drift < 1e-10);
+  }
   /* the fill: p_B(0) = p0 (R0/R(0))^3 + p_sat(T_inf) (the gas at R0 in equilibrium with the
    * saturated vapour: p_g0 = p0 - p_sat) */
   s = scene(vap, NULL);
@@ -287,10 +299,12 @@ static void test_bad_input(void **state) {
        "saturation_b = 5200.0\nvapour_conductivity_b = -0.01\n",
        "key 'thermal.vapour_conductivity_b': must be finite and >= 0"},
       {"[thermal]\ngas = \"heat_transfer\"\nmass_transfer = true\nsaturation_a = 1.17e11\n"
-       "saturation_b = 5200.0\nmedium_conduction = true\n",
-       "key 'thermal.mass_transfer': not implemented yet together with thermal.medium_conduction"},
+       "saturation_b = 5200.0\nlatent_heat = -1.0\n",
+       "key 'thermal.latent_heat': must be finite and >= 0"},
       {"[thermal]\ngas = \"heat_transfer\"\nlatent_heat = 2.26e6\n",
-       "key 'thermal.latent_heat': not implemented yet"},
+       "key 'thermal.latent_heat': is a property of the vapour: set thermal.mass_transfer = true"},
+      {"[thermal]\ngas = \"polytropic\"\nmass_transfer = true\n",
+       "key 'thermal.mass_transfer': thermal.gas = \"polytropic\" uses"},
       {"[thermal]\ngas = \"heat_transfer\"\n[thermal.medium_conduction]\nconductivity = 0.6\n",
        "key 'thermal.medium_conduction.conductivity': unknown key"},
       {"[thermal]\ngas = \"heat_transfer\"\nmedium_points = 25\n",

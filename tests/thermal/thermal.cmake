@@ -12,11 +12,12 @@ if(TARGET hb_models)
                                HB_PEER_DIR="${PROJECT_SOURCE_DIR}/../shared/peer-references/imrv2")
     set_target_properties(${_t} PROPERTIES LINKER_LANGUAGE CXX)
     if(_t STREQUAL "test_peer")
-      # the gas-only cases and those with the medium or vapour, each under 30 s
+      # the gas-only cases, those with the medium, those with vapour: each under 30 s
       add_test(NAME thermal.test_peer COMMAND ${_t} gas)
       add_test(NAME thermal.test_peer_medium COMMAND ${_t} medium)
-      set_tests_properties(thermal.test_peer_medium PROPERTIES TIMEOUT 120
-                           LABELS "thermal;runtime" SKIP_RETURN_CODE 77)
+      add_test(NAME thermal.test_peer_vapour COMMAND ${_t} vapour)
+      set_tests_properties(thermal.test_peer_medium thermal.test_peer_vapour PROPERTIES
+                           TIMEOUT 120 LABELS "thermal;runtime" SKIP_RETURN_CODE 77)
     else()
       add_test(NAME thermal.${_t} COMMAND ${_t})
     endif()

@@ -31,7 +31,7 @@
  * max_steps <= 1e12 the run could not reach it anyway) and t loses its last digits */
 #define HB_MAX_TIME_SCALES 1e12
 
-typedef enum { K_NUM, K_INT, K_STR, K_NUMS, K_NUM_OR_WORD } key_kind;
+typedef enum { K_NUM, K_INT, K_STR, K_NUMS, K_NUM_OR_WORD, K_BOOL } key_kind;
 
 typedef struct key_spec {
   const char *key;
@@ -86,6 +86,20 @@ enum {
   T_GAMMA,
   T_POINTS,
   T_GRID,
+  T_MCOND,
+  T_MK,
+  T_MD,
+  T_MPOINTS,
+  T_MLEN,
+  T_MT,
+  T_VD,
+  T_PSA,
+  T_PSB,
+  T_MV,
+  T_MG,
+  T_KVA,
+  T_KVB,
+  T_LH,
   NKEYS
 };
 
@@ -136,6 +150,20 @@ static const key_spec KEYS[NKEYS] = {
     [T_GAMMA] = {"thermal.gamma", K_NUM, NULL},
     [T_POINTS] = {"thermal.bubble_points", K_INT, NULL},
     [T_GRID] = {"thermal.grid", K_STR, NULL},
+    [T_MCOND] = {"thermal.medium_conduction", K_BOOL, NULL},
+    [T_MK] = {"thermal.medium_conductivity", K_NUM, NULL},
+    [T_MD] = {"thermal.medium_diffusivity", K_NUM, NULL},
+    [T_MPOINTS] = {"thermal.medium_points", K_INT, NULL},
+    [T_MLEN] = {"thermal.medium_length", K_NUM, NULL},
+    [T_MT] = {"thermal.mass_transfer", K_BOOL, NULL},
+    [T_VD] = {"thermal.vapour_diffusivity", K_NUM, NULL},
+    [T_PSA] = {"thermal.saturation_a", K_NUM, NULL},
+    [T_PSB] = {"thermal.saturation_b", K_NUM, NULL},
+    [T_MV] = {"thermal.vapour_molar_mass", K_NUM, NULL},
+    [T_MG] = {"thermal.gas_molar_mass", K_NUM, NULL},
+    [T_KVA] = {"thermal.vapour_conductivity_a", K_NUM, NULL},
+    [T_KVB] = {"thermal.vapour_conductivity_b", K_NUM, NULL},
+    [T_LH] = {"thermal.latent_heat", K_NUM, NULL},
 };
 
 /* The tables a scene may have; one may be empty ([output] with no keys). */
@@ -354,20 +382,6 @@ static char *join_path(const char *dir, const char *file) {
   return p;
 }
 
-/* Parts of the thermal model (docs/thermal.md) that are named but not implemented yet: a
- * scene that asks for them is refused as such, not as a typo. */
-static int thermal_not_implemented(const char *key) {
-  static const char *const parts[] = {"thermal.mass_transfer", "thermal.medium_conduction",
-                                      "thermal.medium_points"};
-  for (size_t i = 0; i < sizeof parts / sizeof parts[0]; i++) {
-    size_t n = strlen(parts[i]);
-    if (strncmp(key, parts[i], n) == 0 && (key[n] == '\0' || key[n] == '.')) {
-      return 1;
-    }
-  }
-  return 0;
-}
-
 /* 1. every key known, every type right */
 static int resolve_keys(ctx *c) {
   hb_scene *s = c->s;
@@ -390,11 +404,6 @@ static int resolve_keys(ctx *c) {
     if (strncmp(v->key, "medium.parameters.", 18) == 0) {
       continue; /* after the model is known */
     }
-    if (k < 0 && thermal_not_implemented(v->key)) {
-      return fail_at(c, v,
-                     "not implemented yet: [thermal] has heat transfer in the gas with a "
-                     "cold-liquid wall only (docs/thermal.md)");
-    }
     if (k < 0) {
       return fail_at(c, v, "unknown key (see docs/scene-format.md)");
     }
@@ -409,6 +418,11 @@ static int resolve_keys(ctx *c) {
     case K_INT:
       if (v->type != HB_TV_INT) {
         return fail_at(c, v, "must be an integer, got %s", type_name(v->type));
+      }
+      break;
+    case K_BOOL:
+      if (v->type != HB_TV_BOOL) {
+        return fail_at(c, v, "must be a boolean (true or false), got %s", type_name(v->type));
       }
       break;
     case K_STR:
@@ -648,12 +662,122 @@ static int resolve_solve(ctx *c) {
 #define HB_THERMAL_GAMMA 1.4
 #define HB_THERMAL_POINTS 16
 
+/* Water defaults of the medium (docs/thermal.md): K_m = 0.55 W/(m K) (IMRv2; 0.598 at 20 C,
+ * 0.607 at 25 C in the tables of Incropera & DeWitt), c_p,m = 4181 J/(kg K) (water at 20-25 C,
+ * as IMRv2), so D_m = K_m/(rho c_p,m) with the scene's medium.density; M = 16 nodes; the map's
+ * L = 0.05, which puts the nodes into the medium's thin thermal layer (IMRv2's L_t = 2 needs
+ * many more: docs/thermal.md). */
+#define HB_THERMAL_MEDIUM_K 0.55
+#define HB_THERMAL_MEDIUM_CP 4181.0
+#define HB_THERMAL_MEDIUM_POINTS 16
+#define HB_THERMAL_MEDIUM_L 0.05
+
+/* thermal.medium_*: conduction in the medium, or none (the cold-liquid wall) */
+static int resolve_medium_conduction(ctx *c) {
+  hb_config *cfg = &c->s->cfg;
+  static const int mkeys[] = {T_MK, T_MD, T_MPOINTS, T_MLEN};
+  int on = has(c, T_MCOND) && c->slot[T_MCOND]->ival != 0, rc;
+  for (size_t i = 0; !on && i < sizeof mkeys / sizeof mkeys[0]; i++) {
+    if (has(c, mkeys[i])) {
+      return fail_at(c, c->slot[mkeys[i]],
+                     "is a property of the medium's heat equation: set "
+                     "thermal.medium_conduction = true, or remove this key");
+    }
+  }
+  if (!on) {
+    return 0;
+  }
+  if ((rc = check_range(c, T_MK, R_POS)) || (rc = check_range(c, T_MD, R_POS)) ||
+      (rc = check_range(c, T_MLEN, R_POS))) {
+    return rc;
+  }
+  cfg->medium_conduction = 1;
+  cfg->medium_conductivity = HB_THERMAL_MEDIUM_K;
+  cfg->medium_points = HB_THERMAL_MEDIUM_POINTS;
+  cfg->medium_length = HB_THERMAL_MEDIUM_L;
+  num(c, T_MK, &cfg->medium_conductivity);
+  cfg->medium_diffusivity = cfg->medium_conductivity / (cfg->density * HB_THERMAL_MEDIUM_CP);
+  num(c, T_MD, &cfg->medium_diffusivity);
+  num(c, T_MLEN, &cfg->medium_length);
+  if (has(c, T_MPOINTS)) {
+    long long n = c->slot[T_MPOINTS]->ival;
+    if (n < 4 || n > HB_THERMAL_MAX_POINTS) {
+      return fail_at(c, c->slot[T_MPOINTS],
+                     "must be in [4, %d] (wall, infinity and two more), got %lld",
+                     HB_THERMAL_MAX_POINTS, n);
+    }
+    cfg->medium_points = (int)n;
+  }
+  return 0;
+}
+
+/* Water vapour in air (docs/thermal.md), as IMRv2: D = 24.2e-6 m^2/s, M_v = 18.01528e-3 and
+ * M_g = 28.966e-3 kg/mol, K_v(T) = 3.30e-5 T + 1.742e-2 W/(m K).  The saturation law has no
+ * default: a scene with mass transfer names its own. */
+#define HB_THERMAL_VAP_D 24.2e-6
+#define HB_THERMAL_VAP_M 18.01528e-3
+#define HB_THERMAL_GAS_M 28.966e-3
+#define HB_THERMAL_VAP_KA 3.30e-5
+#define HB_THERMAL_VAP_KB 1.742e-2
+#define HB_THERMAL_VAP_L 2264.76e3 /* J/kg, water at 100 C (IMRv2) */
+
+/* thermal.mass_transfer and the vapour's properties */
+static int resolve_mass_transfer(ctx *c) {
+  hb_config *cfg = &c->s->cfg;
+  static const int vkeys[] = {T_VD, T_PSA, T_PSB, T_MV, T_MG, T_KVA, T_KVB, T_LH};
+  int on = has(c, T_MT) && c->slot[T_MT]->ival != 0, rc;
+  for (size_t i = 0; !on && i < sizeof vkeys / sizeof vkeys[0]; i++) {
+    if (has(c, vkeys[i])) {
+      return fail_at(c, c->slot[vkeys[i]],
+                     "is a property of the vapour: set thermal.mass_transfer = true, or "
+                     "remove this key");
+    }
+  }
+  if (!on) {
+    return 0;
+  }
+  if (!has(c, T_PSA) || !has(c, T_PSB)) {
+    return fail_at(c, c->slot[T_MT],
+                   "needs the saturation law p_v,sat(T) = a exp(-b/T): give "
+                   "thermal.saturation_a (Pa) and thermal.saturation_b (K), e.g. 1.17e11 "
+                   "and 5200 for water");
+  }
+  if ((rc = check_range(c, T_VD, R_POS)) || (rc = check_range(c, T_PSA, R_POS)) ||
+      (rc = check_range(c, T_PSB, R_NONNEG)) || (rc = check_range(c, T_MV, R_POS)) ||
+      (rc = check_range(c, T_MG, R_POS)) || (rc = check_range(c, T_KVA, R_NONNEG)) ||
+      (rc = check_range(c, T_KVB, R_NONNEG)) || (rc = check_range(c, T_LH, R_NONNEG))) {
+    return rc;
+  }
+  cfg->mass_transfer = 1;
+  cfg->latent_heat = HB_THERMAL_VAP_L;
+  num(c, T_LH, &cfg->latent_heat);
+  cfg->vapour_diffusivity = HB_THERMAL_VAP_D;
+  cfg->vapour_molar_mass = HB_THERMAL_VAP_M;
+  cfg->gas_molar_mass = HB_THERMAL_GAS_M;
+  cfg->vapour_conductivity_a = HB_THERMAL_VAP_KA;
+  cfg->vapour_conductivity_b = HB_THERMAL_VAP_KB;
+  num(c, T_VD, &cfg->vapour_diffusivity);
+  num(c, T_PSA, &cfg->saturation_a);
+  num(c, T_PSB, &cfg->saturation_b);
+  num(c, T_MV, &cfg->vapour_molar_mass);
+  num(c, T_MG, &cfg->gas_molar_mass);
+  num(c, T_KVA, &cfg->vapour_conductivity_a);
+  num(c, T_KVB, &cfg->vapour_conductivity_b);
+  if (!(cfg->vapour_conductivity_a * cfg->ambient_temperature + cfg->vapour_conductivity_b > 0.0)) {
+    return fail_at(c, has(c, T_KVB) ? c->slot[T_KVB] : c->slot[T_KVA],
+                   "the vapour's conductivity K_v(T_inf) = a T_inf + b must be > 0");
+  }
+  return 0;
+}
+
 /* 5b. thermal: the gas model and its properties (after solve: the method; before bubble: the
  * fill).  No [thermal] leaves cfg->thermal = 0 and nothing else. */
 static int resolve_thermal(ctx *c) {
   hb_scene *s = c->s;
   hb_config *cfg = &s->cfg;
-  static const int keys[] = {T_TINF, T_KA, T_KB, T_GAMMA, T_POINTS, T_GRID};
+  static const int keys[] = {T_TINF, T_KA, T_KB,      T_GAMMA, T_POINTS, T_GRID, T_MCOND,
+                             T_MK,   T_MD, T_MPOINTS, T_MLEN,  T_MT,     T_VD,   T_PSA,
+                             T_PSB,  T_MV, T_MG,      T_KVA,   T_KVB,    T_LH};
   int any = 0, rc;
   for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++) {
     any |= has(c, keys[i]);
@@ -717,6 +841,14 @@ static int resolve_thermal(ctx *c) {
     } else if (strcmp(gr, "chebyshev") != 0) {
       return fail_at(c, c->slot[T_GRID], "unknown grid \"%s\" (chebyshev, fd2)", gr);
     }
+  }
+  if ((rc = resolve_medium_conduction(c)) != 0 || (rc = resolve_mass_transfer(c)) != 0) {
+    return rc;
+  }
+  if (has(c, B_PV) && c->slot[B_PV]->num != 0.0 && cfg->mass_transfer) {
+    return fail_at(c, c->slot[B_PV],
+                   "must be 0 with thermal.mass_transfer: the vapour is a field at saturation "
+                   "at the wall (thermal.saturation_a, saturation_b); set 0 or leave it out");
   }
   if (has(c, B_PV) && c->slot[B_PV]->num != 0.0) {
     return fail_at(c, c->slot[B_PV],
@@ -798,6 +930,9 @@ static int resolve_bubble(ctx *c) {
   }
   num(c, B_PV, &cfg->vapour_pressure);
   double p0 = cfg->ambient_pressure, pv = cfg->vapour_pressure, S = cfg->surface_tension;
+  if (cfg->mass_transfer) { /* the vapour at saturation at T_inf shares the equilibrium */
+    pv = cfg->saturation_a * exp(-cfg->saturation_b / cfg->ambient_temperature);
+  }
   /* a thermal scene fills its gas isothermally at T_inf: the amount the keys define is that of
    * k = 1 (docs/thermal.md) */
   double R0 = cfg->radius, k = cfg->thermal ? 1.0 : cfg->polytropic_exponent;

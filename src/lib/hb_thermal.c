@@ -53,6 +53,10 @@ void hb_thermal_free(hb_thermal *th) {
   free(th->d2);
   free(th->w);
   free(th->tp);
+  free(th->s);
+  free(th->e1);
+  free(th->e2);
+  free(th->f);
   free(th);
 }
 
@@ -114,6 +118,68 @@ static void fd2_grid(hb_thermal *th) {
     }
     th->w[i] = (i == 0 || i == N - 1 ? 0.5 : 1.0) * h * th->y[i] * th->y[i];
   }
+}
+
+/* The medium grid (docs/thermal.md (M4)): M nodes in xi in [1, -1] (node 0 the wall, node M-1
+ * at r = infinity), Chebyshev cos(pi j/(M - 1)) or, with thermal.grid = "fd2", uniform with
+ * IMRv2's second-order stencils (three-point one-sided at the wall); mapped by
+ * s = r/R = 1 + L (2/(1 + xi) - 1), so d/ds = xi' d/dxi and d^2/ds^2 = xi'^2 d^2/dxi^2 +
+ * xi'' d/dxi with xi' = -(1 + xi)^2/(2 L), xi'' = (1 + xi)^3/(2 L^2). */
+static int medium_grid(hb_thermal *th, int fd2, double L) {
+  const int M = th->m, Mm = M - 1;
+  double *xi = malloc((size_t)M * sizeof *xi), *D = malloc((size_t)M * M * sizeof *D);
+  double *D2 = malloc((size_t)M * M * sizeof *D2);
+  th->s = malloc((size_t)M * sizeof *th->s);
+  th->e1 = malloc((size_t)M * M * sizeof *th->e1);
+  th->e2 = malloc((size_t)M * M * sizeof *th->e2);
+  if (xi == NULL || D == NULL || D2 == NULL || th->s == NULL || th->e1 == NULL || th->e2 == NULL) {
+    free(xi);
+    free(D);
+    free(D2);
+    return HB_E_NOMEM;
+  }
+  if (fd2) {
+    const double h = 2.0 / Mm;
+    memset(D, 0, (size_t)M * M * sizeof *D);
+    memset(D2, 0, (size_t)M * M * sizeof *D2);
+    for (int i = 0; i < M; i++) {
+      xi[i] = i == Mm ? -1.0 : 1.0 - i * h;
+      double *r1 = D + (size_t)i * M, *r2 = D2 + (size_t)i * M;
+      if (i == 0) { /* xi decreases with j */
+        r1[0] = 1.5 / h, r1[1] = -2.0 / h, r1[2] = 0.5 / h;
+      } else if (i < Mm) {
+        r1[i - 1] = 0.5 / h, r1[i + 1] = -0.5 / h;
+        r2[i - 1] = 1.0 / (h * h), r2[i] = -2.0 / (h * h), r2[i + 1] = 1.0 / (h * h);
+      }
+    }
+  } else {
+    for (int j = 0; j < M; j++) {
+      xi[j] = cos(M_PI * j / Mm);
+    }
+    xi[Mm] = -1.0;
+    cheb_full(Mm, xi, D);
+    for (int i = 0; i < M; i++) {
+      for (int j = 0; j < M; j++) {
+        double a = 0.0;
+        for (int k = 0; k < M; k++) {
+          a += D[i * M + k] * D[k * M + j];
+        }
+        D2[i * M + j] = a;
+      }
+    }
+  }
+  for (int i = 0; i < M; i++) {
+    const double z = 1.0 + xi[i], d1 = -z * z / (2.0 * L), d2 = z * z * z / (2.0 * L * L);
+    th->s[i] = i == Mm ? 0.0 : 1.0 + L * (2.0 / z - 1.0);
+    for (int k = 0; k < M; k++) {
+      th->e1[i * M + k] = d1 * D[i * M + k];
+      th->e2[i * M + k] = d1 * d1 * D2[i * M + k] + d2 * D[i * M + k];
+    }
+  }
+  free(xi);
+  free(D);
+  free(D2);
+  return 0;
 }
 
 int hb_thermal_alloc(const hb_config *cfg, double R0, double U, double p0, hb_thermal **out) {
@@ -184,6 +250,40 @@ int hb_thermal_alloc(const hb_config *cfg, double R0, double U, double p0, hb_th
   if (cfg->thermal_fd2) {
     fd2_grid(th);
   }
+  if (cfg->medium_conduction) {
+    th->m = cfg->medium_points;
+    th->dim += (size_t)th->m - 2;
+    th->km = cfg->medium_conductivity / Kinf;
+    th->chim = cfg->medium_diffusivity / (R0 * U);
+    th->qv = 12.0 * cfg->viscosity * U * cfg->medium_diffusivity /
+             (R0 * cfg->medium_conductivity * Tinf);
+    if (medium_grid(th, cfg->thermal_fd2, cfg->medium_length) != 0) {
+      hb_thermal_free(th);
+      return HB_E_NOMEM;
+    }
+  }
+  if (cfg->mass_transfer) {
+    th->mt = 1;
+    th->koff = (int)th->dim;
+    th->dim += (size_t)N - 1;
+    /* R_g = R_u/M_g, R_u = 8.3144598 J/(mol K) */
+    th->lam = cfg->latent_heat * p0 * cfg->vapour_diffusivity /
+              (8.3144598 / cfg->gas_molar_mass * Tinf * Kinf * Tinf);
+    th->delta = cfg->vapour_diffusivity / (R0 * U);
+    th->rv = cfg->gas_molar_mass / cfg->vapour_molar_mass;
+    th->psa = cfg->saturation_a / p0;
+    th->psb = cfg->saturation_b / Tinf;
+    th->kva = cfg->vapour_conductivity_a * Tinf / Kinf;
+    th->kvb = cfg->vapour_conductivity_b / Kinf;
+    th->f = malloc((size_t)4 * N * sizeof *th->f);
+    if (th->f == NULL) {
+      hb_thermal_free(th);
+      return HB_E_NOMEM;
+    }
+    th->fp = th->f + N;
+    th->cp = th->f + 2 * N;
+    th->cpp = th->f + 3 * N;
+  }
   *out = th;
   return 0;
 }
@@ -191,14 +291,57 @@ int hb_thermal_alloc(const hb_config *cfg, double R0, double U, double p0, hb_th
 void hb_thermal_initial(const hb_thermal *th, const hb_config *cfg, double *y) {
   const double x0 = y[0];
   y[2] = cfg->gas_pressure / cfg->ambient_pressure / (x0 * x0 * x0);
-  for (int j = 1; j < th->n; j++) {
-    y[2 + j] = 0.0; /* phi = 0: T = T_inf */
+  for (size_t j = 3; j < th->dim; j++) {
+    y[j] = 0.0; /* phi = 0, psi = 0: T = T_inf */
+  }
+  if (th->mt) {
+    /* (V5): the gas's partial pressure p_G0 (R0/R(0))^3 and vapour at saturation at T_inf,
+     * k = 1/(1 + (R_v/R_g) p_g/p_v) uniform */
+    const double pv = th->psa * exp(-th->psb), pg = y[2];
+    y[2] = pg + pv;
+    for (int j = 1; j < th->n; j++) {
+      y[th->koff + j - 1] = 1.0 / (1.0 + th->rv * pg / pv);
+    }
   }
 }
 
-/* phi at node j (node 0: the wall, T = T_inf, phi = 0) */
-static inline double node(const double *y, int j) {
-  return j == 0 ? 0.0 : y[2 + j];
+/* (V3): vapour at saturation at the wall temperature theta_w, k_w = 1/(1 + (R_v/R_g)
+ * (p/p_sat(T_w) - 1)); NAN where p <= p_sat (no gas fraction left) */
+static double wall_vapour(const hb_thermal *th, double p, double theta_w) {
+  const double ps = th->psa * exp(-th->psb / theta_w);
+  if (!(p > ps)) {
+    return NAN;
+  }
+  return 1.0 / (1.0 + th->rv * (p / ps - 1.0));
+}
+
+/* phi at node j (node 0: the wall, phi_w: 0 on the cold-liquid wall) */
+static inline double node(const double *y, int j, double phi_w) {
+  return j == 0 ? phi_w : y[2 + j];
+}
+
+/* The wall (docs/thermal.md (M3)): K(T_w) dT/dr|gas = K_m dT_m/dr at r = R with T continuous.
+ * With e = theta_w - 1, phi_w = e (1 + ka e/2) (T5) and psi_0 = e, the discrete condition
+ * d1[0].phi = km e1[0].psi is the quadratic a2 e^2 + a1 e + a0 = 0 (a1 > 0: the wall row's
+ * own coefficients, d1_00 > 0 > e1_00); the root near e = -a0/a1, in the form without
+ * cancellation.  0, or -1 where it has no real root. */
+static int wall_solve(const hb_thermal *th, const double *y, double *e_out) {
+  const int N = th->n, M = th->m;
+  const double *psi = y + 2 + N - 1; /* psi_k = psi[k], k = 1 .. M-2 */
+  double G = 0.0, H = 0.0;
+  for (int k = 1; k < N; k++) {
+    G += th->d1[k] * y[2 + k];
+  }
+  for (int k = 1; k < M - 1; k++) {
+    H += th->e1[k] * psi[k];
+  }
+  const double a2 = 0.5 * th->d1[0] * th->ka, a1 = th->d1[0] - th->km * th->e1[0];
+  const double a0 = G - th->km * H, disc = a1 * a1 - 4.0 * a2 * a0;
+  if (!(disc >= 0.0) || !(a1 > 0.0)) {
+    return -1;
+  }
+  *e_out = -2.0 * a0 / (a1 + sqrt(disc));
+  return 0;
 }
 
 /* theta from phi (T5) */
@@ -206,16 +349,210 @@ static inline double theta_of(const hb_thermal *th, double phi) {
   return 1.0 + 2.0 * phi / (1.0 + sqrt(1.0 + 2.0 * th->ka * phi));
 }
 
-int hb_thermal_rhs(hb_thermal *th, const double *y, double *dp_out, double *dydt) {
+/* With vapour and medium conduction, the wall energy balance (M3'):
+ * K_m dT_m/dr = K_mix dT/dr + L rho D/(1 - k_w) dk/dr at r = R, with k_w at saturation at
+ * T_w (V3): km e1[0].psi - f_w d1[0].phi - lam p/(m_w theta_w) d1[0].k/(1 - k_w) = 0 in
+ * e = theta_w - 1, NAN where k_w is not defined. */
+static double wall_residual(const hb_thermal *th, const double *y, double e, double *kw_out) {
+  const int N = th->n, M = th->m;
+  const double *psi = y + 2 + N - 1, *kk = y + th->koff - 1, p = y[2], tw = 1.0 + e;
+  const double kw = wall_vapour(th, p, tw);
+  double G = 0.0, H = 0.0, Gk = 0.0;
+  for (int k = 1; k < N; k++) {
+    G += th->d1[k] * y[2 + k];
+    Gk += th->d1[k] * kk[k];
+  }
+  for (int k = 1; k < M - 1; k++) {
+    H += th->e1[k] * psi[k];
+  }
+  const double Kg = th->ka * tw + th->kb, Kv = th->kva * tw + th->kvb;
+  const double fw = (kw * Kv + (1.0 - kw) * Kg) / Kg, mw = 1.0 + kw * (th->rv - 1.0);
+  const double phiw = e * (1.0 + 0.5 * th->ka * e), kp = th->d1[0] * kw + Gk;
+  *kw_out = kw;
+  return th->km * (th->e1[0] * e + H) - fw * (th->d1[0] * phiw + G) -
+         th->lam * p / (mw * tw) * kp / (1.0 - kw);
+}
+
+/* The wall: e = theta_w - 1 and k_w (0 on a dry gas).  Cold liquid: e = 0; medium conduction,
+ * dry: the quadratic of wall_solve; with vapour: (M3') by the secant method from that root,
+ * to rounding.  0, or -1. */
+static int wall_state(const hb_thermal *th, const double *y, double *e_out, double *kw_out) {
+  double e = 0.0, kw = 0.0;
+  if (th->m > 0 && wall_solve(th, y, &e) != 0) {
+    return -1;
+  }
+  if (th->m > 0 && th->mt) {
+    double e0 = e, e1 = e + 1e-7, k0, k1;
+    double g0 = wall_residual(th, y, e0, &k0), g1 = wall_residual(th, y, e1, &k1);
+    for (int it = 0; it < 60 && isfinite(g1) && g1 != g0; it++) {
+      const double e2 = e1 - g1 * (e1 - e0) / (g1 - g0);
+      e0 = e1, g0 = g1, e1 = e2;
+      g1 = wall_residual(th, y, e1, &k1);
+      if (fabs(e1 - e0) <= 1e-15 * (1.0 + fabs(e1))) {
+        break;
+      }
+    }
+    if (!isfinite(g1) || !isfinite(e1) || fabs(e1 - e0) > 1e-12 * (1.0 + fabs(e1))) {
+      /* the secant left the domain (p_sat(T_w) >= p) or stalled: Illinois regula falsi on
+       * [theta = 0.1, the boiling point of p], where the residual decreases with e */
+      double lo = -0.9, hi = th->psb / log(th->psa / y[2]) - 1.0, klo, khi;
+      if (!(hi > lo)) {
+        return -1;
+      }
+      hi = lo + (hi - lo) * (1.0 - 1e-13);
+      double glo = wall_residual(th, y, lo, &klo), ghi = wall_residual(th, y, hi, &khi);
+      if (!(glo > 0.0) || !(ghi < 0.0)) {
+        return -1;
+      }
+      int side = 0;
+      for (int it = 0; it < 200 && hi - lo > 1e-15 * (1.0 + fabs(hi)); it++) {
+        e1 = (lo * ghi - hi * glo) / (ghi - glo);
+        g1 = wall_residual(th, y, e1, &k1);
+        if (!isfinite(g1)) {
+          return -1;
+        }
+        if (g1 > 0.0) {
+          lo = e1, glo = g1;
+          if (side == 1) {
+            ghi *= 0.5;
+          }
+          side = 1;
+        } else {
+          hi = e1, ghi = g1;
+          if (side == -1) {
+            glo *= 0.5;
+          }
+          side = -1;
+        }
+        if (g1 == 0.0) {
+          break;
+        }
+      }
+    }
+    e = e1, kw = k1;
+  } else if (th->mt) {
+    kw = wall_vapour(th, y[2], 1.0);
+  }
+  if (!(e > -1.0) || (th->mt && !(kw >= 0.0 && kw < 1.0))) {
+    return -1;
+  }
+  *e_out = e;
+  *kw_out = kw;
+  return 0;
+}
+
+double hb_thermal_wall_vapour(const hb_thermal *th, const double *y) {
+  double e, kw;
+  return wall_state(th, y, &e, &kw) == 0 ? kw : NAN;
+}
+
+/* the medium (M1)-(M2) in s = r/R: dpsi/dtau = (v/x)(s - 1/s^2) psi_s
+ * + chim/x^2 (psi_ss + 2 psi_s/s) + qv v^2/(x^2 s^6), the wall at psi_0 = ew */
+static void medium_rhs(const hb_thermal *th, const double *y, double ew, double *dydt) {
+  const int N = th->n, M = th->m;
+  const double x = y[0], v = y[1], *psi = y + 2 + N - 1;
+  for (int i = 1; i < M - 1; i++) {
+    const double *r1 = th->e1 + (size_t)i * M, *r2 = th->e2 + (size_t)i * M;
+    double a = r1[0] * ew, b = r2[0] * ew;
+    for (int k = 1; k < M - 1; k++) { /* node M-1, r = infinity, has psi = 0 */
+      a += r1[k] * psi[k];
+      b += r2[k] * psi[k];
+    }
+    const double si = th->s[i], s3 = si * si * si;
+    dydt[2 + N - 1 + i] = v / x * (si - 1.0 / (si * si)) * a +
+                          th->chim / (x * x) * (b + 2.0 * a / si) +
+                          th->qv * v * v / (x * x * s3 * s3);
+  }
+}
+
+/* The gas with vapour (docs/thermal.md (V1)-(V4)), cold-liquid wall, in y = r/R with
+ * m = R_mix/R_g = 1 + k (r_v - 1), f = K_mix/K_gas, F = K_mix theta' = f phi':
+ *   dp/dtau = (3/x)[-g p v + (g-1) chi F_w/x + g p delta (r_v/m_w) k'_w/(x (1 - k_w))]     (V1)
+ *   u~ = [(g-1) chi F/x - x y dp/3]/(g p) + delta (r_v - 1)/m k'/x                        (V2)
+ *   dtheta/dtau = (g-1) theta/(g p)[dp + chi/x^2 (f lap phi + f' phi')]
+ *                 + delta (r_v - 1)/m k' theta'/x^2 - (u~ - y v) theta'/x                  (V4)
+ *   dk/dtau = delta/x^2 [lap k - ((r_v - 1)/m k' + theta'/theta) k'] - (u~ - y v) k'/x   (V4)
+ * phi stays the gas's Kirchhoff variable (T5): dphi = K~_gas(theta) dtheta. */
+static int rhs_vapour(hb_thermal *th, const double *y, double *dp_out, double *dydt) {
   const int N = th->n;
+  const double x = y[0], v = y[1], p = y[2], g = th->gamma, chi = th->chi, dl = th->delta;
+  const double rv = th->rv;
+  const double *kk = y + th->koff - 1; /* k_j = kk[j], j = 1 .. N-1 */
+  double ew, kw;
+  if (!(p > 0.0) || !isfinite(p) || wall_state(th, y, &ew, &kw) != 0) {
+    return -1;
+  }
+  const double phi_w = ew * (1.0 + 0.5 * th->ka * ew);
+  for (int j = 0; j < N; j++) {
+    const double phi = j == 0 ? phi_w : y[2 + j], k = j == 0 ? kw : kk[j];
+    if (!isfinite(phi) || !(1.0 + 2.0 * th->ka * phi > 0.0) || !(k >= -1e-3 && k < 1.0)) {
+      return -1;
+    }
+    const double t = theta_of(th, phi), Kg = th->ka * t + th->kb, Kv = th->kva * t + th->kvb;
+    th->f[j] = (k * Kv + (1.0 - k) * Kg) / Kg;
+  }
+  for (int i = 0; i < N; i++) {
+    const double *r1 = th->d1 + (size_t)i * N, *r2 = th->d2 + (size_t)i * N;
+    double a = r1[0] * phi_w, b = r2[0] * phi_w, c1 = r1[0] * kw, c2 = r2[0] * kw, fa = 0.0;
+    for (int k = 0; k < N; k++) {
+      fa += r1[k] * th->f[k];
+    }
+    for (int k = 1; k < N; k++) {
+      a += r1[k] * y[2 + k];
+      b += r2[k] * y[2 + k];
+      c1 += r1[k] * kk[k];
+      c2 += r2[k] * kk[k];
+    }
+    th->tp[i] = a, th->tpp[i] = b, th->cp[i] = c1, th->cpp[i] = c2, th->fp[i] = fa;
+  }
+  const double mw = 1.0 + kw * (rv - 1.0);
+  const double dp = 3.0 / x *
+                    (-g * p * v + (g - 1.0) * chi * th->f[0] * th->tp[0] / x +
+                     g * p * dl * rv / mw * th->cp[0] / (x * (1.0 - kw))); /* (V1) */
+  *dp_out = dp;
+  for (int j = 1; j < N; j++) {
+    const int c = j == N - 1;
+    const double t = theta_of(th, y[2 + j]), Kg = th->ka * t + th->kb, k = kk[j];
+    if (!(t > 0.0)) {
+      return -1;
+    }
+    const double yj = th->y[j], fp = c ? 0.0 : th->tp[j], kp = c ? 0.0 : th->cp[j];
+    const double m = 1.0 + k * (rv - 1.0), tp = fp / Kg;
+    const double lap = c ? 3.0 * th->tpp[j] : th->tpp[j] + 2.0 * fp / yj;
+    const double lapk = c ? 3.0 * th->cpp[j] : th->cpp[j] + 2.0 * kp / yj;
+    const double div = th->f[j] * lap + (c ? 0.0 : th->fp[j]) * fp;
+    const double u = ((g - 1.0) * chi * th->f[j] * fp / x - x * yj * dp / 3.0) / (g * p) +
+                     dl * (rv - 1.0) / m * kp / x; /* (V2) */
+    const double dth = (g - 1.0) * t / (g * p) * (dp + chi * div / (x * x)) +
+                       dl * (rv - 1.0) / m * kp * tp / (x * x) - (u - yj * v) * tp / x;
+    dydt[2 + j] = Kg * dth;
+    dydt[th->koff + j - 1] = dl / (x * x) * (lapk - ((rv - 1.0) / m * kp + tp / t) * kp) -
+                             (u - yj * v) * kp / x; /* (V4) */
+  }
+  medium_rhs(th, y, ew, dydt);
+  return 0;
+}
+
+int hb_thermal_rhs(hb_thermal *th, const double *y, double *dp_out, double *dydt) {
+  if (th->mt) {
+    return rhs_vapour(th, y, dp_out, dydt);
+  }
+  const int N = th->n, M = th->m;
   const double x = y[0], v = y[1], p = y[2], g = th->gamma, chi = th->chi;
   if (!(p > 0.0) || !isfinite(p)) {
     return -1;
   }
+  double ew = 0.0, phi_w = 0.0; /* the wall: theta_w - 1 and phi_w, 0 on the cold wall */
+  if (M > 0) {
+    if (wall_solve(th, y, &ew) != 0 || !(ew > -1.0)) {
+      return -1;
+    }
+    phi_w = ew * (1.0 + 0.5 * th->ka * ew); /* (T5) */
+  }
   for (int i = 0; i < N; i++) {
-    double a = 0.0, b = 0.0;
     const double *r1 = th->d1 + (size_t)i * N, *r2 = th->d2 + (size_t)i * N;
-    for (int k = 1; k < N; k++) { /* node 0, the wall, has phi = 0 */
+    double a = M > 0 ? r1[0] * phi_w : 0.0, b = M > 0 ? r2[0] * phi_w : 0.0;
+    for (int k = 1; k < N; k++) { /* node 0, the wall, has phi = phi_w */
       const double t = y[2 + k];
       a += r1[k] * t;
       b += r2[k] * t;
@@ -241,6 +578,7 @@ int hb_thermal_rhs(hb_thermal *th, const double *y, double *dp_out, double *dydt
     dydt[2 + j] = K * (g - 1.0) * t / (g * p) * (dp + chi * lap / (x * x)) -
                   (u - yj * v) * fp / x; /* (T3) in phi */
   }
+  medium_rhs(th, y, ew, dydt);
   return 0;
 }
 
@@ -248,10 +586,29 @@ double hb_thermal_centre(const hb_thermal *th, const double *y) {
   return theta_of(th, y[2 + th->n - 1]);
 }
 
+double hb_thermal_wall(const hb_thermal *th, const double *y) {
+  double e = 0.0, kw;
+  if (th->m > 0 && wall_state(th, y, &e, &kw) != 0) {
+    return NAN;
+  }
+  return 1.0 + e;
+}
+
 double hb_thermal_mass(const hb_thermal *th, const double *y) {
-  double s = 0.0;
+  double s = 0.0, e = 0.0, kw = 0.0;
+  if ((th->m > 0 || th->mt) && wall_state(th, y, &e, &kw) != 0) {
+    return NAN;
+  }
+  const double phi_w = e * (1.0 + 0.5 * th->ka * e);
+  if (th->mt) { /* (V6): the non-condensable gas, p x^3 int y^2 (1 - k)/(m theta) dy */
+    for (int j = 0; j < th->n; j++) {
+      const double k = j == 0 ? kw : y[th->koff + j - 1];
+      s += th->w[j] * (1.0 - k) / ((1.0 + k * (th->rv - 1.0)) * theta_of(th, node(y, j, phi_w)));
+    }
+    return y[2] * y[0] * y[0] * y[0] * s;
+  }
   for (int j = 0; j < th->n; j++) {
-    s += th->w[j] / theta_of(th, node(y, j));
+    s += th->w[j] / theta_of(th, node(y, j, phi_w));
   }
   return y[2] * y[0] * y[0] * y[0] * s; /* (T4) */
 }

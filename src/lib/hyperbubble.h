@@ -144,6 +144,20 @@ typedef struct hb_config {
   double gamma;               /* ratio of specific heats */
   int bubble_points;          /* Chebyshev nodes in [0, R], wall and centre included */
   int thermal_fd2;            /* thermal.grid = "fd2": IMRv2's uniform second-order grid instead */
+  int medium_conduction;      /* 1: heat equation in the medium, T and flux continuous at R */
+  double medium_conductivity; /* K_m, W/(m K) */
+  double medium_diffusivity;  /* D_m = K_m/(rho c_p,m), m^2/s */
+  int medium_points;          /* nodes in xi, wall and r = infinity included */
+  double medium_length;       /* L of the map r/R = 1 + L (2/(1 + xi) - 1) */
+  int mass_transfer;          /* 1: vapour mass fraction field, saturation at the wall */
+  double vapour_diffusivity;  /* D, m^2/s, binary vapour-gas */
+  double saturation_a;        /* p_v,sat(T) = a exp(-b/T): a in Pa */
+  double saturation_b;        /* b in K */
+  double vapour_molar_mass;   /* kg/mol */
+  double gas_molar_mass;      /* kg/mol, the non-condensable gas */
+  double vapour_conductivity_a; /* K_v(T) = a T + b, W/(m K^2) */
+  double vapour_conductivity_b; /* W/(m K) */
+  double latent_heat;           /* L, J/kg (with medium_conduction) */
 } hb_config;
 
 typedef struct hb_scene hb_scene;
@@ -228,6 +242,8 @@ typedef struct hb_sample {
 
   /* thermal scenes: gas temperature at r = R and r = 0, K (else 0); pB is then (T1) */
   double T_wall, T_centre;
+  /* thermal.mass_transfer: the vapour mass fraction at r = R (else 0) */
+  double wall_vapour;
 } hb_sample;
 
 typedef enum hb_event_kind { HB_EVENT_MIN = -1, HB_EVENT_MAX = 1 } hb_event_kind;

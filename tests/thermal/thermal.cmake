@@ -3,7 +3,7 @@
 set(_hb_th_tests ${CMAKE_CURRENT_LIST_DIR})
 set(_hb_th_root ${CMAKE_CURRENT_LIST_DIR}/../..)
 if(TARGET hb_models)
-  foreach(_t test_thermal test_peer test_thermal_jac)
+  foreach(_t test_thermal test_peer test_thermal_jac test_medium)
     add_executable(${_t} ${_hb_th_tests}/${_t}.c)
     target_link_libraries(${_t} PRIVATE hb_runtime_obj hb_models ${CMOCKA_LIBRARIES} m)
     target_include_directories(${_t} PRIVATE ${CMOCKA_INCLUDE_DIR} ${_hb_th_root}/src/lib)
@@ -11,7 +11,16 @@ if(TARGET hb_models)
     target_compile_definitions(${_t} PRIVATE HB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                HB_PEER_DIR="${PROJECT_SOURCE_DIR}/../shared/peer-references/imrv2")
     set_target_properties(${_t} PROPERTIES LINKER_LANGUAGE CXX)
-    add_test(NAME thermal.${_t} COMMAND ${_t})
+    if(_t STREQUAL "test_peer")
+      # the gas-only cases, those with the medium, those with vapour: each under 30 s
+      add_test(NAME thermal.test_peer COMMAND ${_t} gas)
+      add_test(NAME thermal.test_peer_medium COMMAND ${_t} medium)
+      add_test(NAME thermal.test_peer_vapour COMMAND ${_t} vapour)
+      set_tests_properties(thermal.test_peer_medium thermal.test_peer_vapour PROPERTIES
+                           TIMEOUT 120 LABELS "thermal;runtime" SKIP_RETURN_CODE 77)
+    else()
+      add_test(NAME thermal.${_t} COMMAND ${_t})
+    endif()
     set_tests_properties(thermal.${_t} PROPERTIES TIMEOUT 120 LABELS "thermal;runtime"
                          SKIP_RETURN_CODE 77)
   endforeach()

@@ -227,23 +227,35 @@ def _free_arg(item):
     return f"{key}={nums[0]}" + (f":{nums[1]}:{nums[2]}" if len(nums) == 3 else "")
 
 
-def fit(scene, data, free, *, window=None, starts=None, jacobian="auto", plot=None, timeout=None):
+def fit(scene, data, free=None, *, models=None, window=None, starts=None, jacobian="auto",
+        plot=None, timeout=None):
     """Fit free scene keys to a measured radius history with `hyperbubble fit` (docs/fitting.md).
 
     data: the path of a CSV with columns t_s, R_m[, sigma_m], or a (t, R) or (t, R, sigma)
     tuple of 1-d arrays (written to a temporary CSV).  free: a list of 'key', ('key', init) or
     ('key', init, lo, hi).  window: (t0, t1).  starts: the number of starts.  jacobian: 'auto'
     (forward sensitivities where every key has one, else fd), 'fd' or 'analytic'.
-    plot: a path for the fit plot.  Returns the JSON report as a dict (status, parameters
+    plot: a path for the fit plot.  models: a list of model names (`--models`: each candidate
+    fitted with its own parameters free plus `free`, ranked by AIC and BIC; the report is the
+    best model's by BIC with "models", "best_aic", "best_bic").  Returns the JSON report as a dict (status, parameters
     {key: {value, stderr, ci95}}, correlation, chi2, aic, bic, ...); a failed fit comes back
     with its status, bad input raises ValueError/TypeError (SceneError for the scene)."""
     if not isinstance(scene, Scene):
         raise TypeError(f"scene: expected a hyperbubble.Scene, got {type(scene).__name__}")
+    if free is None:
+        free = []
     if isinstance(free, (str, tuple)):
         free = [free]
-    if not isinstance(free, list) or not free:
+    if not isinstance(free, list) or (not free and models is None):
         raise TypeError("free: expected a non-empty list of keys")
     fargs = []
+    if models is not None:
+        if isinstance(models, str):
+            models = [models]
+        if (not isinstance(models, (list, tuple)) or not models
+                or not all(isinstance(m, str) and m and "," not in m for m in models)):
+            raise TypeError("models: expected a non-empty list of model names")
+        fargs += ["--models", ",".join(models)]
     for item in free:
         fargs += ["--free", _free_arg(item)]
     if jacobian not in ("fd", "analytic", "auto"):

@@ -10,7 +10,8 @@ get_filename_component(_hb_root ${_hb_cli_dir}/../.. ABSOLUTE)
 
 set(HB_CLI_SOURCES ${_hb_cli_dir}/cli_main.c ${_hb_cli_dir}/cli_run.c ${_hb_cli_dir}/cli_analyze.c
                    ${_hb_cli_dir}/cli_tools.c ${_hb_cli_dir}/cli_output.c ${_hb_cli_dir}/cli_models.c
-                   ${_hb_cli_dir}/cli_fit.c ${_hb_cli_dir}/fit_core.c ${_hb_cli_dir}/fit_data.c)
+                   ${_hb_cli_dir}/cli_fit.c ${_hb_cli_dir}/fit_core.c ${_hb_cli_dir}/fit_data.c
+                   ${_hb_cli_dir}/fit_models.c)
 add_executable(hyperbubble ${HB_CLI_SOURCES})
 target_link_libraries(hyperbubble PRIVATE hyperbubble_lib)
 target_compile_options(hyperbubble PRIVATE ${HB_WARNINGS})

@@ -11,6 +11,7 @@
 #include "cli_output.h"
 #include "fit_core.h"
 #include "fit_data.h"
+#include "fit_models.h"
 #include "hb_json.h"
 #include "hyperbubble.h"
 
@@ -21,7 +22,7 @@ static void fit_help(FILE *fp) {
           "usage: hyperbubble fit SCENE.toml --data frames.csv --free KEY[=INIT[:LO:HI]] ...\n"
           "                       [-o fit.json] [--window t0:t1] [--starts N]\n"
           "                       [--jacobian auto|fd|analytic] [--set section.key=value ...]\n"
-          "                       [--plot fit.png]\n\n"
+          "                       [--plot fit.png] [--models A,B,...]\n\n"
           "Fits free scene keys to a measured radius history by Levenberg-Marquardt\n"
           "(docs/fitting.md) and writes the estimates, standard errors, 95%% intervals,\n"
           "correlations and information criteria as JSON to stdout or -o FILE, and as a\n"
@@ -41,6 +42,12 @@ static void fit_help(FILE *fp) {
           "                    key has one, else fd (default); 'analytic' insists on them;\n"
           "                    'fd': central differences in the fitted coordinates\n"
           "  --set K=V         override a scene key before fitting\n"
+          "  --models A,B,...  model selection: fit each registered model (its parameters\n"
+          "                    free, at the start the scene's model switched to it, plus the\n"
+          "                    --free keys; a --free medium.parameters.NAME applies to the\n"
+          "                    models that have NAME) and rank them by AIC and BIC with\n"
+          "                    Akaike weights; the report is the best model's by BIC with a\n"
+          "                    \"models\" array (--free is then optional)\n"
           "  -o FILE           the JSON report to FILE instead of stdout\n"
           "  --plot FILE.png   the frames with error bars, the fitted R(t) and the residuals\n"
           "                    (.png .pdf .svg .eps .ps; needs Python 3 with matplotlib)\n"
@@ -57,7 +64,7 @@ static void jnum(FILE *fp, double x) {
 }
 
 static void write_json(FILE *fp, const fit_problem *p, const fit_result *r, const char *scene_path,
-                       const char *data_path, const char *window, int ok) {
+                       const char *data_path, const char *window, int ok, const fit_models *ms) {
   fputs("{\n  \"status\": ", fp);
   hb_json_write_string(fp, r->status);
   fputs(",\n  \"message\": ", fp);
@@ -171,7 +178,11 @@ static void write_json(FILE *fp, const fit_problem *p, const fit_result *r, cons
   }
   fputs(", \"message\": ", fp);
   hb_json_write_string(fp, ok ? r->ident_message : "");
-  fputs("},\n  \"provenance\": {\"version\": ", fp);
+  fputs("},\n", fp);
+  if (ms != NULL) {
+    fit_models_write_json(fp, ms);
+  }
+  fputs("  \"provenance\": {\"version\": ", fp);
   hb_json_write_string(fp, hb_version());
   fputs(", \"scene\": ", fp);
   hb_json_write_string(fp, scene_path);
@@ -253,16 +264,17 @@ static void write_table(FILE *fp, const fit_problem *p, const fit_result *r, int
 }
 
 static int write_report(const char *out, const fit_problem *p, const fit_result *r,
-                        const char *scene_path, const char *data_path, const char *window, int ok) {
+                        const char *scene_path, const char *data_path, const char *window, int ok,
+                        const fit_models *ms) {
   if (out == NULL) {
-    write_json(stdout, p, r, scene_path, data_path, window, ok);
+    write_json(stdout, p, r, scene_path, data_path, window, ok, ms);
     return 0;
   }
   hb_out o;
   if (hb_out_open(&o, out) != 0) {
     return 2;
   }
-  write_json(o.fp, p, r, scene_path, data_path, window, ok);
+  write_json(o.fp, p, r, scene_path, data_path, window, ok, ms);
   return hb_out_close(&o);
 }
 
@@ -356,9 +368,48 @@ static int parse_window(const char *s, double *t0, double *t1) {
   return *e1 == '\0' && *e2 == '\0' && isfinite(*t0) && isfinite(*t1) ? 0 : -1;
 }
 
+/* --models: every candidate fitted (fit_models.c); the report is the best model's by BIC with
+ * the ranking added, the plot the best model's */
+static int fit_with_models(const char *models, const char *scene_path, char **sets, int nset,
+                           const hb_scene *scene, const fit_data *data, char **frees, int nfree,
+                           int starts, fit_jacobian_kind jk, const char *out, const char *png,
+                           const char *data_path, const char *window) {
+  fit_models *ms = malloc(sizeof *ms);
+  char err[1024];
+  if (ms == NULL) {
+    fprintf(stderr, "hyperbubble fit: out of memory\n");
+    return 2;
+  }
+  int rc = fit_models_setup(ms, models, scene_path, sets, nset, scene, data, frees, nfree, err,
+                            sizeof err);
+  if (rc == 0 && (rc = fit_models_run(ms, starts, jk, err, sizeof err)) != 0) {
+    fit_models_free(ms);
+  }
+  if (rc != 0) {
+    fprintf(stderr, "hyperbubble fit: %s\n", err);
+    free(ms);
+    return rc;
+  }
+  const fit_model_entry *best = &ms->m[ms->best_bic >= 0 ? (size_t)ms->best_bic : ms->order[0]];
+  int ok = best->ok;
+  fit_models_write_table(stderr, ms);
+  fprintf(stderr, "best by BIC: %s\n", ok ? best->name : "none (every model failed)");
+  write_table(stderr, best->p, best->res, ok);
+  rc = write_report(out, best->p, best->res, scene_path, data_path, window, ok, ms);
+  if (rc == 0 && ok && png != NULL) {
+    rc = plot(best->p, best->res, png, scene_path);
+  }
+  if (rc == 0 && !ok) {
+    rc = 1;
+  }
+  fit_models_free(ms);
+  free(ms);
+  return rc;
+}
+
 int hb_cli_fit(int argc, char **argv) {
   const char *scene_path = NULL, *data_path = NULL, *out = NULL, *window = NULL, *png = NULL;
-  const char *jac = "auto";
+  const char *jac = "auto", *models = NULL;
   char *frees[MAX_FREE + 1];
   char *sets[FIT_MAX_SETS];
   int nfree = 0, nset = 0;
@@ -405,8 +456,11 @@ int hb_cli_fit(int argc, char **argv) {
     } else if (strcmp(a, "--plot") == 0 && more) {
       png = argv[++i];
     } else if (strcmp(a, "--models") == 0 && more) {
-      fprintf(stderr, "hyperbubble fit: %s is not implemented yet (docs/fitting.md)\n", a);
-      return 2;
+      if (models != NULL) {
+        fprintf(stderr, "hyperbubble fit: --models given twice: give one comma-separated list\n");
+        return 2;
+      }
+      models = argv[++i];
     } else if (a[0] == '-' && a[1] != '\0') {
       fprintf(stderr, "hyperbubble fit: unknown option or missing value: %s\n", a);
       fit_help(stderr);
@@ -435,7 +489,7 @@ int hb_cli_fit(int argc, char **argv) {
     fprintf(stderr, "hyperbubble fit: --jacobian %s: expected fd, analytic or auto\n", jac);
     return 2;
   }
-  if (nfree == 0) {
+  if (nfree == 0 && models == NULL) {
     fprintf(stderr, "hyperbubble fit: nothing to fit: give at least one --free KEY\n");
     return 2;
   }
@@ -481,6 +535,13 @@ int hb_cli_fit(int argc, char **argv) {
     hb_scene_free(scene);
     return 2;
   }
+  if (models != NULL) {
+    rc = fit_with_models(models, scene_path, sets, nset, scene, &data, frees, nfree, (int)starts,
+                         jk, out, png, data_path, window);
+    fit_data_free(&data);
+    hb_scene_free(scene);
+    return rc;
+  }
   fit_problem *p = malloc(sizeof *p);
   fit_result *res = malloc(sizeof *res);
   rc = p == NULL || res == NULL ? 2 : 0;
@@ -504,7 +565,7 @@ int hb_cli_fit(int argc, char **argv) {
   } else {
     int ok = strcmp(res->status, "ok") == 0;
     write_table(stderr, p, res, ok);
-    rc = write_report(out, p, res, scene_path, data_path, window, ok);
+    rc = write_report(out, p, res, scene_path, data_path, window, ok, NULL);
     if (rc == 0 && ok && png != NULL) {
       rc = plot(p, res, png, scene_path);
     }

@@ -361,6 +361,9 @@ static hb_scene *eval_scene(fit_problem *p, const double *u, const double *tm, s
   for (int i = 0; rc == 0 && i < p->nset; i++) {
     rc = hb_scene_set(s, p->sets[i], err, sizeof err);
   }
+  if (rc == 0 && p->model != NULL) {
+    rc = hb_scene_set_model(s, p->model, p->model_params, err, sizeof err);
+  }
   for (size_t j = 0; rc == 0 && j < p->nkeys; j++) {
     if (!p->keys[j].shift) {
       snprintf(buf, sizeof buf, "%s=%.17g", p->keys[j].key, key_value(&p->keys[j], u[j]));

@@ -34,6 +34,11 @@ typedef struct fit_problem {
   const char *scene_path;
   char **sets; /* --set overrides applied before the free keys */
   int nset;
+  /* a model to switch to after the --set overrides, with these parameters (hb_scene_set_model;
+   * the free keys are set after it), or NULL: the scene's; set after fit_problem_init
+   * (fit_models.c) */
+  const char *model;
+  double model_params[HB_MODEL_MAX_PARAMS];
   const fit_data *data;
   int sigma_known; /* the frames carry sigma_m */
   double wscale;   /* the common weight when sigma is estimated, m */

@@ -1137,6 +1137,212 @@ int hb_scene_set(hb_scene *s, const char *assignment, char *err, size_t errlen) 
   return 0;
 }
 
+/* ------------------------------------------------------------- model switch */
+
+/* E(L) of the neo-Hookean solid, Gaudron et al. (2015) eq. (2.18): eta/2 (5 - 4/L - 1/L^4) */
+static double nh_E(double eta, double L) {
+  return 0.5 * eta * (5.0 - 4.0 / L - 1.0 / (L * L * L * L));
+}
+
+/* How far the model at p is from the neo-Hookean solid of its own linear shear modulus
+ * eta(p) > 0: the largest |E - E_NH| / max(|E_NH|, eta |L - 1|) on stretches from 0.3 to 8;
+ * INFINITY when eta(p) is not positive or a stretch is outside the model's domain */
+static double nh_distance(const hb_model *m, const double *p) {
+  double eta = m->shear_modulus(p);
+  if (!(eta > 0.0) || !isfinite(eta)) {
+    return INFINITY;
+  }
+  static const double Ls[] = {0.3, 0.6, 0.9, 1.1, 1.5, 2.5, 4.0, 8.0};
+  double Lmin = 0.0, Lmax = INFINITY, d = 0.0;
+  m->domain(p, &Lmin, &Lmax);
+  for (size_t i = 0; i < sizeof Ls / sizeof Ls[0]; i++) {
+    if (!(Ls[i] > Lmin && Ls[i] < Lmax)) {
+      return INFINITY;
+    }
+    hb_elastic e;
+    m->elastic(Ls[i], p, &e);
+    double ref = nh_E(eta, Ls[i]);
+    double r = fabs(e.E - ref) / fmax(fabs(ref), eta * fabs(Ls[i] - 1.0));
+    if (!(r <= INFINITY)) {
+      return INFINITY;
+    }
+    d = fmax(d, r);
+  }
+  return d;
+}
+
+/* The starting parameters of model m on a scene whose model is `old` with parameters `op`
+ * (docs/scene-format.md, "Switching the model"): the registry's defaults; a parameter named as
+ * one of old's keeps its value; of the others whose range contains 0, the largest set that
+ * makes m the neo-Hookean solid when 0 (its nested point) is 0; and when no parameter in Pa
+ * kept a value by name, the Pa parameters are scaled by one factor so that m's linear shear
+ * modulus is old's (E is homogeneous of degree one in the moduli). */
+static void switch_params(const hb_model *m, const hb_model *old, const double *op, double *p) {
+  int kept[HB_MODEL_MAX_PARAMS] = {0}, pa_kept = 0;
+  hb_model_default_params(m, p);
+  for (int i = 0; i < m->n_params; i++) {
+    int j = hb_model_param_index(old, m->params[i].name);
+    if (j >= 0 && op[j] >= m->params[i].min_value && op[j] <= m->params[i].max_value) {
+      p[i] = op[j];
+      kept[i] = 1;
+      pa_kept |= strcmp(m->params[i].unit, "Pa") == 0;
+    }
+  }
+  int cand[HB_MODEL_MAX_PARAMS], nc = 0;
+  for (int i = 0; i < m->n_params; i++) {
+    if (!kept[i] && m->params[i].min_value <= 0.0 && m->params[i].max_value >= 0.0) {
+      cand[nc++] = i;
+    }
+  }
+  unsigned best = 0;
+  int best_n = 0;
+  for (unsigned mask = 1; mask < (1u << nc); mask++) {
+    double q[HB_MODEL_MAX_PARAMS];
+    memcpy(q, p, sizeof q);
+    int n = 0;
+    for (int b = 0; b < nc; b++) {
+      if (mask & (1u << b)) {
+        q[cand[b]] = 0.0;
+        n++;
+      }
+    }
+    if (n > best_n && nh_distance(m, q) <= 1e-9) {
+      best = mask;
+      best_n = n;
+    }
+  }
+  for (int b = 0; b < nc; b++) {
+    if (best & (1u << b)) {
+      p[cand[b]] = 0.0;
+    }
+  }
+  /* a parameter with no nested value: the point of a grid over its range (ends left out: the
+   * fit cannot start on a bound) nearest to neo-Hookean, when it is clearly nearer than the
+   * default (Fung's alpha -> 0, Gent's J_m -> infinity, Ogden's alpha = 2) */
+  for (int i = 0; i < m->n_params; i++) {
+    const hb_param_info *pi = &m->params[i];
+    int zeroed = 0;
+    for (int b = 0; b < nc; b++) {
+      zeroed |= cand[b] == i && (best & (1u << b));
+    }
+    if (kept[i] || zeroed || !isfinite(pi->min_value) || !isfinite(pi->max_value) ||
+        !(pi->max_value > pi->min_value)) {
+      continue;
+    }
+    int lg = pi->min_value > 0.0;
+    double a = lg ? log(pi->min_value) : pi->min_value, b = lg ? log(pi->max_value) : pi->max_value;
+    double q[HB_MODEL_MAX_PARAMS];
+    memcpy(q, p, sizeof q);
+    double d_best = 0.5 * nh_distance(m, p), v_best = p[i];
+    enum { NGRID = 60 };
+    for (int g = 1; g < NGRID; g++) {
+      double u = a + (b - a) * g / NGRID;
+      q[i] = lg ? exp(u) : u;
+      double d = nh_distance(m, q);
+      if (d < d_best) {
+        d_best = d;
+        v_best = q[i];
+      }
+    }
+    p[i] = v_best;
+  }
+  double eta_old = old->shear_modulus(op), eta = m->shear_modulus(p);
+  if (!pa_kept && eta_old > 0.0 && eta > 0.0 && isfinite(eta_old) && isfinite(eta)) {
+    double f = eta_old / eta;
+    for (int i = 0; i < m->n_params; i++) {
+      if (strcmp(m->params[i].unit, "Pa") == 0) {
+        p[i] = fmin(fmax(p[i] * f, m->params[i].min_value), m->params[i].max_value);
+      }
+    }
+  }
+}
+
+int hb_scene_set_model(hb_scene *s, const char *model, const double *params, char *err,
+                       size_t errlen) {
+  if (s == NULL || model == NULL) {
+    return HB_E_ARG;
+  }
+  const hb_model *m = hb_model_find(model);
+  if (m == NULL) {
+    if (err != NULL && errlen > 0) {
+      char names[512] = "";
+      for (size_t i = 0; i < hb_model_count(); i++) {
+        size_t len = strlen(names);
+        snprintf(names + len, sizeof names - len, "%s%s", i ? ", " : "", hb_model_at(i)->name);
+      }
+      snprintf(err, errlen, "%s: medium.model: unknown model \"%s\" (registered: %s)", s->name,
+               model, names);
+    }
+    return HB_E_SCENE;
+  }
+  double p[HB_MODEL_MAX_PARAMS];
+  if (params != NULL) {
+    memcpy(p, params, (size_t)m->n_params * sizeof *p);
+  } else {
+    switch_params(m, s->cfg.model, s->cfg.params, p);
+  }
+  /* the new values: the scene's without medium.model and medium.parameters.*, then those */
+  size_t cap = s->n_vals + 1 + (size_t)m->n_params;
+  hb_tv *nv = calloc(cap, sizeof *nv);
+  char *ov = malloc(strlen(model) + 64);
+  char **ovs = realloc(s->overrides, (s->n_overrides + 1) * sizeof *ovs);
+  if (ovs != NULL) {
+    s->overrides = ovs;
+  }
+  int rc = nv == NULL || ov == NULL || ovs == NULL ? HB_E_NOMEM : 0;
+  size_t n = 0;
+  for (size_t i = 0; rc == 0 && i < s->n_vals; i++) {
+    const char *k = s->vals[i].key;
+    if (strcmp(k, "medium.model") == 0 || strncmp(k, "medium.parameters.", 18) == 0) {
+      continue;
+    }
+    rc = tv_copy(&nv[n], &s->vals[i]);
+    n += rc == 0;
+  }
+  if (rc == 0) {
+    nv[n].type = HB_TV_STRING;
+    nv[n].key = dup_str("medium.model");
+    nv[n].str = dup_str(model);
+    rc = nv[n].key == NULL || nv[n].str == NULL ? HB_E_NOMEM : 0;
+    n++;
+  }
+  for (int i = 0; rc == 0 && i < m->n_params; i++) {
+    char key[160];
+    snprintf(key, sizeof key, "medium.parameters.%s", m->params[i].name);
+    nv[n].type = HB_TV_FLOAT;
+    nv[n].num = p[i];
+    nv[n].key = dup_str(key);
+    rc = nv[n].key == NULL ? HB_E_NOMEM : 0;
+    n++;
+  }
+  if (rc != 0) {
+    hb_toml_free(nv, n);
+    free(ov);
+    if (err != NULL && errlen > 0) {
+      snprintf(err, errlen, "%s: out of memory", s->name);
+    }
+    return HB_E_NOMEM;
+  }
+  hb_tv *old = s->vals;
+  size_t old_n = s->n_vals;
+  s->vals = nv;
+  s->n_vals = n;
+  rc = hb_scene_resolve(s, err, errlen);
+  if (rc != 0) {
+    s->vals = old;
+    s->n_vals = old_n;
+    hb_toml_free(nv, n);
+    free(ov);
+    (void)hb_scene_resolve(s, NULL, 0); /* it was valid before */
+    return rc;
+  }
+  hb_toml_free(old, old_n);
+  /* provenance: the switch as the override it stands for */
+  snprintf(ov, strlen(model) + 64, "medium.model=%s (parameters replaced)", model);
+  s->overrides[s->n_overrides++] = ov;
+  return 0;
+}
+
 void hb_scene_free(hb_scene *s) {
   if (s == NULL) {
     return;

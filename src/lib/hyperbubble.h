@@ -152,6 +152,21 @@ int hb_scene_load_string(const char *text, const char *name, hb_scene **out, cha
  * error the scene is left as it was. */
 int hb_scene_set(hb_scene *scene, const char *assignment, char *err, size_t errlen);
 
+/* Switch the scene's model to `model` (a registered name), replacing medium.model and the whole
+ * [medium.parameters] table with the model's parameters: params[0..n_params) in spec order, or,
+ * when params is NULL, starting values from the scene's present model (docs/scene-format.md,
+ * "Switching the model"): a parameter that shares its name with one of the old model's keeps
+ * that value; the largest set of the others whose ranges contain 0 and which make the model
+ * neo-Hookean at 0 (its nested point: Mooney-Rivlin's shear_modulus_2, quadratic_kv's alpha)
+ * start at 0; each remaining one at the point of a grid over its range nearest to neo-Hookean
+ * (Fung's alpha near its lower bound) when that is clearly nearer than its registry default,
+ * else at the default; and when no parameter in Pa kept a value by name, the parameters in Pa
+ * are scaled so that the linear shear modulus is the old model's.  The scene is validated
+ * again; on error it is left as it was.  The overrides list it as
+ * "medium.model=NAME (parameters replaced)". */
+int hb_scene_set_model(hb_scene *scene, const char *model, const double *params, char *err,
+                       size_t errlen);
+
 /* A new scene equal to `scene` (its values, overrides, name, folder and SHA-256), validated
  * again but not read or parsed again: a sweep makes one per point from a base scene.
  * `scene` is only read, so threads may clone one scene at once. */

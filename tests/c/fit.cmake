@@ -1,7 +1,7 @@
 # `hyperbubble fit` (docs/fitting.md): recovery of the bundled gel example, noise-free
 # recovery, covariance against a direct computation, bounds, every refusal of bad input.
 if(TARGET hyperbubble)
-  foreach(_cls Recovery Covariance Determinism Plot BadInput Analytic)
+  foreach(_cls Recovery Covariance Determinism Plot BadInput Analytic ModelSelection)
     add_test(NAME fit.${_cls}
              COMMAND ${CMAKE_COMMAND} -E env HB_CLI=$<TARGET_FILE:hyperbubble>
                      HB_SOURCE_DIR=${PROJECT_SOURCE_DIR}

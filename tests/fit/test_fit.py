@@ -424,9 +424,103 @@ class BadInput(unittest.TestCase):
     def test_not_built(self):
         self.check(self.FREE + ["--free", "medium.density", "--jacobian", "analytic"],
                    "--jacobian analytic: key 'medium.density': no forward sensitivity")
-        self.check(self.FREE + ["--models", "neo_hookean"], "--models is not implemented yet")
         self.check(self.FREE + ["--jacobian", "exact"], "--jacobian exact: expected fd, analytic or auto")
         self.check(self.FREE + ["--starts", "0"], "--starts 0: expected an integer")
+
+    def test_models(self):
+        c = self.check
+        c(["--models", "neo_hookean,nosuch"], "--models: unknown model 'nosuch' (registered: ")
+        r = fit("--data", FRAMES, "--models", "nosuch")
+        self.assertIn("mooney_rivlin", r.stderr)  # the known models are listed
+        c(["--models", "neo_hookean,fung,neo_hookean"], "model 'neo_hookean' is given twice")
+        c(["--models", "neo_hookean,,fung"], "an entry is empty")
+        c(["--models", "neo_hookean", "--models", "fung"], "--models given twice")
+        # newtonian has no parameter: with no other --free key there is nothing to fit
+        c(["--models", "neo_hookean,newtonian"], "model 'newtonian' has no parameter and no "
+          "--free key applies to it: nothing to fit")
+        # a parameter that no candidate has (one that only some have applies to those)
+        c(["--models", "neo_hookean,fung", "--free", "medium.parameters.shear_modulus_2"],
+          "--free medium.parameters.shear_modulus_2: no candidate model has the parameter "
+          "'shear_modulus_2'")
+        # 3 frames: mooney_rivlin has 2 parameters + the viscosity
+        c(["--models", "neo_hookean,mooney_rivlin", "--free", MU],
+          "--models mooney_rivlin: 3 frames (in the window) for its 3 free keys", self.OK)
+        c(["--models", "neo_hookean", "--free", MU + "=2:0.01:1"], "must lie strictly inside")
+
+
+class ModelSelection(unittest.TestCase):
+    """--models (docs/fitting.md, "Model selection"); the 4 x 10 seed study is
+    bench/fit_models.py."""
+
+    def run_models(self, csv, models, *extra):
+        with tempfile.TemporaryDirectory() as t:
+            out = os.path.join(t, "fit.json")
+            r = fit("--data", csv, "--models", models, "--free", MU, "-o", out, *extra)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("ranked by BIC", r.stderr)
+            with open(out) as f:
+                return json.load(f)
+
+    def check_ranking(self, d):
+        ok = [m for m in d["models"] if m["status"] == "ok"]
+        bics = [m["bic"] for m in ok]
+        self.assertEqual(bics, sorted(bics))  # ranked by BIC
+        self.assertEqual(d["best_bic"], ok[0]["model"])
+        self.assertEqual(d["model"], d["best_bic"])
+        self.assertEqual(d["best_aic"], min(ok, key=lambda m: m["aic"])["model"])
+        # Akaike weights w_i = exp(-D_i/2) / sum_j exp(-D_j/2), D = AIC - min AIC
+        amin = min(m["aic"] for m in ok)
+        z = sum(math.exp(-(m["aic"] - amin) / 2) for m in ok)
+        for m in ok:
+            self.assertAlmostEqual(m["akaike_weight"], math.exp(-(m["aic"] - amin) / 2) / z, 12)
+            self.assertAlmostEqual(m["delta_aic"], m["aic"] - amin, 9)
+        self.assertAlmostEqual(sum(m["akaike_weight"] for m in ok), 1.0, 12)
+        # the top-level report is the best model's single fit
+        best = ok[0]
+        self.assertEqual(d["bic"], best["bic"])
+        self.assertEqual(sorted(d["parameters"]), sorted(best["parameters"]))
+
+    def test_noise_free_neo_hookean_is_nested(self):
+        # noise-free NH frames: NH wins by BIC; in each nested candidate the extra parameter goes
+        # to its neo-Hookean point 0 (reached through the linear box [0, HI]) and the modulus is
+        # NH's G, to the fit's accuracy (solves at rtol 1e-12: 1e-5 is generous)
+        with tempfile.TemporaryDirectory() as t:
+            csv = os.path.join(t, "clean.csv")
+            frames(csv, "--noise", "0")
+            d = self.run_models(csv, "mooney_rivlin,neo_hookean,quadratic_kv")
+        self.check_ranking(d)
+        self.assertEqual(d["best_bic"], "neo_hookean")
+        m = {x["model"]: x for x in d["models"]}
+        self.assertEqual([x["status"] for x in d["models"]], ["ok"] * 3)
+        for name, mod, extra in (("mooney_rivlin", "shear_modulus_1", "shear_modulus_2"),
+                                 ("quadratic_kv", "shear_modulus", "alpha")):
+            p = m[name]["parameters"]
+            e = p["medium.parameters." + extra]
+            self.assertEqual(e["scale"], "linear", name)
+            self.assertEqual(e["bounds"][0], 0.0, name)
+            self.assertEqual(e["at_bound"], "lower", name)
+            g = p["medium.parameters." + mod]["value"]
+            self.assertLess(abs(g / 2500.0 - 1), 1e-5, name)
+            self.assertEqual(m[name]["k"], 3)
+            # BIC adds ln(n) per key: the extra key costs ln 100 and buys nothing
+            self.assertGreater(m[name]["bic"] - m["neo_hookean"]["bic"], 0.0)
+
+    def test_start_of_a_switched_model(self):
+        # hb_scene_set_model: Mooney-Rivlin's eta1 starts at the scene's linear shear modulus
+        # (no parameter shares a name with neo-Hookean's: the moduli are scaled to it), eta2 at
+        # its nested point; Fung's alpha near the lower end of its range, where Fung tends to
+        # neo-Hookean (0 is outside it); shear_modulus keeps the scene's value by name
+        d = self.run_models(FRAMES, "neo_hookean,mooney_rivlin,fung", "--set",
+                            G + "=3000", "--window", "0:1e-5")
+        m = {x["model"]: x["parameters"] for x in d["models"]}
+        self.assertEqual(m["neo_hookean"][G]["init"], 3000.0)
+        self.assertEqual(m["fung"][G]["init"], 3000.0)
+        a = m["fung"]["medium.parameters.alpha"]
+        self.assertEqual(a["scale"], "log")
+        self.assertEqual(a["bounds"], [1e-4, 100.0])
+        mr = m["mooney_rivlin"]
+        self.assertAlmostEqual(mr["medium.parameters.shear_modulus_1"]["init"], 3000.0, 9)
+        self.assertEqual(mr["medium.parameters.shear_modulus_2"]["bounds"], [0.0, 3e6])
 
 
 if __name__ == "__main__":

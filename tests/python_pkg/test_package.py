@@ -491,6 +491,21 @@ def test_fit_from_arrays_equals_fit_from_file():
     assert a["parameters"] == b["parameters"]
 
 
+def test_fit_models_equals_cli_fit_models(tmp_path):
+    # models= is `--models` (docs/fitting.md, "Model selection"): the same ranking and report
+    out = tmp_path / "cli.json"
+    run_cli("fit", LASER, "--data", FRAMES, "--models", "neo_hookean,linear_elastic",
+            "--free", "medium.viscosity", "-o", out)
+    want = json.loads(out.read_text())
+    got = hb.fit(hb.Scene.load(str(LASER)), str(FRAMES), ["medium.viscosity"],
+                 models=["neo_hookean", "linear_elastic"])
+    assert [m["model"] for m in got["models"]] == [m["model"] for m in want["models"]]
+    assert got["best_bic"] == want["best_bic"] and got["model"] == got["best_bic"]
+    assert _numbers(got)["parameters"] == _numbers(want)["parameters"]
+    with pytest.raises(TypeError, match="models"):
+        hb.fit(hb.Scene.load(str(LASER)), str(FRAMES), models=["neo_hookean,fung"])
+
+
 def test_fit_bad_arguments():
     scene = hb.Scene.load(str(LASER))
     with pytest.raises(TypeError, match="scene"):

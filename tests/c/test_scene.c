@@ -223,6 +223,57 @@ static void test_clone(void **state) {
   assert_null(c);
 }
 
+/* hb_scene_set_model (docs/scene-format.md, "Switching the model"): the parameter table is
+ * replaced whole, shared names keep their values, the extra parameters start at the
+ * neo-Hookean point, the moduli are scaled to the linear shear modulus; a refused switch leaves
+ * the scene as it was. */
+static void test_set_model(void **state) {
+  (void)state;
+  char err[512];
+  hb_scene *s = NULL;
+  assert_int_equal(
+      hb_scene_load_string(edit(9, "shear_modulus = 2.5e3"), "s.toml", &s, err, sizeof err), 0);
+  /* the plain override keeps [medium.parameters] and is refused */
+  assert_int_equal(hb_scene_set(s, "medium.model=mooney_rivlin", err, sizeof err), HB_E_SCENE);
+  assert_non_null(strstr(err, "has no parameter \"shear_modulus\""));
+  /* Mooney-Rivlin: no name shared; eta2 = 0 makes it neo-Hookean, eta1 is scaled to G */
+  assert_int_equal(hb_scene_set_model(s, "mooney_rivlin", NULL, err, sizeof err), 0);
+  const hb_config *c = hb_scene_config(s);
+  assert_string_equal(c->model->name, "mooney_rivlin");
+  assert_true(fabs(c->params[0] - 2.5e3) <= 1e-12 * 2.5e3 && c->params[1] == 0.0);
+  assert_string_equal(hb_scene_override(s, hb_scene_override_count(s) - 1),
+                      "medium.model=mooney_rivlin (parameters replaced)");
+  /* back to neo-Hookean: its one modulus is the linear shear modulus eta1 + eta2 */
+  assert_int_equal(hb_scene_set_model(s, "neo_hookean", NULL, err, sizeof err), 0);
+  assert_true(fabs(hb_scene_config(s)->params[0] - 2.5e3) <= 1e-12 * 2.5e3);
+  /* quadratic_kv: shear_modulus by name, alpha at its nested point 0 */
+  assert_int_equal(hb_scene_set_model(s, "quadratic_kv", NULL, err, sizeof err), 0);
+  c = hb_scene_config(s);
+  assert_true(c->params[0] == 2.5e3 && c->params[1] == 0.0);
+  /* Fung: alpha = 0 is outside its range [1e-4, 100]; the grid point nearest to neo-Hookean is
+   * the first above 1e-4 (a 60-step grid in ln alpha: 1e-4 * 10^(6/60)) */
+  assert_int_equal(hb_scene_set_model(s, "fung", NULL, err, sizeof err), 0);
+  c = hb_scene_config(s);
+  assert_true(c->params[0] == 2.5e3);
+  assert_true(fabs(c->params[1] / (1e-4 * pow(10.0, 0.1)) - 1.0) < 1e-9);
+  /* explicit values; one outside the range is refused and the scene is unchanged */
+  const double mr[] = {1e3, 5e2}, bad[] = {1e3, -1.0};
+  assert_int_equal(hb_scene_set_model(s, "mooney_rivlin", bad, err, sizeof err), HB_E_SCENE);
+  assert_non_null(strstr(err, "shear_modulus_2"));
+  assert_string_equal(hb_scene_config(s)->model->name, "fung");
+  assert_int_equal(hb_scene_set_model(s, "mooney_rivlin", mr, err, sizeof err), 0);
+  c = hb_scene_config(s);
+  assert_true(c->params[0] == 1e3 && c->params[1] == 5e2);
+  assert_int_equal(hb_scene_set_model(s, "nosuch", NULL, err, sizeof err), HB_E_SCENE);
+  assert_non_null(strstr(err, "unknown model \"nosuch\" (registered: "));
+  /* the switch survives a clone */
+  hb_scene *k = NULL;
+  assert_int_equal(hb_scene_clone(s, &k, err, sizeof err), 0);
+  assert_true(hb_scene_config(k)->params[1] == 5e2);
+  hb_scene_free(k);
+  hb_scene_free(s);
+}
+
 static void test_table_csv_validation(void **state) {
   (void)state;
   char dir[] = "/tmp/hb_scene_test_XXXXXX";
@@ -303,6 +354,7 @@ int main(void) {
       cmocka_unit_test(test_initial_velocity_paper),
       cmocka_unit_test(test_set_overrides),
       cmocka_unit_test(test_clone),
+      cmocka_unit_test(test_set_model),
       cmocka_unit_test(test_table_csv_validation),
       cmocka_unit_test(test_files),
   };

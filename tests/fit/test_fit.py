@@ -505,22 +505,54 @@ class ModelSelection(unittest.TestCase):
             # BIC adds ln(n) per key: the extra key costs ln 100 and buys nothing
             self.assertGreater(m[name]["bic"] - m["neo_hookean"]["bic"], 0.0)
 
+    def test_noisy_generator_has_lowest_bic(self):
+        # the quick version of bench/fit_models.py (the gel set-up, 1 % noise, sigma
+        # estimated): NH frames (seed 1) and quadratic_kv frames (alpha = 0.5, seed 2); each
+        # candidate's fit does not depend on the others, so a subset ranks as the full study
+        with tempfile.TemporaryDirectory() as t:
+            nh = os.path.join(t, "nh.csv")
+            frames(nh, "--seed", "1")
+            d = self.run_models(nh, "neo_hookean,mooney_rivlin,quadratic_kv")
+            self.check_ranking(d)
+            self.assertEqual(d["best_bic"], "neo_hookean")
+            qscene = os.path.join(t, "qkv.toml")
+            with open(SCENE) as f, open(qscene, "w") as g:
+                g.write(f.read().replace('model = "neo_hookean"', 'model = "quadratic_kv"')
+                        .replace("shear_modulus = 2.5e3", "shear_modulus = 2.5e3\nalpha = 0.5"))
+            q = os.path.join(t, "qkv.csv")
+            r = subprocess.run([sys.executable, GEN, CLI, qscene, q, "--seed", "2"],
+                               capture_output=True, text=True)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            d = self.run_models(q, "neo_hookean,quadratic_kv")
+            self.check_ranking(d)
+            self.assertEqual(d["best_bic"], "quadratic_kv")
+            # NH cannot mimic the stiffening: far behind (49 in the study), not a coin toss
+            self.assertGreater(d["models"][1]["delta_bic"], 10.0)
+
     def test_start_of_a_switched_model(self):
         # hb_scene_set_model: Mooney-Rivlin's eta1 starts at the scene's linear shear modulus
         # (no parameter shares a name with neo-Hookean's: the moduli are scaled to it), eta2 at
-        # its nested point; Fung's alpha near the lower end of its range, where Fung tends to
-        # neo-Hookean (0 is outside it); shear_modulus keeps the scene's value by name
-        d = self.run_models(FRAMES, "neo_hookean,mooney_rivlin,fung", "--set",
-                            G + "=3000", "--window", "0:1e-5")
+        # its nested point 0, in a linear box [0, 1000 G] (runtime.test_scene checks the other
+        # rules; Fung is left out here: its quadrature makes every scene load slow)
+        d = self.run_models(FRAMES, "neo_hookean,mooney_rivlin", "--set", G + "=3000",
+                            "--window", "0:1e-5")
         m = {x["model"]: x["parameters"] for x in d["models"]}
         self.assertEqual(m["neo_hookean"][G]["init"], 3000.0)
-        self.assertEqual(m["fung"][G]["init"], 3000.0)
-        a = m["fung"]["medium.parameters.alpha"]
-        self.assertEqual(a["scale"], "log")
-        self.assertEqual(a["bounds"], [1e-4, 100.0])
+        # a candidate that fails is reported with its status and the rest are ranked: Gent with
+        # J_m = 20 cannot hold R(0)/R0 = 6 (I1 - 3 = 69 > J_m: outside its domain)
+        d = self.run_models(FRAMES, "gent,neo_hookean", "--window", "0:1e-5", "--free",
+                            "medium.parameters.locking_invariant=20:10:100")
+        st = {x["model"]: x for x in d["models"]}
+        self.assertEqual(st["gent"]["status"], "init_failed")
+        self.assertIn("outside the domain", st["gent"]["message"])
+        self.assertIsNone(st["gent"]["akaike_weight"])
+        self.assertEqual(st["neo_hookean"]["akaike_weight"], 1.0)
+        self.assertEqual([x["model"] for x in d["models"]], ["neo_hookean", "gent"])
+        self.assertEqual(d["best_bic"], "neo_hookean")
         mr = m["mooney_rivlin"]
         self.assertAlmostEqual(mr["medium.parameters.shear_modulus_1"]["init"], 3000.0, 9)
         self.assertEqual(mr["medium.parameters.shear_modulus_2"]["bounds"], [0.0, 3e6])
+        self.assertEqual(mr["medium.parameters.shear_modulus_2"]["scale"], "linear")
 
 
 if __name__ == "__main__":

@@ -22,6 +22,10 @@ struct hb_scene {
   double *out_times, *prof_times, *tab_t, *tab_p;
   int tab_interp; /* 0 steffen, 1 akima, 2 cspline */
   char *tab_file; /* forcing.file as opened (relative to the scene's folder), or NULL */
+  /* the model's domain at the last resolve (a quadrature model's domain() integrates E many
+   * times; a --set of anything but the model or its parameters leaves it) */
+  const hb_model *dom_model;
+  double dom_params[HB_MODEL_MAX_PARAMS], dom_lo, dom_hi;
 };
 
 /* hb_scene.c */

@@ -692,7 +692,18 @@ static int resolve_bubble(ctx *c) {
   }
   {
     double Lmin = 0.0, Lmax = INFINITY, L = cfg->initial_radius / R0;
-    cfg->model->domain(cfg->params, &Lmin, &Lmax);
+    hb_scene *s = c->s;
+    size_t np = (size_t)cfg->model->n_params * sizeof(double);
+    if (s->dom_model == cfg->model && memcmp(s->dom_params, cfg->params, np) == 0) {
+      Lmin = s->dom_lo;
+      Lmax = s->dom_hi;
+    } else {
+      cfg->model->domain(cfg->params, &Lmin, &Lmax);
+      s->dom_model = cfg->model;
+      memcpy(s->dom_params, cfg->params, np);
+      s->dom_lo = Lmin;
+      s->dom_hi = Lmax;
+    }
     if (!(L > Lmin && L < Lmax)) {
       return fail_at(c, has(c, B_RINIT) ? c->slot[B_RINIT] : c->slot[B_RADIUS],
                      "R(0)/R0 = %g is outside the domain (%g, %g) of model \"%s\" with these "

@@ -9,6 +9,8 @@ if(TARGET hyperbubble)
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/tests/fit)
     set_tests_properties(fit.${_cls} PROPERTIES TIMEOUT 60 LABELS fit)
   endforeach()
+  # --models: about 8 s of CPU (eleven fits), more wall time on a loaded machine
+  set_tests_properties(fit.ModelSelection PROPERTIES TIMEOUT 120)
 endif()
 
 # Forward sensitivities (src/lib/hb_sens.c): generated/hb_km_sens.h against hb_rhs, and

@@ -556,7 +556,7 @@ void fit_models_write_table(FILE *fp, const fit_models *ms) {
       const fit_key *k = &e->p->keys[j];
       const char *name = strncmp(k->key, "medium.parameters.", 18) == 0 ? k->key + 18 : k->key;
       if (e->res->has_se[j]) {
-        fprintf(fp, "%s %s = %.5g ± %.2g %s", j ? "," : "", name, e->res->value[j],
+        fprintf(fp, "%s %s = %.5g +- %.2g %s", j ? "," : "", name, e->res->value[j],
                 e->res->stderr_[j], k->unit);
       } else {
         fprintf(fp, "%s %s = %.5g %s (%s)", j ? "," : "", name, e->res->value[j], k->unit,

@@ -12,6 +12,7 @@
 #include "cli_output.h"
 #include "fit_core.h"
 #include "fit_data.h"
+#include "fit_models.h"
 #include "hb_json.h"
 #include "hyperbubble.h"
 
@@ -23,7 +24,7 @@ static void fit_help(FILE *fp) {
           "                       --free KEY[=INIT[:LO:HI]] ...\n"
           "                       [-o fit.json] [--window t0:t1] [--starts N]\n"
           "                       [--jacobian auto|fd|analytic] [--set section.key=value ...]\n"
-          "                       [--plot fit.png]\n\n"
+          "                       [--plot fit.png] [--models A,B,...]\n\n"
           "Fits free scene keys to a measured radius history by Levenberg-Marquardt\n"
           "(docs/fitting.md) and writes the estimates, standard errors, 95%% intervals,\n"
           "correlations and information criteria as JSON to stdout or -o FILE, and as a\n"
@@ -51,6 +52,12 @@ static void fit_help(FILE *fp) {
           "                    key has one, else fd (default); 'analytic' insists on them;\n"
           "                    'fd': central differences in the fitted coordinates\n"
           "  --set K=V         override a scene key before fitting\n"
+          "  --models A,B,...  model selection: fit each registered model (its parameters\n"
+          "                    free, at the start the scene's model switched to it, plus the\n"
+          "                    --free keys; a --free medium.parameters.NAME applies to the\n"
+          "                    models that have NAME) and rank them by AIC and BIC with\n"
+          "                    Akaike weights; the report is the best model's by BIC with a\n"
+          "                    \"models\" array (--free is then optional)\n"
           "  -o FILE           the JSON report to FILE instead of stdout\n"
           "  --plot FILE.png   the frames with error bars, the fitted R(t) and the residuals\n"
           "                    (.png .pdf .svg .eps .ps; needs Python 3 with matplotlib);\n"
@@ -103,7 +110,7 @@ static void write_experiments(FILE *fp, const fit_problem *p, const fit_result *
 }
 
 static void write_json(FILE *fp, const fit_problem *p, const fit_result *r, const char *scene_path,
-                       const fit_inputs *in, const char *window, int ok) {
+                       const fit_inputs *in, const char *window, int ok, const fit_models *ms) {
   fputs("{\n  \"status\": ", fp);
   hb_json_write_string(fp, r->status);
   fputs(",\n  \"message\": ", fp);
@@ -221,6 +228,9 @@ static void write_json(FILE *fp, const fit_problem *p, const fit_result *r, cons
   if (p->nexp > 1) {
     write_experiments(fp, p, r, in, scene_path, ok);
   }
+  if (ms != NULL) {
+    fit_models_write_json(fp, ms);
+  }
   fputs("  \"provenance\": {\"version\": ", fp);
   hb_json_write_string(fp, hb_version());
   fputs(", \"scene\": ", fp);
@@ -318,16 +328,17 @@ static void write_table(FILE *fp, const fit_problem *p, const fit_result *r, int
 }
 
 static int write_report(const char *out, const fit_problem *p, const fit_result *r,
-                        const char *scene_path, const fit_inputs *in, const char *window, int ok) {
+                        const char *scene_path, const fit_inputs *in, const char *window, int ok,
+                        const fit_models *ms) {
   if (out == NULL) {
-    write_json(stdout, p, r, scene_path, in, window, ok);
+    write_json(stdout, p, r, scene_path, in, window, ok, ms);
     return 0;
   }
   hb_out o;
   if (hb_out_open(&o, out) != 0) {
     return 2;
   }
-  write_json(o.fp, p, r, scene_path, in, window, ok);
+  write_json(o.fp, p, r, scene_path, in, window, ok, ms);
   return hb_out_close(&o);
 }
 
@@ -555,11 +566,50 @@ static int check_inputs(const fit_inputs *in, const char *scene_path, const hb_s
   return 0;
 }
 
+/* --models: every candidate fitted (fit_models.c); the report is the best model's by BIC with
+ * the ranking added, the plot the best model's */
+static int fit_with_models(const char *models, const char *scene_path, char **sets, int nset,
+                           const hb_scene *scene, const fit_data *data, char **frees, int nfree,
+                           int starts, fit_jacobian_kind jk, const char *out, const char *png,
+                           const fit_inputs *in, const char *window) {
+  fit_models *ms = malloc(sizeof *ms);
+  char err[1024];
+  if (ms == NULL) {
+    fprintf(stderr, "hyperbubble fit: out of memory\n");
+    return 2;
+  }
+  int rc = fit_models_setup(ms, models, scene_path, sets, nset, scene, data, frees, nfree, err,
+                            sizeof err);
+  if (rc == 0 && (rc = fit_models_run(ms, starts, jk, err, sizeof err)) != 0) {
+    fit_models_free(ms);
+  }
+  if (rc != 0) {
+    fprintf(stderr, "hyperbubble fit: %s\n", err);
+    free(ms);
+    return rc;
+  }
+  const fit_model_entry *best = &ms->m[ms->best_bic >= 0 ? (size_t)ms->best_bic : ms->order[0]];
+  int ok = best->ok;
+  fit_models_write_table(stderr, ms);
+  fprintf(stderr, "best by BIC: %s\n", ok ? best->name : "none (every model failed)");
+  write_table(stderr, best->p, best->res, ok);
+  rc = write_report(out, best->p, best->res, scene_path, in, window, ok, ms);
+  if (rc == 0 && ok && png != NULL) {
+    rc = plot(best->p, best->res, png, scene_path, in);
+  }
+  if (rc == 0 && !ok) {
+    rc = 1;
+  }
+  fit_models_free(ms);
+  free(ms);
+  return rc;
+}
+
 int hb_cli_fit(int argc, char **argv) {
   const char *scene_path = NULL, *out = NULL, *window = NULL, *png = NULL;
   fit_inputs in;
   memset(&in, 0, sizeof in);
-  const char *jac = "auto";
+  const char *jac = "auto", *models = NULL;
   char *frees[MAX_FREE + 1];
   char *sets[FIT_MAX_SETS];
   int nfree = 0, nset = 0;
@@ -605,8 +655,11 @@ int hb_cli_fit(int argc, char **argv) {
     } else if (strcmp(a, "--plot") == 0 && more) {
       png = argv[++i];
     } else if (strcmp(a, "--models") == 0 && more) {
-      fprintf(stderr, "hyperbubble fit: %s is not implemented yet (docs/fitting.md)\n", a);
-      return 2;
+      if (models != NULL) {
+        fprintf(stderr, "hyperbubble fit: --models given twice: give one comma-separated list\n");
+        return 2;
+      }
+      models = argv[++i];
     } else if (a[0] == '-' && a[1] != '\0') {
       fprintf(stderr, "hyperbubble fit: unknown option or missing value: %s\n", a);
       fit_help(stderr);
@@ -635,7 +688,7 @@ int hb_cli_fit(int argc, char **argv) {
     fprintf(stderr, "hyperbubble fit: --jacobian %s: expected fd, analytic or auto\n", jac);
     return 2;
   }
-  if (nfree == 0) {
+  if (nfree == 0 && models == NULL) {
     fprintf(stderr, "hyperbubble fit: nothing to fit: give at least one --free KEY\n");
     return 2;
   }
@@ -675,7 +728,18 @@ int hb_cli_fit(int argc, char **argv) {
       rc = 2;
     }
   }
-  if (rc == 0) {
+  /* --models fits one experiment (fit_models.c sets up one problem per candidate) */
+  if (rc == 0 && models != NULL && (in.n > 1 || in.scene[0] != NULL)) {
+    fprintf(stderr,
+            "hyperbubble fit: --models with %s is not supported yet: give one --data "
+            "FILE (docs/fitting.md)\n",
+            in.n > 1 ? "several --data experiments" : "a per-experiment scene (--data FILE:SCENE)");
+    rc = 2;
+  }
+  if (rc == 0 && models != NULL) {
+    rc = fit_with_models(models, scene_path, sets, nset, scene, &data[0], frees, nfree, (int)starts,
+                         jk, out, png, &in, window);
+  } else if (rc == 0) {
     p = malloc(sizeof *p);
     res = malloc(sizeof *res);
     if (p == NULL || res == NULL) {
@@ -685,7 +749,7 @@ int hb_cli_fit(int argc, char **argv) {
   }
   /* the first experiment's own scene, when it has one, gives the defaults of the free keys */
   hb_scene *first = NULL;
-  if (rc == 0 && in.scene[0] != NULL) {
+  if (rc == 0 && models == NULL && in.scene[0] != NULL) {
     rc = hb_cli_load_scene(in.scene[0], nset, sets, &first);
     const char *m0 = rc == 0 ? hb_scene_config(first)->model->name : "";
     const char *m = hb_scene_config(scene)->model->name;
@@ -697,7 +761,7 @@ int hb_cli_fit(int argc, char **argv) {
       rc = 2;
     }
   }
-  if (rc == 0) {
+  if (rc == 0 && models == NULL) {
     rc = fit_problem_init(p, in.scene[0] != NULL ? in.scene[0] : scene_path, sets, nset, &data[0],
                           err, sizeof err);
     if (rc == 0 && in.n > 1) {
@@ -721,7 +785,7 @@ int hb_cli_fit(int argc, char **argv) {
     } else {
       int ok = strcmp(res->status, "ok") == 0;
       write_table(stderr, p, res, ok);
-      rc = write_report(out, p, res, scene_path, &in, window, ok);
+      rc = write_report(out, p, res, scene_path, &in, window, ok, NULL);
       if (rc == 0 && ok && png != NULL) {
         rc = plot(p, res, png, scene_path, &in);
       }

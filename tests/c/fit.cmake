@@ -1,7 +1,8 @@
 # `hyperbubble fit` (docs/fitting.md): recovery of the bundled gel example, noise-free
 # recovery, covariance against a direct computation, bounds, every refusal of bad input.
 if(TARGET hyperbubble)
-  foreach(_cls Recovery Covariance Determinism Plot BadInput Analytic Multi RunSensitivities Thermal)
+  foreach(_cls Recovery Covariance Determinism Plot BadInput Analytic Multi RunSensitivities Thermal
+               ModelSelection)
     add_test(NAME fit.${_cls}
              COMMAND ${CMAKE_COMMAND} -E env HB_CLI=$<TARGET_FILE:hyperbubble>
                      HB_SOURCE_DIR=${PROJECT_SOURCE_DIR}
@@ -9,6 +10,8 @@ if(TARGET hyperbubble)
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/tests/fit)
     set_tests_properties(fit.${_cls} PROPERTIES TIMEOUT 60 LABELS fit)
   endforeach()
+  # --models: about 8 s of CPU (eleven fits), more wall time on a loaded machine
+  set_tests_properties(fit.ModelSelection PROPERTIES TIMEOUT 120)
 endif()
 
 # Forward sensitivities (src/lib/hb_sens.c): generated/hb_km_sens.h against hb_rhs, and

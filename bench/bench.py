@@ -433,7 +433,8 @@ def write_doc(rows, refs, costs, f4, png, elapsed, inter=None):
           "(wall, cold and warm cache, -j 1 and -j 2, map error, scaling, tolerance study) is in "
           "[sweep_performance.md](sweep_performance.md) (`bench/run --sweep --doc`); `run` at equal "
           "error, the compiled solver against generic rk8pd, in [run_speed.md](run_speed.md) "
-          "(`bench/run --run-speed --doc`).\n\n")
+          "(`bench/run --run-speed --doc`); thread and MPI scaling in "
+          "[sweep_scaling.md](sweep_scaling.md) (`bench/sweep_scaling.py --doc`).\n\n")
         w(f"{f4['n']} × {f4['n']} log-spaced points, f = 10 kHz … 10 MHz, η = 1 Pa … 10 MPa; "
           "neo-Hookean, R0 = 10 µm, k = 1, μ = 1 cP, S = 0.05 N/m, p_v = 2300 Pa, c = 1500 m/s, "
           "p0 = 1 bar, driving amplitude 0.8 bar, Keller–Miksis, 15 cycles from rest "

@@ -12,11 +12,13 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 # 0.5 s on an idle machine and finished before the test could interrupt it).
 SCENE=$src/examples/fig4_neo_hookean.toml
 NPTS=200
-# at rtol 1e-10 (not the scene's 5e-8, about twice as fast): slow enough that a concurrent
-# --resume and the kill land while the sweep runs
+# at rtol 1e-10 (not the scene's 5e-8), 60 cycles (the scene has 15) and one point at a time
+# (--lanes off): 2.6 s on an idle machine, slow enough that a concurrent --resume and the kill
+# land while the sweep runs (in SIMD lanes at 15 cycles the 200 points took 0.2 s and finished
+# before the test could look at the journal).  The tests are about the journal, not the lanes.
 SLOW=(--vary forcing.frequency=1e4:3e4:40:log --vary medium.parameters.shear_modulus=1,10,1e3,1e4,1e5
-      --measure amplitude --measure R_max --measure collapse_time -j 1 --quiet
-      --set solve.rtol=1e-10 --set solve.atol=1e-12)
+      --measure amplitude --measure R_max --measure collapse_time -j 1 --quiet --lanes off
+      --set solve.cycles=60 --set solve.rtol=1e-10 --set solve.atol=1e-12)
 
 
 interrupt_and_resume() { # $1 = signal
@@ -59,12 +61,14 @@ interrupt_and_resume() { # $1 = signal
 # under the OOM killer or a scheduler), resumes under mpirun -np 2 and compares with a serial
 # uninterrupted run.
 MPI_NPTS=400
-# 60 cycles (the scene has 15): about 80 ms a point, so that a rank is still computing when the
-# test has found both journals filling, walked mpirun's tree and killed it (at 20 ms a point an
-# idle machine let rank 0 finish its share meanwhile and drop its journal lock)
+# 120 cycles (the scene has 15), one point at a time (--lanes off): about 26 ms a point on an
+# idle machine (10 s serial), so that a rank is still computing when the test has found both
+# journals filling, walked mpirun's tree and killed it (at 20 ms a point an idle machine once
+# let rank 0 finish its share meanwhile and drop its journal lock; SIMD lanes at 60 cycles
+# take 7 ms a point)
 MPI_SLOW=(--vary forcing.frequency=1e4:3e4:80:log --vary medium.parameters.shear_modulus=1,10,1e3,1e4,1e5
-          --measure amplitude --measure R_max --measure collapse_time -j 1 --set solve.cycles=60
-          --set solve.rtol=1e-10 --set solve.atol=1e-12)
+          --measure amplitude --measure R_max --measure collapse_time -j 1 --set solve.cycles=120
+          --lanes off --set solve.rtol=1e-10 --set solve.atol=1e-12)
 descendants() { # pids of all descendants of $1
   local kids k
   kids=$(ps -o pid= --ppid "$1" 2>/dev/null)

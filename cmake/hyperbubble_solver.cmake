@@ -72,7 +72,7 @@ function(hb_setup_compile_cli target)
   # hb_internal.h: runtime internals are not installed), the steppers,
   # the models' E(L) headers (shipped and HB_MODEL_DIRS ones), in one directory.
   set(_hdrs "")
-  foreach(_h hb_specialised.h hb_compile_driver.h hb_compile_loop.h hb_compile_sincos.h
+  foreach(_h hb_specialised.h hb_compile_driver.h hb_compile_loop.h hb_compile_lanes.h hb_compile_sincos.h
              hb_compiled.h hb_kernel.h solver_main.c)
     list(APPEND _hdrs ${_hb_solver_root}/src/specialise/${_h})
   endforeach()
@@ -107,7 +107,7 @@ function(hyperbubble_add_solver name scene)
              ${_hb_solver_root}/generated)
     set(_deps hyperbubble ${_hb_solver_root}/derive/scene_rhs.py)
     set(_lib hyperbubble_lib)
-    foreach(_h hb_specialised.h hb_compile_driver.h hb_compile_loop.h hb_compile_sincos.h
+    foreach(_h hb_specialised.h hb_compile_driver.h hb_compile_loop.h hb_compile_lanes.h hb_compile_sincos.h
                hb_compiled.h)
       set(_hdir_${_h} ${_hb_solver_root}/src/specialise)
     endforeach()
@@ -119,13 +119,13 @@ function(hyperbubble_add_solver name scene)
     set(_inc ${HYPERBUBBLE_COMPILE_INCLUDE_DIR})
     set(_deps ${HYPERBUBBLE_EXECUTABLE})
     set(_lib hyperbubble::hyperbubble)
-    foreach(_h hb_specialised.h hb_compile_driver.h hb_compile_loop.h hb_compile_sincos.h
+    foreach(_h hb_specialised.h hb_compile_driver.h hb_compile_loop.h hb_compile_lanes.h hb_compile_sincos.h
                hb_compiled.h hb_loop_inline.h hb_events.h)
       set(_hdir_${_h} ${HYPERBUBBLE_COMPILE_INCLUDE_DIR}) # all in one directory once installed
     endforeach()
     set(_main ${HYPERBUBBLE_COMPILE_INCLUDE_DIR}/solver_main.c)
   endif()
-  foreach(_h hb_specialised.h hb_compile_driver.h hb_compile_loop.h hb_compile_sincos.h
+  foreach(_h hb_specialised.h hb_compile_driver.h hb_compile_loop.h hb_compile_lanes.h hb_compile_sincos.h
              hb_compiled.h hb_loop_inline.h hb_events.h)
     list(APPEND _deps ${_hdir_${_h}}/${_h})
   endforeach()

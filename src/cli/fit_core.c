@@ -2,6 +2,7 @@
  * (fit_core.h, docs/fitting.md). */
 #define _POSIX_C_SOURCE 200809L
 #include "fit_core.h"
+#include "hb_json.h"
 
 #include <float.h>
 #include <math.h>
@@ -1373,4 +1374,41 @@ int fit_run(fit_problem *p, int starts, fit_jacobian_kind jac, fit_result *res, 
   free(r);
   res->wall_s = now_s() - t0;
   return rc;
+}
+
+static void estimate_num(FILE *fp, double x) {
+  if (isfinite(x)) {
+    fprintf(fp, "%.17g", x);
+  } else {
+    fputs("null", fp);
+  }
+}
+
+void fit_write_estimate_json(FILE *fp, const fit_key *k, const fit_result *r, size_t j) {
+  fputs("{\"value\": ", fp);
+  estimate_num(fp, r->value[j]);
+  fputs(", \"stderr\": ", fp);
+  estimate_num(fp, r->stderr_[j]); /* NAN (null) without a standard error */
+  fputs(", \"ci95\": ", fp);
+  if (r->has_se[j]) {
+    fputc('[', fp);
+    estimate_num(fp, r->ci_lo[j]);
+    fputs(", ", fp);
+    estimate_num(fp, r->ci_hi[j]);
+    fputc(']', fp);
+  } else {
+    fputs("null", fp);
+  }
+  fputs(", \"unit\": ", fp);
+  hb_json_write_string(fp, k->unit);
+  fprintf(fp, ", \"scale\": \"%s\", \"init\": ", k->log ? "log" : "linear");
+  estimate_num(fp, k->init);
+  fputs(", \"bounds\": [", fp);
+  estimate_num(fp, k->lo);
+  fputs(", ", fp);
+  estimate_num(fp, k->hi);
+  fprintf(fp, "], \"at_bound\": %s}",
+          r->at_bound[j] < 0   ? "\"lower\""
+          : r->at_bound[j] > 0 ? "\"upper\""
+                               : "null");
 }

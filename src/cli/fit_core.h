@@ -8,12 +8,14 @@
  *
  * Each free key has a fitted coordinate u = ln(theta) (positive keys) or u = theta, bounded to
  * [a, b] = [u(LO), u(HI)] by u = a + (b - a)/(1 + exp(-z)); GSL's Levenberg-Marquardt (trust
- * region, gsl_multifit_nlinear) works on the unbounded z.  Nothing here prints.
+ * region, gsl_multifit_nlinear) works on the unbounded z.  Nothing here prints, except
+ * fit_write_estimate_json to the stream it is given.
  */
 #ifndef FIT_CORE_H
 #define FIT_CORE_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 #include "fit_data.h"
 #include "hyperbubble.h"
@@ -159,5 +161,9 @@ typedef struct fit_result {
  * for what cannot be done (--jacobian analytic for a key without a forward sensitivity). */
 int fit_run(fit_problem *p, int starts, fit_jacobian_kind jac, fit_result *res, char *err,
             size_t errlen);
+
+/* Key j's estimate as the report's JSON object {"value", "stderr", "ci95", "unit", "scale",
+ * "init", "bounds", "at_bound"} (non-finite numbers as null), for fit.json and --models. */
+void fit_write_estimate_json(FILE *fp, const fit_key *k, const fit_result *r, size_t j);
 
 #endif

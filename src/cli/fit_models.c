@@ -431,32 +431,8 @@ static void write_params_json(FILE *fp, const fit_model_entry *e) {
     const fit_result *r = e->res;
     fputs(j ? ", " : "", fp);
     hb_json_write_string(fp, k->key);
-    fputs(": {\"value\": ", fp);
-    jnum(fp, r->value[j]);
-    fputs(", \"stderr\": ", fp);
-    jnum(fp, r->has_se[j] ? r->stderr_[j] : NAN);
-    fputs(", \"ci95\": ", fp);
-    if (r->has_se[j]) {
-      fputc('[', fp);
-      jnum(fp, r->ci_lo[j]);
-      fputs(", ", fp);
-      jnum(fp, r->ci_hi[j]);
-      fputc(']', fp);
-    } else {
-      fputs("null", fp);
-    }
-    fputs(", \"unit\": ", fp);
-    hb_json_write_string(fp, k->unit);
-    fprintf(fp, ", \"scale\": \"%s\", \"init\": ", k->log ? "log" : "linear");
-    jnum(fp, k->init);
-    fputs(", \"bounds\": [", fp);
-    jnum(fp, k->lo);
-    fputs(", ", fp);
-    jnum(fp, k->hi);
-    fprintf(fp, "], \"at_bound\": %s}",
-            r->at_bound[j] < 0   ? "\"lower\""
-            : r->at_bound[j] > 0 ? "\"upper\""
-                                 : "null");
+    fputs(": ", fp);
+    fit_write_estimate_json(fp, k, r, j);
   }
   fputc('}', fp);
 }

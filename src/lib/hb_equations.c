@@ -69,23 +69,40 @@ static int reject(hb_rhs_ctx *c, int why) {
  * times (1 + |v/c|): the size of the rounding error of Rddot * lhs, for the specialised-vs-generic
  * equality test (hb_compile.h).  Inlined into both callers; in hb_rhs scale is NULL and its
  * computation is dropped. */
-static inline double km_rddot(const hb_rhs_ctx *c, double tau, double x, double v, double *lhs_out,
-                              double *scale) {
+/* The scaled elastic and forcing terms of one evaluation (for km_rddot's rounding scale). */
+typedef struct km_terms {
+  double E, dE, pinf_h, dpinf_h;
+} km_terms;
+
+/* The equation above for a given bubble pressure pB and its tau-derivative dpB (scaled by p0):
+ * the right-hand side, *lhs_out the bracket of Rddot, *t the terms it used.  km_rddot takes pB
+ * from (2.13), hb_rhs_thermal from (T1) of hb_thermal.c. */
+static inline double km_wall(const hb_rhs_ctx *c, double tau, double x, double v, double pB,
+                             double dpB, double *lhs_out, km_terms *t) {
   hb_elastic el;
   c->model->elastic(x, c->params, &el);
   double pinf, dpinf;
   hb_forcing_eval(c->forcing, tau * c->tscale, &pinf, &dpinf);
   const double E = el.E / c->p0, dE = el.dE_dL / c->p0; /* dE/dL, scaled */
   const double pinf_h = pinf / c->p0, dpinf_h = dpinf * c->tscale / c->p0;
-  const double gas = c->pG_h * pow(x, -c->k3); /* (2.13) */
-  const double pB = c->pv_h + gas, dpB = -c->k3 * gas * v / x;
   const double pa = pB - 2.0 * c->S_h / x - 4.0 * c->mu_h * v / x - E; /* (2.20), fixed */
   const double ic = c->inv_c;
-  const double lhs = (1.0 - v * ic) * x + 4.0 * c->mu_h * ic;
-  const double rhs =
-      (1.0 + v * ic) * (pa - pinf_h) - 1.5 * (1.0 - v * ic / 3.0) * v * v +
-      x * ic *
-          (dpB + 2.0 * c->S_h * v / (x * x) + 4.0 * c->mu_h * v * v / (x * x) - dE * v - dpinf_h);
+  *lhs_out = (1.0 - v * ic) * x + 4.0 * c->mu_h * ic;
+  *t = (km_terms){E, dE, pinf_h, dpinf_h};
+  return (1.0 + v * ic) * (pa - pinf_h) - 1.5 * (1.0 - v * ic / 3.0) * v * v +
+         x * ic *
+             (dpB + 2.0 * c->S_h * v / (x * x) + 4.0 * c->mu_h * v * v / (x * x) - dE * v -
+              dpinf_h);
+}
+
+static inline double km_rddot(const hb_rhs_ctx *c, double tau, double x, double v, double *lhs_out,
+                              double *scale) {
+  const double gas = c->pG_h * pow(x, -c->k3); /* (2.13) */
+  const double pB = c->pv_h + gas, dpB = -c->k3 * gas * v / x;
+  km_terms t;
+  double lhs;
+  const double rhs = km_wall(c, tau, x, v, pB, dpB, &lhs, &t);
+  const double ic = c->inv_c, E = t.E, dE = t.dE, pinf_h = t.pinf_h, dpinf_h = t.dpinf_h;
   if (scale != NULL) {
     const double terms[] = {c->pv_h,
                             gas,
@@ -108,12 +125,9 @@ static inline double km_rddot(const hb_rhs_ctx *c, double tau, double x, double 
   return rhs;
 }
 
-/* Returns HB_RHS_OK, or a positive code (step to be rejected and retried smaller): R <= 0,
- * R/R0 outside the model's domain, non-finite values. */
-int hb_rhs(double tau, const double y[], double dydt[], void *vctx) {
-  hb_rhs_ctx *c = vctx;
-  c->nrhs++;
-  const double x = y[0], v = y[1];
+/* HB_RHS_OK for a state the equations can be evaluated at, else the rejection: R <= 0, R/R0
+ * outside the model's domain, non-finite values. */
+static inline int state_check(hb_rhs_ctx *c, double x, double v) {
   if (!isfinite(x) || !isfinite(v)) {
     return reject(c, HB_RHS_NONFINITE);
   }
@@ -122,6 +136,19 @@ int hb_rhs(double tau, const double y[], double dydt[], void *vctx) {
   }
   if (!(x > c->L_min && x < c->L_max)) {
     return reject(c, HB_RHS_DOMAIN);
+  }
+  return HB_RHS_OK;
+}
+
+/* Returns HB_RHS_OK, or a positive code (step to be rejected and retried smaller): R <= 0,
+ * R/R0 outside the model's domain, non-finite values. */
+int hb_rhs(double tau, const double y[], double dydt[], void *vctx) {
+  hb_rhs_ctx *c = vctx;
+  c->nrhs++;
+  const double x = y[0], v = y[1];
+  const int bad = state_check(c, x, v);
+  if (bad != HB_RHS_OK) {
+    return bad;
   }
   double lhs;
   const double rhs = km_rddot(c, tau, x, v, &lhs, NULL);
@@ -133,44 +160,21 @@ int hb_rhs(double tau, const double y[], double dydt[], void *vctx) {
   return HB_RHS_OK;
 }
 
-/* (2.19)-(2.20) as km_rddot with p_B = p (no vapour: a thermal gas is dry) and dp_B/dtau from
- * (T1) of hb_thermal.c instead of (2.13). */
-static double km_rddot_thermal(const hb_rhs_ctx *c, double tau, double x, double v, double pB,
-                               double dpB, double *lhs_out) {
-  hb_elastic el;
-  c->model->elastic(x, c->params, &el);
-  double pinf, dpinf;
-  hb_forcing_eval(c->forcing, tau * c->tscale, &pinf, &dpinf);
-  const double E = el.E / c->p0, dE = el.dE_dL / c->p0;
-  const double pinf_h = pinf / c->p0, dpinf_h = dpinf * c->tscale / c->p0;
-  const double pa = pB - 2.0 * c->S_h / x - 4.0 * c->mu_h * v / x - E; /* (2.20), fixed */
-  const double ic = c->inv_c;
-  *lhs_out = (1.0 - v * ic) * x + 4.0 * c->mu_h * ic;
-  return (1.0 + v * ic) * (pa - pinf_h) - 1.5 * (1.0 - v * ic / 3.0) * v * v +
-         x * ic *
-             (dpB + 2.0 * c->S_h * v / (x * x) + 4.0 * c->mu_h * v * v / (x * x) - dE * v -
-              dpinf_h);
-}
-
 int hb_rhs_thermal(double tau, const double y[], double dydt[], void *vctx) {
   hb_rhs_ctx *c = vctx;
   c->nrhs++;
   const double x = y[0], v = y[1];
-  if (!isfinite(x) || !isfinite(v)) {
-    return reject(c, HB_RHS_NONFINITE);
-  }
-  if (!(x > 0.0)) {
-    return reject(c, HB_RHS_NONPOSITIVE);
-  }
-  if (!(x > c->L_min && x < c->L_max)) {
-    return reject(c, HB_RHS_DOMAIN);
+  const int bad = state_check(c, x, v);
+  if (bad != HB_RHS_OK) {
+    return bad;
   }
   double dp = 0.0;
   if (hb_thermal_rhs(c->th, y, &dp, dydt) != 0) {
     return reject(c, HB_RHS_NONFINITE);
   }
   double lhs;
-  const double rhs = km_rddot_thermal(c, tau, x, v, y[2], dp, &lhs);
+  km_terms t;
+  const double rhs = km_wall(c, tau, x, v, y[2], dp, &lhs, &t);
   dydt[0] = v;
   dydt[1] = rhs / lhs;
   dydt[2] = dp;

@@ -169,8 +169,9 @@ int hb_rhs_thermal(double tau, const double y[], double dydt[], void *vctx) {
     return bad;
   }
   double dp = 0.0;
-  if (hb_thermal_rhs(c->th, y, &dp, dydt) != 0) {
-    return reject(c, HB_RHS_NONFINITE);
+  const int trc = hb_thermal_rhs(c->th, y, &dp, dydt);
+  if (trc != 0) {
+    return reject(c, trc == -2 ? HB_RHS_BOILING : HB_RHS_NONFINITE);
   }
   double lhs;
   km_terms t;

@@ -14,6 +14,8 @@ hb_status hb_ev_fail_status(int why) {
     return HB_STATUS_LEFT_MODEL_DOMAIN;
   case HB_RHS_NONFINITE:
     return HB_STATUS_NONFINITE;
+  case HB_RHS_BOILING:
+    return HB_STATUS_WALL_BOILING;
   default:
     return HB_STATUS_STEP_SIZE_UNDERFLOW;
   }
@@ -27,6 +29,10 @@ const char *hb_ev_fail_reason(int why) {
     return "the state or its derivative became non-finite";
   case HB_RHS_NONPOSITIVE:
     return "trial steps kept reaching R <= 0";
+  case HB_RHS_BOILING:
+    return "the wall boils: p_B fell to the vapour's saturation pressure at the wall "
+           "temperature (non-condensable gas fraction at the wall below 1e-6), which the "
+           "saturated-wall model of thermal.mass_transfer cannot follow";
   default:
     return "the error test kept failing";
   }

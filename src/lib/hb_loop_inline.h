@@ -18,7 +18,8 @@
  *   HB_LOOP_STEP_END(c)          the latest end of a step from ev.ta (forcing's time scale,
  *                                ...), dimensionless, INFINITY for none
  *   HB_LOOP_AFTER_STEP(c)        records of the accepted step (output times): 0, -1 (no
- *                                memory) or -2 (the solution inside it could not be evaluated)
+ *                                memory), -2 (the solution inside it could not be evaluated)
+ *                                or -3 (the run stops with the status and message it set)
  *   HB_LOOP_ACCEPTED(c)          lvalue (long): accepted steps so far
  *
  * Generated: PREFIX##state_at, PREFIX##locate, PREFIX##r_extrema, PREFIX##events,
@@ -294,7 +295,7 @@ static int HB_LOOP__F(advance)(HB_LOOP_CTX *c, double tau_target, long max_steps
     hb_ev_track(e, e->yb);
     int rec = HB_LOOP__F(events)(c);
     rec = rec != 0 ? rec : HB_LOOP_AFTER_STEP(c);
-    if (rec != 0) {
+    if (rec == -1 || rec == -2) {
       e->sum.status = HB_STATUS_STEPPER_FAILURE;
       snprintf(e->sum.message, sizeof e->sum.message, "%s",
                rec == -2 ? "the solution inside an accepted step could not be evaluated for "

@@ -1689,6 +1689,8 @@ const char *hb_status_name(hb_status st) {
     return "stepper_failure";
   case HB_STATUS_NOT_RUN:
     return "not_run";
+  case HB_STATUS_WALL_BOILING:
+    return "wall_boiling";
   }
   return "unknown";
 }

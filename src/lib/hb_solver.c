@@ -402,7 +402,7 @@ static int thermal_state_at(hb_solver *s, double tq, double *yq) {
     }
     if (st != GSL_SUCCESS) {
       s->tq_th = NAN;
-      return st > 0 && st <= HB_RHS_NONFINITE ? st : HB_RHS_NONFINITE;
+      return st > 0 && st <= HB_RHS_BOILING ? st : HB_RHS_NONFINITE;
     }
     const int slot = s->th_cn < HB_TH_CACHE ? s->th_cn++ : (s->th_ci++ % HB_TH_CACHE);
     s->th_ct[slot] = tq;
@@ -415,13 +415,26 @@ static int thermal_state_at(hb_solver *s, double tq, double *yq) {
   return 0;
 }
 
-/* Peak centre temperature and gas-amount drift (T4) over the accepted steps. */
-static void thermal_track(hb_solver *s) {
+/* Peak centre temperature and gas-amount drift (T4) over the accepted steps; with mass
+ * transfer, a boiling wall (HB_THERMAL_BOILING_MARGIN) stops the run: 0, or -3 with the status
+ * and message set. */
+static int thermal_track(hb_solver *s) {
   hb_summary *u = &s->ev.sum;
   const double T = hb_thermal_centre(s->th, s->th_b) * s->cfg->ambient_temperature;
   const double d = fabs(hb_thermal_mass(s->th, s->th_b) / s->mass0 - 1.0);
   u->T_max = fmax(u->T_max, T);
   u->gas_mass_drift = fmax(u->gas_mass_drift, d);
+  const double kw = s->th->mt ? hb_thermal_wall_vapour(s->th, s->th_b) : 0.0;
+  if (s->th->mt && !(kw < 1.0 - HB_THERMAL_BOILING_MARGIN)) {
+    u->status = HB_STATUS_WALL_BOILING;
+    snprintf(u->message, sizeof u->message,
+             "the wall boils at t = %.9g s, R = %.6g m: p_B = %.6g Pa fell to the vapour's "
+             "saturation pressure at the wall temperature (wall vapour fraction %.9g), which "
+             "the saturated wall of thermal.mass_transfer cannot follow",
+             s->ev.tb * s->rhs.tscale, s->ev.yb[0] * s->cfg->radius, s->th_b[2] * s->rhs.p0, kw);
+    return -3;
+  }
+  return 0;
 }
 
 /* ------------------------------------------------------------- alloc */
@@ -637,7 +650,7 @@ static int state_inside(hb_solver *s, double tq, double y[2], double f[2]) {
     gsl_odeiv2_driver_reset_hstart(s->restep_drv, (tq - t) / 16.0);
     st = gsl_odeiv2_driver_apply(s->restep_drv, &t, tq, y);
     if (st != GSL_SUCCESS || !isfinite(y[0]) || !isfinite(y[1])) {
-      return st > 0 && st <= HB_RHS_NONFINITE ? st : HB_RHS_NONFINITE;
+      return st > 0 && st <= HB_RHS_BOILING ? st : HB_RHS_NONFINITE;
     }
     return f != NULL ? hb_rhs(tq, y, f, &s->rhs) : 0;
   }
@@ -748,8 +761,8 @@ static int rt_state_at(hb_solver *s, double tq, double y[2], double f[2]);
 /* Outputs requested at times in (ta, tb]; the first call (ta = tb = 0) takes t = 0. */
 static int outputs_in_step(hb_solver *s) {
   const hb_config *cfg = s->cfg;
-  if (s->th != NULL) {
-    thermal_track(s);
+  if (s->th != NULL && thermal_track(s) != 0) {
+    return -3;
   }
   double ts = s->rhs.tscale;
   double y[2], f[2];
@@ -1071,9 +1084,12 @@ static void begin(hb_solver *s) {
     }
   }
 #endif
-  if (outputs_in_step(s) != 0) {
-    u->status = HB_STATUS_STEPPER_FAILURE;
-    snprintf(u->message, sizeof u->message, "out of memory while recording");
+  const int rec = outputs_in_step(s);
+  if (rec != 0) {
+    if (rec != -3) { /* -3: the wall boils at t = 0, status and message set */
+      u->status = HB_STATUS_STEPPER_FAILURE;
+      snprintf(u->message, sizeof u->message, "out of memory while recording");
+    }
     s->stopped = 1;
   }
 }

@@ -397,7 +397,7 @@ static int wall_state(const hb_thermal *th, const double *y, double *e_out, doub
        * [theta = 0.1, the boiling point of p], where the residual decreases with e */
       double lo = -0.9, hi = th->psb / log(th->psa / y[2]) - 1.0, klo, khi;
       if (!(hi > lo)) {
-        return -1;
+        return y[2] > 0.0 && isfinite(y[2]) ? -2 : -1; /* p_B below p_v,sat at 0.1 T_inf */
       }
       hi = lo + (hi - lo) * (1.0 - 1e-13);
       double glo = wall_residual(th, y, lo, &klo), ghi = wall_residual(th, y, hi, &khi);
@@ -432,6 +432,9 @@ static int wall_state(const hb_thermal *th, const double *y, double *e_out, doub
     e = e1, kw = k1;
   } else if (th->mt) {
     kw = wall_vapour(th, y[2], 1.0);
+  }
+  if (th->mt && y[2] > 0.0 && isfinite(y[2]) && e > -1.0 && isnan(kw)) {
+    return -2; /* p_B at or below p_v,sat(T_w): the wall boils (hb_thermal.h) */
   }
   if (!(e > -1.0) || (th->mt && !(kw >= 0.0 && kw < 1.0))) {
     return -1;
@@ -479,8 +482,12 @@ static int rhs_vapour(hb_thermal *th, const double *y, double *dp_out, double *d
   const double rv = th->rv;
   const double *kk = y + th->koff - 1; /* k_j = kk[j], j = 1 .. N-1 */
   double ew, kw;
-  if (!(p > 0.0) || !isfinite(p) || wall_state(th, y, &ew, &kw) != 0) {
+  if (!(p > 0.0) || !isfinite(p)) {
     return -1;
+  }
+  const int ws = wall_state(th, y, &ew, &kw);
+  if (ws != 0) {
+    return ws;
   }
   const double phi_w = ew * (1.0 + 0.5 * th->ka * ew);
   for (int j = 0; j < N; j++) {

@@ -69,9 +69,15 @@ void hb_thermal_free(hb_thermal *th);
  * p_G0 (R0/R(0))^3 / p0 (p_G0 at T_inf), T = T_inf (phi = 0) throughout. */
 void hb_thermal_initial(const hb_thermal *th, const hb_config *cfg, double *y);
 
+/* With mass transfer, an accepted step whose wall non-condensable gas fraction 1 - k_w is
+ * below this ends the run (status wall_boiling): p_B has come down to p_v,sat(T_w), the
+ * vapour flux term of (V1) carries 1/(1 - k_w) (1e6 here), and the saturated-wall model, with
+ * no accommodation coefficient to limit evaporation, only crawls on (a run with it went on at
+ * 1 - k_w = 3e-8 for 10^6 steps of 1e-17 s; docs/thermal.md, "Mass transfer"). */
+#define HB_THERMAL_BOILING_MARGIN 1e-6
 /* At the state y (x = y[0], v = y[1]): dp/dtau in *dp and d phi_j/dtau in dydt[3 ..]
- * (PCC 1988 (2.21)-(2.23), docs/thermal.md (T1)-(T3)).  0, or -1 where p or theta is not
- * positive and finite. */
+ * (PCC 1988 (2.21)-(2.23), docs/thermal.md (T1)-(T3)).  0, -1 where p or theta is not
+ * positive and finite, or -2 where the wall boils (p_B <= p_v,sat(T_w)). */
 int hb_thermal_rhs(hb_thermal *th, const double *y, double *dp, double *dydt);
 
 /* theta = T/T_inf at the centre (node N-1), and the gas amount p x^3 int_0^1 y^2/theta dy

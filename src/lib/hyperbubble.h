@@ -69,7 +69,8 @@ typedef enum hb_status {
   HB_STATUS_LEFT_MODEL_DOMAIN,   /* R/R0 left the model's domain() */
   HB_STATUS_NONFINITE,           /* the state or right-hand side became non-finite */
   HB_STATUS_STEPPER_FAILURE,     /* the stepper reported an internal failure */
-  HB_STATUS_NOT_RUN              /* hb_solver_run has not been called */
+  HB_STATUS_NOT_RUN,             /* hb_solver_run has not been called */
+  HB_STATUS_WALL_BOILING         /* thermal.mass_transfer: p_B fell to p_v,sat(T_w) */
 } hb_status;
 
 /* "ok", "step_size_underflow", "max_steps", "left_model_domain", "nonfinite",

@@ -16,7 +16,14 @@
 #define HB_SPECIALISED_ABI 1
 
 /* Why an RHS refuses a state (its return value; 0: accepted). */
-enum { HB_RHS_OK = 0, HB_RHS_NONPOSITIVE = 1, HB_RHS_DOMAIN = 2, HB_RHS_NONFINITE = 3 };
+/* HB_RHS_BOILING: a thermal scene's wall boils (hb_thermal.h); never from specialised code */
+enum {
+  HB_RHS_OK = 0,
+  HB_RHS_NONPOSITIVE = 1,
+  HB_RHS_DOMAIN = 2,
+  HB_RHS_NONFINITE = 3,
+  HB_RHS_BOILING = 4
+};
 
 /* Groups of the dimensionless RHS (docs/design.md, "Specialised solvers").  The order is
  * the order of HB_CS_GROUP_NAMES and of the generator's group table. */

@@ -77,8 +77,9 @@ add_custom_target(regenerate
           --docs ${PROJECT_SOURCE_DIR}/docs/models.md ${HB_SHIPPED_SPECS}
   COMMAND ${HB_PYTHON} ${PROJECT_SOURCE_DIR}/derive/tableaux.py
   COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_SOURCE_DIR} PYTHONDONTWRITEBYTECODE=1 ${HB_PYTHON} -m derive.scene_sens
+  COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_SOURCE_DIR} PYTHONDONTWRITEBYTECODE=1 ${HB_PYTHON} -m derive.scene_thermal_jac
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-  COMMENT "derive: rewriting generated/ and docs/models.md from derive/models/ (and generated/hb_rk_tableaux.h, generated/hb_km_sens.h)"
+  COMMENT "derive: rewriting generated/ and docs/models.md from derive/models/ (and generated/hb_rk_tableaux.h, generated/hb_km_sens.h, generated/hb_thermal_jac_pt.h)"
   VERBATIM)
 
 add_library(hb_models STATIC

@@ -23,8 +23,9 @@ from pathlib import Path
 import sympy
 
 # Not outputs of `derive generate`: derive/tableaux.py writes the first (rk.tableaux_fresh checks
-# it), derive/scene_sens.py the second (fit.km_sens_fresh checks it).
-NOT_FROM_DERIVE = {"hb_rk_tableaux.h", "hb_km_sens.h"}
+# it), derive/scene_sens.py the second (fit.km_sens_fresh checks it), derive/scene_thermal_jac.py
+# the third (thermal.jac_fresh checks it).
+NOT_FROM_DERIVE = {"hb_rk_tableaux.h", "hb_km_sens.h", "hb_thermal_jac_pt.h"}
 
 
 def read_lines(p: Path) -> list[str]:

@@ -51,3 +51,9 @@ if(TARGET hyperbubble AND HB_PACKAGE_PYTHON)
                    ${CMAKE_CURRENT_BINARY_DIR}/thermal_analyze)
   set_tests_properties(thermal.analyze PROPERTIES TIMEOUT 60 LABELS "thermal;runtime;analyze")
 endif()
+# generated/hb_thermal_jac_pt.h is what derive/scene_thermal_jac.py emits (bytes under the sympy
+# of generated/MANIFEST; its numbers are checked against the C right-hand side by test_thermal_jac)
+add_test(NAME thermal.jac_fresh
+         COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_SOURCE_DIR} PYTHONDONTWRITEBYTECODE=1
+                 ${HB_PYTHON} -m derive.scene_thermal_jac --check)
+set_tests_properties(thermal.jac_fresh PROPERTIES TIMEOUT 120 LABELS "thermal;derive" SKIP_RETURN_CODE 77)

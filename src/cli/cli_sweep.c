@@ -70,7 +70,8 @@ static void sweep_help(FILE *fp) {
       "                Rdot_max_abs (m/s), collapse_time (s), or a summary key: R_min_first,\n"
       "                t_min_first, R_final, t_final, mach_max, steps, rejected_steps,\n"
       "                rhs_evals, n_minima, n_maxima; or, without solving, f_peak (Hz,\n"
-      "                (3.5)), f_natural (Hz), omega2_natural (rad^2/s^2, > 0 iff stable)\n"
+      "                (3.5)), f_natural (Hz), omega2_natural (rad^2/s^2, > 0 iff stable);\n"
+      "                thermal scenes also T_max (K, peak centre temperature), gas_mass_drift\n"
       "  -o FILE       the CSV: index, the varied keys, the measures, status, message\n"
       "  --set K=V     a fixed override applied before the varied keys\n"
       "  --resume      continue an interrupted sweep from FILE.partial (same arguments; a\n"
@@ -627,8 +628,8 @@ static int write_csv(const char *path, const char *header, char **rows, size_t n
 
 /* Before any work: the plot's extension, and no output (the CSV, its journal, the plot) that
  * is the scene, the table it reads (after the --set overrides) or another output. */
-static int check_outputs(const sweep_grid *sw, const char *out, const char *png, int nranks,
-                         int rank) {
+static int check_outputs(const sweep_grid *sw, const char *out, const char *png,
+                         const char *kernel_mode, int nranks, int rank) {
   if (png != NULL && hb_cli_check_plot_path("sweep", png) != 0) {
     return 2;
   }
@@ -647,10 +648,21 @@ static int check_outputs(const sweep_grid *sw, const char *out, const char *png,
       break; /* sweep_finish reported it */
     }
   }
-  if (sc != NULL && hb_scene_config(sc)->thermal) {
+  const int thermal = sc != NULL && hb_scene_config(sc)->thermal;
+  for (size_t m = 0; sc != NULL && m < sw->nmeasures; m++) {
+    if (!thermal && (sw->measures[m] == HB_M_T_MAX || sw->measures[m] == HB_M_GAS_MASS_DRIFT)) {
+      fprintf(stderr,
+              "hyperbubble sweep: %s: --measure %s needs a thermal scene ([thermal] gas = "
+              "\"heat_transfer\", docs/thermal.md)\n",
+              sw->scene_path, sw->measures[m] == HB_M_T_MAX ? "T_max" : "gas_mass_drift");
+      hb_scene_free(sc);
+      return 2;
+    }
+  }
+  if (thermal && kernel_mode != NULL && strcmp(kernel_mode, "compiled") == 0) {
     fprintf(stderr,
-            "hyperbubble sweep: %s: key 'thermal.gas': \"heat_transfer\" is not supported for "
-            "thermal scenes yet (docs/thermal.md); run the points with hyperbubble run\n",
+            "hyperbubble sweep: %s: --kernel compiled: key 'thermal.gas': \"heat_transfer\" has "
+            "no compiled kernel yet (docs/thermal.md); use --kernel auto or generic\n",
             sw->scene_path);
     hb_scene_free(sc);
     return 2;
@@ -1166,7 +1178,7 @@ int hb_cli_sweep(int argc, char **argv) {
     sweep_free(&c.sw);
     HB_EXIT(0);
   }
-  if (rc == 0 && check_outputs(&c.sw, c.out, c.png, nranks, rank) != 0) {
+  if (rc == 0 && check_outputs(&c.sw, c.out, c.png, c.kernel_mode, nranks, rank) != 0) {
     sweep_free(&c.sw);
     HB_EXIT(2);
   }

@@ -49,6 +49,13 @@ int sweep_kernel_open(sweep_grid *sw, void **handle, char *why, size_t whylen) {
     snprintf(why, whylen, "%s", err);
     return 1;
   }
+  if (hb_scene_config(scene)->thermal) {
+    hb_scene_free(scene);
+    snprintf(why, whylen,
+             "key 'thermal.gas': \"heat_transfer\" has no compiled kernel yet (docs/thermal.md), "
+             "each point runs in the library's solver");
+    return 1;
+  }
   const char *m = hb_scene_config(scene)->method;
   char method[32];
   snprintf(method, sizeof method, "%s", strcmp(m, "rk8pd") == 0 ? "dop853" : m);

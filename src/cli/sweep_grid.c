@@ -56,6 +56,8 @@ static const struct {
     {"f_peak", HB_M_F_PEAK, "f_peak_Hz", "Hz"},
     {"f_natural", HB_M_F_NATURAL, "f_natural_Hz", "Hz"},
     {"omega2_natural", HB_M_OMEGA2_NATURAL, "omega2_natural_rad2_per_s2", "rad^2/s^2"},
+    {"T_max", HB_M_T_MAX, "T_max_K", "K"},
+    {"gas_mass_drift", HB_M_GAS_MASS_DRIFT, "gas_mass_drift", ""},
 };
 #define N_MEASURES (sizeof MEASURES / sizeof MEASURES[0])
 
@@ -265,7 +267,7 @@ int sweep_add_measure(sweep_grid *sw, const char *name, char *err, size_t errlen
       if (MEASURES[i].kind == HB_M_AMPLITUDE) {
         sw->record |= HB_RECORD_EVENTS;
       }
-      if (MEASURES[i].kind >= HB_M_F_PEAK) {
+      if (MEASURES[i].kind >= HB_M_F_PEAK && MEASURES[i].kind <= HB_M_OMEGA2_NATURAL) {
         sw->analyze = 1;
       } else {
         sw->solve = 1;
@@ -571,6 +573,12 @@ static const char *solved_point(const sweep_grid *sw, const hb_summary *sm, cons
       break;
     case HB_M_N_MAXIMA:
       v = (double)sm->n_maxima;
+      break;
+    case HB_M_T_MAX:
+      v = sm->T_max;
+      break;
+    case HB_M_GAS_MASS_DRIFT:
+      v = sm->gas_mass_drift;
       break;
     case HB_M_F_PEAK:
     case HB_M_F_NATURAL:

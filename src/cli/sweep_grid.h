@@ -48,9 +48,11 @@ typedef enum hb_measure_kind {
   HB_M_N_MINIMA,
   HB_M_N_MAXIMA,
   /* closed-form analysis of the point's scene (hb_analyze), no solve needed: */
-  HB_M_F_PEAK,        /* Hz: peak frequency (3.5); empty where (3.5) has no real root */
-  HB_M_F_NATURAL,     /* Hz: (3.5) with nu = 0 */
-  HB_M_OMEGA2_NATURAL /* rad^2/s^2: omega_n^2 at R0, > 0 iff the equilibrium is stable */
+  HB_M_F_PEAK,         /* Hz: peak frequency (3.5); empty where (3.5) has no real root */
+  HB_M_F_NATURAL,      /* Hz: (3.5) with nu = 0 */
+  HB_M_OMEGA2_NATURAL, /* rad^2/s^2: omega_n^2 at R0, > 0 iff the equilibrium is stable */
+  HB_M_T_MAX,          /* K: peak centre temperature (thermal scenes) */
+  HB_M_GAS_MASS_DRIFT  /* max |m(t)/m(0) - 1| of the non-condensable gas (thermal scenes) */
 } hb_measure_kind;
 
 typedef struct sweep_grid {

@@ -1,5 +1,5 @@
-# hyperbubble run / compile / sweep / fit --jacobian analytic on thermal scenes: exit 2 and a message naming the
-# file and the key.
+# hyperbubble run / compile / sweep --kernel compiled / fit --jacobian analytic on thermal scenes: exit 2 and
+# a message naming the file and the key; a thermal sweep in the generic runtime; a boiling wall.
 file(MAKE_DIRECTORY ${WORK})
 file(READ ${ROOT}/examples/imrv2_bubtherm.toml _scene)
 string(REPLACE "bubble_points = 32" "bubble_points = 2" _bad "${_scene}")
@@ -19,8 +19,38 @@ expect_2("mass transfer" "mass.toml:[0-9]+:[0-9]+: key 'thermal.mass_transfer': 
          run ${WORK}/mass.toml)
 expect_2("compile" "imrv2_bubtherm.toml: key 'thermal.gas'.*not supported for thermal scenes yet"
          compile ${ROOT}/examples/imrv2_bubtherm.toml -o ${WORK}/x)
-expect_2("sweep" "imrv2_bubtherm.toml: key 'thermal.gas'.*not supported for thermal scenes yet"
-         sweep ${ROOT}/examples/imrv2_bubtherm.toml --vary medium.viscosity=0.05:0.1:2 --measure R_max -o ${WORK}/s.csv)
+expect_2("sweep --kernel compiled" "imrv2_bubtherm.toml: --kernel compiled: key 'thermal.gas': \"heat_transfer\" has no compiled kernel yet"
+         sweep ${ROOT}/examples/imrv2_bubtherm.toml --vary medium.viscosity=0.05:0.1:2 --measure R_max
+         --kernel compiled -o ${WORK}/s.csv)
+expect_2("sweep --measure T_max, polytropic" "rayleigh_collapse_neo_hookean.toml: --measure T_max needs a thermal scene"
+         sweep ${ROOT}/examples/rayleigh_collapse_neo_hookean.toml --vary medium.viscosity=0.05:0.1:2
+         --measure T_max -o ${WORK}/s.csv)
+# A sweep of a thermal scene runs each point in the library's solver: the same numbers as `run`
+# at that point (the same code, so the same bytes), and -j 1 = -j 2 bytes.
+set(_sw sweep ${ROOT}/examples/imrv2_bubtherm.toml --set thermal.bubble_points=12 --set solve.t_end=30e-6
+        --vary medium.viscosity=0.05,0.2 --vary thermal.conductivity_b=0.005,0.02
+        --measure R_min_first --measure T_max --measure gas_mass_drift)
+file(REMOVE ${WORK}/t1.csv ${WORK}/t2.csv)
+execute_process(COMMAND ${CLI} ${_sw} -j 1 -o ${WORK}/t1.csv RESULT_VARIABLE rc1 ERROR_VARIABLE e1)
+execute_process(COMMAND ${CLI} ${_sw} -j 2 -o ${WORK}/t2.csv RESULT_VARIABLE rc2 ERROR_VARIABLE e2)
+if(NOT rc1 EQUAL 0 OR NOT rc2 EQUAL 0 OR NOT e1 MATCHES "generic runtime \\(key 'thermal.gas'")
+  message(FATAL_ERROR "thermal sweep: exit ${rc1}/${rc2}: ${e1} ${e2}")
+endif()
+file(READ ${WORK}/t1.csv _t1)
+file(READ ${WORK}/t2.csv _t2)
+if(NOT _t1 STREQUAL _t2)
+  message(FATAL_ERROR "thermal sweep: -j 1 and -j 2 differ:\n${_t1}\n${_t2}")
+endif()
+execute_process(COMMAND ${CLI} run ${ROOT}/examples/imrv2_bubtherm.toml --set thermal.bubble_points=12
+                        --set solve.t_end=30e-6 --set medium.viscosity=0.2 --set thermal.conductivity_b=0.02
+                RESULT_VARIABLE rc OUTPUT_VARIABLE _run)
+string(REGEX MATCH "\"R_min_first\": ([0-9.e+-]+)" _m "${_run}")
+set(_rmin ${CMAKE_MATCH_1})
+string(REGEX MATCH "\"T_max\": ([0-9.e+-]+)" _m "${_run}")
+set(_tmax ${CMAKE_MATCH_1})
+if(NOT rc EQUAL 0 OR NOT _t1 MATCHES "\n3,0.2,0.02,${_rmin},${_tmax},[0-9.e+-]+,ok,")
+  message(FATAL_ERROR "thermal sweep: point 3 is not run's R_min_first ${_rmin}, T_max ${_tmax}:\n${_t1}")
+endif()
 file(WRITE ${WORK}/frames.csv "t_s,R_m\n0,225e-6\n1e-5,200e-6\n2e-5,100e-6\n")
 # fit takes thermal scenes with finite differences (tests/fit); the sensitivities are refused
 expect_2("fit --jacobian analytic" "imrv2_bubtherm.toml: --jacobian analytic: key 'thermal.gas': sensitivities are not supported for thermal scenes"

@@ -45,13 +45,26 @@ function(hb_setup_compile_cli target)
   if(DEFINED HB_DERIVED)
     string(APPEND _inc " -I${HB_DERIVED}/user")
   endif()
+  # SUNDIALS CVODE (src/lib/lib.cmake, HB_CVODE_LIBS: absolute paths) where the library uses it
+  set(_cvode_paths "")
+  set(_cvode_flags "")
+  foreach(_l ${HB_CVODE_LIBS})
+    string(APPEND _cvode_paths "${_l} ")
+    get_filename_component(_dir "${_l}" DIRECTORY)
+    get_filename_component(_file "${_l}" NAME)
+    if(_dir IN_LIST CMAKE_C_IMPLICIT_LINK_DIRECTORIES AND _file MATCHES "^lib(.+)\\.(so|a)(\\..*)?$")
+      string(APPEND _cvode_flags "-l${CMAKE_MATCH_1} ")
+    else()
+      string(APPEND _cvode_flags "${_l} ")
+    endif()
+  endforeach()
   target_compile_definitions(${target} PRIVATE HB_CLI_HAVE_COMPILE=1
     HB_PYTHON_EXE="${HB_PYTHON}"
     HB_COMPILE_CC="${CMAKE_C_COMPILER}"
     HB_COMPILE_CFLAGS="-O3 -std=c11 ${_warn}"
     HB_COMPILE_INCLUDES="${_inc}"
     HB_COMPILE_MAIN="${_hb_solver_root}/src/specialise/solver_main.c"
-    HB_COMPILE_LIBS="$<TARGET_FILE:hyperbubble_lib> $<TARGET_FILE:GSL::gsl> $<TARGET_FILE:GSL::gslcblas> $<TARGET_FILE:tomlplusplus::tomlplusplus> -lstdc++ -lm")
+    HB_COMPILE_LIBS="$<TARGET_FILE:hyperbubble_lib> $<TARGET_FILE:GSL::gsl> $<TARGET_FILE:GSL::gslcblas> $<TARGET_FILE:tomlplusplus::tomlplusplus> ${_cvode_paths}-lstdc++ -lm")
 
   # The installation: paths relative to the installed executable, and the libraries after it.
   file(RELATIVE_PATH _rel_inc ${CMAKE_INSTALL_FULL_BINDIR}
@@ -65,7 +78,7 @@ function(hb_setup_compile_cli target)
   endforeach()
   target_compile_definitions(${target} PRIVATE HB_BUILD_TREE_LIB="$<TARGET_FILE:hyperbubble_lib>"
     HB_REL_COMPILE_INCDIR="${_rel_inc}" HB_REL_LIBRARY="${_rel_lib}"
-    HB_INSTALL_LIBS="${_libs}-lstdc++ -lm")
+    HB_INSTALL_LIBS="${_libs}${_cvode_flags}-lstdc++ -lm")
 
   # What the generated C includes (and solver_main.c, the program compiled beside it):
   # hb_specialised.h, hb_compile_driver.h and theirs (never

@@ -193,6 +193,7 @@ static const char *const METHODS[] = {"rk2",
                                       "rk4imp",
                                       "bsimp",
                                       "msbdf",
+                                      "cvode", /* thermal scenes; refused without CVODE */
 #ifdef HB_HAVE_RK
                                       HB_RK_METHOD_NAMES,
 #endif
@@ -647,6 +648,13 @@ static int resolve_solve(ctx *c) {
     if (!ok) {
       return fail_at(c, c->slot[S_METHOD], "unknown method \"%s\" (%s)", m, list);
     }
+#ifndef HB_HAVE_CVODE
+    if (strcmp(m, "cvode") == 0) {
+      return fail_at(c, c->slot[S_METHOD],
+                     "method \"cvode\" needs SUNDIALS CVODE, which this build lacks (install "
+                     "libsundials-dev and rebuild, or use msbdf)");
+    }
+#endif
     snprintf(s->method, sizeof s->method, "%s", m);
   }
   cfg->method = s->method;
@@ -770,6 +778,16 @@ static int resolve_mass_transfer(ctx *c) {
   return 0;
 }
 
+/* CVODE steps the thermal field only (a polytropic scene's two unknowns have rk8pd). */
+static int polytropic_method(ctx *c) {
+  if (strcmp(c->s->method, "cvode") == 0) {
+    return fail_at(c, c->slot[S_METHOD],
+                   "method \"cvode\" is for thermal scenes (thermal.gas = \"heat_transfer\"); "
+                   "use rk8pd or another method for a polytropic gas");
+  }
+  return 0;
+}
+
 /* 5b. thermal: the gas model and its properties (after solve: the method; before bubble: the
  * fill).  No [thermal] leaves cfg->thermal = 0 and nothing else. */
 static int resolve_thermal(ctx *c) {
@@ -787,7 +805,7 @@ static int resolve_thermal(ctx *c) {
       return fail_at(c, NULL,
                      "missing required key 'thermal.gas' (\"polytropic\" or \"heat_transfer\")");
     }
-    return 0;
+    return polytropic_method(c);
   }
   const char *g = c->slot[T_GAS]->str;
   if (strcmp(g, "polytropic") == 0) {
@@ -798,7 +816,7 @@ static int resolve_thermal(ctx *c) {
                        "thermal properties (remove this key, or set gas = \"heat_transfer\")");
       }
     }
-    return 0;
+    return polytropic_method(c);
   }
   if (strcmp(g, "heat_transfer") != 0) {
     return fail_at(c, c->slot[T_GAS], "unknown gas \"%s\" (polytropic, heat_transfer)", g);
@@ -856,11 +874,17 @@ static int resolve_thermal(ctx *c) {
                    "(vapour needs thermal.mass_transfer); set 0 or leave it out");
   }
   if (!has(c, S_METHOD)) {
-    snprintf(s->method, sizeof s->method, "%s", "msbdf"); /* the field is stiff */
-  } else if (!is_gsl_method(s->method)) {
+    /* the field is stiff: BDF, CVODE's where it is built (docs/thermal_performance.md: as
+     * accurate as msbdf at a tolerance, for a half to a third of the work) */
+#ifdef HB_HAVE_CVODE
+    snprintf(s->method, sizeof s->method, "%s", "cvode");
+#else
+    snprintf(s->method, sizeof s->method, "%s", "msbdf");
+#endif
+  } else if (!is_gsl_method(s->method) && strcmp(s->method, "cvode") != 0) {
     return fail_at(c, c->slot[S_METHOD],
-                   "method \"%s\" is not supported for thermal scenes yet (use a GSL method: "
-                   "msbdf, rk4imp, rk2imp, bsimp, or an explicit rk8pd ...)",
+                   "method \"%s\" is not supported for thermal scenes yet (use cvode or a GSL "
+                   "method: msbdf, rk4imp, rk2imp, bsimp, or an explicit rk8pd ...)",
                    s->method);
   }
   return 0;

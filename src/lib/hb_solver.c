@@ -2,8 +2,10 @@
  * hb_solver.c — time integration, guarded steps, located events, series.
  *
  * Steppers: GSL odeiv2 (rk2 ... rk8pd, implicit rk*imp/bsimp with a
- * finite-difference Jacobian, msbdf through gsl_odeiv2_evolve_apply) and,
- * when src/rk is built, the hand-written embedded RK pairs (hb_rk.h).
+ * finite-difference Jacobian, msbdf through gsl_odeiv2_evolve_apply),
+ * when src/rk is built, the hand-written embedded RK pairs (hb_rk.h), and for
+ * thermal scenes, when CVODE is found, SUNDIALS CVODE one step at a time with
+ * its dense output (hb_cvode.h).
  *
  * Guarded stepping: for the GSL steppers this file runs its own
  * step/control loop rather than gsl_odeiv2_evolve_apply, because GSL's
@@ -35,8 +37,11 @@
 #include "hb_rk.h"
 #include "hb_rk_method.h"
 #endif
+#ifdef HB_HAVE_CVODE
+#include "hb_cvode.h"
+#endif
 
-typedef enum { PATH_GSL, PATH_GSL_EVOLVE, PATH_RK, PATH_THERMAL } step_path;
+typedef enum { PATH_GSL, PATH_GSL_EVOLVE, PATH_RK, PATH_THERMAL, PATH_CVODE } step_path;
 
 /* re-stepped states kept per accepted thermal step (root finding revisits the step ~10 times) */
 #define HB_TH_CACHE 8
@@ -84,6 +89,9 @@ struct hb_solver {
    * of them before tq): times th_ct, states th_c (HB_TH_CACHE x dim), th_cn of them valid */
   double *th_c, th_ct[HB_TH_CACHE];
   int th_cn, th_ci;
+#ifdef HB_HAVE_CVODE
+  hb_cvode *cv; /* PATH_CVODE: the whole thermal state, one CVODE step per accepted step */
+#endif
 };
 
 /* ------------------------------------------------------------- helpers */
@@ -280,7 +288,8 @@ static int jacobian_thermal(double tau, const double y[], double *dfdy, double d
  * gsl_odeiv2_evolve_apply (checked afterwards, as step_gsl_evolve), re-steps inside a step by
  * an error-controlled driver (rk4imp for the implicit methods, else the method itself). */
 static int thermal_setup(hb_solver *s, int implicit, char *err, size_t errlen) {
-  if (s->gsl_type == NULL) {
+  const int cvode = strcmp(s->cfg->method, "cvode") == 0;
+  if (s->gsl_type == NULL && !cvode) {
     if (err != NULL && errlen > 0) {
       snprintf(err, errlen, "method \"%s\" is not supported for thermal scenes yet",
                s->cfg->method);
@@ -304,6 +313,26 @@ static int thermal_setup(hb_solver *s, int implicit, char *err, size_t errlen) {
   /* the hand-derived Jacobian where it holds for the model, else N + 3 differences */
   s->sys.jacobian = hb_thermal_jac_covers(s->th) ? hb_thermal_jacobian : jacobian_thermal;
   s->sys.dimension = n;
+  if (cvode) {
+#ifdef HB_HAVE_CVODE
+    /* CVODE's BDF on the whole state, its interpolant for every state inside a step; the
+     * natural-period limit as for the implicit GSL methods (its steps are as long) */
+    s->path = PATH_CVODE;
+    /* the hand Jacobian where it holds, else CVODE's difference quotients (jac NULL) */
+    s->cv = hb_cvode_alloc(n, hb_rhs_thermal,
+                           hb_thermal_jac_covers(s->th) ? hb_thermal_jacobian : NULL, &s->rhs);
+    if (s->cv == NULL) {
+      return HB_E_NOMEM;
+    }
+    natural_setup(s);
+    return 0;
+#else
+    if (err != NULL && errlen > 0) {
+      snprintf(err, errlen, "method \"cvode\" is not available in this build (no SUNDIALS CVODE)");
+    }
+    return HB_E_ARG;
+#endif
+  }
   s->path = PATH_THERMAL;
   s->drv = gsl_odeiv2_driver_alloc_standard_new(&s->sys, s->gsl_type, 1e-6, s->cfg->atol,
                                                 s->cfg->rtol, 1.0, 0.0);
@@ -365,6 +394,44 @@ static int step_thermal(hb_solver *s, double tau_stop, double tau_end, double *h
   }
 }
 
+#ifdef HB_HAVE_CVODE
+/* One accepted step of the whole state with CVODE (CV_ONE_STEP, not past tau_stop): CVODE's
+ * own control rejects and retries trial steps (error test, Newton convergence, states the
+ * right-hand side refuses); it fails only at its minimum step or after repeated failures. */
+static int step_cvode(hb_solver *s, double tau_stop) {
+  const size_t n = s->th->dim;
+  memcpy(s->th_a, s->th_b, n * sizeof *s->th_a);
+  s->tq_th = NAN;
+  s->th_cn = 0;
+  if (s->steps + s->rejected >= 20 * s->cfg->max_steps) {
+    s->ev.sum.status = HB_STATUS_MAX_STEPS;
+    snprintf(s->ev.sum.message, sizeof s->ev.sum.message, "too many trial steps");
+    return 1;
+  }
+  double t = s->ev.ta, *y = s->th_b;
+  char msg[200] = "";
+  int rc = hb_cvode_step(s->cv, tau_stop, &t, y, msg, sizeof msg);
+  s->rejected = hb_cvode_rejected(s->cv);
+  int ok = rc == 0 && t > s->ev.ta && y[0] > 0.0;
+  for (size_t i = 0; ok && i < n; i++) {
+    ok = isfinite(y[i]);
+  }
+  if (ok && hb_rhs_thermal(t, y, s->th_w, &s->rhs) == 0) {
+    s->ev.tb = t;
+    memcpy(s->ev.yb, y, sizeof s->ev.yb);
+    memcpy(s->ev.fb, s->th_w, sizeof s->ev.fb);
+    return 0;
+  }
+  memcpy(y, s->th_a, n * sizeof *y); /* the last accepted state stays the run's */
+  const int why = rc == 0 && s->rhs.last_fail == HB_RHS_OK ? HB_RHS_NONFINITE : s->rhs.last_fail;
+  s->ev.sum.status = hb_ev_fail_status(why);
+  snprintf(s->ev.sum.message, sizeof s->ev.sum.message, "%s at t = %.9g s, R/R0 = %.9g: %s",
+           rc != 0 ? msg : "CVODE accepted a state the right-hand side refuses",
+           s->ev.ta * s->rhs.tscale, s->ev.ya[0], hb_ev_fail_reason(why));
+  return 1;
+}
+#endif
+
 /* The whole thermal state at tq in [ev.ta, ev.tb] into yq (re-stepped, and kept in th_q for
  * the series); 0 or an HB_RHS_* code.  The re-step starts from the latest state already
  * re-stepped inside this step before tq (th_c), else from th_a: locating an event evaluates
@@ -381,6 +448,20 @@ static int thermal_state_at(hb_solver *s, double tq, double *yq) {
     memcpy(yq, s->th_q, n * sizeof *yq);
     return 0;
   }
+#ifdef HB_HAVE_CVODE
+  if (s->cv != NULL) {
+    /* CVODE's interpolant on its last step, which is [ta, tb] (CVodeGetDky) */
+    if (hb_cvode_dense(s->cv, tq, yq) != 0) {
+      s->tq_th = NAN;
+      return HB_RHS_NONFINITE;
+    }
+    if (yq != s->th_q) {
+      memcpy(s->th_q, yq, n * sizeof *yq);
+    }
+    s->tq_th = tq;
+    return 0;
+  }
+#endif
   double t = s->ev.ta;
   const double *from = s->th_a;
   for (int i = 0; i < s->th_cn; i++) {
@@ -573,6 +654,9 @@ void hb_solver_free(hb_solver *s) {
   }
   hb_thermal_free(s->th);
   free(s->th_a);
+#ifdef HB_HAVE_CVODE
+  hb_cvode_free(s->cv);
+#endif
   free(s->own_times);
   if (s->drv != NULL) {
     gsl_odeiv2_driver_free(s->drv);
@@ -606,7 +690,7 @@ void hb_solver_free(hb_solver *s) {
  * step, for hb_loop_inline.h.  Returns 0 or an HB_RHS_* code. */
 static int state_inside(hb_solver *s, double tq, double y[2], double f[2]) {
   int st;
-  if (s->path == PATH_THERMAL) {
+  if (s->path == PATH_THERMAL || s->path == PATH_CVODE) {
     st = thermal_state_at(s, tq, s->th_q);
     if (st != 0) {
       return st;
@@ -653,6 +737,11 @@ static int state_inside(hb_solver *s, double tq, double y[2], double f[2]) {
 }
 
 static int dense_degree(const hb_solver *s) {
+#ifdef HB_HAVE_CVODE
+  if (s->path == PATH_CVODE) {
+    return hb_cvode_order(s->cv); /* the interpolant of a BDF step of order q has degree q */
+  }
+#endif
 #ifdef HB_HAVE_RK
   if (s->path == PATH_RK) {
     return s->rk_method->dense_degree;
@@ -958,6 +1047,10 @@ static int step_any(hb_solver *s, double tau_stop) {
     return step_gsl_evolve(s, tau_stop, s->tau_end, &s->h, s->hmin_user);
   case PATH_THERMAL:
     return step_thermal(s, tau_stop, s->tau_end, &s->h, s->hmin_user);
+#ifdef HB_HAVE_CVODE
+  case PATH_CVODE:
+    return step_cvode(s, tau_stop);
+#endif
   default:
 #ifdef HB_HAVE_RK
     return step_rk(s, tau_stop);
@@ -1057,6 +1150,20 @@ static void begin(hb_solver *s) {
   if (s->path == PATH_GSL || s->path == PATH_GSL_EVOLVE || s->path == PATH_THERMAL) {
     gsl_odeiv2_driver_reset(s->drv);
   }
+#ifdef HB_HAVE_CVODE
+  if (s->path == PATH_CVODE) {
+    /* h_init = 0: CVODE's own estimate of the first step */
+    char msg[200] = "";
+    if (hb_cvode_init(s->cv, 0.0, s->th_b, cfg->rtol, cfg->atol,
+                      cfg->h_init > 0.0 ? cfg->h_init / c->tscale : 0.0, s->hmin_user, msg,
+                      sizeof msg) != 0) {
+      u->status = HB_STATUS_STEPPER_FAILURE;
+      snprintf(u->message, sizeof u->message, "%s", msg);
+      s->stopped = 1;
+      return;
+    }
+  }
+#endif
 #ifdef HB_HAVE_RK
   if (s->path == PATH_RK) {
     /* a minimum step so that a stalling run ends (the GSL path uses a few ulps of t) */

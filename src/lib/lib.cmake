@@ -32,6 +32,34 @@ if(TARGET hb_rk)
   target_compile_definitions(hb_runtime_obj PRIVATE HB_HAVE_RK=1)
 endif()
 
+# SUNDIALS CVODE (Debian libsundials-dev) for solve.method = "cvode" on thermal scenes
+# (hb_cvode.c); without it the build works and hb_scene.c refuses that method.
+option(HB_WITH_CVODE "use SUNDIALS CVODE where it is found" ON)
+set(HB_CVODE_LIBS "")
+if(HB_WITH_CVODE)
+  find_path(HB_CVODE_INCLUDE_DIR cvode/cvode.h)
+  set(_hb_cvode_ok ${HB_CVODE_INCLUDE_DIR})
+  foreach(_l sundials_cvode sundials_sunmatrixdense sundials_nvecserial)
+    find_library(HB_LIB_${_l} ${_l})
+    if(NOT HB_LIB_${_l})
+      set(_hb_cvode_ok FALSE)
+    endif()
+    list(APPEND HB_CVODE_LIBS ${HB_LIB_${_l}})
+  endforeach()
+  if(NOT _hb_cvode_ok)
+    set(HB_CVODE_LIBS "")
+  endif()
+endif()
+if(HB_CVODE_LIBS)
+  message(STATUS "hyperbubble: SUNDIALS CVODE found (solve.method = \"cvode\")")
+  target_sources(hb_runtime_obj PRIVATE ${_hb_rt_dir}/hb_cvode.c)
+  target_include_directories(hb_runtime_obj PRIVATE ${HB_CVODE_INCLUDE_DIR})
+  target_link_libraries(hb_runtime_obj PUBLIC ${HB_CVODE_LIBS})
+  target_compile_definitions(hb_runtime_obj PRIVATE HB_HAVE_CVODE=1)
+else()
+  message(STATUS "hyperbubble: SUNDIALS CVODE not found: solve.method = \"cvode\" refused")
+endif()
+
 if(TARGET hb_models)
   # The installable library carries the generated models' (and steppers') objects, so that
   # an embedding project links one archive: find_package(hyperbubble) -> hyperbubble::hyperbubble.
@@ -48,7 +76,7 @@ if(TARGET hb_models)
     $<BUILD_INTERFACE:${_hb_rt_dir}/../rk>
     $<BUILD_INTERFACE:$<TARGET_PROPERTY:hb_models,INTERFACE_INCLUDE_DIRECTORIES>>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/hyperbubble>)
-  target_link_libraries(hyperbubble_lib PUBLIC GSL::gsl tomlplusplus::tomlplusplus m)
+  target_link_libraries(hyperbubble_lib PUBLIC GSL::gsl tomlplusplus::tomlplusplus ${HB_CVODE_LIBS} m)
   if(HB_COVERAGE OR HB_SANITIZE)
     # an instrumented library needs its runtime in every program linked with it, embedding
     # projects' included (the installed package carries the flag)
@@ -61,7 +89,7 @@ if(TARGET hb_models)
   # Not in the CMake package's export set: C users link the archive above.
   add_library(hyperbubble_shared SHARED ${_hb_lib_objects})
   set_target_properties(hyperbubble_shared PROPERTIES OUTPUT_NAME hyperbubble LINKER_LANGUAGE CXX)
-  target_link_libraries(hyperbubble_shared PRIVATE GSL::gsl tomlplusplus::tomlplusplus m)
+  target_link_libraries(hyperbubble_shared PRIVATE GSL::gsl tomlplusplus::tomlplusplus ${HB_CVODE_LIBS} m)
   install(TARGETS hyperbubble_shared LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
   # Install: library, headers, CMake package (find_package(hyperbubble)).  derive/ goes to

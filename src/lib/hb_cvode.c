@@ -1,0 +1,275 @@
+/*
+ * hb_cvode.c — SUNDIALS CVODE as a one-step stepper (hb_cvode.h).
+ *
+ * CVODE's variable-order BDF (orders 1-5) with its Newton iteration on a dense matrix:
+ * M = I - gamma J with the caller's Jacobian (hb_thermal_jacobian, O(N^2)) or CVODE's
+ * difference quotients (n evaluations of f).  CVODE keeps M and its LU factors over many
+ * steps (it refreshes them when gamma changes by 30% or every 20 steps, or on a convergence
+ * failure), which is where it gains over GSL's msbdf on the thermal field.  Its error control
+ * is the weighted RMS norm with w_i = 1/(rtol |y_i| + atol), the same tolerances as the
+ * other methods' D_i = atol + rtol |y_i|.
+ *
+ * The linear solves: CVODE forms M in its dense SUNMatrix; the LU factors and the solves are
+ * GSL's (gsl_linalg_LU_decomp/_svx, behind SUNDIALS' interface for a custom direct solver):
+ * Debian's libsundials 6.4.1 is built without optimisation, and its dense GETRF/GETRS took 40%
+ * of a thermal run (docs/thermal_performance.md), GSL's LU a tenth of that.
+ */
+#include "hb_cvode.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_linalg.h>
+#include <gsl/gsl_permutation.h>
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+struct hb_cvode {
+  size_t n;
+  hb_cvode_rhs f;
+  hb_cvode_jac jac;
+  void *ctx;
+  SUNContext sun;
+  void *mem;
+  N_Vector y, dky;
+  SUNMatrix A;
+  SUNLinearSolver ls;
+  int initialised;
+  double *rowmajor, *dfdt; /* the caller's Jacobian before its transposition (n x n, n) */
+  gsl_matrix *lu;          /* M = I - gamma J, row-major, factored in place */
+  gsl_permutation *perm;
+  char msg[200]; /* CVODE's last error message */
+};
+
+static int rhs_cb(sunrealtype t, N_Vector y, N_Vector ydot, void *data) {
+  const hb_cvode *cv = data;
+  const int st = cv->f(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot), cv->ctx);
+  return st == 0 ? 0 : (st > 0 ? st : 1); /* positive: recoverable, CVODE shrinks the step */
+}
+
+/* The caller's row-major dfdy into SUNDIALS' column-major dense matrix. */
+static int jac_cb(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *data, N_Vector t1,
+                  N_Vector t2, N_Vector t3) {
+  (void)fy;
+  (void)t1;
+  (void)t2;
+  (void)t3;
+  hb_cvode *cv = data;
+  const size_t n = cv->n;
+  const int st = cv->jac(t, N_VGetArrayPointer(y), cv->rowmajor, cv->dfdt, cv->ctx);
+  if (st != 0) {
+    return st > 0 ? st : 1;
+  }
+  for (size_t j = 0; j < n; j++) {
+    sunrealtype *col = SUNDenseMatrix_Column(J, (sunindextype)j);
+    for (size_t i = 0; i < n; i++) {
+      col[i] = cv->rowmajor[i * n + j];
+    }
+  }
+  return 0;
+}
+
+/* CVODE's message for rc, or the name of its return flag (allocated by CVODE). */
+static void say_error(const hb_cvode *cv, int rc, char *err, size_t errlen) {
+  if (err == NULL || errlen == 0) {
+    return;
+  }
+  if (cv->msg[0] != '\0') {
+    snprintf(err, errlen, "%s", cv->msg);
+    return;
+  }
+  char *name = CVodeGetReturnFlagName(rc);
+  snprintf(err, errlen, "CVODE: %s", name != NULL ? name : "error");
+  free(name);
+}
+
+/* CVODE prints its errors to stderr by default: keep the last one for the run's message. */
+static void err_cb(int code, const char *module, const char *function, char *msg, void *data) {
+  hb_cvode *cv = data;
+  (void)module;
+  snprintf(cv->msg, sizeof cv->msg, "CVODE %s (%d): %s", function, code, msg);
+}
+
+/* The direct solver: LU of M with partial pivoting (GSL). */
+static SUNLinearSolver_Type ls_type(SUNLinearSolver S) {
+  (void)S;
+  return SUNLINEARSOLVER_DIRECT;
+}
+
+static int ls_setup(SUNLinearSolver S, SUNMatrix A) {
+  hb_cvode *cv = S->content;
+  const size_t n = cv->n;
+  for (size_t j = 0; j < n; j++) {
+    const sunrealtype *col = SUNDenseMatrix_Column(A, (sunindextype)j);
+    for (size_t i = 0; i < n; i++) {
+      gsl_matrix_set(cv->lu, i, j, col[i]);
+    }
+  }
+  int sign = 0;
+  if (gsl_linalg_LU_decomp(cv->lu, cv->perm, &sign) != GSL_SUCCESS) {
+    return 1;
+  }
+  for (size_t i = 0; i < n; i++) {
+    if (gsl_matrix_get(cv->lu, i, i) == 0.0) {
+      return (int)i + 1; /* singular: recoverable, CVODE shrinks the step and refactors */
+    }
+  }
+  return 0;
+}
+
+static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, sunrealtype tol) {
+  (void)A;
+  (void)tol;
+  hb_cvode *cv = S->content;
+  N_VScale(1.0, b, x);
+  gsl_vector_view xv = gsl_vector_view_array(N_VGetArrayPointer(x), cv->n);
+  return gsl_linalg_LU_svx(cv->lu, cv->perm, &xv.vector) == GSL_SUCCESS ? 0 : 1;
+}
+
+static int ls_free(SUNLinearSolver S) {
+  SUNLinSolFreeEmpty(S);
+  return 0;
+}
+
+static SUNLinearSolver ls_new(hb_cvode *cv) {
+  SUNLinearSolver S = SUNLinSolNewEmpty(cv->sun);
+  if (S == NULL) {
+    return NULL;
+  }
+  S->content = cv;
+  S->ops->gettype = ls_type;
+  S->ops->setup = ls_setup;
+  S->ops->solve = ls_solve;
+  S->ops->free = ls_free;
+  return S;
+}
+
+void hb_cvode_free(hb_cvode *cv) {
+  if (cv == NULL) {
+    return;
+  }
+  if (cv->mem != NULL) {
+    CVodeFree(&cv->mem);
+  }
+  if (cv->ls != NULL) {
+    SUNLinSolFree(cv->ls);
+  }
+  if (cv->A != NULL) {
+    SUNMatDestroy(cv->A);
+  }
+  if (cv->y != NULL) {
+    N_VDestroy(cv->y);
+  }
+  if (cv->dky != NULL) {
+    N_VDestroy(cv->dky);
+  }
+  if (cv->sun != NULL) {
+    SUNContext_Free(&cv->sun);
+  }
+  free(cv->rowmajor);
+  if (cv->lu != NULL) {
+    gsl_matrix_free(cv->lu);
+  }
+  if (cv->perm != NULL) {
+    gsl_permutation_free(cv->perm);
+  }
+  free(cv);
+}
+
+hb_cvode *hb_cvode_alloc(size_t n, hb_cvode_rhs f, hb_cvode_jac jac, void *ctx) {
+  hb_cvode *cv = calloc(1, sizeof *cv);
+  if (cv == NULL) {
+    return NULL;
+  }
+  cv->n = n;
+  cv->f = f;
+  cv->jac = jac;
+  cv->ctx = ctx;
+  if (SUNContext_Create(NULL, &cv->sun) != 0) {
+    free(cv);
+    return NULL;
+  }
+  cv->y = N_VNew_Serial((sunindextype)n, cv->sun);
+  cv->dky = N_VNew_Serial((sunindextype)n, cv->sun);
+  cv->A = SUNDenseMatrix((sunindextype)n, (sunindextype)n, cv->sun);
+  cv->mem = CVodeCreate(CV_BDF, cv->sun);
+  cv->lu = gsl_matrix_alloc(n, n);
+  cv->perm = gsl_permutation_alloc(n);
+  if (jac != NULL) {
+    cv->rowmajor = malloc((n * n + n) * sizeof *cv->rowmajor);
+    cv->dfdt = cv->rowmajor != NULL ? cv->rowmajor + n * n : NULL;
+  }
+  if (cv->y == NULL || cv->dky == NULL || cv->A == NULL || cv->mem == NULL || cv->lu == NULL ||
+      cv->perm == NULL || (jac != NULL && cv->rowmajor == NULL)) {
+    hb_cvode_free(cv);
+    return NULL;
+  }
+  N_VConst(1.0, cv->y);
+  cv->ls = ls_new(cv);
+  if (cv->ls == NULL || CVodeInit(cv->mem, rhs_cb, 0.0, cv->y) != CV_SUCCESS ||
+      CVodeSetUserData(cv->mem, cv) != CV_SUCCESS ||
+      CVodeSetErrHandlerFn(cv->mem, err_cb, cv) != CV_SUCCESS ||
+      CVodeSetLinearSolver(cv->mem, cv->ls, cv->A) != CV_SUCCESS ||
+      (jac != NULL && CVodeSetJacFn(cv->mem, jac_cb) != CV_SUCCESS)) {
+    hb_cvode_free(cv);
+    return NULL;
+  }
+  return cv;
+}
+
+int hb_cvode_init(hb_cvode *cv, double t0, const double *y0, double rtol, double atol, double h0,
+                  double hmin, char *err, size_t errlen) {
+  cv->msg[0] = '\0';
+  memcpy(N_VGetArrayPointer(cv->y), y0, cv->n * sizeof *y0);
+  int rc = CVodeReInit(cv->mem, t0, cv->y);
+  rc = rc != CV_SUCCESS ? rc : CVodeSStolerances(cv->mem, rtol, atol);
+  rc = rc != CV_SUCCESS ? rc : CVodeSetInitStep(cv->mem, h0);
+  rc = rc != CV_SUCCESS ? rc : CVodeSetMinStep(cv->mem, hmin);
+  if (rc != CV_SUCCESS) {
+    say_error(cv, rc, err, errlen);
+    return -1;
+  }
+  return 0;
+}
+
+int hb_cvode_step(hb_cvode *cv, double tau_stop, double *t, double *y, char *err, size_t errlen) {
+  cv->msg[0] = '\0';
+  /* the stop time is cleared each time CVODE reaches it: set it for every step */
+  int rc = CVodeSetStopTime(cv->mem, tau_stop);
+  sunrealtype tret = *t;
+  if (rc == CV_SUCCESS) {
+    rc = CVode(cv->mem, tau_stop, cv->y, &tret, CV_ONE_STEP);
+  }
+  if (rc < 0) {
+    say_error(cv, rc, err, errlen);
+    return -1;
+  }
+  *t = tret;
+  memcpy(y, N_VGetArrayPointer(cv->y), cv->n * sizeof *y);
+  return 0;
+}
+
+int hb_cvode_dense(hb_cvode *cv, double t, double *y) {
+  if (CVodeGetDky(cv->mem, t, 0, cv->dky) != CV_SUCCESS) {
+    return -1;
+  }
+  memcpy(y, N_VGetArrayPointer(cv->dky), cv->n * sizeof *y);
+  return 0;
+}
+
+int hb_cvode_order(const hb_cvode *cv) {
+  int q = 0;
+  return CVodeGetLastOrder(cv->mem, &q) == CV_SUCCESS ? q : 0;
+}
+
+long hb_cvode_rejected(const hb_cvode *cv) {
+  long ne = 0, nc = 0;
+  CVodeGetNumErrTestFails(cv->mem, &ne);
+  CVodeGetNumNonlinSolvConvFails(cv->mem, &nc);
+  return ne + nc;
+}

@@ -56,6 +56,7 @@ if(HB_CVODE_LIBS)
   target_include_directories(hb_runtime_obj PRIVATE ${HB_CVODE_INCLUDE_DIR})
   target_link_libraries(hb_runtime_obj PUBLIC ${HB_CVODE_LIBS})
   target_compile_definitions(hb_runtime_obj PRIVATE HB_HAVE_CVODE=1)
+  set_property(GLOBAL PROPERTY HB_HAVE_CVODE ON) # tests/thermal/test_cvode.c
 else()
   message(STATUS "hyperbubble: SUNDIALS CVODE not found: solve.method = \"cvode\" refused")
 endif()

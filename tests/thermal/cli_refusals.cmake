@@ -26,3 +26,6 @@ file(WRITE ${WORK}/frames.csv "t_s,R_m\n0,225e-6\n1e-5,200e-6\n2e-5,100e-6\n")
 expect_2("fit --jacobian analytic" "imrv2_bubtherm.toml: --jacobian analytic: key 'thermal.gas': sensitivities are not supported for thermal scenes"
          fit ${ROOT}/examples/imrv2_bubtherm.toml --data ${WORK}/frames.csv --free medium.viscosity
          --jacobian analytic)
+# solve.method = "cvode" steps the thermal field only
+expect_2("cvode on a polytropic gas" "laser_cavitation_gel.toml: --set solve.method: method \"cvode\" is for thermal scenes"
+         run ${ROOT}/examples/laser_cavitation_gel.toml --set solve.method=cvode)

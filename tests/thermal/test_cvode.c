@@ -1,0 +1,191 @@
+/*
+ * test_cvode.c — solve.method = "cvode" (SUNDIALS CVODE, hb_cvode.c) on a thermal scene against
+ * a tight reference, its located extrema, its step limit and its refusals.
+ *
+ * The scene: examples/imrv2_bubtherm.toml (laser cavitation in a gel, heat transfer in the gas,
+ * three collapses in 120 us) at thermal.bubble_points = 25, the grid of the speed benchmark
+ * (docs/thermal_performance.md).  The reference: GSL's msbdf at rtol = atol = 1e-12 on the same
+ * grid, whose own error in R/R_max is below 1e-6 (msbdf at 1e-10 differs from it by 4.6e-7), so
+ * the differences below are CVODE's time-integration error.
+ */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include <cmocka.h>
+#include <gsl/gsl_errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "hyperbubble.h"
+
+#define NT 201 /* sample times, every 0.6 us */
+#define NEV 32
+
+typedef struct {
+  double R[NT]; /* R/R_max at the sample times */
+  hb_summary u;
+  hb_event ev[NEV];
+  size_t nev;
+  hb_status st;
+} run_out;
+
+/* the scene with sets (NULL-terminated), solved with the series at NT times and the events */
+static int run(const char *const *sets, run_out *o) {
+  char err[1024], path[1024];
+  snprintf(path, sizeof path, "%s/examples/imrv2_bubtherm.toml", HB_SOURCE_DIR);
+  hb_scene *s = NULL;
+  if (hb_scene_load(path, &s, err, sizeof err) != 0) {
+    print_error("%s\n", err);
+    return -1;
+  }
+  for (size_t i = 0; sets[i] != NULL; i++) {
+    if (hb_scene_set(s, sets[i], err, sizeof err) != 0) {
+      print_error("%s\n", err);
+      hb_scene_free(s);
+      return -1;
+    }
+  }
+  const hb_config *c = hb_scene_config(s);
+  double t[NT];
+  for (int i = 0; i < NT; i++) {
+    t[i] = c->t_end * i / (NT - 1);
+  }
+  hb_solver *v = NULL;
+  if (hb_solver_alloc(s, HB_RECORD_SERIES | HB_RECORD_EVENTS, &v, err, sizeof err) != 0 ||
+      hb_solver_set_output_times(v, t, NT, err, sizeof err) != 0) {
+    print_error("%s\n", err);
+    hb_solver_free(v);
+    hb_scene_free(s);
+    return -1;
+  }
+  o->st = hb_solver_run(v);
+  o->u = *hb_solver_summary(v);
+  const size_t n = hb_solver_series_length(v);
+  const hb_sample *p = hb_solver_series(v);
+  for (size_t i = 0; i < NT; i++) {
+    o->R[i] = i < n ? p[i].R / 225e-6 : NAN;
+  }
+  o->nev = hb_solver_event_count(v) < NEV ? hb_solver_event_count(v) : NEV;
+  memcpy(o->ev, hb_solver_events(v), o->nev * sizeof *o->ev);
+  int rc = n == NT || o->st != HB_STATUS_OK ? 0 : -1;
+  for (size_t i = 0; rc == 0 && i < n; i++) {
+    rc = p[i].t == t[i] ? 0 : -1; /* the times asked for, exactly */
+  }
+  hb_solver_free(v);
+  hb_scene_free(s);
+  return rc;
+}
+
+static double maxdiff(const double *a, const double *b) {
+  double d = 0.0;
+  for (int i = 0; i < NT; i++) {
+    d = fmax(d, fabs(a[i] - b[i]));
+  }
+  return d;
+}
+
+static run_out REF, CV8, CV10;
+
+static int setup(void **state) {
+  (void)state;
+  const char *ref[] = {"thermal.bubble_points=25", "solve.method=msbdf", "solve.rtol=1e-12",
+                       "solve.atol=1e-12", NULL};
+  const char *c8[] = {"thermal.bubble_points=25", "solve.method=cvode", "solve.rtol=1e-8",
+                      "solve.atol=1e-8", NULL};
+  const char *c10[] = {"thermal.bubble_points=25", "solve.method=cvode", "solve.rtol=1e-10",
+                       "solve.atol=1e-10", NULL};
+  if (run(ref, &REF) != 0 || run(c8, &CV8) != 0 || run(c10, &CV10) != 0) {
+    return -1;
+  }
+  return REF.st == HB_STATUS_OK && CV8.st == HB_STATUS_OK && CV10.st == HB_STATUS_OK ? 0 : -1;
+}
+
+/* R(t) against the reference.  A BDF method's global error on this collapse is about 1e3 times
+ * its tolerance (the rebound times carry the error of the collapse; msbdf alike): measured
+ * 1.3e-5 at 1e-8 and 3e-7 at 1e-10.  Bounds 1e-4 and 3e-6 (8x and 10x margins) fail for a wrong
+ * state inside a step (the interpolant taken off the step: 1e-2 and more) or a lost step; and
+ * the error must fall with the tolerance (tenfold at least, measured 40x). */
+static void test_against_reference(void **state) {
+  (void)state;
+  const double e8 = maxdiff(CV8.R, REF.R), e10 = maxdiff(CV10.R, REF.R);
+  print_message("cvode max |dR|/R_max: %.3e at 1e-8 (%ld steps), %.3e at 1e-10 (%ld steps)\n", e8,
+                CV8.u.steps, e10, CV10.u.steps);
+  assert_true(e8 < 1e-4);
+  assert_true(e10 < 3e-6);
+  assert_true(e10 < 0.1 * e8);
+}
+
+/* The extrema CVODE's interpolant locates: as many, of the same kinds, at the reference's times
+ * and radii.  Measured at 1e-8: R_min_first 1.4e-5 relative and t_min_first 8e-12 s, the later
+ * extrema's times within 3e-9 s (the phase error the rebounds accumulate, 2e-5 of t_end, as R(t)
+ * above), every radius within 3e-6 R_max.  Bounds: 1e-4, 1e-10 s, 1.2e-8 s (1e-4 of t_end) and
+ * 3e-5 R_max, as the 1e-4 of R(t); a lost or spurious extremum fails the counts. */
+static void test_extrema(void **state) {
+  (void)state;
+  assert_int_equal(CV8.u.n_minima, REF.u.n_minima);
+  assert_int_equal(CV8.u.n_maxima, REF.u.n_maxima);
+  assert_int_equal(CV8.nev, REF.nev);
+  assert_true(REF.u.n_minima >= 3);
+  const double rmin = fabs(CV8.u.R_min_first / REF.u.R_min_first - 1.0);
+  const double dt1 = fabs(CV8.u.t_min_first - REF.u.t_min_first);
+  double dt = 0.0, dr = 0.0;
+  for (size_t i = 0; i < REF.nev; i++) {
+    assert_int_equal(CV8.ev[i].kind, REF.ev[i].kind);
+    dt = fmax(dt, fabs(CV8.ev[i].t - REF.ev[i].t));
+    dr = fmax(dr, fabs(CV8.ev[i].R - REF.ev[i].R) / 225e-6);
+  }
+  print_message("R_min_first rel %.2e, t_min_first %.2e s; events |dt| <= %.2e s, |dR|/R_max "
+                "<= %.2e\n",
+                rmin, dt1, dt, dr);
+  assert_true(rmin < 1e-4);
+  assert_true(dt1 < 1e-10);
+  assert_true(dt < 1.2e-8);
+  assert_true(dr < 3e-5);
+}
+
+/* solve.max_steps bounds CVODE's accepted steps as every method's, with the named status. */
+static void test_max_steps(void **state) {
+  (void)state;
+  const char *sets[] = {"thermal.bubble_points=25", "solve.method=cvode", "solve.max_steps=150",
+                        NULL};
+  run_out o;
+  assert_int_equal(run(sets, &o), 0);
+  assert_int_equal(o.st, HB_STATUS_MAX_STEPS);
+  assert_int_equal(o.u.steps, 150);
+  assert_true(o.u.t_final > 0.0 && o.u.t_final < 120e-6);
+  assert_non_null(strstr(o.u.message, "solve.max_steps = 150"));
+}
+
+/* cvode on a polytropic scene: refused, the key named (the CLI's file and line:
+ * thermal.cli_refusals). */
+static void test_refusal(void **state) {
+  (void)state;
+  const char *text = "schema = 1\n[medium]\nmodel = \"newtonian\"\ndensity = 1000.0\n"
+                     "sound_speed = 1500.0\nviscosity = 1.0e-3\n[bubble]\nradius = "
+                     "10.0e-6\npolytropic_exponent = 1.4\n"
+                     "[forcing]\ntype = \"constant\"\nambient_pressure = 101325.0\n"
+                     "[solve]\nt_end = 1.0e-6\nmethod = \"cvode\"\n";
+  char err[1024] = "";
+  hb_scene *s = NULL;
+  assert_int_equal(hb_scene_load_string(text, "poly.toml", &s, err, sizeof err), HB_E_SCENE);
+  print_message("%s\n", err);
+  assert_null(s);
+  assert_non_null(strstr(err, "poly.toml:15:"));
+  assert_non_null(strstr(err, "key 'solve.method'"));
+  assert_non_null(strstr(err, "for thermal scenes"));
+}
+
+int main(void) {
+  gsl_set_error_handler_off();
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_against_reference),
+      cmocka_unit_test(test_extrema),
+      cmocka_unit_test(test_max_steps),
+      cmocka_unit_test(test_refusal),
+  };
+  return cmocka_run_group_tests(tests, setup, NULL);
+}

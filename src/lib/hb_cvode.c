@@ -93,6 +93,10 @@ static void err_cb(int code, const char *module, const char *function, char *msg
   hb_cvode *cv = data;
   (void)module;
   snprintf(cv->msg, sizeof cv->msg, "CVODE %s (%d): %s", function, code, msg);
+  const size_t n = strlen(cv->msg);
+  if (n > 0 && cv->msg[n - 1] == '.') {
+    cv->msg[n - 1] = '\0'; /* the caller goes on with " at t = ..." */
+  }
 }
 
 /* The direct solver: LU of M with partial pivoting (GSL). */

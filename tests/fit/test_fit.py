@@ -851,7 +851,7 @@ class Thermal(unittest.TestCase):
         scene = os.path.join(SRC, "examples", "imrv2_bubtherm.toml")
         with tempfile.TemporaryDirectory() as t:
             csv = os.path.join(t, "thermal.csv")
-            # the frames: the same grid solved tightly (msbdf, the thermal scenes' method; the
+            # the frames: the same grid solved tightly (the thermal scenes' default method; the
             # generator's dop853 is not offered for them) at 80 camera times, with 1% of R_max
             # Gaussian noise from random.Random(3)
             series = os.path.join(t, "series.csv")
@@ -879,7 +879,8 @@ class Thermal(unittest.TestCase):
             d = json.loads(r.stdout)
             self.assertEqual(d["status"], "ok")
             self.assertEqual(d["jacobian"], "fd")
-            self.assertEqual(d["method"], "msbdf")
+            # the thermal scenes' default: cvode, or msbdf in a build without SUNDIALS
+            self.assertIn(d["method"], ("cvode", "msbdf"))
             print("thermal fit:", {k: (v["value"], v["ci95"]) for k, v in d["parameters"].items()},
                   d["iterations"], "iterations", d["wall_s"], "s", file=sys.stderr)
             for key, true in TRUTH.items():

@@ -1,5 +1,8 @@
 """Pointwise partial derivatives of the thermal gas model: generated/hb_thermal_jac_pt.h.
 
+The dry gas below, and the gas with vapour ((V1)-(V4) of docs/thermal.md, `vapour_model`) on the
+same cold-liquid wall, assembled the same way with the vapour fraction's nodes as a second field.
+
 The homobaric gas of docs/thermal.md (Prosperetti, Crum & Commander 1988), dry, cold-liquid
 wall, in the Kirchhoff variable phi (T5) on the collocation nodes y_j = r/R, dimensionless as
 src/lib/hb_thermal.c (x = R/R0, v = Rdot/U, p = p_B/p0, chi = K(T_inf) T_inf/(R0 U p0)):
@@ -57,6 +60,62 @@ def model() -> tuple[sp.Expr, sp.Expr, dict[str, sp.Symbol]]:
     return pd, f, sym
 
 
+VWALL_WRT = ["x", "v", "p", "s", "sk", "kw", "f0"]
+VNODE_WRT = ["x", "v", "p", "pd", "phi", "k", "fp", "lap", "kp", "lapk", "fa"]
+MIX_WRT = ["phi", "k"]
+
+
+def vapour_model() -> tuple[sp.Expr, sp.Expr, sp.Expr, sp.Expr, dict[str, sp.Symbol]]:
+    """(pd, F_phi, F_k, f) of the gas with vapour on the cold-liquid wall, docs/thermal.md
+    (V1)-(V4): m = R_mix/R_g = 1 + k (r_v - 1), f = K_mix/K_gas, theta' = fp/K~_gas; the wall's
+    k_w (V3) and f_0 enter (V1) as inputs, dp/dtau (pd) enters the field equations as one."""
+    names = ["v", "s", "sk", "pd", "fp", "lap", "kp", "lapk", "fa", "y", "g", "chi", "ka", "kb",
+             "kva", "kvb", "dl", "rv", "k", "kw", "f0"]
+    sym = {n: sp.Symbol(n, real=True) for n in names}
+    for n in ["x", "p", "phi"]:
+        sym[n] = sp.Symbol(n, positive=True)
+    x, v, p, phi, k = sym["x"], sym["v"], sym["p"], sym["phi"], sym["k"]
+    g, chi, ka, kb, kva, kvb, dl, rv = (sym[n] for n in ["g", "chi", "ka", "kb", "kva", "kvb", "dl", "rv"])
+    s, sk, kw, f0, pd, y = (sym[n] for n in ["s", "sk", "kw", "f0", "pd", "y"])
+    fp, lap, kp, lapk, fa = (sym[n] for n in ["fp", "lap", "kp", "lapk", "fa"])
+    mw = 1 + kw * (rv - 1)
+    pdw = 3 / x * (-g * p * v + (g - 1) * chi * f0 * s / x
+                   + g * p * dl * rv / mw * sk / (x * (1 - kw)))                  # (V1)
+    theta = 1 + 2 * phi / (1 + sp.sqrt(1 + 2 * ka * phi))                       # (T5)
+    Kg, Kv = ka * theta + kb, kva * theta + kvb
+    f = (k * Kv + (1 - k) * Kg) / Kg
+    m = 1 + k * (rv - 1)
+    tp = fp / Kg
+    div = f * lap + fa * fp
+    u = ((g - 1) * chi * f * fp / x - x * y * pd / 3) / (g * p) + dl * (rv - 1) / m * kp / x  # (V2)
+    dth = ((g - 1) * theta / (g * p) * (pd + chi * div / x**2)
+           + dl * (rv - 1) / m * kp * tp / x**2 - (u - y * v) * tp / x)          # (V4), T
+    fphi = Kg * dth
+    fk = dl / x**2 * (lapk - ((rv - 1) / m * kp + tp / theta) * kp) - (u - y * v) * kp / x  # (V4), k
+    return pdw, fphi, fk, f, sym
+
+
+def c_function(p: HbCPrinter, name: str, args: str, doc: str, exprs: list[tuple[str, sp.Expr]],
+               sym: dict[str, sp.Symbol], wrts: list[list[str]]) -> str:
+    """static inline void name(args, out[]): for each (label, expr) its value and its partials
+    with respect to the names of the matching wrts entry, in order."""
+    flat, labels = [], []
+    for (label, e), wrt in zip(exprs, wrts):
+        flat.append(e)
+        labels.append(f"{label}")
+        for n in wrt:
+            flat.append(sp.diff(e, sym[n]))
+            labels.append(f"d{label}/d{n}")
+    reps, red = cse_block(flat, prefix="t")
+    body = [f"  const double {s} = {p.doprint(e)};" for s, e in reps]
+    for i, (lab, e) in enumerate(zip(labels, red)):
+        body.append(f"  out[{i}] = {p.doprint(e)}; /* {lab} */")
+    return f"""/* {doc} */
+static inline void {name}({args}, double out[{len(flat)}]) {{
+{chr(10).join(body)}
+}}"""
+
+
 def emit() -> str:
     pd, f, sym = model()
     p = HbCPrinter()
@@ -80,10 +139,33 @@ def emit() -> str:
 static inline void {name}({args}, double out[{len(wrt) + 1}]) {{
 {chr(10).join(body)}
 }}""")
+    vpd, vfphi, vfk, vf, vs = vapour_model()
+    blocks.append(c_function(
+        p, "hb_thermal_pt_vwall",
+        "double x, double v, double p, double s, double sk, double kw, double f0, double g,\n"
+        "                                       double chi, double dl, double rv",
+        "with vapour, cold wall: dp/dtau (V1) of the wall gradients s = phi'(1), sk = k'(1), k_w "
+        "and f_0 = K_mix/K_gas there: out[0] the value, out[1 ..] its partials",
+        [("pd", vpd)], vs, [VWALL_WRT]))
+    blocks.append(c_function(
+        p, "hb_thermal_pt_vnode",
+        "double x, double v, double p, double pd, double phi, double k, double fp,\n"
+        "                                       double lap, double kp, double lapk, double fa, double y, double g,\n"
+        "                                       double chi, double ka, double kb, double kva, double kvb,\n"
+        "                                       double dl, double rv",
+        "with vapour: dphi_j/dtau and dk_j/dtau (V4) at a node, of pd = dp/dtau, fp = phi', lap, "
+        "kp = k', lapk (as lap) and fa = (K_mix/K_gas)': out[0] dphi, out[1 .. 11] its partials, "
+        "out[12] dk, out[13 .. 23] its partials (in the order x, v, p, pd, phi, k, fp, lap, kp, "
+        "lapk, fa)",
+        [("fphi", vfphi), ("fk", vfk)], vs, [VNODE_WRT, VNODE_WRT]))
+    blocks.append(c_function(
+        p, "hb_thermal_pt_mix", "double phi, double k, double ka, double kb, double kva, double kvb",
+        "f = K_mix/K_gas at a node of (phi, k): out[0] f, out[1] df/dphi, out[2] df/dk",
+        [("f", vf)], vs, [MIX_WRT]))
     return f"""/*
  * GENERATED FILE - DO NOT EDIT. Pointwise partial derivatives of the thermal gas model.
  * Generator: {GENERATOR}, sympy {sp.__version__}
- * Equations: docs/thermal.md (T1)-(T3), (T5), as src/lib/hb_thermal.c (dry gas, cold-liquid wall)
+ * Equations: docs/thermal.md (T1)-(T3), (T5), (V1)-(V4), as src/lib/hb_thermal.c (cold-liquid wall)
  * Regenerate: python3 -m derive.scene_thermal_jac   (check: python3 -m derive.scene_thermal_jac --check)
  */
 /* clang-format off */

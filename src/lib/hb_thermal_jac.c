@@ -23,7 +23,10 @@
 #include "hb_thermal_jac_pt.h" /* generated: derive/scene_thermal_jac.py */
 
 int hb_thermal_jac_covers(const hb_thermal *th) {
-  return th != NULL && th->n >= 2 && th->dim == (size_t)th->n + 2;
+  if (th == NULL || th->n < 2 || th->m > 0) {
+    return 0;
+  }
+  return th->mt ? th->dim == 2 * (size_t)th->n + 1 : th->dim == (size_t)th->n + 2;
 }
 
 /* Row 1 (dv/dtau) by forward differences: columns x, v, p; the phi columns through the one
@@ -61,6 +64,27 @@ static int row_v(double tau, const double y[], const double *f0, double *dfdy, d
   const double dvds = (f1[1] - f0[1]) / h;
   for (int k = 1; k < N; k++) {
     dfdy[n + 2 + (size_t)k] = dvds * w[k];
+    yy[2 + k] = y[2 + k];
+  }
+  if (th->mt) { /* with vapour, dv/dtau sees the k_k only through dp/dtau, in k'(1) (V1) */
+    const int ko = th->koff - 1; /* k_k at y[ko + k] */
+    double sk = 0.0;
+    for (int k = 1; k < N; k++) {
+      sk += w[k] * y[ko + k];
+    }
+    const double hk = sqrt(DBL_EPSILON) * fmax(fabs(sk), 1.0);
+    for (int k = 1; k < N; k++) {
+      yy[ko + k] = y[ko + k] + hk * w[k] / ww;
+    }
+    st = hb_rhs_thermal(tau, yy, f1, c);
+    if (st != 0) {
+      return st;
+    }
+    const double dvdsk = (f1[1] - f0[1]) / hk;
+    for (int k = 1; k < N; k++) {
+      dfdy[n + (size_t)(ko + k)] = dvdsk * w[k];
+      yy[ko + k] = y[ko + k];
+    }
   }
   const double ht = sqrt(DBL_EPSILON) * fmax(fabs(tau), 1e-3);
   st = hb_rhs_thermal(tau + ht, y, f1, c);
@@ -69,6 +93,75 @@ static int row_v(double tau, const double y[], const double *f0, double *dfdy, d
   }
   dfdt[1] = (f1[1] - f0[1]) / ht;
   return 0;
+}
+
+/* The rows of p and of both fields with vapour on the cold-liquid wall ((V1)-(V4)): the
+ * state (x, v, p, phi_1 .. phi_{N-1}, k_1 .. k_{N-1}), k_0 = k_w(p) at saturation at T_inf (V3)
+ * and phi_0 = 0.  Inputs of the generated functions: s = D1_0 . phi, sk = D1_0 . k (k_0 = k_w
+ * included), fp, lap, kp, lapk as for phi, fa = D . f with f_k = K_mix/K_gas at node k. */
+static void rows_vapour(const hb_thermal *th, const double y[], double *dfdy) {
+  const size_t n = th->dim;
+  const int N = th->n, ko = th->koff - 1; /* k_k at y[ko + k] */
+  const double x = y[0], v = y[1], p = y[2], g = th->gamma, chi = th->chi;
+  const double *d1 = th->d1, *d2 = th->d2;
+  const double ps = th->psa * exp(-th->psb); /* p_v,sat(T_inf)/p0 (V3) at theta = 1 */
+  const double kw = 1.0 / (1.0 + th->rv * (p / ps - 1.0)), dkw = -kw * kw * th->rv / ps;
+  double mix[3], fk[HB_THERMAL_MAX_POINTS], fphi_k[HB_THERMAL_MAX_POINTS];
+  double fk_k[HB_THERMAL_MAX_POINTS];
+  hb_thermal_pt_mix(0.0, kw, th->ka, th->kb, th->kva, th->kvb, mix);
+  fk[0] = mix[0];
+  const double df0 = mix[2]; /* d f_0/d k_w */
+  double s = 0.0, sk = d1[0] * kw;
+  for (int k = 1; k < N; k++) {
+    hb_thermal_pt_mix(y[2 + k], y[ko + k], th->ka, th->kb, th->kva, th->kvb, mix);
+    fk[k] = mix[0], fphi_k[k] = mix[1], fk_k[k] = mix[2];
+    s += d1[k] * y[2 + k];
+    sk += d1[k] * y[ko + k];
+  }
+  double w[8];
+  hb_thermal_pt_vwall(x, v, p, s, sk, kw, fk[0], g, chi, th->delta, th->rv, w);
+  /* dp/dtau's total derivatives: k_w and f_0 follow p */
+  const double PDx = w[1], PDv = w[2], PDp = w[3] + (w[6] + w[7] * df0 + w[5] * d1[0]) * dkw;
+  double *r2 = dfdy + 2 * n;
+  r2[0] = PDx, r2[1] = PDv, r2[2] = PDp;
+  for (int k = 1; k < N; k++) {
+    r2[2 + k] = w[4] * d1[k];
+    r2[ko + k] = w[5] * d1[k];
+  }
+  for (int j = 1; j < N; j++) {
+    const int centre = j == N - 1;
+    const double yj = th->y[j], *a1 = d1 + (size_t)j * N, *a2 = d2 + (size_t)j * N;
+    const double D0 = centre ? 0.0 : a1[0];
+    const double L0 = centre ? 3.0 * a2[0] : a2[0] + 2.0 * a1[0] / yj;
+    double fp = 0.0, lap = 0.0, kp = D0 * kw, lapk = L0 * kw, fa = centre ? 0.0 : a1[0] * fk[0];
+    for (int k = 1; k < N; k++) {
+      const double Dk = centre ? 0.0 : a1[k];
+      const double Lk = centre ? 3.0 * a2[k] : a2[k] + 2.0 * a1[k] / yj;
+      fp += Dk * y[2 + k];
+      lap += Lk * y[2 + k];
+      kp += Dk * y[ko + k];
+      lapk += Lk * y[ko + k];
+      fa += Dk * fk[k];
+    }
+    double q[24];
+    hb_thermal_pt_vnode(x, v, p, w[0], y[2 + j], y[ko + j], fp, lap, kp, lapk, fa, yj, g, chi,
+                        th->ka, th->kb, th->kva, th->kvb, th->delta, th->rv, q);
+    for (int e = 0; e < 2; e++) {   /* e = 0: the row of phi_j, 1: of k_j */
+      const double *G = q + 12 * e; /* G[1 ..]: d/d x, v, p, pd, phi, k, fp, lap, kp, lapk, fa */
+      double *r = dfdy + (size_t)(e == 0 ? 2 + j : ko + j) * n;
+      r[0] = G[1] + G[4] * PDx;
+      r[1] = G[2] + G[4] * PDv;
+      r[2] = G[3] + G[4] * PDp + (G[9] * D0 + G[10] * L0 + G[11] * D0 * df0) * dkw;
+      for (int k = 1; k < N; k++) {
+        const double Dk = centre ? 0.0 : a1[k];
+        const double Lk = centre ? 3.0 * a2[k] : a2[k] + 2.0 * a1[k] / yj;
+        r[2 + k] = G[4] * r2[2 + k] + G[7] * Dk + G[8] * Lk + G[11] * Dk * fphi_k[k];
+        r[ko + k] = G[4] * r2[ko + k] + G[9] * Dk + G[10] * Lk + G[11] * Dk * fk_k[k];
+      }
+      r[2 + j] += G[5];
+      r[ko + j] += G[6];
+    }
+  }
 }
 
 int hb_thermal_jacobian(double tau, const double y[], double *dfdy, double dfdt[], void *vctx) {
@@ -83,6 +176,11 @@ int hb_thermal_jacobian(double tau, const double y[], double *dfdy, double dfdt[
   }
   memset(dfdy, 0, n * n * sizeof *dfdy);
   memset(dfdt, 0, n * sizeof *dfdt); /* only the row of v depends on tau (forcing) */
+  if (th->mt) {
+    dfdy[1] = 1.0; /* row 0: dx/dtau = v */
+    rows_vapour(th, y, dfdy);
+    return row_v(tau, y, f0, dfdy, dfdt, c, yy, f1);
+  }
   const double x = y[0], v = y[1], p = y[2], g = th->gamma, chi = th->chi;
   const double *d1 = th->d1, *d2 = th->d2;
   /* row 0: dx/dtau = v */

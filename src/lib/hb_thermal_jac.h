@@ -1,21 +1,22 @@
 /*
  * hb_thermal_jac.h — the Jacobian of a thermal scene's right-hand side (hb_rhs_thermal) for
- * the implicit GSL steppers of PATH_THERMAL (docs/thermal.md, "Jacobian").
+ * the implicit steppers of PATH_THERMAL (docs/thermal.md, "Jacobian").
  *
- * The rows of x, p and the field phi are differentiated by hand from (T1)-(T3) of
- * hb_thermal.c (O(N^2) work); the row of v (Rayleigh-Plesset or Keller-Miksis with the
- * elastic, viscous and forcing terms) by finite differences of hb_rhs_thermal in the four
- * directions it depends on: x, v, p and, through dp/dtau alone, the wall gradient phi'(1),
- * plus one in tau.  6 evaluations of the right-hand side instead of N + 3.
+ * The rows of x, p and the fields (phi, and k with vapour) are assembled from the pointwise
+ * partial derivatives that derive/scene_thermal_jac.py generates (generated/hb_thermal_jac_pt.h,
+ * O(N^2) work); the row of v (Rayleigh-Plesset or Keller-Miksis with the elastic, viscous and
+ * forcing terms) by finite differences of hb_rhs_thermal in the directions it depends on: x, v,
+ * p and, through dp/dtau alone, the wall gradients phi'(1) (and k'(1) with vapour), plus one
+ * in tau.  6 or 7 evaluations of the right-hand side instead of dim + 1.
  */
 #ifndef HB_THERMAL_JAC_H
 #define HB_THERMAL_JAC_H
 
 #include "hb_thermal.h"
 
-/* 1 where hb_thermal_jacobian holds for this grid's model: the part-1 state (x, v, p,
- * phi_1 .. phi_{N-1}) of a cold-liquid wall, dim = N + 2.  A thermal model with more state
- * (conduction in the medium, vapour) must use the finite-difference Jacobian. */
+/* 1 where hb_thermal_jacobian holds for this grid's model: a cold-liquid wall, dry (x, v, p,
+ * phi_1 .. phi_{N-1}; dim = N + 2) or with vapour (and k_1 .. k_{N-1}; dim = 2N + 1).  With
+ * conduction in the medium the caller uses finite differences. */
 int hb_thermal_jac_covers(const hb_thermal *th);
 
 /* gsl_odeiv2_system.jacobian for hb_rhs_thermal (ctx: hb_rhs_ctx with th set): dfdy

@@ -33,14 +33,20 @@ static const char *SCENE =
     "polytropic_exponent = 1.4\n"
     "[forcing]\ntype = \"harmonic\"\nambient_pressure = 101325.0\namplitude = 5e4\n"
     "frequency = 1e5\n"
-    "[thermal]\ngas = \"heat_transfer\"\nbubble_points = 12\n"
+    "[thermal]\ngas = \"heat_transfer\"\nbubble_points = %d\n%s"
     "[solve]\nequation = \"%s\"\nt_end = 120.0e-6\n";
+
+/* mass transfer (docs/thermal.md (V1)-(V6)), the example's water-vapour constants */
+static const char *VAPOUR = "mass_transfer = true\nsaturation_a = 1.17e11\nsaturation_b = 5200.0\n"
+                            "vapour_diffusivity = 24.2e-6\nvapour_molar_mass = 18.01528e-3\n"
+                            "gas_molar_mass = 28.966e-3\nvapour_conductivity_a = 3.30e-5\n"
+                            "vapour_conductivity_b = 1.742e-2\n";
 
 /* the largest deviation over the hand-derived rows (all but 1), and over row 1 (v, itself
  * forward differences with step sqrt(eps): O(1e-8)) in *dv */
-static double check(const char *equation, const char *grid, double *dv) {
-  char text[2048], err[512];
-  snprintf(text, sizeof text, SCENE, equation);
+static double check(const char *equation, const char *grid, int vapour, double *dv) {
+  char text[4096], err[512];
+  snprintf(text, sizeof text, SCENE, vapour ? 10 : 12, vapour ? VAPOUR : "", equation);
   hb_scene *sc = NULL;
   assert_int_equal(hb_scene_load_string(text, "jac-test", &sc, err, sizeof err), 0);
   if (grid != NULL) {
@@ -60,10 +66,22 @@ static double check(const char *equation, const char *grid, double *dv) {
   double y[HB_THERMAL_MAX_DIM], J[HB_THERMAL_MAX_DIM * 24], Jt[HB_THERMAL_MAX_DIM];
   double fp[HB_THERMAL_MAX_DIM], fm[HB_THERMAL_MAX_DIM], yy[HB_THERMAL_MAX_DIM];
   assert_true(n <= 24);
+  for (int k = 1; vapour && k < N; k++) { /* vapour-rich core, k_w(p) at the wall */
+    const double r = th->y[k];
+    y[th->koff + k - 1] = 0.05 + 0.3 * (1.0 - r * r);
+  }
   y[0] = 0.4, y[1] = -0.8, y[2] = 30.0;
   for (int k = 1; k < N; k++) { /* hot core, cold wall: phi = 3 (1 - y^2) + (1 - y^4) */
     const double r = th->y[k];
     y[2 + k] = 3.0 * (1.0 - r * r) + (1.0 - r * r * r * r);
+  }
+  if (vapour == 2) { /* expanded, cool, p_B near p_v,sat: k_w = 0.55, dk_w/dp_B of order 1e1 */
+    y[0] = 3.0, y[1] = 0.5, y[2] = 0.05;
+    for (int k = 1; k < N; k++) {
+      const double r = th->y[k];
+      y[2 + k] = -0.02 * (1.0 - r * r);
+      y[th->koff + k - 1] = 0.55 + 0.2 * (1.0 - r * r);
+    }
   }
   const double tau = 0.37;
   assert_int_equal(hb_thermal_jacobian(tau, y, J, Jt, &c), 0);
@@ -93,8 +111,12 @@ static double check(const char *equation, const char *grid, double *dv) {
       worst = fmax(worst, dev / scale);
     }
   }
-  print_message("%s %s: max |J - J_fd| / row scale = %.2e (row of v: %.2e)\n", equation,
-                grid != NULL ? grid : "chebyshev", worst, *dv);
+  print_message("%s %s%s: max |J - J_fd| / row scale = %.2e (row of v: %.2e)\n", equation,
+                grid != NULL ? grid : "chebyshev",
+                vapour == 2 ? ", vapour near saturation"
+                : vapour    ? ", vapour"
+                            : "",
+                worst, *dv);
   hb_thermal_free(th);
   hb_forcing_free(&f);
   hb_scene_free(sc);
@@ -104,12 +126,23 @@ static double check(const char *equation, const char *grid, double *dv) {
 static void test_jacobian(void **state) {
   (void)state;
   double dv;
-  assert_true(check("rayleigh_plesset", NULL, &dv) < 1e-8);
+  assert_true(check("rayleigh_plesset", NULL, 0, &dv) < 1e-8);
   assert_true(dv < 1e-6);
-  assert_true(check("keller_miksis", NULL, &dv) < 1e-8);
+  assert_true(check("keller_miksis", NULL, 0, &dv) < 1e-8);
   assert_true(dv < 1e-6);
-  assert_true(check("keller_miksis", "thermal.grid=\"fd2\"", &dv) < 1e-8);
+  assert_true(check("keller_miksis", "thermal.grid=\"fd2\"", 0, &dv) < 1e-8);
   assert_true(dv < 1e-6);
+  /* with vapour on the cold wall: both fields, k_w(p) */
+  assert_true(check("rayleigh_plesset", NULL, 1, &dv) < 1e-8);
+  assert_true(dv < 1e-6);
+  assert_true(check("keller_miksis", NULL, 1, &dv) < 1e-8);
+  assert_true(dv < 1e-6);
+  assert_true(check("keller_miksis", "thermal.grid=\"fd2\"", 1, &dv) < 1e-8);
+  assert_true(dv < 1e-6);
+  assert_true(check("keller_miksis", NULL, 2, &dv) < 1e-8); /* where k_w(p) weighs */
+  /* the row of v's forward differences, O(sqrt(eps) |f''|/|f'|): 9e-7 here, where (V1)'s
+   * 1/(1 - k_w) curves dp/dtau in p; a wrong term in that row is O(1) */
+  assert_true(dv < 1e-5);
 }
 
 int main(void) {

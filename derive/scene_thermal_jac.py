@@ -1,7 +1,9 @@
 """Pointwise partial derivatives of the thermal gas model: generated/hb_thermal_jac_pt.h.
 
-The dry gas below, and the gas with vapour ((V1)-(V4) of docs/thermal.md, `vapour_model`) on the
-same cold-liquid wall, assembled the same way with the vapour fraction's nodes as a second field.
+The dry gas below, the gas with vapour ((V1)-(V4) of docs/thermal.md, `vapour_model`) on the
+same cold-liquid wall, assembled the same way with the vapour fraction's nodes as a second field,
+and the dry gas with conduction in the medium (`medium_model`: the medium's rate and the wall
+temperature of the flux condition, whose derivative carries every node's influence on the wall).
 
 The homobaric gas of docs/thermal.md (Prosperetti, Crum & Commander 1988), dry, cold-liquid
 wall, in the Kirchhoff variable phi (T5) on the collocation nodes y_j = r/R, dimensionless as
@@ -95,6 +97,27 @@ def vapour_model() -> tuple[sp.Expr, sp.Expr, sp.Expr, sp.Expr, dict[str, sp.Sym
     return pdw, fphi, fk, f, sym
 
 
+MEDIUM_WRT = ["x", "v", "a", "b"]
+MWALL_WRT = ["G", "H"]
+
+
+def medium_model() -> tuple[sp.Expr, sp.Expr, dict[str, sp.Symbol]]:
+    """Conduction in the medium, dry gas (docs/thermal.md (M1)-(M4)): the rate of psi at a
+    medium node s = r/R of a = psi_s, b = psi_ss there, and the wall's e = theta_w - 1 solved
+    from the flux condition (M3) d1_00 phi_w + G = km (e1_00 e + H), phi_w = e (1 + ka e/2),
+    as the root of a2 e^2 + a1 e + a0 = 0 that src/lib/hb_thermal.c takes (no cancellation)."""
+    names = ["v", "a", "b", "chim", "qv", "G", "H", "d00", "e00", "ka", "km"]
+    sym = {n: sp.Symbol(n, real=True) for n in names}
+    for n in ["x", "s"]:
+        sym[n] = sp.Symbol(n, positive=True)
+    x, v, a, b, sn, chim, qv = (sym[n] for n in ["x", "v", "a", "b", "s", "chim", "qv"])
+    rate = v / x * (sn - 1 / sn**2) * a + chim / x**2 * (b + 2 * a / sn) + qv * v**2 / (x**2 * sn**6)  # (M1)
+    G, H, d00, e00, ka, km = (sym[n] for n in ["G", "H", "d00", "e00", "ka", "km"])
+    a2, a1, a0 = d00 * ka / 2, d00 - km * e00, G - km * H
+    e = -2 * a0 / (a1 + sp.sqrt(a1**2 - 4 * a2 * a0))                                        # (M3)
+    return rate, e, sym
+
+
 def c_function(p: HbCPrinter, name: str, args: str, doc: str, exprs: list[tuple[str, sp.Expr]],
                sym: dict[str, sp.Symbol], wrts: list[list[str]]) -> str:
     """static inline void name(args, out[]): for each (label, expr) its value and its partials
@@ -158,6 +181,19 @@ static inline void {name}({args}, double out[{len(wrt) + 1}]) {{
         "out[12] dk, out[13 .. 23] its partials (in the order x, v, p, pd, phi, k, fp, lap, kp, "
         "lapk, fa)",
         [("fphi", vfphi), ("fk", vfk)], vs, [VNODE_WRT, VNODE_WRT]))
+    mrate, me, ms = medium_model()
+    blocks.append(c_function(
+        p, "hb_thermal_pt_medium",
+        "double x, double v, double a, double b, double s, double chim, double qv",
+        "conduction in the medium (M1): dpsi/dtau at a node s = r/R of a = psi_s and b = psi_ss: "
+        "out[0] the value, out[1 ..] d/dx, d/dv, d/da, d/db",
+        [("psi", mrate)], ms, [MEDIUM_WRT]))
+    blocks.append(c_function(
+        p, "hb_thermal_pt_mwall",
+        "double G, double H, double d00, double e00, double ka, double km",
+        "the wall with conduction in the medium (M3): e = theta_w - 1 of G = D1_0 . phi and "
+        "H = E1_0 . psi over the inner nodes: out[0] e, out[1] de/dG, out[2] de/dH",
+        [("e", me)], ms, [MWALL_WRT]))
     blocks.append(c_function(
         p, "hb_thermal_pt_mix", "double phi, double k, double ka, double kb, double kva, double kvb",
         "f = K_mix/K_gas at a node of (phi, k): out[0] f, out[1] df/dphi, out[2] df/dk",
@@ -165,7 +201,7 @@ static inline void {name}({args}, double out[{len(wrt) + 1}]) {{
     return f"""/*
  * GENERATED FILE - DO NOT EDIT. Pointwise partial derivatives of the thermal gas model.
  * Generator: {GENERATOR}, sympy {sp.__version__}
- * Equations: docs/thermal.md (T1)-(T3), (T5), (V1)-(V4), as src/lib/hb_thermal.c (cold-liquid wall)
+ * Equations: docs/thermal.md (T1)-(T3), (T5), (V1)-(V4), (M1)-(M3), as src/lib/hb_thermal.c
  * Regenerate: python3 -m derive.scene_thermal_jac   (check: python3 -m derive.scene_thermal_jac --check)
  */
 /* clang-format off */

@@ -1,7 +1,7 @@
 /*
  * GENERATED FILE - DO NOT EDIT. Pointwise partial derivatives of the thermal gas model.
  * Generator: hyperbubble derive scene_thermal_jac 0.1.0 (python3 -m derive.scene_thermal_jac), sympy 1.11.1
- * Equations: docs/thermal.md (T1)-(T3), (T5), (V1)-(V4), as src/lib/hb_thermal.c (cold-liquid wall)
+ * Equations: docs/thermal.md (T1)-(T3), (T5), (V1)-(V4), (M1)-(M3), as src/lib/hb_thermal.c
  * Regenerate: python3 -m derive.scene_thermal_jac   (check: python3 -m derive.scene_thermal_jac --check)
  */
 /* clang-format off */
@@ -206,6 +206,39 @@ static inline void hb_thermal_pt_vnode(double x, double v, double p, double pd, 
   out[21] = -t30*(-t29 + t31*t75 + t31*(t70 + t75) + (1.0/3.0)*t38); /* dfk/dkp */
   out[22] = t6; /* dfk/dlapk */
   out[23] = 0.0; /* dfk/dfa */
+}
+
+/* conduction in the medium (M1): dpsi/dtau at a node s = r/R of a = psi_s and b = psi_ss: out[0] the value, out[1 ..] d/dx, d/dv, d/da, d/db */
+static inline void hb_thermal_pt_medium(double x, double v, double a, double b, double s, double chim, double qv, double out[5]) {
+  const double t0 = (1.0/x);
+  const double t1 = s - 1.0/(s*s);
+  const double t2 = a*t1;
+  const double t3 = t2*v;
+  const double t4 = qv*t0/(s*s*s*s*s*s);
+  const double t5 = t4*(v*v);
+  const double t6 = 2.0/s;
+  const double t7 = chim*t0;
+  const double t8 = t7*(a*t6 + b);
+  const double t9 = (1.0/(x*x));
+  out[0] = t0*(t3 + t5 + t8); /* psi */
+  out[1] = -t9*(t3 + 2.0*t5 + 2.0*t8); /* dpsi/dx */
+  out[2] = t0*(t2 + 2.0*t4*v); /* dpsi/dv */
+  out[3] = t0*(t1*v + t6*t7); /* dpsi/da */
+  out[4] = chim*t9; /* dpsi/db */
+}
+
+/* the wall with conduction in the medium (M3): e = theta_w - 1 of G = D1_0 . phi and H = E1_0 . psi over the inner nodes: out[0] e, out[1] de/dG, out[2] de/dH */
+static inline void hb_thermal_pt_mwall(double G, double H, double d00, double e00, double ka, double km, double out[3]) {
+  const double t0 = G - H*km;
+  const double t1 = d00*ka*t0;
+  const double t2 = d00 - e00*km;
+  const double t3 = sqrt(-2.0*t1 + (t2*t2));
+  const double t4 = (1.0/(t2 + t3));
+  const double t5 = 2.0*t4;
+  const double t6 = t5*(t1*t4/t3 + 1.0);
+  out[0] = -t0*t5; /* e */
+  out[1] = -t6; /* de/dG */
+  out[2] = km*t6; /* de/dH */
 }
 
 /* f = K_mix/K_gas at a node of (phi, k): out[0] f, out[1] df/dphi, out[2] df/dk */

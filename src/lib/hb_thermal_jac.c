@@ -23,8 +23,11 @@
 #include "hb_thermal_jac_pt.h" /* generated: derive/scene_thermal_jac.py */
 
 int hb_thermal_jac_covers(const hb_thermal *th) {
-  if (th == NULL || th->n < 2 || th->m > 0) {
+  if (th == NULL || th->n < 2 || (th->m > 0 && th->mt)) {
     return 0;
+  }
+  if (th->m > 0) {
+    return th->m >= 3 && th->dim == (size_t)th->n + (size_t)th->m;
   }
   return th->mt ? th->dim == 2 * (size_t)th->n + 1 : th->dim == (size_t)th->n + 2;
 }
@@ -65,6 +68,28 @@ static int row_v(double tau, const double y[], const double *f0, double *dfdy, d
   for (int k = 1; k < N; k++) {
     dfdy[n + 2 + (size_t)k] = dvds * w[k];
     yy[2 + k] = y[2 + k];
+  }
+  if (th->m > 0) { /* with the medium, the psi_k only through the wall's e, in H = E1_0 . psi */
+    const int po = 2 + N - 1, M = th->m; /* psi_k at y[po + k], k = 1 .. M - 2 */
+    const double *e1 = th->e1;
+    double ee = 0.0, H = 0.0;
+    for (int k = 1; k < M - 1; k++) {
+      ee += e1[k] * e1[k];
+      H += e1[k] * y[po + k];
+    }
+    const double hh = sqrt(DBL_EPSILON) * fmax(fabs(H), 1.0);
+    for (int k = 1; k < M - 1; k++) {
+      yy[po + k] = y[po + k] + hh * e1[k] / ee;
+    }
+    st = hb_rhs_thermal(tau, yy, f1, c);
+    if (st != 0) {
+      return st;
+    }
+    const double dvdH = (f1[1] - f0[1]) / hh;
+    for (int k = 1; k < M - 1; k++) {
+      dfdy[n + (size_t)(po + k)] = dvdH * e1[k];
+      yy[po + k] = y[po + k];
+    }
   }
   if (th->mt) { /* with vapour, dv/dtau sees the k_k only through dp/dtau, in k'(1) (V1) */
     const int ko = th->koff - 1; /* k_k at y[ko + k] */
@@ -164,6 +189,86 @@ static void rows_vapour(const hb_thermal *th, const double y[], double *dfdy) {
   }
 }
 
+/* The rows of p, phi and psi of the dry gas with conduction in the medium ((T1)-(T3), (M1)-(M3)):
+ * the state (x, v, p, phi_1 .. phi_{N-1}, psi_1 .. psi_{M-2}); the wall's e = theta_w - 1 =
+ * psi_0 and phi_w = e (1 + ka e/2) = phi_0 follow from G = D1_0 . phi and H = E1_0 . psi (M3),
+ * so every column of phi and psi also acts through the wall nodes of each row. */
+static void rows_medium(const hb_thermal *th, const double y[], double *dfdy) {
+  const size_t n = th->dim;
+  const int N = th->n, M = th->m, po = 2 + N - 1; /* psi_k at y[po + k] */
+  const double x = y[0], v = y[1], p = y[2], g = th->gamma, chi = th->chi;
+  const double *d1 = th->d1, *d2 = th->d2, *e1 = th->e1, *e2 = th->e2;
+  double G = 0.0, H = 0.0;
+  for (int k = 1; k < N; k++) {
+    G += d1[k] * y[2 + k];
+  }
+  for (int k = 1; k < M - 1; k++) {
+    H += e1[k] * y[po + k];
+  }
+  double mw[3];
+  hb_thermal_pt_mwall(G, H, d1[0], e1[0], th->ka, th->km, mw);
+  const double e = mw[0], phiw = e * (1.0 + 0.5 * th->ka * e), dphiw = 1.0 + th->ka * e;
+  /* d e/d phi_k = eG d1[k], d e/d psi_k = eH e1[k]; phi_w the same times dphiw */
+  const double eG = mw[1], eH = mw[2];
+  const double s = d1[0] * phiw + G;
+  double w[5];
+  hb_thermal_pt_wall(x, v, p, s, g, chi, w);
+  /* ds/dphi_k = (d1_00 dphiw eG + 1) d1[k], ds/dpsi_k = d1_00 dphiw eH e1[k] */
+  const double sG = d1[0] * dphiw * eG + 1.0, sH = d1[0] * dphiw * eH;
+  double *r2 = dfdy + 2 * n;
+  r2[0] = w[1], r2[1] = w[2], r2[2] = w[3];
+  for (int k = 1; k < N; k++) {
+    r2[2 + k] = w[4] * sG * d1[k];
+  }
+  for (int k = 1; k < M - 1; k++) {
+    r2[po + k] = w[4] * sH * e1[k];
+  }
+  for (int j = 1; j < N; j++) {
+    const int centre = j == N - 1;
+    const double yj = th->y[j], *a1 = d1 + (size_t)j * N, *a2 = d2 + (size_t)j * N;
+    const double D0 = centre ? 0.0 : a1[0];
+    const double L0 = centre ? 3.0 * a2[0] : a2[0] + 2.0 * a1[0] / yj;
+    double fp = D0 * phiw, lap = L0 * phiw;
+    for (int k = 1; k < N; k++) {
+      fp += (centre ? 0.0 : a1[k]) * y[2 + k];
+      lap += (centre ? 3.0 * a2[k] : a2[k] + 2.0 * a1[k] / yj) * y[2 + k];
+    }
+    double q[8];
+    hb_thermal_pt_node(x, v, p, y[2 + j], fp, lap, s, yj, g, chi, th->ka, th->kb, q);
+    double *r = dfdy + (size_t)(2 + j) * n;
+    r[0] = q[1], r[1] = q[2], r[2] = q[3];
+    const double wall = (q[5] * D0 + q[6] * L0) * dphiw; /* through phi_w, per unit of e */
+    for (int k = 1; k < N; k++) {
+      const double Dk = centre ? 0.0 : a1[k];
+      const double Lk = centre ? 3.0 * a2[k] : a2[k] + 2.0 * a1[k] / yj;
+      r[2 + k] = q[5] * Dk + q[6] * Lk + (q[7] * sG + wall * eG) * d1[k];
+    }
+    r[2 + j] += q[4];
+    for (int k = 1; k < M - 1; k++) {
+      r[po + k] = (q[7] * sH + wall * eH) * e1[k];
+    }
+  }
+  for (int i = 1; i < M - 1; i++) {
+    const double *b1 = e1 + (size_t)i * M, *b2 = e2 + (size_t)i * M;
+    double a = b1[0] * e, b = b2[0] * e;
+    for (int k = 1; k < M - 1; k++) {
+      a += b1[k] * y[po + k];
+      b += b2[k] * y[po + k];
+    }
+    double q[5];
+    hb_thermal_pt_medium(x, v, a, b, th->s[i], th->chim, th->qv, q);
+    double *r = dfdy + (size_t)(po + i) * n;
+    r[0] = q[1], r[1] = q[2];
+    const double wall = q[3] * b1[0] + q[4] * b2[0]; /* through psi_0 = e */
+    for (int k = 1; k < N; k++) {
+      r[2 + k] = wall * eG * d1[k];
+    }
+    for (int k = 1; k < M - 1; k++) {
+      r[po + k] = q[3] * b1[k] + q[4] * b2[k] + wall * eH * e1[k];
+    }
+  }
+}
+
 int hb_thermal_jacobian(double tau, const double y[], double *dfdy, double dfdt[], void *vctx) {
   hb_rhs_ctx *c = vctx;
   const hb_thermal *th = c->th;
@@ -176,9 +281,13 @@ int hb_thermal_jacobian(double tau, const double y[], double *dfdy, double dfdt[
   }
   memset(dfdy, 0, n * n * sizeof *dfdy);
   memset(dfdt, 0, n * sizeof *dfdt); /* only the row of v depends on tau (forcing) */
-  if (th->mt) {
+  if (th->mt || th->m > 0) {
     dfdy[1] = 1.0; /* row 0: dx/dtau = v */
-    rows_vapour(th, y, dfdy);
+    if (th->mt) {
+      rows_vapour(th, y, dfdy);
+    } else {
+      rows_medium(th, y, dfdy);
+    }
     return row_v(tau, y, f0, dfdy, dfdt, c, yy, f1);
   }
   const double x = y[0], v = y[1], p = y[2], g = th->gamma, chi = th->chi;

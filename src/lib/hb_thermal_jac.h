@@ -15,8 +15,9 @@
 #include "hb_thermal.h"
 
 /* 1 where hb_thermal_jacobian holds for this grid's model: a cold-liquid wall, dry (x, v, p,
- * phi_1 .. phi_{N-1}; dim = N + 2) or with vapour (and k_1 .. k_{N-1}; dim = 2N + 1).  With
- * conduction in the medium the caller uses finite differences. */
+ * phi_1 .. phi_{N-1}; dim = N + 2) or with vapour (and k_1 .. k_{N-1}; dim = 2N + 1), or the
+ * dry gas with conduction in the medium (and psi_1 .. psi_{M-2}; dim = N + M).  With vapour
+ * and the medium together the caller uses finite differences. */
 int hb_thermal_jac_covers(const hb_thermal *th);
 
 /* gsl_odeiv2_system.jacobian for hb_rhs_thermal (ctx: hb_rhs_ctx with th set): dfdy

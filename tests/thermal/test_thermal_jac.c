@@ -44,9 +44,18 @@ static const char *VAPOUR = "mass_transfer = true\nsaturation_a = 1.17e11\nsatur
 
 /* the largest deviation over the hand-derived rows (all but 1), and over row 1 (v, itself
  * forward differences with step sqrt(eps): O(1e-8)) in *dv */
+/* conduction in the medium, water */
+static const char *MEDIUM = "medium_conduction = true\nmedium_conductivity = 0.55\n"
+                            "medium_points = 10\n";
+
+/* vapour: 0 dry, 1 and 2 with vapour (2: near saturation), 3 dry with conduction in the medium */
 static double check(const char *equation, const char *grid, int vapour, double *dv) {
   char text[4096], err[512];
-  snprintf(text, sizeof text, SCENE, vapour ? 10 : 12, vapour ? VAPOUR : "", equation);
+  snprintf(text, sizeof text, SCENE, vapour == 1 || vapour == 2 ? 10 : 12,
+           vapour == 3 ? MEDIUM
+           : vapour    ? VAPOUR
+                       : "",
+           equation);
   hb_scene *sc = NULL;
   assert_int_equal(hb_scene_load_string(text, "jac-test", &sc, err, sizeof err), 0);
   if (grid != NULL) {
@@ -74,6 +83,9 @@ static double check(const char *equation, const char *grid, int vapour, double *
   for (int k = 1; k < N; k++) { /* hot core, cold wall: phi = 3 (1 - y^2) + (1 - y^4) */
     const double r = th->y[k];
     y[2 + k] = 3.0 * (1.0 - r * r) + (1.0 - r * r * r * r);
+  }
+  for (int i = 1; vapour == 3 && i < th->m - 1; i++) { /* warm medium near the wall */
+    y[2 + N - 1 + i] = 0.8 * (1.0 + cos(M_PI * i / (th->m - 1))) / 2.0;
   }
   if (vapour == 2) { /* expanded, cool, p_B near p_v,sat: k_w = 0.55, dk_w/dp_B of order 1e1 */
     y[0] = 3.0, y[1] = 0.5, y[2] = 0.05;
@@ -113,9 +125,10 @@ static double check(const char *equation, const char *grid, int vapour, double *
   }
   print_message("%s %s%s: max |J - J_fd| / row scale = %.2e (row of v: %.2e)\n", equation,
                 grid != NULL ? grid : "chebyshev",
-                vapour == 2 ? ", vapour near saturation"
-                : vapour    ? ", vapour"
-                            : "",
+                vapour == 3   ? ", medium conduction"
+                : vapour == 2 ? ", vapour near saturation"
+                : vapour      ? ", vapour"
+                              : "",
                 worst, *dv);
   hb_thermal_free(th);
   hb_forcing_free(&f);
@@ -138,6 +151,11 @@ static void test_jacobian(void **state) {
   assert_true(check("keller_miksis", NULL, 1, &dv) < 1e-8);
   assert_true(dv < 1e-6);
   assert_true(check("keller_miksis", "thermal.grid=\"fd2\"", 1, &dv) < 1e-8);
+  assert_true(dv < 1e-6);
+  /* dry with conduction in the medium: the wall temperature of (M3) in every row */
+  assert_true(check("rayleigh_plesset", NULL, 3, &dv) < 1e-8);
+  assert_true(dv < 1e-6);
+  assert_true(check("keller_miksis", "thermal.grid=\"fd2\"", 3, &dv) < 1e-8);
   assert_true(dv < 1e-6);
   assert_true(check("keller_miksis", NULL, 2, &dv) < 1e-8); /* where k_w(p) weighs */
   /* the row of v's forward differences, O(sqrt(eps) |f''|/|f'|): 9e-7 here, where (V1)'s

@@ -32,3 +32,18 @@ def write_or_check(header: Path, text: str, check: bool, regenerate: str) -> int
     header.write_text(text)
     print(f"wrote {header}")
     return 0
+
+
+def generated_main(header: Path, text: str, argv: list[str], regenerate: str, checked_by: str,
+                   sympy_version: str) -> int:
+    """The command line of a single-header generator: write `text` to `header`, or with --check
+    compare bytes, but only under the sympy generated/MANIFEST records (another sympy may print
+    the same expressions differently: exit 77, the header's numbers being checked by
+    `checked_by` whatever the sympy)."""
+    check = "--check" in argv
+    made_with = manifest_sympy(header.parent) if check else None
+    if made_with is not None and made_with != sympy_version:
+        print(f"{header.name}: generated/ was made with sympy {made_with}, this is "
+              f"{sympy_version}: byte comparison skipped (exit 77; {checked_by} checks its numbers)")
+        return 77
+    return write_or_check(header, text, check, regenerate)

@@ -22,7 +22,7 @@ from pathlib import Path
 import sympy as sp
 
 from derive.cprinter import HbCPrinter, cse_block
-from derive.outfile import manifest_sympy, write_or_check
+from derive.outfile import generated_main
 from derive.scene_rhs import km_lhs_rhs
 
 HEADER = Path(__file__).resolve().parent.parent / "generated" / "hb_km_sens.h"
@@ -90,18 +90,7 @@ static inline void hb_km_sens(double x, double v, const double g[6], double E, d
 
 
 def main(argv: list[str]) -> int:
-    text = emit()
-    check = "--check" in argv
-    made_with = manifest_sympy(HEADER.parent) if check else None
-    if made_with is not None and made_with != sp.__version__:
-        # another sympy may print the same expressions differently: bytes are compared only
-        # under the sympy generated/ was made with (MANIFEST); the header's numbers are
-        # checked against hb_rhs by fit.sensitivities whatever the sympy
-        print(f"hb_km_sens.h: generated/ was made with sympy {made_with}, this is "
-              f"{sp.__version__}: byte comparison skipped (exit 77)")
-        return 77
-    return write_or_check(HEADER, text, check, "python3 -m derive.scene_sens")
-
+    return generated_main(HEADER, emit(), argv, "python3 -m derive.scene_sens", "fit.sensitivities", sp.__version__)
 
 if __name__ == "__main__":
     sys.exit(main(sys.argv[1:]))

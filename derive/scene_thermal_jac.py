@@ -37,7 +37,7 @@ from pathlib import Path
 import sympy as sp
 
 from derive.cprinter import HbCPrinter, cse_block
-from derive.outfile import manifest_sympy, write_or_check
+from derive.outfile import generated_main
 
 HEADER = Path(__file__).resolve().parent.parent / "generated" / "hb_thermal_jac_pt.h"
 GENERATOR = "hyperbubble derive scene_thermal_jac 0.1.0 (python3 -m derive.scene_thermal_jac)"
@@ -221,17 +221,7 @@ static inline void {name}({args}, double out[{len(wrt) + 1}]) {{
 
 
 def main(argv: list[str]) -> int:
-    text = emit()
-    check = "--check" in argv
-    made_with = manifest_sympy(HEADER.parent) if check else None
-    if made_with is not None and made_with != sp.__version__:
-        # bytes are compared only under the sympy generated/ was made with (MANIFEST); the
-        # header's numbers are checked against the C right-hand side by thermal.test_thermal_jac
-        print(f"hb_thermal_jac_pt.h: generated/ was made with sympy {made_with}, this is "
-              f"{sp.__version__}: byte comparison skipped (exit 77)")
-        return 77
-    return write_or_check(HEADER, text, check, "python3 -m derive.scene_thermal_jac")
-
+    return generated_main(HEADER, emit(), argv, "python3 -m derive.scene_thermal_jac", "thermal.test_thermal_jac", sp.__version__)
 
 if __name__ == "__main__":
     sys.exit(main(sys.argv[1:]))

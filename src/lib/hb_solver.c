@@ -351,6 +351,25 @@ static int thermal_setup(hb_solver *s, int implicit, char *err, size_t errlen) {
   return 0;
 }
 
+/* The end of a trial step of the whole thermal state at (t, s->th_b): taken as the step's end
+ * (ev.tb, yb, fb; 0) where it moved on from ev.ta, R stayed positive, the state is finite and
+ * the right-hand side accepts it; else -1. */
+static int thermal_end(hb_solver *s, double t) {
+  const size_t n = s->th->dim;
+  const double *y = s->th_b;
+  int ok = t > s->ev.ta && y[0] > 0.0;
+  for (size_t i = 0; ok && i < n; i++) {
+    ok = isfinite(y[i]);
+  }
+  if (!ok || hb_rhs_thermal(t, y, s->th_w, &s->rhs) != 0) {
+    return -1;
+  }
+  s->ev.tb = t;
+  memcpy(s->ev.yb, y, sizeof s->ev.yb);
+  memcpy(s->ev.fb, s->th_w, sizeof s->ev.fb);
+  return 0;
+}
+
 /* One accepted step of the whole state from th_b (the state at ev.ta) towards tau_stop. */
 static int step_thermal(hb_solver *s, double tau_stop, double tau_end, double *h,
                         double hmin_user) {
@@ -377,14 +396,7 @@ static int step_thermal(hb_solver *s, double tau_stop, double tau_end, double *h
     size_t failed0 = s->drv->e->failed_steps;
     int rc = gsl_odeiv2_evolve_apply(s->drv->e, s->drv->c, s->drv->s, &s->sys, &t, tau_stop, h, y);
     s->rejected += (long)(s->drv->e->failed_steps - failed0);
-    int ok = rc == GSL_SUCCESS && t > s->ev.ta && y[0] > 0.0;
-    for (size_t i = 0; ok && i < n; i++) {
-      ok = isfinite(y[i]);
-    }
-    if (ok && hb_rhs_thermal(t, y, s->th_w, &s->rhs) == 0) {
-      s->ev.tb = t;
-      memcpy(s->ev.yb, y, sizeof s->ev.yb);
-      memcpy(s->ev.fb, s->th_w, sizeof s->ev.fb);
+    if (rc == GSL_SUCCESS && thermal_end(s, t) == 0) {
       return 0;
     }
     s->rejected++;
@@ -412,14 +424,7 @@ static int step_cvode(hb_solver *s, double tau_stop) {
   char msg[200] = "";
   int rc = hb_cvode_step(s->cv, tau_stop, &t, y, msg, sizeof msg);
   s->rejected = hb_cvode_rejected(s->cv);
-  int ok = rc == 0 && t > s->ev.ta && y[0] > 0.0;
-  for (size_t i = 0; ok && i < n; i++) {
-    ok = isfinite(y[i]);
-  }
-  if (ok && hb_rhs_thermal(t, y, s->th_w, &s->rhs) == 0) {
-    s->ev.tb = t;
-    memcpy(s->ev.yb, y, sizeof s->ev.yb);
-    memcpy(s->ev.fb, s->th_w, sizeof s->ev.fb);
+  if (rc == 0 && thermal_end(s, t) == 0) {
     return 0;
   }
   memcpy(y, s->th_a, n * sizeof *y); /* the last accepted state stays the run's */

@@ -118,6 +118,34 @@ def medium_model() -> tuple[sp.Expr, sp.Expr, dict[str, sp.Symbol]]:
     return rate, e, sym
 
 
+VMWALL_WRT = ["e", "G", "H", "Gk", "p"]
+VMVAL_WRT = ["e", "p"]
+
+
+def vapour_medium_wall() -> tuple[sp.Expr, list[sp.Expr], dict[str, sp.Symbol]]:
+    """With vapour and conduction in the medium: the residual of the wall energy balance (M3')
+    in e = theta_w - 1, whose root src/lib/hb_thermal.c finds by the secant method, so that
+    de/dz = -R_z/R_e (implicit function), and the wall values it sets: phi_w (T5), k_w at
+    saturation at T_w (V3) and f_0 = K_mix/K_gas there, as functions of (e, p)."""
+    names = ["G", "H", "Gk", "d00", "e00", "ka", "kb", "kva", "kvb", "km", "lam", "rv", "psa",
+             "psb"]
+    sym = {n: sp.Symbol(n, real=True) for n in names}
+    for n in ["p", "e"]:
+        sym[n] = sp.Symbol(n, real=True)
+    e, p, G, H, Gk = (sym[n] for n in ["e", "p", "G", "H", "Gk"])
+    d00, e00, ka, kb, kva, kvb, km, lam, rv, psa, psb = (
+        sym[n] for n in ["d00", "e00", "ka", "kb", "kva", "kvb", "km", "lam", "rv", "psa", "psb"])
+    tw = 1 + e
+    phiw = e * (1 + ka * e / 2)                                                  # (T5)
+    kw = 1 / (1 + rv * (p / (psa * sp.exp(-psb / tw)) - 1))                      # (V3)
+    Kg, Kv = ka * tw + kb, kva * tw + kvb
+    fw = (kw * Kv + (1 - kw) * Kg) / Kg
+    mw = 1 + kw * (rv - 1)
+    kp = d00 * kw + Gk
+    res = km * (e00 * e + H) - fw * (d00 * phiw + G) - lam * p / (mw * tw) * kp / (1 - kw)  # (M3')
+    return res, [phiw, kw, fw], sym
+
+
 def c_function(p: HbCPrinter, name: str, args: str, doc: str, exprs: list[tuple[str, sp.Expr]],
                sym: dict[str, sp.Symbol], wrts: list[list[str]]) -> str:
     """static inline void name(args, out[]): for each (label, expr) its value and its partials
@@ -194,6 +222,18 @@ static inline void {name}({args}, double out[{len(wrt) + 1}]) {{
         "the wall with conduction in the medium (M3): e = theta_w - 1 of G = D1_0 . phi and "
         "H = E1_0 . psi over the inner nodes: out[0] e, out[1] de/dG, out[2] de/dH",
         [("e", me)], ms, [MWALL_WRT]))
+    vres, vvals, vms = vapour_medium_wall()
+    blocks.append(c_function(
+        p, "hb_thermal_pt_vmwall",
+        "double e, double p, double G, double H, double Gk, double d00, double e00,\n"
+        "                                        double ka, double kb, double kva, double kvb, double km,\n"
+        "                                        double lam, double rv, double psa, double psb",
+        "with vapour and conduction in the medium: the wall balance (M3') R(e) of G = D1_0 . phi, "
+        "H = E1_0 . psi, Gk = D1_0 . k over the inner nodes and p: out[0] R, out[1 ..] dR/de, "
+        "dR/dG, dR/dH, dR/dGk, dR/dp; then phi_w, k_w and f_0 = K_mix/K_gas at the wall, each "
+        "followed by its d/de and d/dp (out[6 .. 14])",
+        [("R", vres), ("phiw", vvals[0]), ("kw", vvals[1]), ("f0", vvals[2])], vms,
+        [VMWALL_WRT, VMVAL_WRT, VMVAL_WRT, VMVAL_WRT]))
     blocks.append(c_function(
         p, "hb_thermal_pt_mix", "double phi, double k, double ka, double kb, double kva, double kvb",
         "f = K_mix/K_gas at a node of (phi, k): out[0] f, out[1] df/dphi, out[2] df/dk",

@@ -241,6 +241,68 @@ static inline void hb_thermal_pt_mwall(double G, double H, double d00, double e0
   out[2] = km*t6; /* de/dH */
 }
 
+/* with vapour and conduction in the medium: the wall balance (M3') R(e) of G = D1_0 . phi, H = E1_0 . psi, Gk = D1_0 . k over the inner nodes and p: out[0] R, out[1 ..] dR/de, dR/dG, dR/dH, dR/dGk, dR/dp; then phi_w, k_w and f_0 = K_mix/K_gas at the wall, each followed by its d/de and d/dp (out[6 .. 14]) */
+static inline void hb_thermal_pt_vmwall(double e, double p, double G, double H, double Gk, double d00, double e00,
+                                        double ka, double kb, double kva, double kvb, double km,
+                                        double lam, double rv, double psa, double psb, double out[15]) {
+  const double t0 = e + 1.0;
+  const double t1 = ka*t0 + kb;
+  const double t2 = (1.0/t1);
+  const double t3 = kva*t0;
+  const double t4 = kvb + t3;
+  const double t5 = (1.0/psa);
+  const double t6 = (1.0/t0);
+  const double t7 = exp(psb*t6);
+  const double t8 = t5*t7;
+  const double t9 = p*t8;
+  const double t10 = rv*(t9 - 1.0) + 1.0;
+  const double t11 = (1.0/t10);
+  const double t12 = 1.0 - t11;
+  const double t13 = t1*t12 + t11*t4;
+  const double t14 = t13*t2;
+  const double t15 = e*ka;
+  const double t16 = 2.0*G + d00*e*(t15 + 2.0);
+  const double t17 = (1.0/2.0)*t16;
+  const double t18 = Gk + d00*t11;
+  const double t19 = (1.0/t12);
+  const double t20 = rv - 1.0;
+  const double t21 = t11*t20 + 1.0;
+  const double t22 = (1.0/t21);
+  const double t23 = lam*t22;
+  const double t24 = t19*t23*t6;
+  const double t25 = p*t24;
+  const double t26 = t15 + 1.0;
+  const double t27 = (1.0/(t0*t0));
+  const double t28 = (p*p);
+  const double t29 = (1.0/(t0*t0*t0));
+  const double t30 = (1.0/(t10*t10));
+  const double t31 = rv*t30;
+  const double t32 = t31*t8;
+  const double t33 = psb*t28*t29*t32;
+  const double t34 = (1.0/(t12*t12));
+  const double t35 = (1.0/(t21*t21));
+  const double t36 = t31*t9;
+  const double t37 = psb*t27*t36;
+  const double t38 = ka*t12 + kva*t11 - t1*t37 + t37*t4;
+  const double t39 = t17*t2;
+  const double t40 = t32*(-kvb + t1 - t3);
+  out[0] = km*(H + e*e00) - t14*t17 - t18*t25; /* R */
+  out[1] = -d00*t14*t26 - d00*t19*t23*t33 + e00*km + (1.0/2.0)*ka*t13*t16/(t1*t1) + lam*p*t18*t19*t22*t27 + lam*psb*rv*t18*t19*t20*t28*t29*t30*t35*t5*t7 - t18*t23*t33*t34 - t38*t39; /* dR/de */
+  out[2] = -t14; /* dR/dG */
+  out[3] = km; /* dR/dH */
+  out[4] = -t25; /* dR/dGk */
+  out[5] = d00*lam*p*rv*t19*t22*t30*t5*t6*t7 + lam*p*rv*t18*t22*t30*t34*t5*t6*t7 - lam*t18*t19*t20*t35*t36*t6 - t18*t24 - t39*t40; /* dR/dp */
+  out[6] = e*((1.0/2.0)*t15 + 1.0); /* phiw */
+  out[7] = t26; /* dphiw/de */
+  out[8] = 0.0; /* dphiw/dp */
+  out[9] = t11; /* kw */
+  out[10] = t37; /* dkw/de */
+  out[11] = -t32; /* dkw/dp */
+  out[12] = t14; /* f0 */
+  out[13] = t2*(-ka*t14 + t38); /* df0/de */
+  out[14] = t2*t40; /* df0/dp */
+}
+
 /* f = K_mix/K_gas at a node of (phi, k): out[0] f, out[1] df/dphi, out[2] df/dk */
 static inline void hb_thermal_pt_mix(double phi, double k, double ka, double kb, double kva, double kvb, double out[3]) {
   const double t0 = 2.0*phi;

@@ -23,8 +23,11 @@
 #include "hb_thermal_jac_pt.h" /* generated: derive/scene_thermal_jac.py */
 
 int hb_thermal_jac_covers(const hb_thermal *th) {
-  if (th == NULL || th->n < 2 || (th->m > 0 && th->mt)) {
+  if (th == NULL || th->n < 2) {
     return 0;
+  }
+  if (th->m > 0 && th->mt) {
+    return th->m >= 3 && th->dim == 2 * (size_t)th->n + (size_t)th->m - 1;
   }
   if (th->m > 0) {
     return th->m >= 3 && th->dim == (size_t)th->n + (size_t)th->m;
@@ -269,6 +272,124 @@ static void rows_medium(const hb_thermal *th, const double y[], double *dfdy) {
   }
 }
 
+/* With vapour and conduction in the medium ((V1)-(V4), (M1)-(M3')): the state (x, v, p,
+ * phi_1 .. phi_{N-1}, psi_1 .. psi_{M-2}, k_1 .. k_{N-1}).  The wall's e = theta_w - 1 is the root
+ * of (M3') R(e; G, H, Gk, p) = 0 (hb_thermal.c's secant), so de/dz = -R_z/R_e for z = G =
+ * D1_0 . phi, H = E1_0 . psi, Gk = D1_0 . k (inner nodes) and p; phi_w, k_w and f_0 follow from
+ * (e, p).  Each column moves the wall through (G, H, Gk, p), then every row through its wall
+ * node, on top of its own entry. */
+static void rows_vapour_medium(const hb_thermal *th, const double y[], double *dfdy) {
+  const size_t n = th->dim;
+  const int N = th->n, M = th->m, po = 2 + N - 1, ko = th->koff - 1;
+  const double x = y[0], v = y[1], p = y[2], g = th->gamma, chi = th->chi;
+  const double *d1 = th->d1, *d2 = th->d2, *e1 = th->e1, *e2 = th->e2;
+  double G = 0.0, H = 0.0, Gk = 0.0;
+  for (int k = 1; k < N; k++) {
+    G += d1[k] * y[2 + k];
+    Gk += d1[k] * y[ko + k];
+  }
+  for (int k = 1; k < M - 1; k++) {
+    H += e1[k] * y[po + k];
+  }
+  const double e = hb_thermal_wall(th, y) - 1.0; /* the library's own root of (M3') */
+  double W[15];
+  hb_thermal_pt_vmwall(e, p, G, H, Gk, d1[0], e1[0], th->ka, th->kb, th->kva, th->kvb, th->km,
+                       th->lam, th->rv, th->psa, th->psb, W);
+  const double eG = -W[2] / W[1], eH = -W[3] / W[1], eGk = -W[4] / W[1], ep = -W[5] / W[1];
+  const double phiw = W[6], kw = W[9], f0 = W[12];
+  double mix[3], fk[HB_THERMAL_MAX_POINTS], fphi_k[HB_THERMAL_MAX_POINTS];
+  double fk_k[HB_THERMAL_MAX_POINTS];
+  fk[0] = f0;
+  for (int k = 1; k < N; k++) {
+    hb_thermal_pt_mix(y[2 + k], y[ko + k], th->ka, th->kb, th->kva, th->kvb, mix);
+    fk[k] = mix[0], fphi_k[k] = mix[1], fk_k[k] = mix[2];
+  }
+  const double s = d1[0] * phiw + G, sk = d1[0] * kw + Gk;
+  double w[8];
+  hb_thermal_pt_vwall(x, v, p, s, sk, kw, f0, g, chi, th->delta, th->rv, w);
+  double *r2 = dfdy + 2 * n;
+  r2[0] = w[1], r2[1] = w[2];
+  /* the nodes' inputs of each gas row and medium row, and their partials */
+  static const int NQ = 24;
+  double q[HB_THERMAL_MAX_POINTS * 24], qm[HB_THERMAL_MAX_POINTS * 5];
+  for (int j = 1; j < N; j++) {
+    const int centre = j == N - 1;
+    const double yj = th->y[j], *a1 = d1 + (size_t)j * N, *a2 = d2 + (size_t)j * N;
+    const double D0 = centre ? 0.0 : a1[0];
+    const double L0 = centre ? 3.0 * a2[0] : a2[0] + 2.0 * a1[0] / yj;
+    double fp = D0 * phiw, lap = L0 * phiw, kp = D0 * kw, lapk = L0 * kw, fa = D0 * f0;
+    for (int k = 1; k < N; k++) {
+      const double Dk = centre ? 0.0 : a1[k];
+      const double Lk = centre ? 3.0 * a2[k] : a2[k] + 2.0 * a1[k] / yj;
+      fp += Dk * y[2 + k], lap += Lk * y[2 + k];
+      kp += Dk * y[ko + k], lapk += Lk * y[ko + k];
+      fa += Dk * fk[k];
+    }
+    hb_thermal_pt_vnode(x, v, p, w[0], y[2 + j], y[ko + j], fp, lap, kp, lapk, fa, yj, g, chi,
+                        th->ka, th->kb, th->kva, th->kvb, th->delta, th->rv, q + NQ * j);
+    for (int e2i = 0; e2i < 2; e2i++) { /* x, v columns */
+      const double *Q = q + NQ * j + 12 * e2i;
+      double *r = dfdy + (size_t)(e2i == 0 ? 2 + j : ko + j) * n;
+      r[0] = Q[1] + Q[4] * w[1];
+      r[1] = Q[2] + Q[4] * w[2];
+    }
+  }
+  for (int i = 1; i < M - 1; i++) {
+    const double *b1 = e1 + (size_t)i * M, *b2 = e2 + (size_t)i * M;
+    double a = b1[0] * e, b = b2[0] * e;
+    for (int k = 1; k < M - 1; k++) {
+      a += b1[k] * y[po + k];
+      b += b2[k] * y[po + k];
+    }
+    hb_thermal_pt_medium(x, v, a, b, th->s[i], th->chim, th->qv, qm + 5 * i);
+    double *r = dfdy + (size_t)(po + i) * n;
+    r[0] = qm[5 * i + 1], r[1] = qm[5 * i + 2];
+  }
+  for (size_t c = 2; c < n; c++) {
+    /* the column's node and field: 0 p, 1 phi_k, 2 psi_k, 3 k_k */
+    const int kind = c == 2 ? 0 : c < (size_t)po + 1 ? 1 : c < (size_t)ko + 1 ? 2 : 3;
+    const int k = kind == 1 ? (int)c - 2 : kind == 2 ? (int)c - po : kind == 3 ? (int)c - ko : 0;
+    const double dG = kind == 1 ? d1[k] : 0.0, dH = kind == 2 ? e1[k] : 0.0;
+    const double dGk = kind == 3 ? d1[k] : 0.0, dp = kind == 0 ? 1.0 : 0.0;
+    const double de = eG * dG + eH * dH + eGk * dGk + ep * dp;
+    const double dphiw = W[7] * de, dkw = W[10] * de + W[11] * dp, df0 = W[13] * de + W[14] * dp;
+    const double ds = d1[0] * dphiw + dG, dsk = d1[0] * dkw + dGk;
+    const double PD = w[4] * ds + w[5] * dsk + w[6] * dkw + w[7] * df0 + w[3] * dp;
+    r2[c] = PD;
+    for (int j = 1; j < N; j++) {
+      const int centre = j == N - 1;
+      const double yj = th->y[j], *a1 = d1 + (size_t)j * N, *a2 = d2 + (size_t)j * N;
+      const double D0 = centre ? 0.0 : a1[0];
+      const double L0 = centre ? 3.0 * a2[0] : a2[0] + 2.0 * a1[0] / yj;
+      const double Dk = kind == 0 || kind == 2 || centre ? 0.0 : a1[k];
+      const double Lk = kind == 0 || kind == 2 ? 0.0
+                        : centre               ? 3.0 * a2[k]
+                                               : a2[k] + 2.0 * a1[k] / yj;
+      const double dfp = D0 * dphiw + (kind == 1 ? Dk : 0.0);
+      const double dlap = L0 * dphiw + (kind == 1 ? Lk : 0.0);
+      const double dkp = D0 * dkw + (kind == 3 ? Dk : 0.0);
+      const double dlapk = L0 * dkw + (kind == 3 ? Lk : 0.0);
+      const double dfa = D0 * df0 + (kind == 1 ? Dk * fphi_k[k] : kind == 3 ? Dk * fk_k[k] : 0.0);
+      for (int e2i = 0; e2i < 2; e2i++) {
+        const double *Q = q + NQ * j + 12 * e2i; /* x, v, p, pd, phi, k, fp, lap, kp, lapk, fa */
+        double val = Q[3] * dp + Q[4] * PD + Q[7] * dfp + Q[8] * dlap + Q[9] * dkp + Q[10] * dlapk +
+                     Q[11] * dfa;
+        if (k == j && kind == 1) {
+          val += Q[5];
+        } else if (k == j && kind == 3) {
+          val += Q[6];
+        }
+        dfdy[(size_t)(e2i == 0 ? 2 + j : ko + j) * n + c] = val;
+      }
+    }
+    for (int i = 1; i < M - 1; i++) {
+      const double *b1 = e1 + (size_t)i * M, *b2 = e2 + (size_t)i * M, *Q = qm + 5 * i;
+      dfdy[(size_t)(po + i) * n + c] = Q[3] * (b1[0] * de + (kind == 2 ? b1[k] : 0.0)) +
+                                       Q[4] * (b2[0] * de + (kind == 2 ? b2[k] : 0.0));
+    }
+  }
+}
+
 int hb_thermal_jacobian(double tau, const double y[], double *dfdy, double dfdt[], void *vctx) {
   hb_rhs_ctx *c = vctx;
   const hb_thermal *th = c->th;
@@ -283,7 +404,9 @@ int hb_thermal_jacobian(double tau, const double y[], double *dfdy, double dfdt[
   memset(dfdt, 0, n * sizeof *dfdt); /* only the row of v depends on tau (forcing) */
   if (th->mt || th->m > 0) {
     dfdy[1] = 1.0; /* row 0: dx/dtau = v */
-    if (th->mt) {
+    if (th->mt && th->m > 0) {
+      rows_vapour_medium(th, y, dfdy);
+    } else if (th->mt) {
       rows_vapour(th, y, dfdy);
     } else {
       rows_medium(th, y, dfdy);

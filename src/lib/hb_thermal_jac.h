@@ -6,8 +6,9 @@
  * partial derivatives that derive/scene_thermal_jac.py generates (generated/hb_thermal_jac_pt.h,
  * O(N^2) work); the row of v (Rayleigh-Plesset or Keller-Miksis with the elastic, viscous and
  * forcing terms) by finite differences of hb_rhs_thermal in the directions it depends on: x, v,
- * p and, through dp/dtau alone, the wall gradients phi'(1) (and k'(1) with vapour), plus one
- * in tau.  6 or 7 evaluations of the right-hand side instead of dim + 1.
+ * p and, through dp/dtau alone, the wall gradients phi'(1) (and k'(1) with vapour, E1_0 . psi
+ * with the medium), plus one in tau.  6 to 8 evaluations of the right-hand side instead of
+ * dim + 1.
  */
 #ifndef HB_THERMAL_JAC_H
 #define HB_THERMAL_JAC_H
@@ -15,9 +16,9 @@
 #include "hb_thermal.h"
 
 /* 1 where hb_thermal_jacobian holds for this grid's model: a cold-liquid wall, dry (x, v, p,
- * phi_1 .. phi_{N-1}; dim = N + 2) or with vapour (and k_1 .. k_{N-1}; dim = 2N + 1), or the
- * dry gas with conduction in the medium (and psi_1 .. psi_{M-2}; dim = N + M).  With vapour
- * and the medium together the caller uses finite differences. */
+ * phi_1 .. phi_{N-1}; dim = N + 2) or with vapour (and k_1 .. k_{N-1}; dim = 2N + 1), conduction
+ * in the medium, dry (x, v, p, phi, psi_1 .. psi_{M-2}; dim = N + M) or with vapour (then k;
+ * dim = 2N + M - 1): every layout hb_thermal_alloc makes (0 otherwise: finite differences). */
 int hb_thermal_jac_covers(const hb_thermal *th);
 
 /* gsl_odeiv2_system.jacobian for hb_rhs_thermal (ctx: hb_rhs_ctx with th set): dfdy

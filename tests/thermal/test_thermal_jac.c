@@ -48,14 +48,19 @@ static const char *VAPOUR = "mass_transfer = true\nsaturation_a = 1.17e11\nsatur
 static const char *MEDIUM = "medium_conduction = true\nmedium_conductivity = 0.55\n"
                             "medium_points = 10\n";
 
-/* vapour: 0 dry, 1 and 2 with vapour (2: near saturation), 3 dry with conduction in the medium */
+/* vapour: 0 dry, 1 and 2 with vapour (2: near saturation), 3 dry with conduction in the medium,
+ * 4 vapour and the medium (near saturation, warm medium) */
 static double check(const char *equation, const char *grid, int vapour, double *dv) {
   char text[4096], err[512];
-  snprintf(text, sizeof text, SCENE, vapour == 1 || vapour == 2 ? 10 : 12,
-           vapour == 3 ? MEDIUM
-           : vapour    ? VAPOUR
-                       : "",
-           equation);
+  char both[1024];
+  snprintf(both, sizeof both, "%s%s", VAPOUR,
+           "medium_conduction = true\nmedium_conductivity = 0.55\nmedium_points = 8\n");
+  const char *extra = vapour == 4 ? both : vapour == 3 ? MEDIUM : vapour ? VAPOUR : "";
+  snprintf(text, sizeof text, SCENE,
+           vapour == 4                  ? 8
+           : vapour == 1 || vapour == 2 ? 10
+                                        : 12,
+           extra, equation);
   hb_scene *sc = NULL;
   assert_int_equal(hb_scene_load_string(text, "jac-test", &sc, err, sizeof err), 0);
   if (grid != NULL) {
@@ -84,10 +89,12 @@ static double check(const char *equation, const char *grid, int vapour, double *
     const double r = th->y[k];
     y[2 + k] = 3.0 * (1.0 - r * r) + (1.0 - r * r * r * r);
   }
-  for (int i = 1; vapour == 3 && i < th->m - 1; i++) { /* warm medium near the wall */
-    y[2 + N - 1 + i] = 0.8 * (1.0 + cos(M_PI * i / (th->m - 1))) / 2.0;
+  for (int i = 1; vapour >= 3 && i < th->m - 1; i++) { /* warm medium near the wall (with
+                                                        * vapour 1.5 K: p_v,sat(T_w) < p_B) */
+    y[2 + N - 1 + i] = (vapour == 4 ? 0.005 : 0.8) * (1.0 + cos(M_PI * i / (th->m - 1))) / 2.0;
   }
-  if (vapour == 2) { /* expanded, cool, p_B near p_v,sat: k_w = 0.55, dk_w/dp_B of order 1e1 */
+  if (vapour == 2 ||
+      vapour == 4) { /* expanded, cool, p_B near p_v,sat: k_w = 0.55, dk_w/dp_B of order 1e1 */
     y[0] = 3.0, y[1] = 0.5, y[2] = 0.05;
     for (int k = 1; k < N; k++) {
       const double r = th->y[k];
@@ -125,7 +132,8 @@ static double check(const char *equation, const char *grid, int vapour, double *
   }
   print_message("%s %s%s: max |J - J_fd| / row scale = %.2e (row of v: %.2e)\n", equation,
                 grid != NULL ? grid : "chebyshev",
-                vapour == 3   ? ", medium conduction"
+                vapour == 4   ? ", vapour and medium conduction"
+                : vapour == 3 ? ", medium conduction"
                 : vapour == 2 ? ", vapour near saturation"
                 : vapour      ? ", vapour"
                               : "",
@@ -157,6 +165,9 @@ static void test_jacobian(void **state) {
   assert_true(dv < 1e-6);
   assert_true(check("keller_miksis", "thermal.grid=\"fd2\"", 3, &dv) < 1e-8);
   assert_true(dv < 1e-6);
+  /* vapour and the medium: the wall of (M3') by its implicit derivative */
+  assert_true(check("keller_miksis", NULL, 4, &dv) < 1e-8);
+  assert_true(dv < 1e-5);
   assert_true(check("keller_miksis", NULL, 2, &dv) < 1e-8); /* where k_w(p) weighs */
   /* the row of v's forward differences, O(sqrt(eps) |f''|/|f'|): 9e-7 here, where (V1)'s
    * 1/(1 - k_w) curves dp/dtau in p; a wrong term in that row is O(1) */

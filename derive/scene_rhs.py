@@ -106,8 +106,13 @@ def km_lhs_rhs(x, v, ic, mu, S, pv, gas, k3, E, dE, pinf, dpinf):
     """The one symbolic Keller–Miksis (2.19)–(2.20) / Rayleigh–Plesset (2.17) (ic = 0): the bracket
     Rddot is multiplied by (lhs) and the right-hand side (rhs), dimensionless (module docstring).
     gas = p_G x^(-3k); used by the specialised solvers and by derive/scene_sens.py."""
-    pB = pv + gas
-    dpB = -k3 * gas * v / x
+    return km_wall_lhs_rhs(x, v, ic, mu, S, pv + gas, -k3 * gas * v / x, E, dE, pinf, dpinf)
+
+
+def km_wall_lhs_rhs(x, v, ic, mu, S, pB, dpB, E, dE, pinf, dpinf):
+    """km_lhs_rhs for a given bubble pressure p_B and its tau-derivative (the polytropic gas of
+    km_lhs_rhs, or the thermal gas's p_B of derive/scene_thermal_jac.py), as src/lib/hb_equations.c
+    km_wall."""
     pa = pB - 2 * S / x - 4 * mu * v / x - E  # (2.20), errata
     lhs = (1 - v * ic) * x + 4 * mu * ic
     rhs = ((1 + v * ic) * (pa - pinf) - sp.Rational(3, 2) * (1 - v * ic / 3) * v**2

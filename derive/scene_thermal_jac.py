@@ -38,6 +38,7 @@ import sympy as sp
 
 from derive.cprinter import HbCPrinter, cse_block
 from derive.outfile import generated_main
+from derive.scene_rhs import km_wall_lhs_rhs
 
 HEADER = Path(__file__).resolve().parent.parent / "generated" / "hb_thermal_jac_pt.h"
 GENERATOR = "hyperbubble derive scene_thermal_jac 0.1.0 (python3 -m derive.scene_thermal_jac)"
@@ -146,6 +147,20 @@ def vapour_medium_wall() -> tuple[sp.Expr, list[sp.Expr], dict[str, sp.Symbol]]:
     return res, [phiw, kw, fw], sym
 
 
+KM_WRT = ["x", "v", "pB", "dpB", "E", "dE"]
+
+
+def wall_equation() -> tuple[sp.Expr, dict[str, sp.Symbol]]:
+    """The row of v: Rddot = rhs/lhs of the one symbolic Keller-Miksis / Rayleigh-Plesset
+    (derive/scene_rhs.py km_wall_lhs_rhs) with the thermal gas's p_B = p and dp_B/dtau = pd."""
+    names = ["v", "pB", "dpB", "E", "dE", "pinf", "dpinf", "ic", "mu", "S"]
+    sym = {n: sp.Symbol(n, real=True) for n in names}
+    sym["x"] = sp.Symbol("x", positive=True)
+    lhs, rhs = km_wall_lhs_rhs(*(sym[n] for n in ["x", "v", "ic", "mu", "S", "pB", "dpB", "E", "dE",
+                                                  "pinf", "dpinf"]))
+    return rhs / lhs, sym
+
+
 def c_function(p: HbCPrinter, name: str, args: str, doc: str, exprs: list[tuple[str, sp.Expr]],
                sym: dict[str, sp.Symbol], wrts: list[list[str]]) -> str:
     """static inline void name(args, out[]): for each (label, expr) its value and its partials
@@ -234,6 +249,15 @@ static inline void {name}({args}, double out[{len(wrt) + 1}]) {{
         "followed by its d/de and d/dp (out[6 .. 14])",
         [("R", vres), ("phiw", vvals[0]), ("kw", vvals[1]), ("f0", vvals[2])], vms,
         [VMWALL_WRT, VMVAL_WRT, VMVAL_WRT, VMVAL_WRT]))
+    F, ks = wall_equation()
+    blocks.append(c_function(
+        p, "hb_thermal_pt_km",
+        "double x, double v, double pB, double dpB, double E, double dE, double pinf,\n"
+        "                                    double dpinf, double ic, double mu, double S",
+        "the wall equation with the thermal gas's p_B (km_wall of src/lib/hb_equations.c): "
+        "out[0] Rddot = dv/dtau, out[1 ..] d/dx, d/dv, d/dpB, d/ddpB, d/dE, d/ddE (E, dE: E(x)/p0 "
+        "and dE/dL/p0)",
+        [("F", F)], ks, [KM_WRT]))
     blocks.append(c_function(
         p, "hb_thermal_pt_mix", "double phi, double k, double ka, double kb, double kva, double kvb",
         "f = K_mix/K_gas at a node of (phi, k): out[0] f, out[1] df/dphi, out[2] df/dk",

@@ -303,6 +303,41 @@ static inline void hb_thermal_pt_vmwall(double e, double p, double G, double H, 
   out[14] = t2*t40; /* df0/dp */
 }
 
+/* the wall equation with the thermal gas's p_B (km_wall of src/lib/hb_equations.c): out[0] Rddot = dv/dtau, out[1 ..] d/dx, d/dv, d/dpB, d/ddpB, d/dE, d/ddE (E, dE: E(x)/p0 and dE/dL/p0) */
+static inline void hb_thermal_pt_km(double x, double v, double pB, double dpB, double E, double dE, double pinf,
+                                    double dpinf, double ic, double mu, double S, double out[7]) {
+  const double t0 = 4.0*mu;
+  const double t1 = ic*v;
+  const double t2 = t1 - 1.0;
+  const double t3 = (1.0/(ic*t0 - t2*x));
+  const double t4 = (v*v);
+  const double t5 = t1 - 3.0;
+  const double t6 = t4*t5;
+  const double t7 = t1 + 1.0;
+  const double t8 = (1.0/x);
+  const double t9 = 2.0*S;
+  const double t10 = t0*t8;
+  const double t11 = E - pB + pinf + t10*v + t8*t9;
+  const double t12 = t11*t7;
+  const double t13 = (1.0/(x*x));
+  const double t14 = t13*t9;
+  const double t15 = ic*(-dE*v + dpB - dpinf + t0*t13*t4 + t14*v);
+  const double t16 = t15*x;
+  const double t17 = mu*v;
+  const double t18 = t13*(S + 2.0*t17);
+  const double t19 = t3*(-2.0*t12 + 2.0*t16 + t6);
+  const double t20 = (1.0/2.0)*ic;
+  const double t21 = ic*x;
+  const double t22 = t3*t7;
+  out[0] = t3*(-t12 + t16 + (1.0/2.0)*t6); /* F */
+  out[1] = t3*(-4.0*t1*t18 + t15 + 2.0*t18*t7 + (1.0/2.0)*t19*t2); /* dF/dx */
+  out[2] = t3*(-ic*t11 - t10*t7 + t19*t20*x + t20*t4 + t21*(-dE + 8.0*t13*t17 + t14) + t5*v); /* dF/dv */
+  out[3] = t22; /* dF/dpB */
+  out[4] = t21*t3; /* dF/ddpB */
+  out[5] = -t22; /* dF/dE */
+  out[6] = -t1*t3*x; /* dF/ddE */
+}
+
 /* f = K_mix/K_gas at a node of (phi, k): out[0] f, out[1] df/dphi, out[2] df/dk */
 static inline void hb_thermal_pt_mix(double phi, double k, double ka, double kb, double kva, double kvb, double out[3]) {
   const double t0 = 2.0*phi;

@@ -2,13 +2,11 @@
  * hb_thermal_jac.h — the Jacobian of a thermal scene's right-hand side (hb_rhs_thermal) for
  * the implicit steppers of PATH_THERMAL (docs/thermal.md, "Jacobian").
  *
- * The rows of x, p and the fields (phi, and k with vapour) are assembled from the pointwise
- * partial derivatives that derive/scene_thermal_jac.py generates (generated/hb_thermal_jac_pt.h,
- * O(N^2) work); the row of v (Rayleigh-Plesset or Keller-Miksis with the elastic, viscous and
- * forcing terms) by finite differences of hb_rhs_thermal in the directions it depends on: x, v,
- * p and, through dp/dtau alone, the wall gradients phi'(1) (and k'(1) with vapour, E1_0 . psi
- * with the medium), plus one in tau.  6 to 8 evaluations of the right-hand side instead of
- * dim + 1.
+ * Every row is assembled from the pointwise partial derivatives that derive/scene_thermal_jac.py
+ * generates (generated/hb_thermal_jac_pt.h, O(N^2) work): the fields (phi, k with vapour, psi
+ * with the medium), p, and v from the one symbolic wall equation (derive/scene_rhs.py
+ * km_wall_lhs_rhs); only the tau column of the row of v (the forcing) is a forward difference.
+ * 2 evaluations of the right-hand side instead of dim + 1.
  */
 #ifndef HB_THERMAL_JAC_H
 #define HB_THERMAL_JAC_H

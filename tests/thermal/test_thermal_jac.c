@@ -7,7 +7,8 @@
  * Tolerance: central differences with step h ~ eps^(1/3) |y| have truncation error
  * O(h^2 |f'''|) and rounding O(eps |f|/h), about 1e-10 relative to the row's scale here
  * (the rows reach |J| ~ N^4 chi from D2); a wrong term of the chain rule is O(1) relative.
- * Asserted: |J - J_fd| <= 1e-8 (max |row| + 1) in the hand-derived rows, 1e-6 in the row of v.
+ * Asserted: |J - J_fd| <= 1e-8 (max |row| + 1) in the rows from derive/scene_thermal_jac.py,
+ * 1e-7 in the row of v (its tau column is a forward difference, O(sqrt(eps))).
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -42,8 +43,8 @@ static const char *VAPOUR = "mass_transfer = true\nsaturation_a = 1.17e11\nsatur
                             "gas_molar_mass = 28.966e-3\nvapour_conductivity_a = 3.30e-5\n"
                             "vapour_conductivity_b = 1.742e-2\n";
 
-/* the largest deviation over the hand-derived rows (all but 1), and over row 1 (v, itself
- * forward differences with step sqrt(eps): O(1e-8)) in *dv */
+/* the largest deviation over the rows but 1, and over row 1 (v: generated too, but its tau
+ * column, the forcing's, is forward differences with step sqrt(eps): O(1e-8)) in *dv */
 /* conduction in the medium, water */
 static const char *MEDIUM = "medium_conduction = true\nmedium_conductivity = 0.55\n"
                             "medium_points = 10\n";
@@ -148,30 +149,28 @@ static void test_jacobian(void **state) {
   (void)state;
   double dv;
   assert_true(check("rayleigh_plesset", NULL, 0, &dv) < 1e-8);
-  assert_true(dv < 1e-6);
+  assert_true(dv < 1e-7);
   assert_true(check("keller_miksis", NULL, 0, &dv) < 1e-8);
-  assert_true(dv < 1e-6);
+  assert_true(dv < 1e-7);
   assert_true(check("keller_miksis", "thermal.grid=\"fd2\"", 0, &dv) < 1e-8);
-  assert_true(dv < 1e-6);
+  assert_true(dv < 1e-7);
   /* with vapour on the cold wall: both fields, k_w(p) */
   assert_true(check("rayleigh_plesset", NULL, 1, &dv) < 1e-8);
-  assert_true(dv < 1e-6);
+  assert_true(dv < 1e-7);
   assert_true(check("keller_miksis", NULL, 1, &dv) < 1e-8);
-  assert_true(dv < 1e-6);
+  assert_true(dv < 1e-7);
   assert_true(check("keller_miksis", "thermal.grid=\"fd2\"", 1, &dv) < 1e-8);
-  assert_true(dv < 1e-6);
+  assert_true(dv < 1e-7);
   /* dry with conduction in the medium: the wall temperature of (M3) in every row */
   assert_true(check("rayleigh_plesset", NULL, 3, &dv) < 1e-8);
-  assert_true(dv < 1e-6);
+  assert_true(dv < 1e-7);
   assert_true(check("keller_miksis", "thermal.grid=\"fd2\"", 3, &dv) < 1e-8);
-  assert_true(dv < 1e-6);
+  assert_true(dv < 1e-7);
   /* vapour and the medium: the wall of (M3') by its implicit derivative */
   assert_true(check("keller_miksis", NULL, 4, &dv) < 1e-8);
-  assert_true(dv < 1e-5);
+  assert_true(dv < 1e-7);
   assert_true(check("keller_miksis", NULL, 2, &dv) < 1e-8); /* where k_w(p) weighs */
-  /* the row of v's forward differences, O(sqrt(eps) |f''|/|f'|): 9e-7 here, where (V1)'s
-   * 1/(1 - k_w) curves dp/dtau in p; a wrong term in that row is O(1) */
-  assert_true(dv < 1e-5);
+  assert_true(dv < 1e-7);
 }
 
 int main(void) {

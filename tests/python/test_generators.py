@@ -100,7 +100,8 @@ class FreshUnderAnotherSympy(unittest.TestCase):
             m.write_text(re.sub(r"(?m)^sympy .*$", "sympy 0.0-not-this-one", m.read_text()))
             shutil.copytree(ROOT / "generated", new)
             (new / "hb_rk_tableaux.h").unlink()
-            (new / "hb_km_sens.h").unlink()  # neither is an output of derive generate
+            (new / "hb_km_sens.h").unlink()  # none of the three is an output of derive generate
+            (new / "hb_thermal_jac_pt.h").unlink()
             (new / "models.md").write_text("as the build writes it\n")  # docs/models.md's twin
             if perturb:
                 h = new / "hb_model_neo_hookean.h"

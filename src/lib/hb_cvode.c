@@ -24,7 +24,6 @@
 #include <gsl/gsl_linalg.h>
 #include <gsl/gsl_permutation.h>
 
-#include <arkode/arkode_arkstep.h>
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
@@ -32,7 +31,6 @@
 
 struct hb_cvode {
   size_t n;
-  hb_sun_kind kind;
   hb_cvode_rhs f;
   hb_cvode_jac jac;
   void *ctx;
@@ -42,7 +40,6 @@ struct hb_cvode {
   SUNMatrix A;
   SUNLinearSolver ls;
   int initialised;
-  int degree;              /* ARKODE: the degree of its Hermite interpolant */
   double *rowmajor, *dfdt; /* the caller's Jacobian before its transposition (n x n, n) */
   gsl_matrix *lu;          /* M = I - gamma J, row-major, factored in place */
   gsl_permutation *perm;
@@ -86,9 +83,8 @@ static void say_error(const hb_cvode *cv, int rc, char *err, size_t errlen) {
     snprintf(err, errlen, "%s", cv->msg);
     return;
   }
-  char *name = cv->kind == HB_SUN_CVODE ? CVodeGetReturnFlagName(rc) : ARKStepGetReturnFlagName(rc);
-  snprintf(err, errlen, "%s: %s", cv->kind == HB_SUN_CVODE ? "CVODE" : "ARKODE",
-           name != NULL ? name : "error");
+  char *name = CVodeGetReturnFlagName(rc);
+  snprintf(err, errlen, "CVODE: %s", name != NULL ? name : "error");
   free(name);
 }
 
@@ -96,8 +92,7 @@ static void say_error(const hb_cvode *cv, int rc, char *err, size_t errlen) {
 static void err_cb(int code, const char *module, const char *function, char *msg, void *data) {
   hb_cvode *cv = data;
   (void)module;
-  snprintf(cv->msg, sizeof cv->msg, "%s %s (%d): %s", cv->kind == HB_SUN_CVODE ? "CVODE" : "ARKODE",
-           function, code, msg);
+  snprintf(cv->msg, sizeof cv->msg, "CVODE %s (%d): %s", function, code, msg);
   const size_t n = strlen(cv->msg);
   if (n > 0 && cv->msg[n - 1] == '.') {
     cv->msg[n - 1] = '\0'; /* the caller goes on with " at t = ..." */
@@ -162,18 +157,8 @@ void hb_cvode_free(hb_cvode *cv) {
   if (cv == NULL) {
     return;
   }
-  if (cv->mem != NULL && getenv("HB_ARK_STATS") != NULL) {
-    if (cv->kind == HB_SUN_CVODE)
-      CVodePrintAllStats(cv->mem, stderr, SUN_OUTPUTFORMAT_TABLE);
-    else
-      ARKStepPrintAllStats(cv->mem, stderr, SUN_OUTPUTFORMAT_TABLE);
-  }
   if (cv->mem != NULL) {
-    if (cv->kind == HB_SUN_CVODE) {
-      CVodeFree(&cv->mem);
-    } else {
-      ARKStepFree(&cv->mem);
-    }
+    CVodeFree(&cv->mem);
   }
   if (cv->ls != NULL) {
     SUNLinSolFree(cv->ls);
@@ -200,62 +185,12 @@ void hb_cvode_free(hb_cvode *cv) {
   free(cv);
 }
 
-/* ARKStep's options for the thermal field (docs/thermal.md, "Time"): the implicit table on
- * the whole right-hand side (fi; fe NULL), or the IMEX pair; a cubic Hermite interpolant from
- * each step's end values and slopes (no extra evaluations of f). */
-static int ark_setup(hb_cvode *cv) {
-  int rc = ARKStepSetUserData(cv->mem, cv);
-  rc = rc != ARK_SUCCESS ? rc : ARKStepSetErrHandlerFn(cv->mem, err_cb, cv);
-  rc = rc != ARK_SUCCESS ? rc : ARKStepSetLinearSolver(cv->mem, cv->ls, cv->A);
-  rc = rc != ARK_SUCCESS || cv->jac == NULL ? rc : ARKStepSetJacFn(cv->mem, jac_cb);
-  if (rc == ARK_SUCCESS) {
-    switch (cv->kind) {
-    case HB_SUN_ARK_ESDIRK:
-      rc = ARKStepSetTableNum(cv->mem, ARKODE_ESDIRK547L2SA_7_4_5, ARKODE_ERK_NONE);
-      break;
-    case HB_SUN_ARK_DIRK:
-      rc = ARKStepSetTableNum(cv->mem, ARKODE_ARK548L2SA_DIRK_8_4_5, ARKODE_ERK_NONE);
-      break;
-    case HB_SUN_ARK_DIRK3:
-      rc = ARKStepSetTableNum(cv->mem, ARKODE_ARK436L2SA_DIRK_6_3_4, ARKODE_ERK_NONE);
-      break;
-    default:
-      break;
-    }
-  }
-  rc = rc != ARK_SUCCESS ? rc : ARKStepSetInterpolantDegree(cv->mem, cv->degree);
-  const char *e;
-  if ((e = getenv("HB_ARK_PRED")) != NULL)
-    ARKStepSetPredictorMethod(cv->mem, atoi(e));
-  if ((e = getenv("HB_ARK_NLS")) != NULL)
-    ARKStepSetNonlinConvCoef(cv->mem, atof(e));
-  if ((e = getenv("HB_ARK_MSBP")) != NULL)
-    ARKStepSetLSetupFrequency(cv->mem, atoi(e));
-  if ((e = getenv("HB_ARK_MAXCOR")) != NULL)
-    ARKStepSetMaxNonlinIters(cv->mem, atoi(e));
-  if ((e = getenv("HB_ARK_DGMAX")) != NULL)
-    ARKStepSetDeltaGammaMax(cv->mem, atof(e));
-  if ((e = getenv("HB_ARK_ADAPT")) != NULL)
-    ARKStepSetAdaptivityMethod(cv->mem, atoi(e), 1, 0, NULL);
-  if ((e = getenv("HB_ARK_CRDOWN")) != NULL)
-    ARKStepSetNonlinCRDown(cv->mem, atof(e));
-  if ((e = getenv("HB_ARK_JACF")) != NULL)
-    ARKStepSetJacEvalFrequency(cv->mem, atol(e));
-  if ((e = getenv("HB_ARK_ETF")) != NULL)
-    ARKStepSetMaxErrTestFails(cv->mem, atoi(e));
-  if ((e = getenv("HB_ARK_NCF")) != NULL)
-    ARKStepSetMaxConvFails(cv->mem, atoi(e));
-  return rc;
-}
-
-hb_cvode *hb_cvode_alloc(size_t n, hb_sun_kind kind, hb_cvode_rhs f, hb_cvode_jac jac, void *ctx) {
+hb_cvode *hb_cvode_alloc(size_t n, hb_cvode_rhs f, hb_cvode_jac jac, void *ctx) {
   hb_cvode *cv = calloc(1, sizeof *cv);
   if (cv == NULL) {
     return NULL;
   }
   cv->n = n;
-  cv->kind = kind;
-  cv->degree = getenv("HB_ARK_DEG") ? atoi(getenv("HB_ARK_DEG")) : 3;
   cv->f = f;
   cv->jac = jac;
   cv->ctx = ctx;
@@ -266,35 +201,21 @@ hb_cvode *hb_cvode_alloc(size_t n, hb_sun_kind kind, hb_cvode_rhs f, hb_cvode_ja
   cv->y = N_VNew_Serial((sunindextype)n, cv->sun);
   cv->dky = N_VNew_Serial((sunindextype)n, cv->sun);
   cv->A = SUNDenseMatrix((sunindextype)n, (sunindextype)n, cv->sun);
+  cv->mem = CVodeCreate(CV_BDF, cv->sun);
   cv->lu = gsl_matrix_alloc(n, n);
   cv->perm = gsl_permutation_alloc(n);
   if (jac != NULL) {
     cv->rowmajor = malloc((n * n + n) * sizeof *cv->rowmajor);
     cv->dfdt = cv->rowmajor != NULL ? cv->rowmajor + n * n : NULL;
   }
-  if (cv->y != NULL) {
-    N_VConst(1.0, cv->y);
-    cv->mem = kind == HB_SUN_CVODE ? CVodeCreate(CV_BDF, cv->sun)
-                                   : ARKStepCreate(NULL, rhs_cb, 0.0, cv->y, cv->sun);
-  }
   if (cv->y == NULL || cv->dky == NULL || cv->A == NULL || cv->mem == NULL || cv->lu == NULL ||
       cv->perm == NULL || (jac != NULL && cv->rowmajor == NULL)) {
     hb_cvode_free(cv);
     return NULL;
   }
+  N_VConst(1.0, cv->y);
   cv->ls = ls_new(cv);
-  if (cv->ls == NULL) {
-    hb_cvode_free(cv);
-    return NULL;
-  }
-  if (kind != HB_SUN_CVODE) {
-    if (ark_setup(cv) != ARK_SUCCESS) {
-      hb_cvode_free(cv);
-      return NULL;
-    }
-    return cv;
-  }
-  if (CVodeInit(cv->mem, rhs_cb, 0.0, cv->y) != CV_SUCCESS ||
+  if (cv->ls == NULL || CVodeInit(cv->mem, rhs_cb, 0.0, cv->y) != CV_SUCCESS ||
       CVodeSetUserData(cv->mem, cv) != CV_SUCCESS ||
       CVodeSetErrHandlerFn(cv->mem, err_cb, cv) != CV_SUCCESS ||
       CVodeSetLinearSolver(cv->mem, cv->ls, cv->A) != CV_SUCCESS ||
@@ -302,21 +223,6 @@ hb_cvode *hb_cvode_alloc(size_t n, hb_sun_kind kind, hb_cvode_rhs f, hb_cvode_ja
     hb_cvode_free(cv);
     return NULL;
   }
-  const char *e;
-  if ((e = getenv("HB_CV_NLS")) != NULL)
-    CVodeSetNonlinConvCoef(cv->mem, atof(e));
-  if ((e = getenv("HB_CV_MSBP")) != NULL)
-    CVodeSetLSetupFrequency(cv->mem, atol(e));
-  if ((e = getenv("HB_CV_DGMAX")) != NULL)
-    CVodeSetDeltaGammaMaxLSetup(cv->mem, atof(e));
-  if ((e = getenv("HB_CV_JACF")) != NULL)
-    CVodeSetJacEvalFrequency(cv->mem, atol(e));
-  if ((e = getenv("HB_CV_STAB")) != NULL)
-    CVodeSetStabLimDet(cv->mem, atoi(e));
-  if ((e = getenv("HB_CV_MAXORD")) != NULL)
-    CVodeSetMaxOrd(cv->mem, atoi(e));
-  if ((e = getenv("HB_CV_MAXCOR")) != NULL)
-    CVodeSetMaxNonlinIters(cv->mem, atoi(e));
   return cv;
 }
 
@@ -324,19 +230,11 @@ int hb_cvode_init(hb_cvode *cv, double t0, const double *y0, double rtol, double
                   double hmin, char *err, size_t errlen) {
   cv->msg[0] = '\0';
   memcpy(N_VGetArrayPointer(cv->y), y0, cv->n * sizeof *y0);
-  int rc;
-  if (cv->kind == HB_SUN_CVODE) {
-    rc = CVodeReInit(cv->mem, t0, cv->y);
-    rc = rc != CV_SUCCESS ? rc : CVodeSStolerances(cv->mem, rtol, atol);
-    rc = rc != CV_SUCCESS ? rc : CVodeSetInitStep(cv->mem, h0);
-    rc = rc != CV_SUCCESS ? rc : CVodeSetMinStep(cv->mem, hmin);
-  } else {
-    rc = ARKStepReInit(cv->mem, NULL, rhs_cb, t0, cv->y);
-    rc = rc != ARK_SUCCESS ? rc : ARKStepSStolerances(cv->mem, rtol, atol);
-    rc = rc != ARK_SUCCESS ? rc : ARKStepSetInitStep(cv->mem, h0);
-    rc = rc != ARK_SUCCESS ? rc : ARKStepSetMinStep(cv->mem, hmin);
-  }
-  if (rc != 0) {
+  int rc = CVodeReInit(cv->mem, t0, cv->y);
+  rc = rc != CV_SUCCESS ? rc : CVodeSStolerances(cv->mem, rtol, atol);
+  rc = rc != CV_SUCCESS ? rc : CVodeSetInitStep(cv->mem, h0);
+  rc = rc != CV_SUCCESS ? rc : CVodeSetMinStep(cv->mem, hmin);
+  if (rc != CV_SUCCESS) {
     say_error(cv, rc, err, errlen);
     return -1;
   }
@@ -345,15 +243,11 @@ int hb_cvode_init(hb_cvode *cv, double t0, const double *y0, double rtol, double
 
 int hb_cvode_step(hb_cvode *cv, double tau_stop, double *t, double *y, char *err, size_t errlen) {
   cv->msg[0] = '\0';
+  /* the stop time is cleared each time CVODE reaches it: set it for every step */
+  int rc = CVodeSetStopTime(cv->mem, tau_stop);
   sunrealtype tret = *t;
-  int rc;
-  /* the stop time is cleared each time the integrator reaches it: set it for every step */
-  if (cv->kind == HB_SUN_CVODE) {
-    rc = CVodeSetStopTime(cv->mem, tau_stop);
-    rc = rc != CV_SUCCESS ? rc : CVode(cv->mem, tau_stop, cv->y, &tret, CV_ONE_STEP);
-  } else {
-    rc = ARKStepSetStopTime(cv->mem, tau_stop);
-    rc = rc != ARK_SUCCESS ? rc : ARKStepEvolve(cv->mem, tau_stop, cv->y, &tret, ARK_ONE_STEP);
+  if (rc == CV_SUCCESS) {
+    rc = CVode(cv->mem, tau_stop, cv->y, &tret, CV_ONE_STEP);
   }
   if (rc < 0) {
     say_error(cv, rc, err, errlen);
@@ -365,9 +259,7 @@ int hb_cvode_step(hb_cvode *cv, double tau_stop, double *t, double *y, char *err
 }
 
 int hb_cvode_dense(hb_cvode *cv, double t, double *y) {
-  const int rc = cv->kind == HB_SUN_CVODE ? CVodeGetDky(cv->mem, t, 0, cv->dky)
-                                          : ARKStepGetDky(cv->mem, t, 0, cv->dky);
-  if (rc != 0) {
+  if (CVodeGetDky(cv->mem, t, 0, cv->dky) != CV_SUCCESS) {
     return -1;
   }
   memcpy(y, N_VGetArrayPointer(cv->dky), cv->n * sizeof *y);
@@ -375,21 +267,13 @@ int hb_cvode_dense(hb_cvode *cv, double t, double *y) {
 }
 
 int hb_cvode_order(const hb_cvode *cv) {
-  if (cv->kind != HB_SUN_CVODE) {
-    return cv->degree; /* ARKODE's Hermite interpolant on the last step */
-  }
   int q = 0;
   return CVodeGetLastOrder(cv->mem, &q) == CV_SUCCESS ? q : 0;
 }
 
 long hb_cvode_rejected(const hb_cvode *cv) {
   long ne = 0, nc = 0;
-  if (cv->kind == HB_SUN_CVODE) {
-    CVodeGetNumErrTestFails(cv->mem, &ne);
-    CVodeGetNumNonlinSolvConvFails(cv->mem, &nc);
-  } else {
-    ARKStepGetNumErrTestFails(cv->mem, &ne);
-    ARKStepGetNumNonlinSolvConvFails(cv->mem, &nc);
-  }
+  CVodeGetNumErrTestFails(cv->mem, &ne);
+  CVodeGetNumNonlinSolvConvFails(cv->mem, &nc);
   return ne + nc;
 }

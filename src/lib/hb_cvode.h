@@ -15,21 +15,13 @@
 
 typedef struct hb_cvode hb_cvode;
 
-/* CVODE's BDF, or ARKODE's ARKStep with an implicit table on the whole system. */
-typedef enum {
-  HB_SUN_CVODE,
-  HB_SUN_ARK_ESDIRK, /* ESDIRK547L2SA (7 stages, order 4/5) */
-  HB_SUN_ARK_DIRK,   /* ARK548L2SA's implicit table (8 stages, order 5/4) */
-  HB_SUN_ARK_DIRK3   /* ARK436L2SA's implicit table (6 stages, order 4/3) */
-} hb_sun_kind;
-
 /* f(t, y, dydt, ctx) and dfdy(t, y, dfdy row-major n x n, dfdt, ctx), GSL's conventions: 0, or
  * a positive code where the state is refused (CVODE then retries with a smaller step). */
 typedef int (*hb_cvode_rhs)(double t, const double y[], double dydt[], void *ctx);
 typedef int (*hb_cvode_jac)(double t, const double y[], double *dfdy, double dfdt[], void *ctx);
 
 /* n unknowns; jac NULL: CVODE's difference-quotient Jacobian.  NULL on no memory. */
-hb_cvode *hb_cvode_alloc(size_t n, hb_sun_kind kind, hb_cvode_rhs f, hb_cvode_jac jac, void *ctx);
+hb_cvode *hb_cvode_alloc(size_t n, hb_cvode_rhs f, hb_cvode_jac jac, void *ctx);
 void hb_cvode_free(hb_cvode *cv);
 
 /* (Re)start at t0 from y0 with scalar tolerances; h0 = 0: CVODE estimates the first step;

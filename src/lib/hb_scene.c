@@ -182,11 +182,6 @@ static int known_section(const char *key) {
   return 0;
 }
 
-/* The SUNDIALS methods (hb_cvode.c): thermal scenes only, and only where CMake found them. */
-static int is_sundials_method(const char *m) {
-  return strcmp(m, "cvode") == 0 || strncmp(m, "arkode", 6) == 0;
-}
-
 /* Solver methods: GSL odeiv2 steppers, then the hand-written RK pairs (src/rk). */
 static const char *const METHODS[] = {"rk2",
                                       "rk4",
@@ -198,10 +193,7 @@ static const char *const METHODS[] = {"rk2",
                                       "rk4imp",
                                       "bsimp",
                                       "msbdf",
-                                      "cvode",  /* thermal scenes; refused without CVODE */
-                                      "arkode", /* ARKODE's ESDIRK, the same */
-                                      "arkode_ark548",
-                                      "arkode_ark436",
+                                      "cvode", /* thermal scenes; refused without CVODE */
 #ifdef HB_HAVE_RK
                                       HB_RK_METHOD_NAMES,
 #endif
@@ -657,11 +649,10 @@ static int resolve_solve(ctx *c) {
       return fail_at(c, c->slot[S_METHOD], "unknown method \"%s\" (%s)", m, list);
     }
 #ifndef HB_HAVE_CVODE
-    if (is_sundials_method(m)) {
+    if (strcmp(m, "cvode") == 0) {
       return fail_at(c, c->slot[S_METHOD],
-                     "method \"%s\" needs SUNDIALS (CVODE, ARKODE), which this build lacks "
-                     "(install libsundials-dev and rebuild, or use msbdf)",
-                     m);
+                     "method \"cvode\" needs SUNDIALS CVODE, which this build lacks (install "
+                     "libsundials-dev and rebuild, or use msbdf)");
     }
 #endif
     snprintf(s->method, sizeof s->method, "%s", m);
@@ -787,14 +778,12 @@ static int resolve_mass_transfer(ctx *c) {
   return 0;
 }
 
-/* CVODE and ARKODE step the thermal field only (a polytropic scene's two unknowns have
- * rk8pd). */
+/* CVODE steps the thermal field only (a polytropic scene's two unknowns have rk8pd). */
 static int polytropic_method(ctx *c) {
-  if (is_sundials_method(c->s->method)) {
+  if (strcmp(c->s->method, "cvode") == 0) {
     return fail_at(c, c->slot[S_METHOD],
-                   "method \"%s\" is for thermal scenes (thermal.gas = \"heat_transfer\"); "
-                   "use rk8pd or another method for a polytropic gas",
-                   c->s->method);
+                   "method \"cvode\" is for thermal scenes (thermal.gas = \"heat_transfer\"); "
+                   "use rk8pd or another method for a polytropic gas");
   }
   return 0;
 }
@@ -892,7 +881,7 @@ static int resolve_thermal(ctx *c) {
 #else
     snprintf(s->method, sizeof s->method, "%s", "msbdf");
 #endif
-  } else if (!is_gsl_method(s->method) && !is_sundials_method(s->method)) {
+  } else if (!is_gsl_method(s->method) && strcmp(s->method, "cvode") != 0) {
     return fail_at(c, c->slot[S_METHOD],
                    "method \"%s\" is not supported for thermal scenes yet (use cvode or a GSL "
                    "method: msbdf, rk4imp, rk2imp, bsimp, or an explicit rk8pd ...)",

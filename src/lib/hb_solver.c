@@ -288,8 +288,7 @@ static int jacobian_thermal(double tau, const double y[], double *dfdy, double d
  * gsl_odeiv2_evolve_apply (checked afterwards, as step_gsl_evolve), re-steps inside a step by
  * an error-controlled driver (rk4imp for the implicit methods, else the method itself). */
 static int thermal_setup(hb_solver *s, int implicit, char *err, size_t errlen) {
-  const char *m = s->cfg->method;
-  const int cvode = strcmp(m, "cvode") == 0 || strncmp(m, "arkode", 6) == 0;
+  const int cvode = strcmp(s->cfg->method, "cvode") == 0;
   if (s->gsl_type == NULL && !cvode) {
     if (err != NULL && errlen > 0) {
       snprintf(err, errlen, "method \"%s\" is not supported for thermal scenes yet",
@@ -320,11 +319,7 @@ static int thermal_setup(hb_solver *s, int implicit, char *err, size_t errlen) {
      * natural-period limit as for the implicit GSL methods (its steps are as long) */
     s->path = PATH_CVODE;
     /* the hand Jacobian where it holds, else CVODE's difference quotients (jac NULL) */
-    const hb_sun_kind kind = strcmp(m, "cvode") == 0           ? HB_SUN_CVODE
-                             : strcmp(m, "arkode_ark548") == 0 ? HB_SUN_ARK_DIRK
-                             : strcmp(m, "arkode_ark436") == 0 ? HB_SUN_ARK_DIRK3
-                                                               : HB_SUN_ARK_ESDIRK;
-    s->cv = hb_cvode_alloc(n, kind, hb_rhs_thermal,
+    s->cv = hb_cvode_alloc(n, hb_rhs_thermal,
                            hb_thermal_jac_covers(s->th) ? hb_thermal_jacobian : NULL, &s->rhs);
     if (s->cv == NULL) {
       return HB_E_NOMEM;

@@ -32,14 +32,14 @@ if(TARGET hb_rk)
   target_compile_definitions(hb_runtime_obj PRIVATE HB_HAVE_RK=1)
 endif()
 
-# SUNDIALS CVODE and ARKODE (Debian libsundials-dev) for solve.method = "cvode", "arkode" on thermal scenes
+# SUNDIALS CVODE (Debian libsundials-dev) for solve.method = "cvode" on thermal scenes
 # (hb_cvode.c); without it the build works and hb_scene.c refuses that method.
 option(HB_WITH_CVODE "use SUNDIALS CVODE where it is found" ON)
 set(HB_CVODE_LIBS "")
 if(HB_WITH_CVODE)
   find_path(HB_CVODE_INCLUDE_DIR cvode/cvode.h)
   set(_hb_cvode_ok ${HB_CVODE_INCLUDE_DIR})
-  foreach(_l sundials_cvode sundials_arkode sundials_sunmatrixdense sundials_nvecserial)
+  foreach(_l sundials_cvode sundials_sunmatrixdense sundials_nvecserial)
     find_library(HB_LIB_${_l} ${_l})
     if(NOT HB_LIB_${_l})
       set(_hb_cvode_ok FALSE)

@@ -29,6 +29,17 @@
 #include <sundials/sundials_context.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+/* tight (solve.method = "cvode_tight"): CVODE's Newton iteration stops at a correction of
+ * 0.1 of the error weights by default (CVodeSetNonlinConvCoef), so the iteration error enters
+ * the local error estimate (the accumulated correction) and trial steps fail more: on
+ * imrv2_bubtherm (N = 25, rtol 1e-8) 3 432 steps, 181 rejected.  Iterating to 0.003 of the
+ * weights, with the hand Jacobian at most 10 steps old (CVODE's default: 51; a difference
+ * Jacobian costs n evaluations of f and keeps the default), takes 2 300 steps, 68 rejected:
+ * ~40% less time at the same error, but 1.3-2.3x the error at the same tolerance
+ * (docs/thermal.md, "Cost"). */
+#define HB_CVODE_TIGHT_NLS_COEF 0.003
+#define HB_CVODE_TIGHT_JAC_EVERY 10L
+
 struct hb_cvode {
   size_t n;
   hb_cvode_rhs f;
@@ -185,7 +196,7 @@ void hb_cvode_free(hb_cvode *cv) {
   free(cv);
 }
 
-hb_cvode *hb_cvode_alloc(size_t n, hb_cvode_rhs f, hb_cvode_jac jac, void *ctx) {
+hb_cvode *hb_cvode_alloc(size_t n, hb_cvode_rhs f, hb_cvode_jac jac, void *ctx, int tight) {
   hb_cvode *cv = calloc(1, sizeof *cv);
   if (cv == NULL) {
     return NULL;
@@ -219,7 +230,10 @@ hb_cvode *hb_cvode_alloc(size_t n, hb_cvode_rhs f, hb_cvode_jac jac, void *ctx) 
       CVodeSetUserData(cv->mem, cv) != CV_SUCCESS ||
       CVodeSetErrHandlerFn(cv->mem, err_cb, cv) != CV_SUCCESS ||
       CVodeSetLinearSolver(cv->mem, cv->ls, cv->A) != CV_SUCCESS ||
-      (jac != NULL && CVodeSetJacFn(cv->mem, jac_cb) != CV_SUCCESS)) {
+      (jac != NULL && CVodeSetJacFn(cv->mem, jac_cb) != CV_SUCCESS) ||
+      (tight && CVodeSetNonlinConvCoef(cv->mem, HB_CVODE_TIGHT_NLS_COEF) != CV_SUCCESS) ||
+      (tight && jac != NULL &&
+       CVodeSetJacEvalFrequency(cv->mem, HB_CVODE_TIGHT_JAC_EVERY) != CV_SUCCESS)) {
     hb_cvode_free(cv);
     return NULL;
   }

@@ -20,8 +20,10 @@ typedef struct hb_cvode hb_cvode;
 typedef int (*hb_cvode_rhs)(double t, const double y[], double dydt[], void *ctx);
 typedef int (*hb_cvode_jac)(double t, const double y[], double *dfdy, double dfdt[], void *ctx);
 
-/* n unknowns; jac NULL: CVODE's difference-quotient Jacobian.  NULL on no memory. */
-hb_cvode *hb_cvode_alloc(size_t n, hb_cvode_rhs f, hb_cvode_jac jac, void *ctx);
+/* n unknowns; jac NULL: CVODE's difference-quotient Jacobian; tight: the Newton iteration to
+ * 0.003 of the error weights (CVODE's default 0.1) and jac at most 10 steps old
+ * ("cvode_tight", hb_cvode.c).  NULL on no memory. */
+hb_cvode *hb_cvode_alloc(size_t n, hb_cvode_rhs f, hb_cvode_jac jac, void *ctx, int tight);
 void hb_cvode_free(hb_cvode *cv);
 
 /* (Re)start at t0 from y0 with scalar tolerances; h0 = 0: CVODE estimates the first step;

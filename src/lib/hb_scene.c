@@ -182,6 +182,11 @@ static int known_section(const char *key) {
   return 0;
 }
 
+/* SUNDIALS CVODE's methods (hb_cvode.c): thermal scenes only, where CMake found CVODE. */
+static int is_cvode_method(const char *m) {
+  return strcmp(m, "cvode") == 0 || strcmp(m, "cvode_tight") == 0;
+}
+
 /* Solver methods: GSL odeiv2 steppers, then the hand-written RK pairs (src/rk). */
 static const char *const METHODS[] = {"rk2",
                                       "rk4",
@@ -193,7 +198,8 @@ static const char *const METHODS[] = {"rk2",
                                       "rk4imp",
                                       "bsimp",
                                       "msbdf",
-                                      "cvode", /* thermal scenes; refused without CVODE */
+                                      "cvode",       /* thermal scenes; refused without CVODE */
+                                      "cvode_tight", /* the same, Newton to 0.003 (hb_cvode.c) */
 #ifdef HB_HAVE_RK
                                       HB_RK_METHOD_NAMES,
 #endif
@@ -649,10 +655,11 @@ static int resolve_solve(ctx *c) {
       return fail_at(c, c->slot[S_METHOD], "unknown method \"%s\" (%s)", m, list);
     }
 #ifndef HB_HAVE_CVODE
-    if (strcmp(m, "cvode") == 0) {
+    if (is_cvode_method(m)) {
       return fail_at(c, c->slot[S_METHOD],
-                     "method \"cvode\" needs SUNDIALS CVODE, which this build lacks (install "
-                     "libsundials-dev and rebuild, or use msbdf)");
+                     "method \"%s\" needs SUNDIALS CVODE, which this build lacks (install "
+                     "libsundials-dev and rebuild, or use msbdf)",
+                     m);
     }
 #endif
     snprintf(s->method, sizeof s->method, "%s", m);
@@ -780,10 +787,11 @@ static int resolve_mass_transfer(ctx *c) {
 
 /* CVODE steps the thermal field only (a polytropic scene's two unknowns have rk8pd). */
 static int polytropic_method(ctx *c) {
-  if (strcmp(c->s->method, "cvode") == 0) {
+  if (is_cvode_method(c->s->method)) {
     return fail_at(c, c->slot[S_METHOD],
-                   "method \"cvode\" is for thermal scenes (thermal.gas = \"heat_transfer\"); "
-                   "use rk8pd or another method for a polytropic gas");
+                   "method \"%s\" is for thermal scenes (thermal.gas = \"heat_transfer\"); "
+                   "use rk8pd or another method for a polytropic gas",
+                   c->s->method);
   }
   return 0;
 }
@@ -881,7 +889,7 @@ static int resolve_thermal(ctx *c) {
 #else
     snprintf(s->method, sizeof s->method, "%s", "msbdf");
 #endif
-  } else if (!is_gsl_method(s->method) && strcmp(s->method, "cvode") != 0) {
+  } else if (!is_gsl_method(s->method) && !is_cvode_method(s->method)) {
     return fail_at(c, c->slot[S_METHOD],
                    "method \"%s\" is not supported for thermal scenes yet (use cvode or a GSL "
                    "method: msbdf, rk4imp, rk2imp, bsimp, or an explicit rk8pd ...)",

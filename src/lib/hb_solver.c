@@ -288,7 +288,8 @@ static int jacobian_thermal(double tau, const double y[], double *dfdy, double d
  * gsl_odeiv2_evolve_apply (checked afterwards, as step_gsl_evolve), re-steps inside a step by
  * an error-controlled driver (rk4imp for the implicit methods, else the method itself). */
 static int thermal_setup(hb_solver *s, int implicit, char *err, size_t errlen) {
-  const int cvode = strcmp(s->cfg->method, "cvode") == 0;
+  const int tight = strcmp(s->cfg->method, "cvode_tight") == 0;
+  const int cvode = tight || strcmp(s->cfg->method, "cvode") == 0;
   if (s->gsl_type == NULL && !cvode) {
     if (err != NULL && errlen > 0) {
       snprintf(err, errlen, "method \"%s\" is not supported for thermal scenes yet",
@@ -319,8 +320,9 @@ static int thermal_setup(hb_solver *s, int implicit, char *err, size_t errlen) {
      * natural-period limit as for the implicit GSL methods (its steps are as long) */
     s->path = PATH_CVODE;
     /* the hand Jacobian where it holds, else CVODE's difference quotients (jac NULL) */
-    s->cv = hb_cvode_alloc(n, hb_rhs_thermal,
-                           hb_thermal_jac_covers(s->th) ? hb_thermal_jacobian : NULL, &s->rhs);
+    s->cv =
+        hb_cvode_alloc(n, hb_rhs_thermal, hb_thermal_jac_covers(s->th) ? hb_thermal_jacobian : NULL,
+                       &s->rhs, tight);
     if (s->cv == NULL) {
       return HB_E_NOMEM;
     }
@@ -328,7 +330,8 @@ static int thermal_setup(hb_solver *s, int implicit, char *err, size_t errlen) {
     return 0;
 #else
     if (err != NULL && errlen > 0) {
-      snprintf(err, errlen, "method \"cvode\" is not available in this build (no SUNDIALS CVODE)");
+      snprintf(err, errlen, "method \"%s\" is not available in this build (no SUNDIALS CVODE)",
+               s->cfg->method);
     }
     return HB_E_ARG;
 #endif

@@ -147,6 +147,33 @@ static void test_extrema(void **state) {
   assert_true(dr < 3e-5);
 }
 
+/* solve.method = "cvode_tight": CVODE's Newton iteration stopped at 0.1 of the error weights
+ * (its default, "cvode") lets the iteration error into the error test: at rtol 1e-8 3 432
+ * steps, 181 rejected; iterated to 0.003 of the weights with the Jacobian at most 10 steps old
+ * (hb_cvode.c) 2 300 steps, 68 rejected, at 2.4e-5 of R_max from the reference (cvode 1.4e-5:
+ * docs/thermal.md, "Cost", for the time at equal error).  Bounds: 2 800 steps (20% margin;
+ * cvode's default test fails it), 4 rejected per hundred, the error bound of cvode (1e-4) and
+ * the same extrema. */
+static void test_tight(void **state) {
+  (void)state;
+  const char *sets[] = {"thermal.bubble_points=25", "solve.method=cvode_tight", "solve.rtol=1e-8",
+                        "solve.atol=1e-8", NULL};
+  run_out o;
+  assert_int_equal(run(sets, &o), 0);
+  assert_int_equal(o.st, HB_STATUS_OK);
+  const double e = maxdiff(o.R, REF.R);
+  print_message("cvode_tight at 1e-8: %ld steps, %ld rejected (cvode %ld, %ld), max "
+                "|dR|/R_max %.3e\n",
+                o.u.steps, o.u.rejected_steps, CV8.u.steps, CV8.u.rejected_steps, e);
+  assert_true(o.u.steps < 2800);
+  assert_true(o.u.rejected_steps < 0.04 * o.u.steps);
+  assert_true(e < 1e-4);
+  assert_int_equal(o.u.n_minima, REF.u.n_minima);
+  assert_int_equal(o.u.n_maxima, REF.u.n_maxima);
+  assert_int_equal(o.nev, REF.nev);
+  assert_true(fabs(o.u.R_min_first / REF.u.R_min_first - 1.0) < 1e-4);
+}
+
 /* solve.max_steps bounds CVODE's accepted steps as every method's, with the named status. */
 static void test_max_steps(void **state) {
   (void)state;
@@ -160,23 +187,29 @@ static void test_max_steps(void **state) {
   assert_non_null(strstr(o.u.message, "solve.max_steps = 150"));
 }
 
-/* cvode on a polytropic scene: refused, the key named (the CLI's file and line:
- * thermal.cli_refusals). */
+/* cvode and cvode_tight on a polytropic scene: refused, the key named (the CLI's file and
+ * line: thermal.cli_refusals). */
 static void test_refusal(void **state) {
   (void)state;
-  const char *text = "schema = 1\n[medium]\nmodel = \"newtonian\"\ndensity = 1000.0\n"
-                     "sound_speed = 1500.0\nviscosity = 1.0e-3\n[bubble]\nradius = "
-                     "10.0e-6\npolytropic_exponent = 1.4\n"
-                     "[forcing]\ntype = \"constant\"\nambient_pressure = 101325.0\n"
-                     "[solve]\nt_end = 1.0e-6\nmethod = \"cvode\"\n";
-  char err[1024] = "";
-  hb_scene *s = NULL;
-  assert_int_equal(hb_scene_load_string(text, "poly.toml", &s, err, sizeof err), HB_E_SCENE);
-  print_message("%s\n", err);
-  assert_null(s);
-  assert_non_null(strstr(err, "poly.toml:15:"));
-  assert_non_null(strstr(err, "key 'solve.method'"));
-  assert_non_null(strstr(err, "for thermal scenes"));
+  const char *const names[] = {"cvode", "cvode_tight"};
+  for (int i = 0; i < 2; i++) {
+    char text[512], err[1024] = "";
+    snprintf(text, sizeof text,
+             "schema = 1\n[medium]\nmodel = \"newtonian\"\ndensity = 1000.0\n"
+             "sound_speed = 1500.0\nviscosity = 1.0e-3\n[bubble]\nradius = "
+             "10.0e-6\npolytropic_exponent = 1.4\n"
+             "[forcing]\ntype = \"constant\"\nambient_pressure = 101325.0\n"
+             "[solve]\nt_end = 1.0e-6\nmethod = \"%s\"\n",
+             names[i]);
+    hb_scene *s = NULL;
+    assert_int_equal(hb_scene_load_string(text, "poly.toml", &s, err, sizeof err), HB_E_SCENE);
+    print_message("%s\n", err);
+    assert_null(s);
+    assert_non_null(strstr(err, "poly.toml:15:"));
+    assert_non_null(strstr(err, "key 'solve.method'"));
+    assert_non_null(strstr(err, names[i]));
+    assert_non_null(strstr(err, "for thermal scenes"));
+  }
 }
 
 int main(void) {
@@ -184,6 +217,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_against_reference),
       cmocka_unit_test(test_extrema),
+      cmocka_unit_test(test_tight),
       cmocka_unit_test(test_max_steps),
       cmocka_unit_test(test_refusal),
   };

@@ -33,7 +33,7 @@
  * 0.1 of the error weights by default (CVodeSetNonlinConvCoef), so the iteration error enters
  * the local error estimate (the accumulated correction) and trial steps fail more: on
  * imrv2_bubtherm (N = 25, rtol 1e-8) 3 432 steps, 181 rejected.  Iterating to 0.003 of the
- * weights, with the hand Jacobian at most 10 steps old (CVODE's default: 51; a difference
+ * weights, with the generated Jacobian at most 10 steps old (CVODE's default: 51; a difference
  * Jacobian costs n evaluations of f and keeps the default), takes 2 300 steps, 68 rejected:
  * ~40% less time at the same error, but 1.3-2.3x the error at the same tolerance
  * (docs/thermal.md, "Cost"). */

@@ -311,7 +311,7 @@ static int thermal_setup(hb_solver *s, int implicit, char *err, size_t errlen) {
   s->th_c = s->th_a + 4 * n;
   s->rhs.th = s->th;
   s->sys.function = hb_rhs_thermal;
-  /* the hand-derived Jacobian where it holds for the model, else N + 3 differences */
+  /* the generated Jacobian (hb_thermal_jac.c) where it holds for the model, else differences */
   s->sys.jacobian = hb_thermal_jac_covers(s->th) ? hb_thermal_jacobian : jacobian_thermal;
   s->sys.dimension = n;
   if (cvode) {
@@ -319,7 +319,7 @@ static int thermal_setup(hb_solver *s, int implicit, char *err, size_t errlen) {
     /* CVODE's BDF on the whole state, its interpolant for every state inside a step; the
      * natural-period limit as for the implicit GSL methods (its steps are as long) */
     s->path = PATH_CVODE;
-    /* the hand Jacobian where it holds, else CVODE's difference quotients (jac NULL) */
+    /* the generated Jacobian where it holds, else CVODE's difference quotients (jac NULL) */
     s->cv =
         hb_cvode_alloc(n, hb_rhs_thermal, hb_thermal_jac_covers(s->th) ? hb_thermal_jacobian : NULL,
                        &s->rhs, tight);

@@ -2,12 +2,13 @@
 """Model selection study for `hyperbubble fit --models` (docs/fitting.md, "Model selection").
 
     bench/fit_models.py HYPERBUBBLE [--seeds 10] [--generators nh,mr,qkv,fung] [--starts 1]
-        [--markdown OUT.md] [--json OUT.json]
+        [--noise 0.01] [--jobs 1] [--markdown OUT.md] [--json OUT.json]
 
 For each generator (the bundled gel scene examples/laser_cavitation_gel.toml with its model
 replaced: neo-Hookean G = 2.5 kPa; Mooney-Rivlin eta1 = 2.5 kPa, eta2 = 0.5 eta1; quadratic
 Kelvin-Voigt mu = 2.5 kPa, alpha = 0.5; Fung mu = 2.5 kPa, alpha = 0.1; mu = 0.1 Pa s in all)
-and each seed 1..N, makes 100 frames with 1 % of R_max Gaussian noise
+and each seed 1..N, makes 100 frames with 1 % of R_max Gaussian noise (--noise: another
+fraction of R_max)
 (tools/fit_synthetic_frames.py), fits the four candidates with
 `--models neo_hookean,mooney_rivlin,quadratic_kv,fung --free medium.viscosity` (sigma
 estimated) and counts which candidate has the lowest BIC and the lowest AIC.  The criterion of
@@ -53,11 +54,12 @@ def generator_scene(model, params):
     return text
 
 
-def one(cli, tmp, gen, seed, starts):
+def one(cli, tmp, gen, seed, starts, noise):
     model, params = GENERATORS[gen]
     scene = os.path.join(tmp, gen + ".toml")
     csv = os.path.join(tmp, "%s_%d.csv" % (gen, seed))
-    r = subprocess.run([sys.executable, GEN, cli, scene, csv, "--seed", str(seed)],
+    r = subprocess.run([sys.executable, GEN, cli, scene, csv, "--seed", str(seed),
+                        "--noise", repr(noise)],
                        capture_output=True, text=True)
     if r.returncode != 0:
         raise RuntimeError("frames of %s seed %d: %s" % (gen, seed, r.stderr))
@@ -81,6 +83,8 @@ def main(argv):
     ap.add_argument("--seeds", type=int, default=10)
     ap.add_argument("--generators", default="nh,mr,qkv,fung")
     ap.add_argument("--starts", type=int, default=1)
+    ap.add_argument("--noise", type=float, default=0.01,
+                    help="Gaussian noise sd as a fraction of R_max")
     ap.add_argument("--markdown")
     ap.add_argument("--json")
     ap.add_argument("--jobs", type=int, default=1, help="fits run at once")
@@ -99,7 +103,7 @@ def main(argv):
                 f.write(generator_scene(*GENERATORS[g]))
         jobs = [(g, seed) for g in gens for seed in range(1, a.seeds + 1)]
         with concurrent.futures.ThreadPoolExecutor(max_workers=max(a.jobs, 1)) as ex:
-            futs = {job: ex.submit(one, a.hyperbubble, tmp, job[0], job[1], a.starts)
+            futs = {job: ex.submit(one, a.hyperbubble, tmp, job[0], job[1], a.starts, a.noise)
                     for job in jobs}
             results = {}
             for job in jobs:
@@ -131,7 +135,8 @@ def main(argv):
                 walls.append(d["_wall"])
                 raw[g].append({"seed": seed, "best_bic": d["best_bic"], "best_aic": d["best_aic"],
                                "models": [{k: m[k] for k in ("model", "status", "message", "k",
-                                                             "aic", "bic", "akaike_weight",
+                                                             "aic", "bic", "rss_m2",
+                                                             "akaike_weight", "full_fits",
                                                              "wall_s", "parameters")}
                                           for m in d["models"]]})
             gen_model = GENERATORS[g][0]

@@ -1213,6 +1213,7 @@ typedef struct start_out {
   double chi2;
   double u[FIT_MAX_KEYS];
   int gsl_status;
+  int at_limit; /* the final stage stopped at its iteration limit (p->accept_iteration_limit) */
   char message[400];
 } start_out;
 
@@ -1287,6 +1288,12 @@ static void one_start(fit_problem *p, gsl_ctx *c, const double *u0, start_out *o
   if (st == GSL_EBADFUNC) {
     snprintf(o->message, sizeof o->message, "the Jacobian could not be formed: %.280s",
              p->last_fail);
+  } else if (st == GSL_EMAXITER && p->accept_iteration_limit &&
+             chi2 < 0.5 * FIT_FAIL_RESIDUAL * FIT_FAIL_RESIDUAL * (double)n) {
+    /* a flat valley that the trust region creeps along: the last point is solved and its chi2
+     * bounds the minimum from above, which is what a comparison of models needs */
+    o->ok = 1;
+    o->at_limit = 1;
   } else if (st == GSL_EMAXITER) {
     snprintf(o->message, sizeof o->message, "no convergence in 200 iterations");
     o->ok = 0;
@@ -1359,6 +1366,11 @@ int fit_run(fit_problem *p, int starts, fit_jacobian_kind jac, fit_result *res, 
   } else {
     res->iterations = best.iterations;
     snprintf(res->status, sizeof res->status, "ok");
+    if (best.at_limit) {
+      snprintf(res->message, sizeof res->message,
+               "the best start stopped at the iteration limit of its final stage (200), still "
+               "creeping along a flat valley: its chi2 is an upper bound of the minimum");
+    }
     /* the statistics at the optimum, from a Jacobian in u formed there */
     if (fit_residuals(p, best.u, r) != 0 || jacobian(p, best.u, c.J, c.rp, c.rm) != 0) {
       snprintf(res->status, sizeof res->status, "no_convergence");

@@ -76,6 +76,9 @@ typedef struct fit_problem {
   long rhs_evals, solves, failed_solves;
   long sens_rhs_evals; /* of them, augmented (sensitivity) RHS evaluations */
   int jac_analytic;    /* the Jacobian from hb_sensitivities (else central differences) */
+  /* a start whose final stage ends at the iteration limit counts as converged (its chi2 bounds
+   * the minimum from above; res->message says so): set by fit_models.c, 0 for a single fit */
+  int accept_iteration_limit;
   char last_fail[320]; /* why the last failed evaluation failed */
   /* the experiments: exp[0] is the one of fit_problem_init (the fields above describe it),
    * further ones come from fit_add_experiment; their frames are concatenated into one residual

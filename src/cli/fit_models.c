@@ -233,6 +233,7 @@ int fit_models_setup(fit_models *ms, const char *list, const char *scene_path, c
     }
     /* every evaluation switches with these values (then sets the free keys) */
     e->p->model = e->name;
+    e->p->accept_iteration_limit = 1;
     memcpy(e->p->model_params, hb_scene_config(s)->params, sizeof e->p->model_params);
     rc = add_keys(e, s, frees, nfree, err, errlen);
     hb_scene_free(s);
@@ -292,10 +293,66 @@ static double rung(const fit_key *k, int r) {
   return exp(k->a + (k->b - k->a) * (r == 1 ? 1.0 / 3.0 : 2.0 / 3.0));
 }
 
+/* The profile start of rung v of extra key x: the other keys fitted with x held at v (the
+ * problem without key x, its model parameter at v), from the candidate's start; their
+ * estimates become the inits of the full fit (x at v).  A stiffening parameter's neo-Hookean
+ * plateau traps a full fit from the plain start, where the moduli still carry the stiffness
+ * of another law; with x held they settle first in the valley that belongs to v.  Returns 1
+ * when the profile fit converged (p's inits set), 0 when not (the rung is skipped), -1 on
+ * fit_run's error (2 + message in err). */
+static int profile_start(fit_model_entry *e, size_t x, double v, fit_jacobian_kind jac,
+                         fit_result *tmp, double *wall, int *iters, char *err, size_t errlen) {
+  fit_problem *p = e->p;
+  const fit_key *kx = &p->keys[x];
+  const char *mp = "medium.parameters.";
+  int pi = strncmp(kx->key, mp, strlen(mp)) == 0
+               ? hb_model_param_index(hb_model_find(e->name), kx->key + strlen(mp))
+               : -1;
+  if (pi < 0 || p->nkeys < 2) {
+    p->keys[x].init = v; /* nothing else to fit first: the plain rung */
+    return 1;
+  }
+  fit_problem *q = malloc(sizeof *q);
+  if (q == NULL) {
+    snprintf(err, errlen, "out of memory");
+    return -1;
+  }
+  *q = *p;
+  q->model_params[pi] = v;
+  memmove(&q->keys[x], &q->keys[x + 1], (q->nkeys - x - 1) * sizeof q->keys[0]);
+  q->nkeys--;
+  int rc = fit_run(q, 1, jac, tmp, err, errlen);
+  /* the profile's solves count as the candidate's */
+  p->rhs_evals = q->rhs_evals;
+  p->sens_rhs_evals = q->sens_rhs_evals;
+  p->solves = q->solves;
+  p->failed_solves = q->failed_solves;
+  free(q);
+  if (rc != 0) {
+    return -1;
+  }
+  *wall += tmp->wall_s;
+  *iters += tmp->iterations_total;
+  if (strcmp(tmp->status, "ok") != 0) {
+    return 0;
+  }
+  for (size_t j = 0, m = 0; j < p->nkeys; j++) {
+    if (j == x) {
+      p->keys[j].init = v;
+      continue;
+    }
+    double w = tmp->value[m++];
+    if (w > p->keys[j].lo && w < p->keys[j].hi) { /* inside: the bound transform's start */
+      p->keys[j].init = w;
+    }
+  }
+  return 1;
+}
+
 /* One candidate (docs/fitting.md, "Model selection"): the full fit from the candidate's start
  * (--starts N adds N - 1 design points to it) and from a ladder of two further starts of each
- * extra key, one key at a time, the others at their start; the lowest chi2 wins.  0, or 2 +
- * message (fit_run's). */
+ * extra key, one key at a time, each a profile start (profile_start); the lowest chi2 wins.
+ * 0, or 2 + message (fit_run's). */
 static int fit_candidate(fit_model_entry *e, int starts, fit_jacobian_kind jac, char *err,
                          size_t errlen) {
   fit_problem *p = e->p;
@@ -326,7 +383,14 @@ static int fit_candidate(fit_model_entry *e, int starts, fit_jacobian_kind jac, 
         if (!(v > p->keys[x].lo && v < p->keys[x].hi)) {
           continue;
         }
-        p->keys[x].init = v;
+        int pr = profile_start(e, x, v, jac, tmp, &wall, &iters, err, errlen);
+        if (pr < 0) {
+          rc = 2;
+          break;
+        }
+        if (pr == 0) {
+          continue; /* the rung's start cannot be solved, or its profile did not converge */
+        }
       }
       rc = fit_run(p, x == k ? starts : 1, jac, tmp, err, errlen);
       if (rc != 0) {

@@ -351,7 +351,8 @@ static int profile_start(fit_model_entry *e, size_t x, double v, fit_jacobian_ki
 
 /* One candidate (docs/fitting.md, "Model selection"): the full fit from the candidate's start
  * (--starts N adds N - 1 design points to it) and from a ladder of two further starts of each
- * extra key, one key at a time, each a profile start (profile_start); the lowest chi2 wins.
+ * extra key, one key at a time, each a profile start (profile_start); the lowest chi2 (sigma
+ * given) or RSS (sigma estimated) wins.
  * 0, or 2 + message (fit_run's). */
 static int fit_candidate(fit_model_entry *e, int starts, fit_jacobian_kind jac, char *err,
                          size_t errlen) {
@@ -364,7 +365,7 @@ static int fit_candidate(fit_model_entry *e, int starts, fit_jacobian_kind jac, 
   }
   int rc = 0;
   double wall = 0.0;
-  double init0[FIT_MAX_KEYS], best_init[FIT_MAX_KEYS], best_chi2 = INFINITY;
+  double init0[FIT_MAX_KEYS], best_init[FIT_MAX_KEYS], best_cost = INFINITY;
   int have = 0, best_ok = 0, iters = 0, runs = 0, failed = 0;
   for (size_t j = 0; j < k; j++) {
     init0[j] = best_init[j] = p->keys[j].init;
@@ -401,10 +402,13 @@ static int fit_candidate(fit_model_entry *e, int starts, fit_jacobian_kind jac, 
       iters += tmp->iterations_total;
       failed += tmp->starts_failed;
       int ok = strcmp(tmp->status, "ok") == 0;
-      if (!have || (ok && (!best_ok || tmp->chi2 < best_chi2))) {
+      /* the starts' cost: chi2 with sigma given; with sigma estimated chi2 = dof by
+       * construction (s^2 = RSS/(n - p)), so the RSS */
+      double cost = p->sigma_known ? tmp->chi2 : tmp->rss;
+      if (!have || (ok && (!best_ok || cost < best_cost))) {
         *e->res = *tmp;
         best_ok = ok;
-        best_chi2 = tmp->chi2;
+        best_cost = cost;
         for (size_t j = 0; j < k; j++) {
           best_init[j] = p->keys[j].init;
         }

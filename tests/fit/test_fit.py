@@ -544,6 +544,29 @@ class ModelSelection(unittest.TestCase):
             # NH cannot mimic the stiffening: far behind (49 in the study), not a coin toss
             self.assertGreater(d["models"][1]["delta_bic"], 10.0)
 
+    def test_ladder_ranks_its_starts_by_rss(self):
+        # with sigma estimated every start's chi2 is dof by construction, so the candidate's
+        # starts are compared by RSS: noise-free Mooney-Rivlin frames (eta1 = 2.5 kPa,
+        # eta2 = 0.5 eta1), where the ladder's rung eta2 = 2500 Pa ends in the pure-I2 minimum
+        # (eta1 at its lower bound, RSS 2.2 sigma^2 of 1 % noise) and the plain start at the
+        # truth (RSS ~ 0): the truth to the solves' accuracy (1e-5, as above)
+        with tempfile.TemporaryDirectory() as t:
+            scene = os.path.join(t, "mr.toml")
+            with open(SCENE) as f, open(scene, "w") as g:
+                g.write(f.read().replace('model = "neo_hookean"', 'model = "mooney_rivlin"')
+                        .replace("shear_modulus = 2.5e3", "shear_modulus_1 = 2.5e3\n"
+                                 "shear_modulus_2 = 1.25e3"))
+            csv = os.path.join(t, "mr.csv")
+            r = subprocess.run([sys.executable, GEN, CLI, scene, csv, "--noise", "0"],
+                               capture_output=True, text=True)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            d = self.run_models(csv, "mooney_rivlin")
+        p = d["models"][0]["parameters"]
+        self.assertEqual(d["models"][0]["full_fits"], 3)
+        self.assertLess(abs(p["medium.parameters.shear_modulus_1"]["value"] / 2500.0 - 1), 1e-5)
+        self.assertLess(abs(p["medium.parameters.shear_modulus_2"]["value"] / 1250.0 - 1), 1e-5)
+        self.assertLess(d["models"][0]["rss_m2"], 1e-6 * (0.01 * 225e-6) ** 2)
+
     def test_start_of_a_switched_model(self):
         # hb_scene_set_model: Mooney-Rivlin's eta1 starts at the scene's linear shear modulus
         # (no parameter shares a name with neo-Hookean's: the moduli are scaled to it), eta2 at

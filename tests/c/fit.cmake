@@ -12,6 +12,12 @@ if(TARGET hyperbubble)
   endforeach()
   # --models: about 8 s of CPU (eleven fits), more wall time on a loaded machine
   set_tests_properties(fit.ModelSelection PROPERTIES TIMEOUT 120)
+  add_test(NAME fit.ModelSelectionFung
+           COMMAND ${CMAKE_COMMAND} -E env HB_CLI=$<TARGET_FILE:hyperbubble>
+                   HB_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   ${HB_PYTHON} -m unittest -v test_fit.ModelSelectionFung
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/tests/fit)
+  set_tests_properties(fit.ModelSelectionFung PROPERTIES TIMEOUT 600 LABELS "fit;extended")
 endif()
 
 # Forward sensitivities (src/lib/hb_sens.c): generated/hb_km_sens.h against hb_rhs, and

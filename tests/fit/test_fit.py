@@ -593,6 +593,38 @@ class ModelSelection(unittest.TestCase):
         self.assertEqual(mr["medium.parameters.shear_modulus_2"]["scale"], "linear")
 
 
+class ModelSelectionFung(unittest.TestCase):
+    """Fung frames of bench/fit_models.py (mu = 2.5 kPa, alpha = 0.1, 1 % noise, sigma
+    estimated), seeds 1 and 6: the Fung candidate's plain start and plain rungs ended at the
+    neo-Hookean-like local minimum (alpha ~ 1e-4, mu = 26 kPa); the profile starts reach the
+    truth's basin, and on seed 6 the final stage creeps along a flat valley to the iteration
+    limit, which counts as an upper bound of the minimum.  Extended: a Fung fit is a
+    quadrature model's (about 30 and 60 s)."""
+
+    def test_profile_start_leaves_the_nested_minimum(self):
+        with tempfile.TemporaryDirectory() as t:
+            scene = os.path.join(t, "fung.toml")
+            with open(SCENE) as f, open(scene, "w") as g:
+                g.write(f.read().replace('model = "neo_hookean"', 'model = "fung"')
+                        .replace("shear_modulus = 2.5e3", "shear_modulus = 2.5e3\nalpha = 0.1"))
+            for seed, at_limit in ((1, False), (6, True)):
+                csv = os.path.join(t, "fung.csv")
+                r = subprocess.run([sys.executable, GEN, CLI, scene, csv, "--seed", str(seed)],
+                                   capture_output=True, text=True)
+                self.assertEqual(r.returncode, 0, r.stderr)
+                out = os.path.join(t, "fit.json")
+                r = fit("--data", csv, "--models", "fung", "--free", MU, "-o", out)
+                self.assertEqual(r.returncode, 0, r.stderr)
+                with open(out) as f:
+                    m = json.load(f)["models"][0]
+                a = m["parameters"]["medium.parameters.alpha"]
+                # the local minimum has alpha < 1e-3; the truth lies in the 95 % interval
+                self.assertLess(a["ci95"][0], 0.1, seed)
+                self.assertGreater(a["ci95"][1], 0.1, seed)
+                self.assertGreater(a["value"], 0.05, seed)
+                self.assertEqual("iteration limit" in m["message"], at_limit, m["message"])
+
+
 def scene_with(path, **values):
     """The gel scene with some [bubble]/[medium] lines replaced (key = value), written to path."""
     import re

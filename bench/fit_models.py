@@ -2,13 +2,14 @@
 """Model selection study for `hyperbubble fit --models` (docs/fitting.md, "Model selection").
 
     bench/fit_models.py HYPERBUBBLE [--seeds 10] [--generators nh,mr,qkv,fung] [--starts 1]
-        [--noise 0.01] [--jobs 1] [--markdown OUT.md] [--json OUT.json]
+        [--noise 0.01] [--param GEN:NAME=VALUE ...] [--jobs 1] [--markdown OUT.md]
+        [--json OUT.json]
 
 For each generator (the bundled gel scene examples/laser_cavitation_gel.toml with its model
 replaced: neo-Hookean G = 2.5 kPa; Mooney-Rivlin eta1 = 2.5 kPa, eta2 = 0.5 eta1; quadratic
 Kelvin-Voigt mu = 2.5 kPa, alpha = 0.5; Fung mu = 2.5 kPa, alpha = 0.1; mu = 0.1 Pa s in all)
 and each seed 1..N, makes 100 frames with 1 % of R_max Gaussian noise (--noise: another
-fraction of R_max)
+fraction of R_max; --param mr:shear_modulus_2=25000 changes a generator's parameter)
 (tools/fit_synthetic_frames.py), fits the four candidates with
 `--models neo_hookean,mooney_rivlin,quadratic_kv,fung --free medium.viscosity` (sigma
 estimated) and counts which candidate has the lowest BIC and the lowest AIC.  The criterion of
@@ -85,11 +86,25 @@ def main(argv):
     ap.add_argument("--starts", type=int, default=1)
     ap.add_argument("--noise", type=float, default=0.01,
                     help="Gaussian noise sd as a fraction of R_max")
+    ap.add_argument("--param", action="append", default=[],
+                    help="GEN:NAME=VALUE, a generator's parameter")
     ap.add_argument("--markdown")
     ap.add_argument("--json")
     ap.add_argument("--jobs", type=int, default=1, help="fits run at once")
     a = ap.parse_args(argv)
     gens = a.generators.split(",")
+    for spec in a.param:
+        g, _, kv = spec.partition(":")
+        name, _, value = kv.partition("=")
+        try:
+            val = float(value)
+        except ValueError:
+            val = None
+        if g not in GENERATORS or name not in GENERATORS[g][1] or val is None:
+            print("fit_models: --param %s: expected GEN:NAME=VALUE with a generator's parameter"
+                  % spec, file=sys.stderr)
+            return 2
+        GENERATORS[g][1][name] = val
     for g in gens:
         if g not in GENERATORS:
             print("fit_models: unknown generator %s (%s)" % (g, ", ".join(GENERATORS)),

@@ -410,14 +410,16 @@ static int fit_candidate(fit_model_entry *e, int starts, fit_jacobian_kind jac, 
         best_ok = ok;
         best_cost = cost;
         for (size_t j = 0; j < k; j++) {
-          best_init[j] = p->keys[j].init;
+          /* a profile start begins at the candidate's start too: the report's init of a key
+           * that is not on the ladder is that start */
+          best_init[j] = e->extra[j] ? p->keys[j].init : init0[j];
         }
         have = 1;
       }
     }
   }
   for (size_t j = 0; j < k; j++) {
-    p->keys[j].init = best_init[j]; /* the report's init: the winning start */
+    p->keys[j].init = best_init[j]; /* the report's init: the winning start (above) */
   }
   if (rc == 0) {
     e->res->wall_s = wall;

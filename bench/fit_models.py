@@ -19,8 +19,16 @@ Fung's alpha is 0.1, not 0.5: at R_max/R_eq = 6 (I1 - 3 = 69) alpha = 0.5 gives 
 energy with exp(34.5), and the solve of the generator itself stops at the step limit in the
 first nanosecond; alpha = 0.1 already shortens the first collapse by 2 us.
 Exit status 0 when the criterion holds, 1 when it does not, 2 on a failure.
+
+--delta2 instead fits the candidates to each generator's noise-free frames (docs/fitting.md,
+"How far apart the candidates are"), twice: sigma estimated, and with a sigma_m column of
+--noise R_max; and prints for each rival delta^2 = min RSS / sigma^2 (the lower of the two) and
+P(the generator beats it) = Phi(delta/2), or Phi((delta^2 - ln n)/(2 delta)) for a rival with
+one key fewer, 1/2 + P(chi2_1 < ln n)/2 for a rival the generator is nested in (exit status
+0, or 2 on a failure).
 """
 import argparse
+import math
 import concurrent.futures
 import json
 import os
@@ -78,6 +86,86 @@ def one(cli, tmp, gen, seed, starts, noise):
     return d
 
 
+def delta2_one(cli, tmp, gen, noise, with_sigma):
+    """The candidates' RSS (m^2) and k on the noise-free frames of gen."""
+    scene = os.path.join(tmp, gen + ".toml")
+    csv = os.path.join(tmp, "%s_clean.csv" % gen)
+    r = subprocess.run([sys.executable, GEN, cli, scene, csv, "--noise", "0"],
+                       capture_output=True, text=True)
+    if r.returncode != 0:
+        raise RuntimeError("noise-free frames of %s: %s" % (gen, r.stderr))
+    rows = [ln for ln in open(csv).read().splitlines()]
+    rmax = max(float(ln.split(",")[1]) for ln in rows if ln and ln[0].isdigit())
+    sigma = noise * rmax
+    if with_sigma:
+        csv2 = os.path.join(tmp, "%s_clean_sigma.csv" % gen)
+        with open(csv2, "w") as f:
+            for ln in rows:
+                if ln.startswith("t_s"):
+                    ln = "t_s,R_m,sigma_m"
+                elif ln and ln[0].isdigit():
+                    ln += ",%r" % sigma
+                f.write(ln + "\n")
+        csv = csv2
+    out = os.path.join(tmp, "clean_%s_%d.json" % (gen, with_sigma))
+    r = subprocess.run([cli, "fit", SCENE, "--data", csv, "--models", ",".join(CANDIDATES),
+                        "--free", "medium.viscosity", "-o", out], capture_output=True, text=True)
+    if r.returncode not in (0, 1):
+        raise RuntimeError("noise-free fit of %s: %s" % (gen, r.stderr))
+    with open(out) as f:
+        d = json.load(f)
+    res = {}
+    for m in d["models"]:
+        if m["status"] == "ok":
+            # with sigma_m given, chi2 = RSS / sigma^2 (the report's rss_m2 is for sigma estimated)
+            rss = m["chi2"] * sigma ** 2 if with_sigma else m["rss_m2"]
+            res[m["model"]] = (rss, m["k"])
+    return res, sigma, d["models"][0]["n_points"]
+
+
+def delta2(a, gens):
+    phi = lambda x: 0.5 * (1.0 + math.erf(x / math.sqrt(2.0)))
+    out = ["| generator | rival | k | delta^2 | P(generator beats it) |", "|---|---|---|---|---|"]
+    with tempfile.TemporaryDirectory() as tmp:
+        for g in gens:
+            with open(os.path.join(tmp, g + ".toml"), "w") as f:
+                f.write(generator_scene(*GENERATORS[g]))
+        jobs = [(g, ws) for g in gens for ws in (0, 1)]
+        with concurrent.futures.ThreadPoolExecutor(max_workers=max(a.jobs, 1)) as ex:
+            futs = {j: ex.submit(delta2_one, a.hyperbubble, tmp, j[0], a.noise, j[1])
+                    for j in jobs}
+            try:
+                res = {j: futs[j].result() for j in jobs}
+            except RuntimeError as e:
+                print("fit_models: %s" % e, file=sys.stderr)
+                return 2
+    for g in gens:
+        gm = GENERATORS[g][0]
+        sigma, n = res[(g, 0)][1], res[(g, 0)][2]
+        kg = res[(g, 0)][0][gm][1]
+        for c in CANDIDATES:
+            if c == gm:
+                continue
+            rss = [res[(g, ws)][0][c][0] for ws in (0, 1) if c in res[(g, ws)][0]]
+            if not rss:
+                out.append("| %s | %s | - | failed | - |" % (gm, c))
+                continue
+            k = [res[(g, ws)][0][c][1] for ws in (0, 1) if c in res[(g, ws)][0]][0]
+            d2 = min(rss) / sigma ** 2
+            d = math.sqrt(d2)
+            if d2 > 1e-3:  # below: the rival reproduces the generator (nested)
+                p = phi((d2 - (kg - k) * math.log(n)) / (2 * d))
+            else:  # nested: BIC charges ln n for LR ~ chi2_0/2 + chi2_1/2
+                p = 0.5 + 0.5 * math.erf(math.sqrt(0.5 * math.log(n)))
+            out.append("| %s | %s | %d | %.4g | %.3f |" % (gm, c, k, d2, p))
+    text = "\n".join(out) + "\n"
+    sys.stdout.write(text)
+    if a.markdown:
+        with open(a.markdown, "w") as f:
+            f.write(text)
+    return 0
+
+
 def main(argv):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("hyperbubble")
@@ -88,6 +176,8 @@ def main(argv):
                     help="Gaussian noise sd as a fraction of R_max")
     ap.add_argument("--param", action="append", default=[],
                     help="GEN:NAME=VALUE, a generator's parameter")
+    ap.add_argument("--delta2", action="store_true",
+                    help="the noise-free distances delta^2 instead of the seeds")
     ap.add_argument("--markdown")
     ap.add_argument("--json")
     ap.add_argument("--jobs", type=int, default=1, help="fits run at once")
@@ -110,6 +200,8 @@ def main(argv):
             print("fit_models: unknown generator %s (%s)" % (g, ", ".join(GENERATORS)),
                   file=sys.stderr)
             return 2
+    if a.delta2:
+        return delta2(a, gens)
     rows, raw = [], {}
     ok_all = True
     with tempfile.TemporaryDirectory() as tmp:

@@ -2,12 +2,14 @@
 """Model selection study for `hyperbubble fit --models` (docs/fitting.md, "Model selection").
 
     bench/fit_models.py HYPERBUBBLE [--seeds 10] [--generators nh,mr,qkv,fung] [--starts 1]
-        [--markdown OUT.md] [--json OUT.json]
+        [--noise 0.01] [--param GEN:NAME=VALUE ...] [--jobs 1] [--markdown OUT.md]
+        [--json OUT.json]
 
 For each generator (the bundled gel scene examples/laser_cavitation_gel.toml with its model
 replaced: neo-Hookean G = 2.5 kPa; Mooney-Rivlin eta1 = 2.5 kPa, eta2 = 0.5 eta1; quadratic
 Kelvin-Voigt mu = 2.5 kPa, alpha = 0.5; Fung mu = 2.5 kPa, alpha = 0.1; mu = 0.1 Pa s in all)
-and each seed 1..N, makes 100 frames with 1 % of R_max Gaussian noise
+and each seed 1..N, makes 100 frames with 1 % of R_max Gaussian noise (--noise: another
+fraction of R_max; --param mr:shear_modulus_2=25000 changes a generator's parameter)
 (tools/fit_synthetic_frames.py), fits the four candidates with
 `--models neo_hookean,mooney_rivlin,quadratic_kv,fung --free medium.viscosity` (sigma
 estimated) and counts which candidate has the lowest BIC and the lowest AIC.  The criterion of
@@ -17,8 +19,16 @@ Fung's alpha is 0.1, not 0.5: at R_max/R_eq = 6 (I1 - 3 = 69) alpha = 0.5 gives 
 energy with exp(34.5), and the solve of the generator itself stops at the step limit in the
 first nanosecond; alpha = 0.1 already shortens the first collapse by 2 us.
 Exit status 0 when the criterion holds, 1 when it does not, 2 on a failure.
+
+--delta2 instead fits the candidates to each generator's noise-free frames (docs/fitting.md,
+"How far apart the candidates are"), twice: sigma estimated, and with a sigma_m column of
+--noise R_max; and prints for each rival delta^2 = min RSS / sigma^2 (the lower of the two) and
+P(the generator beats it) = Phi(delta/2), or Phi((delta^2 - ln n)/(2 delta)) for a rival with
+one key fewer, 1/2 + P(chi2_1 < ln n)/2 for a rival the generator is nested in (exit status
+0, or 2 on a failure).
 """
 import argparse
+import math
 import concurrent.futures
 import json
 import os
@@ -53,11 +63,12 @@ def generator_scene(model, params):
     return text
 
 
-def one(cli, tmp, gen, seed, starts):
+def one(cli, tmp, gen, seed, starts, noise):
     model, params = GENERATORS[gen]
     scene = os.path.join(tmp, gen + ".toml")
     csv = os.path.join(tmp, "%s_%d.csv" % (gen, seed))
-    r = subprocess.run([sys.executable, GEN, cli, scene, csv, "--seed", str(seed)],
+    r = subprocess.run([sys.executable, GEN, cli, scene, csv, "--seed", str(seed),
+                        "--noise", repr(noise)],
                        capture_output=True, text=True)
     if r.returncode != 0:
         raise RuntimeError("frames of %s seed %d: %s" % (gen, seed, r.stderr))
@@ -75,22 +86,122 @@ def one(cli, tmp, gen, seed, starts):
     return d
 
 
+def delta2_one(cli, tmp, gen, noise, with_sigma):
+    """The candidates' RSS (m^2) and k on the noise-free frames of gen."""
+    scene = os.path.join(tmp, gen + ".toml")
+    csv = os.path.join(tmp, "%s_clean.csv" % gen)
+    r = subprocess.run([sys.executable, GEN, cli, scene, csv, "--noise", "0"],
+                       capture_output=True, text=True)
+    if r.returncode != 0:
+        raise RuntimeError("noise-free frames of %s: %s" % (gen, r.stderr))
+    rows = [ln for ln in open(csv).read().splitlines()]
+    rmax = max(float(ln.split(",")[1]) for ln in rows if ln and ln[0].isdigit())
+    sigma = noise * rmax
+    if with_sigma:
+        csv2 = os.path.join(tmp, "%s_clean_sigma.csv" % gen)
+        with open(csv2, "w") as f:
+            for ln in rows:
+                if ln.startswith("t_s"):
+                    ln = "t_s,R_m,sigma_m"
+                elif ln and ln[0].isdigit():
+                    ln += ",%r" % sigma
+                f.write(ln + "\n")
+        csv = csv2
+    out = os.path.join(tmp, "clean_%s_%d.json" % (gen, with_sigma))
+    r = subprocess.run([cli, "fit", SCENE, "--data", csv, "--models", ",".join(CANDIDATES),
+                        "--free", "medium.viscosity", "-o", out], capture_output=True, text=True)
+    if r.returncode not in (0, 1):
+        raise RuntimeError("noise-free fit of %s: %s" % (gen, r.stderr))
+    with open(out) as f:
+        d = json.load(f)
+    res = {}
+    for m in d["models"]:
+        if m["status"] == "ok":
+            # with sigma_m given, chi2 = RSS / sigma^2 (the report's rss_m2 is for sigma estimated)
+            rss = m["chi2"] * sigma ** 2 if with_sigma else m["rss_m2"]
+            res[m["model"]] = (rss, m["k"])
+    return res, sigma, d["models"][0]["n_points"]
+
+
+def delta2(a, gens):
+    phi = lambda x: 0.5 * (1.0 + math.erf(x / math.sqrt(2.0)))
+    out = ["| generator | rival | k | delta^2 | P(generator beats it) |", "|---|---|---|---|---|"]
+    with tempfile.TemporaryDirectory() as tmp:
+        for g in gens:
+            with open(os.path.join(tmp, g + ".toml"), "w") as f:
+                f.write(generator_scene(*GENERATORS[g]))
+        jobs = [(g, ws) for g in gens for ws in (0, 1)]
+        with concurrent.futures.ThreadPoolExecutor(max_workers=max(a.jobs, 1)) as ex:
+            futs = {j: ex.submit(delta2_one, a.hyperbubble, tmp, j[0], a.noise, j[1])
+                    for j in jobs}
+            try:
+                res = {j: futs[j].result() for j in jobs}
+            except RuntimeError as e:
+                print("fit_models: %s" % e, file=sys.stderr)
+                return 2
+    for g in gens:
+        gm = GENERATORS[g][0]
+        sigma, n = res[(g, 0)][1], res[(g, 0)][2]
+        kg = res[(g, 0)][0][gm][1]
+        for c in CANDIDATES:
+            if c == gm:
+                continue
+            rss = [res[(g, ws)][0][c][0] for ws in (0, 1) if c in res[(g, ws)][0]]
+            if not rss:
+                out.append("| %s | %s | - | failed | - |" % (gm, c))
+                continue
+            k = [res[(g, ws)][0][c][1] for ws in (0, 1) if c in res[(g, ws)][0]][0]
+            d2 = min(rss) / sigma ** 2
+            d = math.sqrt(d2)
+            if d2 > 1e-3:  # below: the rival reproduces the generator (nested)
+                p = phi((d2 - (kg - k) * math.log(n)) / (2 * d))
+            else:  # nested: BIC charges ln n for LR ~ chi2_0/2 + chi2_1/2
+                p = 0.5 + 0.5 * math.erf(math.sqrt(0.5 * math.log(n)))
+            out.append("| %s | %s | %d | %.4g | %.3f |" % (gm, c, k, d2, p))
+    text = "\n".join(out) + "\n"
+    sys.stdout.write(text)
+    if a.markdown:
+        with open(a.markdown, "w") as f:
+            f.write(text)
+    return 0
+
+
 def main(argv):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("hyperbubble")
     ap.add_argument("--seeds", type=int, default=10)
     ap.add_argument("--generators", default="nh,mr,qkv,fung")
     ap.add_argument("--starts", type=int, default=1)
+    ap.add_argument("--noise", type=float, default=0.01,
+                    help="Gaussian noise sd as a fraction of R_max")
+    ap.add_argument("--param", action="append", default=[],
+                    help="GEN:NAME=VALUE, a generator's parameter")
+    ap.add_argument("--delta2", action="store_true",
+                    help="the noise-free distances delta^2 instead of the seeds")
     ap.add_argument("--markdown")
     ap.add_argument("--json")
     ap.add_argument("--jobs", type=int, default=1, help="fits run at once")
     a = ap.parse_args(argv)
     gens = a.generators.split(",")
+    for spec in a.param:
+        g, _, kv = spec.partition(":")
+        name, _, value = kv.partition("=")
+        try:
+            val = float(value)
+        except ValueError:
+            val = None
+        if g not in GENERATORS or name not in GENERATORS[g][1] or val is None:
+            print("fit_models: --param %s: expected GEN:NAME=VALUE with a generator's parameter"
+                  % spec, file=sys.stderr)
+            return 2
+        GENERATORS[g][1][name] = val
     for g in gens:
         if g not in GENERATORS:
             print("fit_models: unknown generator %s (%s)" % (g, ", ".join(GENERATORS)),
                   file=sys.stderr)
             return 2
+    if a.delta2:
+        return delta2(a, gens)
     rows, raw = [], {}
     ok_all = True
     with tempfile.TemporaryDirectory() as tmp:
@@ -99,7 +210,7 @@ def main(argv):
                 f.write(generator_scene(*GENERATORS[g]))
         jobs = [(g, seed) for g in gens for seed in range(1, a.seeds + 1)]
         with concurrent.futures.ThreadPoolExecutor(max_workers=max(a.jobs, 1)) as ex:
-            futs = {job: ex.submit(one, a.hyperbubble, tmp, job[0], job[1], a.starts)
+            futs = {job: ex.submit(one, a.hyperbubble, tmp, job[0], job[1], a.starts, a.noise)
                     for job in jobs}
             results = {}
             for job in jobs:
@@ -131,7 +242,8 @@ def main(argv):
                 walls.append(d["_wall"])
                 raw[g].append({"seed": seed, "best_bic": d["best_bic"], "best_aic": d["best_aic"],
                                "models": [{k: m[k] for k in ("model", "status", "message", "k",
-                                                             "aic", "bic", "akaike_weight",
+                                                             "aic", "bic", "rss_m2",
+                                                             "akaike_weight", "full_fits",
                                                              "wall_s", "parameters")}
                                           for m in d["models"]]})
             gen_model = GENERATORS[g][0]

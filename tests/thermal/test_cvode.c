@@ -70,7 +70,9 @@ static int run(const char *const *sets, run_out *o) {
     o->R[i] = i < n ? p[i].R / 225e-6 : NAN;
   }
   o->nev = hb_solver_event_count(v) < NEV ? hb_solver_event_count(v) : NEV;
-  memcpy(o->ev, hb_solver_events(v), o->nev * sizeof *o->ev);
+  if (o->nev > 0) { /* no events: hb_solver_events may be NULL, not for memcpy */
+    memcpy(o->ev, hb_solver_events(v), o->nev * sizeof *o->ev);
+  }
   int rc = n == NT || o->st != HB_STATUS_OK ? 0 : -1;
   for (size_t i = 0; rc == 0 && i < n; i++) {
     rc = p[i].t == t[i] ? 0 : -1; /* the times asked for, exactly */

@@ -273,6 +273,26 @@ static double tolerance(const char *scene, const char *key) {
   return 1e-6;
 }
 
+/* A build without SUNDIALS steps the thermal scenes with msbdf where the expected summaries
+ * record cvode (provenance.method): two methods at the scene's rtol, each within ~1e3 rtol of
+ * the exact solution on these collapses (thermal.test_cvode: 1.6e-5 at rtol 1e-8), so they
+ * are compared within 1e-4 there (measured: 1.0e-6 to 1.3e-6). */
+#define OTHER_METHOD_TOLERANCE 1e-4
+
+/* provenance.method of a summary's text (the reader above keeps the top level only); "" if none */
+static void summary_method(const char *text, char *out, size_t n) {
+  const char *k = strstr(text, "\"method\": \"");
+  out[0] = '\0';
+  if (k != NULL) {
+    k += strlen("\"method\": \"");
+    const char *q = strchr(k, '"');
+    if (q != NULL && (size_t)(q - k) < n) {
+      memcpy(out, k, (size_t)(q - k));
+      out[q - k] = '\0';
+    }
+  }
+}
+
 static void test_examples_match_expected(void **state) {
   (void)state;
   char dir[1024];
@@ -307,18 +327,28 @@ static void test_examples_match_expected(void **state) {
     assert_string_equal(a.str[sa], b.str[sb]);
     assert_int_equal(rc, strcmp(a.str[sa], "ok") == 0 ? 0 : 1);
     double worst = 0.0;
+    char ma[64], mb[64];
+    summary_method(got, ma, sizeof ma);
+    summary_method(expected, mb, sizeof mb);
+    const int other = ma[0] && mb[0] && strcmp(ma, mb) != 0;
+    if (other) {
+      print_message("%s: run with %s, expected with %s: compared within %g\n", name, ma, mb,
+                    OTHER_METHOD_TOLERANCE);
+    }
     for (size_t k = 0; k < sizeof KEYS / sizeof KEYS[0]; k++) {
       int ia = jfind(&a, KEYS[k]), ib = jfind(&b, KEYS[k]);
       assert_true(ia >= 0 && ib >= 0);
       assert_int_equal(a.type[ia], b.type[ib]);
       if (a.type[ia] == 'n') {
         double rel = fabs(a.num[ia] - b.num[ib]) / fabs(b.num[ib]);
-        if (rel > tolerance(name, KEYS[k])) {
+        const double tol = other ? fmax(OTHER_METHOD_TOLERANCE, tolerance(name, KEYS[k]))
+                                 : tolerance(name, KEYS[k]);
+        if (rel > tol) {
           print_error("%s: %s = %.17g, expected %.17g (rel %.2e)\n", name, KEYS[k], a.num[ia],
                       b.num[ib], rel);
           fail();
         }
-        worst = fmax(worst, rel / tolerance(name, KEYS[k]));
+        worst = fmax(worst, rel / tol);
       }
     }
     free(got);

@@ -56,8 +56,9 @@ file(WRITE ${WORK}/frames.csv "t_s,R_m\n0,225e-6\n1e-5,200e-6\n2e-5,100e-6\n")
 expect_2("fit --jacobian analytic" "imrv2_bubtherm.toml: --jacobian analytic: key 'thermal.gas': sensitivities are not supported for thermal scenes"
          fit ${ROOT}/examples/imrv2_bubtherm.toml --data ${WORK}/frames.csv --free medium.viscosity
          --jacobian analytic)
-# solve.method = "cvode" steps the thermal field only
-expect_2("cvode on a polytropic gas" "laser_cavitation_gel.toml: --set solve.method: method \"cvode\" is for thermal scenes"
+# solve.method = "cvode" steps the thermal field only (a build without SUNDIALS refuses it first,
+# for lacking CVODE, with the same file and key)
+expect_2("cvode on a polytropic gas" "laser_cavitation_gel.toml: --set solve.method: method \"cvode\" (is for thermal scenes|needs SUNDIALS CVODE, which this build lacks)"
          run ${ROOT}/examples/laser_cavitation_gel.toml --set solve.method=cvode)
 # A boiling wall (docs/thermal.md, "Mass transfer"): a bubble at R0 under a tension of 2 bar
 # grows until p_B comes down to p_v,sat(T_w) at the wall; the run ends within a few thousand

@@ -36,6 +36,28 @@ int hb_thermal_jac_covers(const hb_thermal *th) {
   return th->mt ? th->dim == 2 * (size_t)th->n + 1 : th->dim == (size_t)th->n + 2;
 }
 
+/* The medium's psi_s and psi_ss at node i (a, b of (M1)), the wall at psi_0 = e, as
+ * hb_thermal.c's medium_rhs forms them. */
+static void medium_ab(const hb_thermal *th, const double y[], double e, int i, double *a,
+                      double *b) {
+  const int M = th->m, po = 2 + th->n - 1;
+  const double *b1 = th->e1 + (size_t)i * M, *b2 = th->e2 + (size_t)i * M;
+  double sa = b1[0] * e, sb = b2[0] * e;
+  for (int k = 1; k < M - 1; k++) {
+    sa += b1[k] * y[po + k];
+    sb += b2[k] * y[po + k];
+  }
+  *a = sa, *b = sb;
+}
+
+/* Column k of a gas row's operators (rows a1 = D1[j], a2 = D2[j] at node y_j): D for phi' and
+ * L for phi'' + 2 phi'/y, at the centre D = 0 and L = 3 D2. */
+static inline void node_ops(const double *a1, const double *a2, int k, double yj, int centre,
+                            double *Dk, double *Lk) {
+  *Dk = centre ? 0.0 : a1[k];
+  *Lk = centre ? 3.0 * a2[k] : a2[k] + 2.0 * a1[k] / yj;
+}
+
 /* Row 1 (dv/dtau = Rddot of the wall equation with p_B = p and dp_B/dtau = pd, the row of p
  * already in dfdy): generated partials of km_wall (hb_thermal_pt_km), E(x) chained through the
  * model's dE/dL and d2E/dL2, every field column through pd; the tau column (forcing) by forward
@@ -106,8 +128,8 @@ static void rows_vapour(const hb_thermal *th, const double y[], double *dfdy) {
     const double L0 = centre ? 3.0 * a2[0] : a2[0] + 2.0 * a1[0] / yj;
     double fp = 0.0, lap = 0.0, kp = D0 * kw, lapk = L0 * kw, fa = centre ? 0.0 : a1[0] * fk[0];
     for (int k = 1; k < N; k++) {
-      const double Dk = centre ? 0.0 : a1[k];
-      const double Lk = centre ? 3.0 * a2[k] : a2[k] + 2.0 * a1[k] / yj;
+      double Dk, Lk;
+      node_ops(a1, a2, k, yj, centre, &Dk, &Lk);
       fp += Dk * y[2 + k];
       lap += Lk * y[2 + k];
       kp += Dk * y[ko + k];
@@ -185,8 +207,8 @@ static void rows_medium(const hb_thermal *th, const double y[], double *dfdy) {
     r[0] = q[1], r[1] = q[2], r[2] = q[3];
     const double wall = (q[5] * D0 + q[6] * L0) * dphiw; /* through phi_w, per unit of e */
     for (int k = 1; k < N; k++) {
-      const double Dk = centre ? 0.0 : a1[k];
-      const double Lk = centre ? 3.0 * a2[k] : a2[k] + 2.0 * a1[k] / yj;
+      double Dk, Lk;
+      node_ops(a1, a2, k, yj, centre, &Dk, &Lk);
       r[2 + k] = q[5] * Dk + q[6] * Lk + (q[7] * sG + wall * eG) * d1[k];
     }
     r[2 + j] += q[4];
@@ -196,11 +218,8 @@ static void rows_medium(const hb_thermal *th, const double y[], double *dfdy) {
   }
   for (int i = 1; i < M - 1; i++) {
     const double *b1 = e1 + (size_t)i * M, *b2 = e2 + (size_t)i * M;
-    double a = b1[0] * e, b = b2[0] * e;
-    for (int k = 1; k < M - 1; k++) {
-      a += b1[k] * y[po + k];
-      b += b2[k] * y[po + k];
-    }
+    double a, b;
+    medium_ab(th, y, e, i, &a, &b);
     double q[5];
     hb_thermal_pt_medium(x, v, a, b, th->s[i], th->chim, th->qv, q);
     double *r = dfdy + (size_t)(po + i) * n;
@@ -262,8 +281,8 @@ static void rows_vapour_medium(const hb_thermal *th, const double y[], double *d
     const double L0 = centre ? 3.0 * a2[0] : a2[0] + 2.0 * a1[0] / yj;
     double fp = D0 * phiw, lap = L0 * phiw, kp = D0 * kw, lapk = L0 * kw, fa = D0 * f0;
     for (int k = 1; k < N; k++) {
-      const double Dk = centre ? 0.0 : a1[k];
-      const double Lk = centre ? 3.0 * a2[k] : a2[k] + 2.0 * a1[k] / yj;
+      double Dk, Lk;
+      node_ops(a1, a2, k, yj, centre, &Dk, &Lk);
       fp += Dk * y[2 + k], lap += Lk * y[2 + k];
       kp += Dk * y[ko + k], lapk += Lk * y[ko + k];
       fa += Dk * fk[k];
@@ -278,12 +297,8 @@ static void rows_vapour_medium(const hb_thermal *th, const double y[], double *d
     }
   }
   for (int i = 1; i < M - 1; i++) {
-    const double *b1 = e1 + (size_t)i * M, *b2 = e2 + (size_t)i * M;
-    double a = b1[0] * e, b = b2[0] * e;
-    for (int k = 1; k < M - 1; k++) {
-      a += b1[k] * y[po + k];
-      b += b2[k] * y[po + k];
-    }
+    double a, b;
+    medium_ab(th, y, e, i, &a, &b);
     hb_thermal_pt_medium(x, v, a, b, th->s[i], th->chim, th->qv, qm + 5 * i);
     double *r = dfdy + (size_t)(po + i) * n;
     r[0] = qm[5 * i + 1], r[1] = qm[5 * i + 2];
@@ -378,8 +393,8 @@ int hb_thermal_jacobian(double tau, const double y[], double *dfdy, double dfdt[
     const double yj = th->y[j], *a1 = d1 + (size_t)j * N, *a2 = d2 + (size_t)j * N;
     double fp = 0.0, lap = 0.0;
     for (int k = 1; k < N; k++) {
-      const double Dk = centre ? 0.0 : a1[k];
-      const double Lk = centre ? 3.0 * a2[k] : a2[k] + 2.0 * a1[k] / yj;
+      double Dk, Lk;
+      node_ops(a1, a2, k, yj, centre, &Dk, &Lk);
       fp += Dk * y[2 + k];
       lap += Lk * y[2 + k];
     }
@@ -387,8 +402,8 @@ int hb_thermal_jacobian(double tau, const double y[], double *dfdy, double dfdt[
     double *r = dfdy + (size_t)(2 + j) * n;
     r[0] = q[1], r[1] = q[2], r[2] = q[3];
     for (int k = 1; k < N; k++) {
-      const double Dk = centre ? 0.0 : a1[k];
-      const double Lk = centre ? 3.0 * a2[k] : a2[k] + 2.0 * a1[k] / yj;
+      double Dk, Lk;
+      node_ops(a1, a2, k, yj, centre, &Dk, &Lk);
       r[2 + k] = q[5] * Dk + q[6] * Lk + q[7] * d1[k];
     }
     r[2 + j] += q[4];

@@ -144,21 +144,37 @@ static void test_large_peclet_adiabatic(void **state) {
   assert_true(dn < 0.2 * d5);
 }
 
-/* (b) The gas amount p R^3 int y^2/T dy is conserved by (T1)-(T3); its discrete drift falls
- * with N spectrally (measured 3e-4, 1.6e-5, 7e-7 at N = 6, 8, 10 with air) to the time
- * integration's level: at N = 16 and rtol = 1e-12 below 1e-9 (measured 2e-10). */
-static void test_gas_mass_conserved(void **state) {
-  (void)state;
-  const char *sets[] = {"solve.rtol=1e-12", "solve.atol=1e-14", NULL};
-  hb_scene *s = scene("[thermal]\ngas = \"heat_transfer\"\nbubble_points = 16\n", sets);
+/* (b) The gas amount p R^3 int y^2/T dy is conserved by (T1)-(T3), and its discrete drift
+ * has two parts.  The spatial one falls spectrally with N: with rk8pd at rtol 1e-14, whose own
+ * error is below it, measured 6.05e-11, 1.02e-12, 1.5e-13 at N = 16, 20, 24 (a factor 59 from
+ * 16 to 20; asserted 10: an algebraic order q would give (20/16)^q, 10 needs q > 10).  The time
+ * integration's is ~10^3 rtol for the BDF methods (4.4e-10 at rtol 1e-12, N = 16).  So the
+ * issue's 1e-10 holds at N = 24 and rtol 1e-14 for the default method (measured 6.7e-12 with
+ * cvode, 1.7e-11 with msbdf, the default of a build without SUNDIALS). */
+static double drift_of(int n, const char *method) {
+  char extra[128], m[64];
+  snprintf(extra, sizeof extra, "[thermal]\ngas = \"heat_transfer\"\nbubble_points = %d\n", n);
+  snprintf(m, sizeof m, "solve.method=%s", method != NULL ? method : "");
+  const char *sets[] = {"solve.rtol=1e-14", "solve.atol=1e-16", method != NULL ? m : NULL, NULL};
+  hb_scene *s = scene(extra, sets);
   assert_non_null(s);
   double R[NT];
   hb_summary u;
   assert_int_equal(solve(s, R, &u), 0);
-  print_message("gas amount drift %.2e, T_max %.2f K\n", u.gas_mass_drift, u.T_max);
-  assert_true(u.gas_mass_drift < 1e-9);
-  assert_true(u.T_max > 298.15 && u.T_max < 1000.0);
   hb_scene_free(s);
+  assert_true(u.T_max > 298.15 && u.T_max < 1000.0);
+  return u.gas_mass_drift;
+}
+
+static void test_gas_mass_conserved(void **state) {
+  (void)state;
+  const double d24 = drift_of(24, NULL);
+  const double s16 = drift_of(16, "rk8pd"), s20 = drift_of(20, "rk8pd");
+  print_message("gas amount drift %.2e at N = 24 (default method); spatial, rk8pd: %.2e, %.2e "
+                "at N = 16, 20\n",
+                d24, s16, s20);
+  assert_true(d24 < 1e-10);
+  assert_true(s20 < 0.1 * s16);
 }
 
 /* (c) Spectral convergence in thermal.bubble_points: a collapse from R(0) = 2.5 R0 (T_max

@@ -28,14 +28,17 @@ static const char *BASE = "schema = 1\n"
                           "initial_velocity = 0.0\npolytropic_exponent = 1.4\n"
                           "[forcing]\ntype = \"constant\"\nambient_pressure = 101325.0\n"
                           "[solve]\nequation = \"rayleigh_plesset\"\nt_end = 10.0e-6\n"
-                          "rtol = %.17g\natol = 1e-14\n"
-                          "[thermal]\ngas = \"heat_transfer\"\nbubble_points = 16\n";
+                          "rtol = %.17g\natol = %.17g\n"
+                          "[thermal]\ngas = \"heat_transfer\"\nbubble_points = %d\n";
 
 /* R/R0 and T_wall/T_inf at the NT sample times, the summary into *u.  0 or -1. */
-/* R_init < 20 um: the mild release of the conservation check, at rtol 1e-12 */
+/* R_init < 20 um: the mild release of the conservation check, at rtol 1e-14 and N = 24, where
+ * the drift of (T4) is the time integration's (thermal.test_thermal's gas amount) */
 static int solve(double R_init, const char *extra, double *R, double *Tw, hb_summary *u) {
   char text[4096], err[1024], base[2048];
-  snprintf(base, sizeof base, BASE, R_init, R_init < 20e-6 ? 1e-12 : 1e-10);
+  const int mild = R_init < 20e-6;
+  snprintf(base, sizeof base, BASE, R_init, mild ? 1e-14 : 1e-10, mild ? 1e-16 : 1e-14,
+           mild ? 24 : 16);
   snprintf(text, sizeof text, "%s%s", base, extra);
   hb_scene *s = NULL;
   hb_solver *v = NULL;
@@ -113,7 +116,7 @@ static void test_gas_amount(void **state) {
   }
   print_message("water: T_max %.0f K, wall up to %.4f T_inf, gas drift %.2e\n", u.T_max, wmax,
                 u.gas_mass_drift);
-  assert_true(u.gas_mass_drift < 1e-9);
+  assert_true(u.gas_mass_drift < 1e-10);
   assert_true(Tw[0] == 1.0 && wmax > 1.0 + 1e-4 && wmax < 1.2);
   assert_true(u.T_max > 400.0);
 }

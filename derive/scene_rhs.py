@@ -92,6 +92,8 @@ def free_groups(scene: dict) -> tuple[set[str], set[int]]:
                 raise SceneError(f"--free {key}: model '{scene['model']}' has no parameter '{name}'")
             params.add(names.index(name))
             groups.update(["L_min", "L_max"])
+        elif scene.get("thermal", False) and key.startswith(("thermal.", "bubble.", "forcing.")):
+            pass  # a thermal scene's field, initial state and p_inf(t) are the library's, read at run time
         elif key in STRUCTURAL:
             raise SceneError(f"--free {key}: sets the scales or the structure of the equation; "
                              "compile one solver per value")
@@ -351,6 +353,8 @@ def _banner(inputs: list[str], what: str) -> str:
 
 
 def emit_solver(scene: dict, json_name: str) -> str:
+    if scene.get("thermal", False):
+        return emit_thermal_solver(scene, json_name)
     e = _Emitter(scene, "hbs_")
     rhs = e.build()
     lane = e.build(lane=True)  # after build(): the folded constants are the scalar RHS's
@@ -363,6 +367,143 @@ def emit_solver(scene: dict, json_name: str) -> str:
             + f"#include \"hb_model_{scene['model']}.h\"\n\n"
             + ("#include \"hb_compile_sincos.h\"\n\n" if e.uses_sincos else "")
             + e.decls() + "\n" + e.meta() + "\n" + rhs
+            + "\n#include \"hb_compile_driver.h\"\n")
+
+
+# ---------------------------------------------------------------- thermal scenes
+# A thermal scene (thermal.gas = "heat_transfer") keeps the library's gas field and stepper
+# (src/lib/hb_thermal.c, hb_solver.c); what is specialised is the wall equation km_wall of
+# src/lib/hb_equations.c with p_B and dp_B/dtau as inputs (km_wall_lhs_rhs), plugged into
+# hb_rhs_thermal (hb_cs_wall_fn, hb_specialised.h).  It is written as a tree in km_wall's own
+# order of operations, so that with the groups folded (the compiler folds 2.0 * S_h as the
+# runtime computes it) and the terms of a group that is exactly 0 dropped (each such term is
+# +-0, and a + (+-0) = a) it rounds as km_wall does, bit for bit: the compiled solver's summary
+# is `hyperbubble run`'s.  The tree is checked against km_wall_lhs_rhs symbolically.
+
+_OPS = {"+": 1, "-": 1, "*": 2, "/": 2}
+
+
+def _t_op(op, a, b):
+    """One binary operation of the tree; None is a term that is exactly 0 (dropped)."""
+    if op in "*/" and (a is None or (b is None and op == "*")):
+        return None
+    if op == "*" and b == 1.0:
+        return a
+    if op == "*" and a == 1.0:
+        return b
+    if op in "+-" and b is None:
+        return a
+    if op == "+" and a is None:
+        return b
+    if a is None or b is None:
+        raise SceneError("internal error: a dropped term in the wall equation's tree")
+    return (op, a, b)
+
+
+def _t_c(t) -> str:
+    """C text of a tree: C's left-to-right evaluation of a op b op c is the tree's."""
+    if isinstance(t, float):
+        return repr(t)
+    if isinstance(t, str):
+        return t
+    op, a, b = t
+    ca, cb = _t_c(a), _t_c(b)
+    if not isinstance(a, (str, float)) and _OPS[a[0]] < _OPS[op]:
+        ca = f"({ca})"
+    if not isinstance(b, (str, float)) and (_OPS[b[0]] <= _OPS[op]):
+        cb = f"({cb})"
+    return f"{ca} {op} {cb}"
+
+
+def _t_sym(t, syms):
+    if isinstance(t, float):
+        return sp.nsimplify(t)
+    if isinstance(t, str):
+        return syms[t]
+    op, a, b = t
+    a, b = _t_sym(a, syms), _t_sym(b, syms)
+    return {"+": a + b, "-": a - b, "*": a * b, "/": a / b}[op]
+
+
+def emit_thermal_solver(scene: dict, json_name: str) -> str:
+    """A compiled solver of a thermal scene: hbs_wall (hb_cs_wall_fn) + hb_compile_driver.h's
+    thermal path (HBS_THERMAL: the library's solver, hb_cs_solve_thermal)."""
+    e = _Emitter(scene, "hbs_")
+    # E(L) reads the model's parameters at run time (F->model: no constant folding of them, so
+    # E rounds as the runtime's call does); where E = 0 they stay folded (checked at run time)
+    elastic = not scene["elastic_zero"] or bool(e.free_params)
+    if elastic:
+        e.free_params = set(range(len(scene["params"])))
+    syms: dict[str, sp.Symbol] = {}
+    val: dict[str, object] = {}
+
+    def grp(name):
+        g = e.g(name)
+        if g == 0:
+            return None
+        text = f"F->g[{ENUM[name]}]" if name in e.free else f"hbs_c_{name}"
+        if name not in e.free:
+            e.consts[name] = float(scene["groups"][name])  # 1 too: kept as the named constant
+        syms[text] = sp.Symbol(name, real=True)
+        val[name] = syms[text]
+        return text
+    for n in ("x", "v", "pB", "dpB", "E_", "dE_", "pinf_", "dpinf_"):
+        syms[n] = sp.Symbol(n, real=True)
+    ic, mu, S = grp("inv_c"), grp("mu_h"), grp("S_h")
+    E, dE = ("E_", "dE_") if elastic else (None, None)
+    ftype = scene["forcing"]
+    body = ["  hb_cs_params *F = vp;"]
+    if elastic:
+        body += ["  hb_elastic el_;", f"  hb_{scene['model']}_elastic(x, F->model, &el_);",
+                 "  const double E_ = el_.E / F->p0;", "  const double dE_ = el_.dE_dL / F->p0;"]
+    if ftype == "constant":
+        pinf, dpinf = 1.0, None
+    elif ftype == "step":
+        pinf, dpinf = grp("pstep_h"), None
+    else:  # the runtime's p_inf(t) (hb_forcing_eval), scaled as km_wall scales it
+        pinf, dpinf = "pinf_", "dpinf_"
+        ts = grp("tscale")
+        body += ["  double pd_, dpd_;", f"  hb_forcing_eval(F->forcing, tau * {ts}, &pd_, &dpd_);",
+                 f"  const double pinf_ = pd_ / F->p0, dpinf_ = dpd_ * {ts} / F->p0;"]
+    x, v = "x", "v"
+    o = _t_op
+    pa = o("-", o("-", o("-", "pB", o("/", o("*", 2.0, S), x)), o("/", o("*", o("*", 4.0, mu), v), x)), E)
+    lhs = o("+", o("*", o("-", 1.0, o("*", v, ic)), x), o("*", o("*", 4.0, mu), ic))
+    inner = o("-", o("-", o("+", o("+", "dpB", o("/", o("*", o("*", 2.0, S), v), o("*", x, x))),
+                               o("/", o("*", o("*", o("*", 4.0, mu), v), v), o("*", x, x))),
+                         o("*", dE, v)), dpinf)
+    rhs = o("+", o("-", o("*", o("+", 1.0, o("*", v, ic)), o("-", "pa_", pinf)),
+                   o("*", o("*", o("*", 1.5, o("-", 1.0, o("/", o("*", v, ic), 3.0))), v), v)),
+            o("*", o("*", x, ic), inner))
+    # the tree is km_wall_lhs_rhs with the dropped groups 0
+    syms["pa_"] = _t_sym(pa, syms)
+    z = sp.Integer(0)
+    ref_pinf = sp.Integer(1) if pinf == 1.0 else (z if pinf is None else syms[pinf])
+    ref = km_wall_lhs_rhs(syms["x"], syms["v"], val.get("inv_c", z), val.get("mu_h", z), val.get("S_h", z),
+                          syms["pB"], syms["dpB"], syms["E_"] if E else z, syms["dE_"] if dE else z,
+                          ref_pinf, syms["dpinf_"] if dpinf else z)
+    for mine, theirs in ((lhs, ref[0]), (rhs, ref[1])):
+        if sp.simplify(_t_sym(mine, syms) - theirs) != 0:
+            raise SceneError("internal error: the thermal wall equation differs from km_wall_lhs_rhs")
+    body += [f"  const double pa_ = {_t_c(pa)};", f"  *lhs = {_t_c(lhs)};", f"  return {_t_c(rhs)};"]
+    if elastic and "dE_" not in body[-1]:  # Rayleigh-Plesset: dE/dL only enters through x ic (...)
+        body.remove("  const double dE_ = el_.dE_dL / F->p0;")
+    if not any("F->" in b for b in body[1:]):
+        body[0] = "  (void)vp;"
+    for arg in ("tau", "dpB"):  # Rayleigh-Plesset has no dp_B/dt term; constant p_inf no tau
+        if not any(re.search(rf"\b{arg}\b", b) for b in body):
+            body.insert(0, f"  (void){arg};")
+    wall = ("/* the wall equation of src/lib/hb_equations.c km_wall, (2.19)-(2.20), for the gas field's\n"
+            " * p_B and dp_B/dtau (hb_cs_wall_fn), in km_wall's order of operations, folded groups,\n"
+            " * terms of the groups that are 0 dropped */\n"
+            "static double hbs_wall(double tau, double x, double v, double pB, double dpB, double *lhs,\n"
+            "                       void *vp) {\n" + "\n".join(body) + "\n}\n")
+    return (_banner([json_name], "Specialised solver for one thermal scene (wall equation).")
+            + "#define _POSIX_C_SOURCE 200809L\n#include <math.h>\n#include <stddef.h>\n\n"
+            + "#include \"hb_specialised.h\"\n"
+            + f"#include \"hb_model_{scene['model']}.h\"\n\n"
+            + "#define HBS_THERMAL 1\n"
+            + e.decls() + "\n" + e.meta() + "\n" + wall
             + "\n#include \"hb_compile_driver.h\"\n")
 
 
@@ -424,6 +565,8 @@ def _load(path: str) -> dict:
     if "method" in s:
         need("method", str, "a string")
     need("elastic_zero", bool, "true or false")
+    if "thermal" in s:
+        need("thermal", bool, "true or false")
     for key in ("free", "sets", "param_names"):
         if key in s or key == "param_names":
             if not isinstance(s.get(key), list) or not all(isinstance(k, str) for k in s[key]):

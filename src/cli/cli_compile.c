@@ -76,7 +76,8 @@ static void compile_help(FILE *fp) {
           "  --free K1,K2   keys that stay run-time values (e.g. forcing.frequency,\n"
           "                 medium.parameters.shear_modulus), so that a sweep compiles once\n"
           "  --method M     default stepper of NAME: dopri5 tsit5 vern65 dop853 (default: the\n"
-          "                 scene's solve.method if it is one of them, else dop853)\n"
+          "                 scene's solve.method if it is one of them, else dop853); a thermal\n"
+          "                 scene: any method `run` takes for it (default: its solve.method)\n"
           "  --kernel       NAME is a shared object for `hyperbubble sweep` (hb_kernel.h)\n"
           "                 instead of an executable; sweeps build and cache these themselves\n"
           "  --emit-c FILE  only write the generated C (for hyperbubble_add_solver in CMake)\n"
@@ -123,6 +124,8 @@ static int write_scene_json(const char *path, const char *scene_abs, const hb_co
   fprintf(fp, ",\n  \"method\": ");
   hb_json_write_string(fp, method);
   fprintf(fp, ",\n");
+  if (cfg->thermal) /* only then: every other scene's JSON (a sweep kernel's cache key) as before */
+    fprintf(fp, "  \"thermal\": true,\n");
   fprintf(fp, "  \"elastic_zero\": %s,\n  \"params\": [", zero ? "true" : "false");
   for (int i = 0; i < cfg->model->n_params; i++) {
     fprintf(fp, "%s", i ? ", " : "");
@@ -229,17 +232,35 @@ static int compile_scene(const char *scene_path, char **sets, int nset, const ch
     }
   }
   const hb_config *cfg = hb_scene_config(scene);
-  if (cfg->thermal) {
+  /* a thermal scene: the specialised wall equation in the library's solver and stepper
+   * (docs/thermal.md, "Compiled solvers"); no sweep kernel, no explicit fixed-size stepper */
+  if (cfg->thermal && kernel) {
     fprintf(stderr,
-            "hyperbubble compile: %s: key 'thermal.gas': \"heat_transfer\" is not supported "
-            "for thermal scenes yet (docs/thermal.md); use hyperbubble run\n",
+            "hyperbubble compile: %s: --kernel: key 'thermal.gas': \"heat_transfer\" has no "
+            "sweep kernel (docs/thermal.md); a sweep runs each point in the library's solver\n",
             scene_path);
     hb_scene_free(scene);
     return 2;
   }
   if (method == NULL)
-    method = hb_cli_compiled_method(cfg->method) ? cfg->method : "dop853";
-  if (!hb_cli_compiled_method(method)) {
+    method = cfg->thermal || hb_cli_compiled_method(cfg->method) ? cfg->method : "dop853";
+  if (cfg->thermal && method != cfg->method) {
+    /* the library validates it for a thermal scene, with the scene's file and the key */
+    char set[64], serr[1024];
+    snprintf(set, sizeof set, "solve.method=%s", method);
+    hb_solver *probe = NULL;
+    if (strlen(method) > 32 || hb_scene_set(scene, set, serr, sizeof serr) != 0 ||
+        hb_solver_alloc(scene, 0u, &probe, serr, sizeof serr) != 0) {
+      if (strlen(method) > 32)
+        fprintf(stderr, "hyperbubble compile: %s: --method: not a method\n", scene_path);
+      else
+        fprintf(stderr, "hyperbubble compile: --method %s: %s\n", method, serr);
+      hb_scene_free(scene);
+      return 2;
+    }
+    hb_solver_free(probe);
+  }
+  if (!cfg->thermal && !hb_cli_compiled_method(method)) {
     fprintf(stderr, "hyperbubble compile: --method must be dopri5, tsit5, vern65 or dop853\n");
     hb_scene_free(scene);
     return 2;

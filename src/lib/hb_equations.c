@@ -31,6 +31,8 @@ void hb_rhs_setup(hb_rhs_ctx *c, const hb_config *cfg, hb_forcing *f) {
   c->pG_h = cfg->gas_pressure / c->p0;
   c->k3 = 3.0 * cfg->polytropic_exponent;
   c->th = NULL;
+  c->wall = NULL;
+  c->wall_params = NULL;
   c->nrhs = 0;
   c->n_domain = 0;
   c->last_fail = HB_RHS_OK;
@@ -175,7 +177,9 @@ int hb_rhs_thermal(double tau, const double y[], double dydt[], void *vctx) {
   }
   double lhs;
   km_terms t;
-  const double rhs = km_wall(c, tau, x, v, y[2], dp, &lhs, &t);
+  /* a compiled solver's wall (hb_cs_wall_fn): km_wall with the scene's constants folded */
+  const double rhs = c->wall != NULL ? c->wall(tau, x, v, y[2], dp, &lhs, c->wall_params)
+                                     : km_wall(c, tau, x, v, y[2], dp, &lhs, &t);
   dydt[0] = v;
   dydt[1] = rhs / lhs;
   dydt[2] = dp;
@@ -188,6 +192,31 @@ int hb_rhs_thermal(double tau, const double y[], double dydt[], void *vctx) {
     return reject(c, HB_RHS_NONFINITE);
   }
   return HB_RHS_OK;
+}
+
+double hb_rhs_wall(const hb_rhs_ctx *c, double tau, double x, double v, double pB, double dpB,
+                   double *lhs, double *scale) {
+  km_terms t;
+  const double rhs = km_wall(c, tau, x, v, pB, dpB, lhs, &t);
+  if (scale != NULL) {
+    const double ic = c->inv_c;
+    const double terms[] = {pB,
+                            2.0 * c->S_h / x,
+                            4.0 * c->mu_h * v / x,
+                            t.E,
+                            t.pinf_h,
+                            1.5 * v * v,
+                            x * ic * dpB,
+                            ic * 2.0 * c->S_h * v / x,
+                            ic * 4.0 * c->mu_h * v * v / x,
+                            x * ic * t.dE * v,
+                            x * ic * t.dpinf_h};
+    double big = 0.0;
+    for (size_t k = 0; k < sizeof terms / sizeof terms[0]; k++)
+      big = fmax(big, fabs(terms[k]));
+    *scale = big * (1.0 + fabs(v * ic));
+  }
+  return rhs;
 }
 
 double hb_rhs_rounding_scale(const hb_rhs_ctx *c, double tau, const double y[], double *lhs) {

@@ -71,6 +71,10 @@ typedef struct hb_rhs_ctx {
   /* dimensionless constants: pressures / p0, mu_h = mu/(rho U R0), inv_c = U/c */
   double inv_c, mu_h, S_h, pv_h, pG_h, k3;
   struct hb_thermal *th; /* thermal scenes: the gas field (hb_thermal.h); NULL: (2.13) */
+  /* thermal scenes: a specialised wall equation in place of km_wall (set only by a compiled
+   * solver, hb_cs_solve_thermal; NULL: km_wall) and its parameters */
+  hb_cs_wall_fn wall;
+  void *wall_params;
   long nrhs;
   long n_domain; /* evaluations rejected for leaving the domain */
   int last_fail; /* HB_RHS_* of the last failed evaluation */
@@ -83,6 +87,12 @@ int hb_rhs_thermal(double tau, const double y[], double dydt[], void *ctx);
 /* For a state hb_rhs accepts: the largest magnitude among the terms of hb_rhs's sum (the scale
  * of its rounding error) and, in *lhs, the factor Rddot is divided by (hb_equations.c). */
 double hb_rhs_rounding_scale(const hb_rhs_ctx *c, double tau, const double y[], double *lhs);
+/* km_wall of hb_equations.c: (2.19)-(2.20) for a given p_B, dp_B/dtau (hb_cs_wall_fn's
+ * contract); *scale (if not NULL) the largest magnitude of its terms times (1 + |v ic|). */
+double hb_rhs_wall(const hb_rhs_ctx *c, double tau, double x, double v, double pB, double dpB,
+                   double *lhs, double *scale);
+/* hb_solver.c: the specialised wall equation of a thermal scene's solver (hb_cs_solve_thermal) */
+void hb_solver_set_wall_(hb_solver *s, hb_cs_wall_fn wall, void *params);
 /* Dimensional quantities at a dimensionless state. */
 void hb_rhs_pressures(const hb_rhs_ctx *c, double tau, const double y[], double *pB, double *pinf,
                       double *E);

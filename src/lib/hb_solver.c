@@ -1256,6 +1256,11 @@ void hb_solver_set_forcing(hb_solver *s, hb_pinf_fn fn, void *ctx) {
   s->forcing.fn_ctx = ctx;
 }
 
+void hb_solver_set_wall_(hb_solver *s, hb_cs_wall_fn wall, void *params) {
+  s->rhs.wall = wall;
+  s->rhs.wall_params = params;
+}
+
 const hb_summary *hb_solver_summary(const hb_solver *s) {
   return &s->ev.sum;
 }

@@ -38,11 +38,49 @@ static void usage(FILE *fp, const char *argv0, const hb_compiled_solver *S) {
   for (int i = 0; S->free_keys[i] != NULL; i++) {
     fprintf(fp, "%s%s", i ? ", " : "", S->free_keys[i]);
   }
+  fprintf(fp, "%s).\nMethods:", S->free_keys[0] ? "" : "none");
+  for (int i = 0; S->methods[i] != NULL; i++)
+    fprintf(fp, " %s", S->methods[i]);
   fprintf(fp,
-          "%s).\nMethods: dopri5 tsit5 vern65 dop853 (default %s). Output: the summary JSON\n"
-          "of `hyperbubble run`.  --check-rhs N compares this RHS with the runtime's at N\n"
-          "random states (worst error in ulps of the largest term; exit 1 above 16).\n",
-          S->free_keys[0] ? "" : "none", S->default_method);
+          " (default %s). Output: the summary JSON\n"
+          "of `hyperbubble run`.  --check-rhs N compares this RHS (a thermal scene: its wall\n"
+          "equation) with the runtime's at N random states (worst error in ulps of the largest\n"
+          "term; exit 1 above 16).\n",
+          S->default_method);
+}
+
+/* A thermal scene's wall equation (S->wall) against the runtime's km_wall at n random states:
+ * x log-uniform in the model's domain within [0.05, 20], v in [-20, 20], p_B log-uniform in
+ * [1e-3, 1e3], dp_B/dtau in [-1e4, 1e4], tau in [0, tau_end]; Rddot's error in ulps of the
+ * largest term (as hb_cs_compare_rhs).  *n_same counts the bit-identical ones. */
+static double compare_wall(const hb_compiled_solver *S, const hb_config *cfg, hb_forcing *forcing,
+                           hb_cs_params *F, int n, int *n_ok, int *n_same) {
+  hb_rhs_ctx c;
+  hb_rhs_setup(&c, cfg, forcing);
+  const double lo = log(fmax(c.L_min * 1.0001, 0.05)), hi = log(fmin(c.L_max / 1.0001, 20.0));
+  const double tau_end = cfg->t_end / c.tscale;
+  unsigned long long seed = 12345u;
+  double worst = 0.0;
+  *n_ok = *n_same = 0;
+  for (int i = 0; i < n; i++) {
+    const double x = exp(lo + (hi - lo) * hb_cs_uniform(&seed));
+    const double v = 40.0 * hb_cs_uniform(&seed) - 20.0;
+    const double pB = exp(log(1e-3) + log(1e6) * hb_cs_uniform(&seed));
+    const double dpB = 2e4 * hb_cs_uniform(&seed) - 1e4;
+    const double tau = tau_end * hb_cs_uniform(&seed);
+    double lg, ls, scale;
+    const double rg = hb_cs_wall_runtime(cfg, forcing, tau, x, v, pB, dpB, &lg, &scale);
+    const double rs = S->wall(tau, x, v, pB, dpB, &ls, F);
+    if (!isfinite(rg / lg) || !(lg > 0.0))
+      continue;
+    (*n_ok)++;
+    const double dg = rg / lg, ds = rs / ls;
+    *n_same += memcmp(&dg, &ds, sizeof dg) == 0 && memcmp(&lg, &ls, sizeof lg) == 0;
+    const double ulp = scale / lg * 0x1.0p-52;
+    const double e = fabs(ds - dg) / (ulp > 0.0 ? ulp : 0x1.0p-1074);
+    worst = isfinite(ds) && e <= worst ? worst : isfinite(ds) ? e : HUGE_VAL;
+  }
+  return worst;
 }
 
 /* --time-rhs N: ns per evaluation of the generic (hb_rhs, through a pointer) and of this
@@ -288,8 +326,21 @@ static int run_scene(const hb_compiled_solver *S, const char *argv0, hb_scene *s
     int rc = S->check_scene(cfg, F.g, err, sizeof err);
     if (rc != 0) {
       fprintf(stderr, "%s: %s\n", argv0, err);
+    } else if (S->wall != NULL && time_n > 0) {
+      fprintf(stderr,
+              "%s: --time-rhs: a thermal scene's cost is its field's (docs/thermal.md); "
+              "time the whole solve with --repeat N\n",
+              argv0);
+      rc = 2;
     } else if (time_n > 0) {
       rc = time_rhs(S, cfg, forcing, &F, time_n);
+    } else if (S->wall != NULL) {
+      int n_ok = 0, n_same = 0;
+      double worst = compare_wall(S, cfg, forcing, &F, (int)check, &n_ok, &n_same);
+      printf("{\"states\": %ld, \"accepted\": %d, \"bit_identical\": %d, \"worst_ulps\": %.3g, "
+             "\"equation\": \"wall\"}\n",
+             check, n_ok, n_same, worst);
+      rc = (worst <= 16.0 && n_ok > 0) ? 0 : 1;
     } else {
       int n_ok = 0, n_mis = 0;
       double worst = hb_cs_compare_rhs(cfg, forcing, S->rhs, &F, (int)check, 12345u, &n_ok, &n_mis);
@@ -391,7 +442,10 @@ int hb_compiled_main(int argc, char **argv, const hb_compiled_solver *S) {
     }
   }
   if (!known_method(S, method)) {
-    fprintf(stderr, "%s: unknown method %s (dopri5 tsit5 vern65 dop853)\n", argv[0], method);
+    fprintf(stderr, "%s: unknown method %s (", argv[0], method);
+    for (int i = 0; S->methods[i] != NULL; i++)
+      fprintf(stderr, "%s%s", i ? " " : "", S->methods[i]);
+    fprintf(stderr, ")\n");
     return 2;
   }
   char err[1024];

@@ -18,6 +18,16 @@
 
 #include "hb_compiled.h"
 
+#ifdef HBS_THERMAL
+/* A thermal scene (derive/scene_rhs.py emit_thermal_solver defined hbs_wall): the library's
+ * solver, field and stepper (hb_cs_solve_thermal) with hbs_wall in place of km_wall; the
+ * methods are the library's for thermal scenes (it refuses those this build lacks). */
+static const char *const hbs_method_names[] = {"cvode",  "cvode_tight", "msbdf", "bsimp", "rk4imp",
+                                               "rk2imp", "rk1imp",      "rk8pd", "rkck",  "rkf45",
+                                               "rk4",    "rk2",         NULL};
+#define HBS_IS_THERMAL 1
+#else
+#define HBS_IS_THERMAL 0
 /* -DHBS_ONLY=I (a sweep kernel, which runs only the stepper it was compiled for): only the
  * I-th of HB_RK_METHOD_NAMES is instantiated, the others are NULL in hbs_methods. */
 #ifndef HBS_ONLY
@@ -59,6 +69,7 @@ static const char *const hbs_method_names[] = {HB_RK_METHOD_NAMES, NULL};
 _Static_assert(sizeof hbs_methods / sizeof hbs_methods[0] + 1 ==
                    sizeof hbs_method_names / sizeof hbs_method_names[0],
                "one instantiation per name of HB_RK_METHOD_NAMES");
+#endif /* HBS_THERMAL */
 
 static const char *const hbs_group_names[] = HB_CS_GROUP_NAMES;
 
@@ -72,6 +83,12 @@ static int hbs_check_scene(const hb_config *cfg, const double *g, char *err, siz
       strcmp(ftypes[cfg->forcing], hbs_forcing) != 0) {
     snprintf(err, errlen, "compiled for model %s, %s, forcing %s; the scene has %s, %s, %s",
              hbs_model_name, hbs_equation, hbs_forcing, cfg->model->name, eq, ftypes[cfg->forcing]);
+    return 2;
+  }
+  if ((cfg->thermal != 0) != HBS_IS_THERMAL) {
+    snprintf(err, errlen, "compiled for a %s scene; this one has thermal.gas = \"%s\"",
+             HBS_IS_THERMAL ? "thermal (thermal.gas = \"heat_transfer\")" : "polytropic",
+             cfg->thermal ? "heat_transfer" : "polytropic");
     return 2;
   }
   for (int i = 0; i < hbs_n_folded; i++) {
@@ -97,6 +114,33 @@ static int hbs_check_scene(const hb_config *cfg, const double *g, char *err, siz
   return 0;
 }
 
+#ifdef HBS_THERMAL
+static int hbs_solve(const hb_scene *scene, const char *method, long repeat, double *best_s,
+                     hb_kernel_event_fn on_event, void *ctx, int isolate_all, hb_summary *sum,
+                     char *err, size_t errlen) {
+  (void)isolate_all; /* the library's solver locates the extrema as for `hyperbubble run` */
+  const hb_config *cfg = hb_scene_config(scene);
+  hb_forcing *forcing = NULL;
+  if (hb_cs_forcing_open(scene, &forcing) != 0) {
+    snprintf(err, errlen, "the forcing could not be set up");
+    return HB_KERNEL_SETUP;
+  }
+  hb_cs_params F;
+  hb_cs_params_fill(&F, cfg, forcing);
+  int rc = HB_KERNEL_MISMATCH;
+  if (hbs_check_scene(cfg, F.g, err, errlen) == 0)
+    rc = hb_cs_solve_thermal(scene, method != NULL ? method : hbs_default_method, hbs_wall, &F,
+                             repeat, best_s, on_event, ctx, sum, err, errlen) == 0
+             ? HB_KERNEL_SOLVED
+             : HB_KERNEL_SETUP;
+  hb_cs_forcing_close(forcing);
+  return rc;
+}
+#define HBS_RHS NULL
+#define HBS_WALL hbs_wall
+#else
+#define HBS_RHS hbs_rhs
+#define HBS_WALL NULL
 static double hbs_now(void) {
   struct timespec ts;
   clock_gettime(CLOCK_MONOTONIC, &ts);
@@ -148,12 +192,13 @@ static int hbs_solve(const hb_scene *scene, const char *method, long repeat, dou
   hb_cs_forcing_close(forcing);
   return HB_KERNEL_SOLVED;
 }
+#endif /* HBS_THERMAL */
 
 /* The solver this translation unit instantiates; solver_main.c's main() runs it. */
 const hb_compiled_solver hb_compiled_this_solver = {
     HB_COMPILED_ABI, hbs_scene_path,     hbs_model_name, hbs_equation,
     hbs_forcing,     hbs_default_method, hbs_free_keys,  hbs_method_names,
-    hbs_rhs,         hbs_check_scene,    hbs_solve};
+    HBS_RHS,         hbs_check_scene,    hbs_solve,      HBS_WALL};
 
 #ifdef HBS_KERNEL
 

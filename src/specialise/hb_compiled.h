@@ -10,16 +10,17 @@
 #include <stddef.h>
 
 #include "hb_kernel.h"
+#include "hb_specialised.h"
 #include "hyperbubble.h"
 
-#define HB_COMPILED_ABI 1
+#define HB_COMPILED_ABI 2 /* 2: wall (thermal scenes) */
 
 typedef struct hb_compiled_solver {
   int abi; /* HB_COMPILED_ABI */
   const char *scene_path, *model_name, *equation, *forcing, *default_method;
   const char *const *free_keys; /* NULL-terminated */
   const char *const *methods;   /* NULL-terminated: the steppers compiled in */
-  /* the specialised RHS, params an hb_cs_params (hb_compile.h) */
+  /* the specialised RHS, params an hb_cs_params (hb_compile.h); NULL for a thermal scene */
   int (*rhs)(double tau, const double *y, double *dy, void *params);
   /* the loaded scene against what was folded (g: its groups, hb_cs_groups): 0, or 2 with the
    * reason in err */
@@ -31,6 +32,9 @@ typedef struct hb_compiled_solver {
   int (*solve)(const hb_scene *scene, const char *method, long repeat, double *best_s,
                hb_kernel_event_fn on_event, void *ctx, int isolate_all, hb_summary *sum, char *err,
                size_t errlen);
+  /* a thermal scene's specialised wall equation (solved in the library's solver, with the
+   * library's field; docs/thermal.md), else NULL */
+  hb_cs_wall_fn wall;
 } hb_compiled_solver;
 
 /* main() of every compiled solver (compiled_main.c): its options are documented there. */

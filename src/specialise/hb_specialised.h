@@ -13,7 +13,7 @@
 #include "hyperbubble.h"
 
 /* Raised with any change of this header that specialised code compiled against it sees. */
-#define HB_SPECIALISED_ABI 1
+#define HB_SPECIALISED_ABI 2 /* 2: hb_cs_wall_fn, hb_cs_solve_thermal */
 
 /* Why an RHS refuses a state (its return value; 0: accepted). */
 /* HB_RHS_BOILING: a thermal scene's wall boils (hb_thermal.h); never from specialised code */
@@ -72,6 +72,13 @@ static inline int hb_cs_fail(hb_cs_params *F, int why) {
   return why;
 }
 
+/* A thermal scene's wall equation, specialised (derive/scene_rhs.py): (2.19)-(2.20) at (tau, x,
+ * v) for the bubble pressure pB and its tau-derivative dpB (scaled by p0), as km_wall of
+ * hb_equations.c: the right-hand side, *lhs the bracket Rddot is multiplied by.  params: an
+ * hb_cs_params.  Refuses nothing (hb_rhs_thermal checks the state and the result). */
+typedef double (*hb_cs_wall_fn)(double tau, double x, double v, double pB, double dpB, double *lhs,
+                                void *params);
+
 /* The groups of `cfg`, from the runtime's own set-up (identical numbers). */
 void hb_cs_groups(const hb_config *cfg, double g[HB_CS_N_GROUPS]);
 /* Fill the run-time parameters of a specialised RHS from a loaded scene. */
@@ -83,5 +90,19 @@ void hb_cs_forcing_close(hb_forcing *f);
 void hb_forcing_eval(hb_forcing *f, double t, double *p, double *dpdt);
 /* The latest end (s) of a step from t (s): the forcing's time scale; INFINITY for none. */
 double hb_forcing_step_end(hb_forcing *f, double t);
+
+/* A thermal scene (hb_thermal.h) solved by the library's solver (its field, its stepper: the
+ * scene's solve.method, or `method` if not NULL) with `wall` (params F) in place of km_wall in
+ * hb_rhs_thermal, `repeat` >= 1 times (*best_s, if not NULL: the fastest solve, s).  Every
+ * located extremum of the last solve goes to on_event (if not NULL).  0 with *sum, or 2 with
+ * the reason in err. */
+int hb_cs_solve_thermal(const hb_scene *scene, const char *method, hb_cs_wall_fn wall,
+                        hb_cs_params *F, long repeat, double *best_s,
+                        void (*on_event)(void *ctx, hb_event_kind kind, double t, double R),
+                        void *ctx, hb_summary *sum, char *err, size_t errlen);
+/* The runtime's wall equation (km_wall) at the same arguments, for --check-rhs: the
+ * right-hand side, *lhs; *scale the largest magnitude of its terms times (1 + |v U/c|). */
+double hb_cs_wall_runtime(const hb_config *cfg, hb_forcing *forcing, double tau, double x, double v,
+                          double pB, double dpB, double *lhs, double *scale);
 
 #endif

@@ -21,3 +21,12 @@ if(TARGET hyperbubble)
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(compile.specialised PROPERTIES LABELS "compile;extended" TIMEOUT 900)
 endif()
+# Thermal scenes: the specialised wall equation in the library's solver, summaries byte-identical
+# to `hyperbubble run`'s (tests/compile/thermal_compile.cmake, ~5 s).
+if(TARGET hyperbubble)
+  add_test(NAME compile.thermal
+           COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:hyperbubble> -DROOT=${PROJECT_SOURCE_DIR}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/compile_thermal
+                   -P ${PROJECT_SOURCE_DIR}/tests/compile/thermal_compile.cmake)
+  set_tests_properties(compile.thermal PROPERTIES TIMEOUT 60 LABELS "compile;thermal")
+endif()

@@ -113,7 +113,7 @@ class CompileTests(unittest.TestCase):
             name = os.path.basename(scene)[:-5]
             with open(scene, encoding="utf-8") as f:
                 if 'gas = "heat_transfer"' in f.read():
-                    continue  # compile refuses thermal scenes (docs/thermal.md); tests/thermal
+                    continue  # thermal scenes: tests/compile/thermal_compile.cmake (compile.thermal)
             with self.subTest(scene=name):
                 exe = self._compile(scene, name)
                 r = run([exe, scene, "--check-rhs", "1000"])

@@ -1,4 +1,4 @@
-# hyperbubble run / compile / sweep --kernel compiled / fit --jacobian analytic on thermal scenes: exit 2 and
+# hyperbubble run / compile --kernel / sweep --kernel compiled / fit --jacobian analytic on thermal scenes: exit 2 and
 # a message naming the file and the key; a thermal sweep in the generic runtime; a boiling wall.
 file(MAKE_DIRECTORY ${WORK})
 file(READ ${ROOT}/examples/imrv2_bubtherm.toml _scene)
@@ -17,8 +17,12 @@ expect_2("too few points" "bad_points.toml:[0-9]+:[0-9]+: key 'thermal.bubble_po
          run ${WORK}/bad_points.toml)
 expect_2("mass transfer" "mass.toml:[0-9]+:[0-9]+: key 'thermal.mass_transfer': needs the saturation law"
          run ${WORK}/mass.toml)
-expect_2("compile" "imrv2_bubtherm.toml: key 'thermal.gas'.*not supported for thermal scenes yet"
-         compile ${ROOT}/examples/imrv2_bubtherm.toml -o ${WORK}/x)
+# compile takes thermal scenes (tests/compile/thermal_compile.cmake) but builds no sweep kernel
+# of them, and a method the library does not step them with is refused
+expect_2("compile --kernel" "imrv2_bubtherm.toml: --kernel: key 'thermal.gas': \"heat_transfer\" has no sweep kernel"
+         compile ${ROOT}/examples/imrv2_bubtherm.toml --kernel -o ${WORK}/x.so)
+expect_2("compile --method" "--method bogus: .*imrv2_bubtherm.toml: --set solve.method: unknown method \"bogus\""
+         compile ${ROOT}/examples/imrv2_bubtherm.toml --method bogus -o ${WORK}/x)
 expect_2("sweep --kernel compiled" "imrv2_bubtherm.toml: --kernel compiled: key 'thermal.gas': \"heat_transfer\" has no compiled kernel yet"
          sweep ${ROOT}/examples/imrv2_bubtherm.toml --vary medium.viscosity=0.05:0.1:2 --measure R_max
          --kernel compiled -o ${WORK}/s.csv)

@@ -69,7 +69,7 @@ static double compare_wall(const hb_compiled_solver *S, const hb_config *cfg, hb
     const double dpB = 2e4 * hb_cs_uniform(&seed) - 1e4;
     const double tau = tau_end * hb_cs_uniform(&seed);
     double lg, ls, scale;
-    const double rg = hb_cs_wall_runtime(cfg, forcing, tau, x, v, pB, dpB, &lg, &scale);
+    const double rg = hb_rhs_wall(&c, tau, x, v, pB, dpB, &lg, &scale);
     const double rs = S->wall(tau, x, v, pB, dpB, &ls, F);
     if (!isfinite(rg / lg) || !(lg > 0.0))
       continue;
@@ -125,6 +125,52 @@ static int time_rhs(const hb_compiled_solver *S, const hb_config *cfg, hb_forcin
          n, best_g, best_s, sink);
   free(ys);
   free(ts);
+  return 0;
+}
+
+/* --time-rhs N of a thermal scene: ns per evaluation of the runtime's wall equation (km_wall,
+ * through hb_rhs_wall) and of this specialised one, as time_rhs (p_B in [0.1, 10], dp_B/dtau in
+ * [-10, 10]).  The field's right-hand side around them is the library's either way. */
+static int time_wall(const hb_compiled_solver *S, const hb_config *cfg, hb_forcing *forcing,
+                     hb_cs_params *F, long n) {
+  double(*ys)[5] = malloc(1024 * sizeof *ys);
+  if (ys == NULL)
+    return 2;
+  unsigned long long seed = 99u;
+  hb_rhs_ctx c;
+  hb_rhs_setup(&c, cfg, forcing);
+  const double tau_end = cfg->t_end / c.tscale;
+  for (int i = 0; i < 1024; i++) {
+    ys[i][0] = 0.5 + 1.5 * hb_cs_uniform(&seed);
+    ys[i][1] = 4.0 * hb_cs_uniform(&seed) - 2.0;
+    ys[i][2] = 0.1 + 9.9 * hb_cs_uniform(&seed);
+    ys[i][3] = 20.0 * hb_cs_uniform(&seed) - 10.0;
+    ys[i][4] = tau_end * hb_cs_uniform(&seed);
+  }
+  double (*volatile generic)(const hb_rhs_ctx *, double, double, double, double, double, double *,
+                             double *) = hb_rhs_wall;
+  hb_cs_wall_fn volatile special = S->wall;
+  double best_g = HUGE_VAL, best_s = HUGE_VAL, sink = 0.0;
+  for (int pass = 0; pass < 5; pass++) {
+    double lhs;
+    double t0 = now_s();
+    for (long k = 0; k < n; k++) {
+      const double *y = ys[k & 1023];
+      sink += generic(&c, y[4], y[0], y[1], y[2], y[3], &lhs, NULL) / lhs;
+    }
+    double t1 = now_s();
+    for (long k = 0; k < n; k++) {
+      const double *y = ys[k & 1023];
+      sink += special(y[4], y[0], y[1], y[2], y[3], &lhs, F) / lhs;
+    }
+    double t2 = now_s();
+    best_g = fmin(best_g, (t1 - t0) / (double)n * 1e9);
+    best_s = fmin(best_s, (t2 - t1) / (double)n * 1e9);
+  }
+  printf("{\"evaluations\": %ld, \"ns_generic\": %.4g, \"ns_specialised\": %.4g, \"sink\": %.3g, "
+         "\"equation\": \"wall\"}\n",
+         n, best_g, best_s, sink);
+  free(ys);
   return 0;
 }
 
@@ -327,11 +373,7 @@ static int run_scene(const hb_compiled_solver *S, const char *argv0, hb_scene *s
     if (rc != 0) {
       fprintf(stderr, "%s: %s\n", argv0, err);
     } else if (S->wall != NULL && time_n > 0) {
-      fprintf(stderr,
-              "%s: --time-rhs: a thermal scene's cost is its field's (docs/thermal.md); "
-              "time the whole solve with --repeat N\n",
-              argv0);
-      rc = 2;
+      rc = time_wall(S, cfg, forcing, &F, time_n);
     } else if (time_n > 0) {
       rc = time_rhs(S, cfg, forcing, &F, time_n);
     } else if (S->wall != NULL) {

@@ -111,10 +111,3 @@ int hb_cs_solve_thermal(const hb_scene *scene, const char *method, hb_cs_wall_fn
   hb_scene_free(own);
   return 0;
 }
-
-double hb_cs_wall_runtime(const hb_config *cfg, hb_forcing *forcing, double tau, double x, double v,
-                          double pB, double dpB, double *lhs, double *scale) {
-  hb_rhs_ctx c;
-  hb_rhs_setup(&c, cfg, forcing);
-  return hb_rhs_wall(&c, tau, x, v, pB, dpB, lhs, scale);
-}

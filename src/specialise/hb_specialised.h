@@ -100,9 +100,5 @@ int hb_cs_solve_thermal(const hb_scene *scene, const char *method, hb_cs_wall_fn
                         hb_cs_params *F, long repeat, double *best_s,
                         void (*on_event)(void *ctx, hb_event_kind kind, double t, double R),
                         void *ctx, hb_summary *sum, char *err, size_t errlen);
-/* The runtime's wall equation (km_wall) at the same arguments, for --check-rhs: the
- * right-hand side, *lhs; *scale the largest magnitude of its terms times (1 + |v U/c|). */
-double hb_cs_wall_runtime(const hb_config *cfg, hb_forcing *forcing, double tau, double x, double v,
-                          double pB, double dpB, double *lhs, double *scale);
 
 #endif

@@ -136,11 +136,11 @@ static int hbs_solve(const hb_scene *scene, const char *method, long repeat, dou
   hb_cs_forcing_close(forcing);
   return rc;
 }
-#define HBS_RHS NULL
-#define HBS_WALL hbs_wall
+#define HBS_SOLVER_RHS NULL
+#define HBS_SOLVER_WALL hbs_wall
 #else
-#define HBS_RHS hbs_rhs
-#define HBS_WALL NULL
+#define HBS_SOLVER_RHS hbs_rhs
+#define HBS_SOLVER_WALL NULL
 static double hbs_now(void) {
   struct timespec ts;
   clock_gettime(CLOCK_MONOTONIC, &ts);
@@ -198,7 +198,7 @@ static int hbs_solve(const hb_scene *scene, const char *method, long repeat, dou
 const hb_compiled_solver hb_compiled_this_solver = {
     HB_COMPILED_ABI, hbs_scene_path,     hbs_model_name, hbs_equation,
     hbs_forcing,     hbs_default_method, hbs_free_keys,  hbs_method_names,
-    HBS_RHS,         hbs_check_scene,    hbs_solve,      HBS_WALL};
+    HBS_SOLVER_RHS,  hbs_check_scene,    hbs_solve,      HBS_SOLVER_WALL};
 
 #ifdef HBS_KERNEL
 

@@ -81,6 +81,32 @@ class OrderedMul(sp.Function):
     is_real = True
 
 
+class OrderedAdd(sp.Function):
+    """a + b as written (OrderedMul's reason): a tree of OrderedAdd/Sub/Mul/Div is C's left-to-right
+    evaluation of the runtime's expression, operation for operation."""
+    is_real = True
+    nargs = 2
+
+
+class OrderedSub(sp.Function):
+    """a - b as written (OrderedAdd)."""
+    is_real = True
+    nargs = 2
+
+
+class OrderedDiv(sp.Function):
+    """a / b as written (OrderedAdd)."""
+    is_real = True
+    nargs = 2
+
+
+def ordered_arith(e: sp.Expr) -> sp.Expr:
+    """The plain sympy value of an expression built from the Ordered* operations (to check it
+    symbolically against the equation it reproduces)."""
+    return (e.replace(OrderedAdd, lambda a, b: a + b).replace(OrderedSub, lambda a, b: a - b)
+            .replace(OrderedDiv, lambda a, b: a / b).replace(OrderedMul, lambda *a: sp.Mul(*a)))
+
+
 class Guard(Token):
     """if (!(ok)) return fail;  ok is a condition, fail an expression."""
     __slots__ = _fields = ("ok", "fail")
@@ -193,10 +219,31 @@ class _StatementMixin:
 
     def _print_OrderedMul(self, e):  # noqa: N802
         parts = []
-        for a in e.args:
+        for i, a in enumerate(e.args):
             s = self._print(a)
-            parts.append(f"({s})" if isinstance(a, OrderedMul) or a.is_Add else s)
+            low = isinstance(a, (OrderedAdd, OrderedSub)) or i > 0 and isinstance(a, OrderedDiv)
+            parts.append(f"({s})" if isinstance(a, OrderedMul) or a.is_Add or low else s)
         return " * ".join(parts)
+
+    def _print_ordered(self, e, op: str):
+        """a OP b with the parentheses C needs to evaluate the tree as built (left-associative)."""
+        a, b = e.args
+        add = (OrderedAdd, OrderedSub)
+        sa, sb = self._print(a), self._print(b)
+        if op in "*/" and (isinstance(a, add) or a.is_Add):
+            sa = f"({sa})"
+        if isinstance(b, add) or b.is_Add or op in "*/" and isinstance(b, (OrderedMul, OrderedDiv)) or b.is_Mul:
+            sb = f"({sb})"
+        return f"{sa} {op} {sb}"
+
+    def _print_OrderedAdd(self, e):  # noqa: N802
+        return self._print_ordered(e, "+")
+
+    def _print_OrderedSub(self, e):  # noqa: N802
+        return self._print_ordered(e, "-")
+
+    def _print_OrderedDiv(self, e):  # noqa: N802
+        return self._print_ordered(e, "/")
 
     def _print_String(self, e):  # noqa: N802
         return e.text

@@ -35,9 +35,9 @@ import sympy as sp
 from sympy.codegen.ast import CodeBlock, Declaration, FunctionCall, Pointer, Type, Variable, real, value_const
 
 from derive.cescape import c_comment_text, c_string_literal
-from derive.cprinter import (AddressOf, Guard, HbCPrinter, Index, InlineFunction, Member, OrderedMul,
-                             c_statement, OutCall, ReturnValue, Store, Unused, const_double, cse_block,
-                             drop_unused, isfinite, statement_uses)
+from derive.cprinter import (AddressOf, Guard, HbCPrinter, Index, InlineFunction, Member, OrderedAdd,
+                             OrderedDiv, OrderedMul, OrderedSub, c_statement, OutCall, ReturnValue, Store, Unused, const_double, cse_block,
+                             drop_unused, isfinite, ordered_arith, statement_uses)
 from sympy.codegen.ast import String, Token
 
 GENERATOR = "hyperbubble derive scene_rhs 0.1.0 (python3 -m derive.scene_rhs)"
@@ -374,55 +374,33 @@ def emit_solver(scene: dict, json_name: str) -> str:
 # A thermal scene (thermal.gas = "heat_transfer") keeps the library's gas field and stepper
 # (src/lib/hb_thermal.c, hb_solver.c); what is specialised is the wall equation km_wall of
 # src/lib/hb_equations.c with p_B and dp_B/dtau as inputs (km_wall_lhs_rhs), plugged into
-# hb_rhs_thermal (hb_cs_wall_fn, hb_specialised.h).  It is written as a tree in km_wall's own
-# order of operations, so that with the groups folded (the compiler folds 2.0 * S_h as the
-# runtime computes it) and the terms of a group that is exactly 0 dropped (each such term is
-# +-0, and a + (+-0) = a) it rounds as km_wall does, bit for bit: the compiled solver's summary
-# is `hyperbubble run`'s.  The tree is checked against km_wall_lhs_rhs symbolically.
+# hb_rhs_thermal (hb_cs_wall_fn, hb_specialised.h).  It is built from the Ordered* operations
+# (derive/cprinter.py) in km_wall's own order, so that with the groups folded (the compiler folds
+# 2.0 * S_h as the runtime computes it) and the terms of a group that is exactly 0 dropped (each
+# such term is +-0 where km_wall adds it, and a + (+-0) = a) it rounds as km_wall does, bit for
+# bit: the compiled solver's summary is `hyperbubble run`'s.  The tree is checked against
+# km_wall_lhs_rhs symbolically.
 
-_OPS = {"+": 1, "-": 1, "*": 2, "/": 2}
+
+def _o_add(a, b):
+    return a if b is None else OrderedAdd(a, b)
 
 
-def _t_op(op, a, b):
-    """One binary operation of the tree; None is a term that is exactly 0 (dropped)."""
-    if op in "*/" and (a is None or (b is None and op == "*")):
+def _o_sub(a, b):
+    return a if b is None else OrderedSub(a, b)
+
+
+def _o_div(a, b):
+    return None if a is None else OrderedDiv(a, b)
+
+
+def _o_mul(*fs):
+    """a * b * ... left to right; None (a group that is 0) makes it 0, a factor 1.0 is dropped
+    (exact)."""
+    if any(f is None for f in fs):
         return None
-    if op == "*" and b == 1.0:
-        return a
-    if op == "*" and a == 1.0:
-        return b
-    if op in "+-" and b is None:
-        return a
-    if op == "+" and a is None:
-        return b
-    if a is None or b is None:
-        raise SceneError("internal error: a dropped term in the wall equation's tree")
-    return (op, a, b)
-
-
-def _t_c(t) -> str:
-    """C text of a tree: C's left-to-right evaluation of a op b op c is the tree's."""
-    if isinstance(t, float):
-        return repr(t)
-    if isinstance(t, str):
-        return t
-    op, a, b = t
-    ca, cb = _t_c(a), _t_c(b)
-    if not isinstance(a, (str, float)) and _OPS[a[0]] < _OPS[op]:
-        ca = f"({ca})"
-    if not isinstance(b, (str, float)) and (_OPS[b[0]] <= _OPS[op]):
-        cb = f"({cb})"
-    return f"{ca} {op} {cb}"
-
-
-def _t_sym(t, syms):
-    if isinstance(t, float):
-        return sp.nsimplify(t)
-    if isinstance(t, str):
-        return syms[t]
-    op, a, b = t
-    a, b = _t_sym(a, syms), _t_sym(b, syms)
-    return {"+": a + b, "-": a - b, "*": a * b, "/": a / b}[op]
+    fs = [f for f in fs if f != sp.Float(1.0)] or [sp.Float(1.0)]
+    return fs[0] if len(fs) == 1 else OrderedMul(*fs)
 
 
 def emit_thermal_solver(scene: dict, json_name: str) -> str:
@@ -434,77 +412,80 @@ def emit_thermal_solver(scene: dict, json_name: str) -> str:
     elastic = not scene["elastic_zero"] or bool(e.free_params)
     if elastic:
         e.free_params = set(range(len(scene["params"])))
-    syms: dict[str, sp.Symbol] = {}
-    val: dict[str, object] = {}
+    tau, x, v, pB, dpB = sp.symbols("tau x v pB dpB", real=True)
+    F, vp, lhs_p, el = sp.symbols("F vp lhs el_")
+    E, dE, pd, dpd, pinf_s, dpinf_s, pa = sp.symbols("E_ dE_ pd_ dpd_ pinf_ dpinf_ pa_", real=True)
+    st: list = [Declaration(Pointer(F, type=Type("hb_cs_params"), value=vp))]
+    val: dict[str, sp.Expr] = {}  # the groups' symbols, for the check against km_wall_lhs_rhs
 
     def grp(name):
         g = e.g(name)
         if g == 0:
             return None
-        text = f"F->g[{ENUM[name]}]" if name in e.free else f"hbs_c_{name}"
-        if name not in e.free:
+        if name in e.free:
+            sym = sp.Symbol(f"f_{name}", real=True)
+            st.append(const_double(sym, Index(Member.make(F, "g", arrow=True), sp.Symbol(ENUM[name]))))
+        else:
+            sym = sp.Symbol(f"hbs_c_{name}", real=True)
             e.consts[name] = float(scene["groups"][name])  # 1 too: kept as the named constant
-        syms[text] = sp.Symbol(name, real=True)
-        val[name] = syms[text]
-        return text
-    for n in ("x", "v", "pB", "dpB", "E_", "dE_", "pinf_", "dpinf_"):
-        syms[n] = sp.Symbol(n, real=True)
+        val[name] = sym
+        return sym
     ic, mu, S = grp("inv_c"), grp("mu_h"), grp("S_h")
-    E, dE = ("E_", "dE_") if elastic else (None, None)
-    ftype = scene["forcing"]
-    body = ["  hb_cs_params *F = vp;"]
+    p0 = Member.make(F, "p0", arrow=True)
+    Ev, dEv = (E, dE) if elastic else (None, None)
     if elastic:
-        body += ["  hb_elastic el_;", f"  hb_{scene['model']}_elastic(x, F->model, &el_);",
-                 "  const double E_ = el_.E / F->p0;", "  const double dE_ = el_.dE_dL / F->p0;"]
+        st += [OutCall("hb_elastic", [el], FunctionCall(f"hb_{scene['model']}_elastic",
+                                                        [x, Member.make(F, "model", arrow=True), AddressOf(el)])),
+               const_double(E, OrderedDiv(Member.make(el, "E"), p0)),
+               const_double(dE, OrderedDiv(Member.make(el, "dE_dL"), p0))]
+    ftype = scene["forcing"]
     if ftype == "constant":
-        pinf, dpinf = 1.0, None
+        pinf, dpinf = sp.Float(1.0), None
     elif ftype == "step":
         pinf, dpinf = grp("pstep_h"), None
     else:  # the runtime's p_inf(t) (hb_forcing_eval), scaled as km_wall scales it
-        pinf, dpinf = "pinf_", "dpinf_"
         ts = grp("tscale")
-        body += ["  double pd_, dpd_;", f"  hb_forcing_eval(F->forcing, tau * {ts}, &pd_, &dpd_);",
-                 f"  const double pinf_ = pd_ / F->p0, dpinf_ = dpd_ * {ts} / F->p0;"]
-    x, v = "x", "v"
-    o = _t_op
-    pa = o("-", o("-", o("-", "pB", o("/", o("*", 2.0, S), x)), o("/", o("*", o("*", 4.0, mu), v), x)), E)
-    lhs = o("+", o("*", o("-", 1.0, o("*", v, ic)), x), o("*", o("*", 4.0, mu), ic))
-    inner = o("-", o("-", o("+", o("+", "dpB", o("/", o("*", o("*", 2.0, S), v), o("*", x, x))),
-                               o("/", o("*", o("*", o("*", 4.0, mu), v), v), o("*", x, x))),
-                         o("*", dE, v)), dpinf)
-    rhs = o("+", o("-", o("*", o("+", 1.0, o("*", v, ic)), o("-", "pa_", pinf)),
-                   o("*", o("*", o("*", 1.5, o("-", 1.0, o("/", o("*", v, ic), 3.0))), v), v)),
-            o("*", o("*", x, ic), inner))
+        pinf, dpinf = pinf_s, dpinf_s
+        st += [OutCall("double", [pd, dpd], FunctionCall("hb_forcing_eval", [
+                   Member.make(F, "forcing", arrow=True), OrderedMul(tau, ts), AddressOf(pd), AddressOf(dpd)])),
+               const_double(pinf_s, OrderedDiv(pd, p0)),
+               const_double(dpinf_s, OrderedDiv(OrderedMul(dpd, ts), p0))]
+    f1, f2, f3, f4, f15 = (sp.Float(c) for c in (1.0, 2.0, 3.0, 4.0, 1.5))
+    xx = OrderedMul(x, x)
+    pa_t = _o_sub(_o_sub(_o_sub(pB, _o_div(_o_mul(f2, S), x)), _o_div(_o_mul(f4, mu, v), x)), Ev)  # (2.20)
+    lhs_t = _o_add(_o_mul(_o_sub(f1, _o_mul(v, ic)), x), _o_mul(f4, mu, ic))
+    inner = _o_sub(_o_sub(_o_add(_o_add(dpB, _o_div(_o_mul(f2, S, v), xx)), _o_div(_o_mul(f4, mu, v, v), xx)),
+                          _o_mul(dEv, v)), dpinf)
+    rhs_t = _o_add(_o_sub(_o_mul(_o_add(f1, _o_mul(v, ic)), _o_sub(pa, pinf)),
+                          _o_mul(f15, _o_sub(f1, _o_div(_o_mul(v, ic), f3)), v, v)),
+                   _o_mul(x, ic, inner))
     # the tree is km_wall_lhs_rhs with the dropped groups 0
-    syms["pa_"] = _t_sym(pa, syms)
     z = sp.Integer(0)
-    ref_pinf = sp.Integer(1) if pinf == 1.0 else (z if pinf is None else syms[pinf])
-    ref = km_wall_lhs_rhs(syms["x"], syms["v"], val.get("inv_c", z), val.get("mu_h", z), val.get("S_h", z),
-                          syms["pB"], syms["dpB"], syms["E_"] if E else z, syms["dE_"] if dE else z,
-                          ref_pinf, syms["dpinf_"] if dpinf else z)
-    for mine, theirs in ((lhs, ref[0]), (rhs, ref[1])):
-        if sp.simplify(_t_sym(mine, syms) - theirs) != 0:
-            raise SceneError("internal error: the thermal wall equation differs from km_wall_lhs_rhs")
-    body += [f"  const double pa_ = {_t_c(pa)};", f"  *lhs = {_t_c(lhs)};", f"  return {_t_c(rhs)};"]
-    if elastic and "dE_" not in body[-1]:  # Rayleigh-Plesset: dE/dL only enters through x ic (...)
-        body.remove("  const double dE_ = el_.dE_dL / F->p0;")
-    if not any("F->" in b for b in body[1:]):
-        body[0] = "  (void)vp;"
-    for arg in ("tau", "dpB"):  # Rayleigh-Plesset has no dp_B/dt term; constant p_inf no tau
-        if not any(re.search(rf"\b{arg}\b", b) for b in body):
-            body.insert(0, f"  (void){arg};")
-    wall = ("/* the wall equation of src/lib/hb_equations.c km_wall, (2.19)-(2.20), for the gas field's\n"
-            " * p_B and dp_B/dtau (hb_cs_wall_fn), in km_wall's order of operations, folded groups,\n"
-            " * terms of the groups that are 0 dropped */\n"
-            "static double hbs_wall(double tau, double x, double v, double pB, double dpB, double *lhs,\n"
-            "                       void *vp) {\n" + "\n".join(body) + "\n}\n")
+    ref = km_wall_lhs_rhs(x, v, val.get("inv_c", z), val.get("mu_h", z), val.get("S_h", z), pB, dpB,
+                          E if elastic else z, dE if elastic else z, ordered_arith(pinf),
+                          dpinf if dpinf is not None else z)
+    mine = [ordered_arith(lhs_t), ordered_arith(rhs_t).subs(pa, ordered_arith(pa_t))]
+    if any(sp.simplify(a - b) != 0 for a, b in zip(mine, ref)):
+        raise SceneError("internal error: the thermal wall equation differs from km_wall_lhs_rhs")
+    st += [const_double(pa, pa_t), Store(Index(lhs_p, 0), lhs_t), ReturnValue(rhs_t)]
+    st = drop_unused(st)
+    used = set().union(*(statement_uses(t) for t in st))
+    st[0:0] = [Unused(a) for a in (tau, dpB, vp) if a not in used and not (a == vp and F in used)]
+    e.consts = {k: c for k, c in e.consts.items() if sp.Symbol(f"hbs_c_{k}", real=True) in used}
+    fn = InlineFunction("double", "hbs_wall", [Variable(tau, type=real), Variable(x, type=real),
+                                               Variable(v, type=real), Variable(pB, type=real),
+                                               Variable(dpB, type=real), Pointer(lhs_p, type=real),
+                                               Pointer(vp, type=Type("void"))], CodeBlock(*st))
     return (_banner([json_name], "Specialised solver for one thermal scene (wall equation).")
             + "#define _POSIX_C_SOURCE 200809L\n#include <math.h>\n#include <stddef.h>\n\n"
             + "#include \"hb_specialised.h\"\n"
             + f"#include \"hb_model_{scene['model']}.h\"\n\n"
             + "#define HBS_THERMAL 1\n"
-            + e.decls() + "\n" + e.meta() + "\n" + wall
-            + "\n#include \"hb_compile_driver.h\"\n")
+            + e.decls() + "\n" + e.meta()
+            + "\n/* the wall equation of src/lib/hb_equations.c km_wall, (2.19)-(2.20), for the gas field's\n"
+            " * p_B and dp_B/dtau (hb_cs_wall_fn), in km_wall's order of operations, folded groups,\n"
+            " * terms of the groups that are 0 dropped */\n"
+            + c_statement(fn) + "\n#include \"hb_compile_driver.h\"\n")
 
 
 def emit_check(scenes: list[tuple[str, dict]]) -> str:

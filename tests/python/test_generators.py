@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import ast
 import inspect
+import math
 import re
 import tempfile
 import time
@@ -138,6 +139,57 @@ class NoTextSurgery(unittest.TestCase):
     def test_no_c_in_python_strings(self):
         self.assertFalse(hasattr(scene_rhs, "SINCOS_C"))
         self.assertTrue((ROOT / "src" / "specialise" / "hb_compile_sincos.h").is_file())
+
+
+class ThermalWall(unittest.TestCase):
+    """derive.scene_rhs's wall equation of a thermal scene (docs/thermal.md, "Compiled solvers"):
+    every forcing x equation x (all groups, the vanishing ones 0, free) emits, and the tree is
+    checked against km_wall_lhs_rhs (a changed equation is refused); the terms of a group that
+    is 0 are not in the C."""
+
+    @staticmethod
+    def scene(forcing, ic, zero, free=()):
+        groups = {g: 0.5 for g in scene_rhs.GROUPS}
+        groups.update(inv_c=ic, L_min=0.0, L_max=None, tscale=1e-6, inv_p0=1e-5, pstep_h=1.5)
+        if zero:
+            groups.update(mu_h=0.0, S_h=0.0)
+        return {"scene": "t.toml", "model": "neo_hookean", "thermal": True,
+                "equation": "keller_miksis" if ic else "rayleigh_plesset", "forcing": forcing,
+                "method": "cvode", "elastic_zero": zero, "params": [2.5e3], "param_names": ["shear_modulus"],
+                "free": list(free), "sets": [],
+                "groups": {k: math.inf if v is None else v for k, v in groups.items()}}
+
+    def wall(self, text):
+        return text[text.index("double hbs_wall("):text.index("#include \"hb_compile_driver.h\"")]
+
+    def test_every_variant(self):
+        for forcing in ("constant", "step", "harmonic", "gaussian", "table"):
+            for ic in (0.0, 1e-2):
+                for zero in (False, True):
+                    with self.subTest(forcing=forcing, ic=ic, zero=zero):
+                        w = self.wall(scene_rhs.emit_thermal_solver(self.scene(forcing, ic, zero), "t.json"))
+                        self.assertEqual("hb_forcing_eval" in w, forcing not in ("constant", "step"))
+                        self.assertEqual("inv_c" in w, ic != 0.0)
+                        self.assertEqual("(void)dpB;" in w, ic == 0.0)
+                        for term in ("S_h", "mu_h", "E_", "el_"):
+                            self.assertEqual(term in w, not zero, term)
+        w = self.wall(scene_rhs.emit_thermal_solver(
+            self.scene("harmonic", 1e-2, False, ["medium.viscosity", "thermal.bubble_points"]), "t.json"))
+        self.assertIn("f_mu_h = F->g[HB_CS_MU_H]", w)
+        self.assertNotIn("hbs_c_mu_h", w)
+
+    def test_a_changed_equation_is_refused(self):
+        real = scene_rhs.km_wall_lhs_rhs
+
+        def other(x, v, ic, mu, S, pB, dpB, E, dE, pinf, dpinf):
+            lhs, rhs = real(x, v, ic, mu, S, pB, dpB, E, dE, pinf, dpinf)
+            return lhs, rhs + S * v / x  # a term the runtime does not have
+        scene_rhs.km_wall_lhs_rhs = other
+        try:
+            with self.assertRaisesRegex(scene_rhs.SceneError, "differs from km_wall_lhs_rhs"):
+                scene_rhs.emit_thermal_solver(self.scene("constant", 0.0, False), "t.json")
+        finally:
+            scene_rhs.km_wall_lhs_rhs = real
 
 
 if __name__ == "__main__":

@@ -42,10 +42,9 @@ static void usage(FILE *fp, const char *argv0, const hb_compiled_solver *S) {
   for (int i = 0; S->methods[i] != NULL; i++)
     fprintf(fp, " %s", S->methods[i]);
   fprintf(fp,
-          " (default %s). Output: the summary JSON\n"
-          "of `hyperbubble run`.  --check-rhs N compares this RHS (a thermal scene: its wall\n"
-          "equation) with the runtime's at N random states (worst error in ulps of the largest\n"
-          "term; exit 1 above 16).\n",
+          " (default %s).\nOutput: the summary JSON of `hyperbubble run`.  --check-rhs N compares\n"
+          "this RHS (a thermal scene: its wall equation) with the runtime's at N random states\n"
+          "(worst error in ulps of the largest term; exit 1 above 16).\n",
           S->default_method);
 }
 

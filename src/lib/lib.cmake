@@ -16,7 +16,8 @@ set(HB_RUNTIME_SOURCES
   ${_hb_rt_dir}/hb_thermal_jac.c
   ${_hb_rt_dir}/hb_toml.cpp
   # the library side of specialised solvers and kernels (hb_specialised.h, hb_compiled.h)
-  ${_hb_sp_dir}/compiled_main.c ${_hb_sp_dir}/hb_specialised.c)
+  ${_hb_sp_dir}/compiled_main.c ${_hb_sp_dir}/hb_specialised.c
+  ${_hb_sp_dir}/hb_specialised_thermal.c)
 
 # Everything but the model tables, as objects: the library adds the generated models
 # (hb_models); unit tests may add their own small registry instead.

@@ -35,9 +35,9 @@ import sympy as sp
 from sympy.codegen.ast import CodeBlock, Declaration, FunctionCall, Pointer, Type, Variable, real, value_const
 
 from derive.cescape import c_comment_text, c_string_literal
-from derive.cprinter import (AddressOf, Guard, HbCPrinter, Index, InlineFunction, Member, OrderedMul,
-                             c_statement, OutCall, ReturnValue, Store, Unused, const_double, cse_block,
-                             drop_unused, isfinite, statement_uses)
+from derive.cprinter import (AddressOf, Guard, HbCPrinter, Index, InlineFunction, Member, OrderedAdd,
+                             OrderedDiv, OrderedMul, OrderedSub, c_statement, OutCall, ReturnValue, Store, Unused, const_double, cse_block,
+                             drop_unused, isfinite, ordered_arith, statement_uses)
 from sympy.codegen.ast import String, Token
 
 GENERATOR = "hyperbubble derive scene_rhs 0.1.0 (python3 -m derive.scene_rhs)"
@@ -92,6 +92,8 @@ def free_groups(scene: dict) -> tuple[set[str], set[int]]:
                 raise SceneError(f"--free {key}: model '{scene['model']}' has no parameter '{name}'")
             params.add(names.index(name))
             groups.update(["L_min", "L_max"])
+        elif scene.get("thermal", False) and key.startswith(("thermal.", "bubble.", "forcing.")):
+            pass  # a thermal scene's field, initial state and p_inf(t) are the library's, read at run time
         elif key in STRUCTURAL:
             raise SceneError(f"--free {key}: sets the scales or the structure of the equation; "
                              "compile one solver per value")
@@ -351,6 +353,8 @@ def _banner(inputs: list[str], what: str) -> str:
 
 
 def emit_solver(scene: dict, json_name: str) -> str:
+    if scene.get("thermal", False):
+        return emit_thermal_solver(scene, json_name)
     e = _Emitter(scene, "hbs_")
     rhs = e.build()
     lane = e.build(lane=True)  # after build(): the folded constants are the scalar RHS's
@@ -364,6 +368,124 @@ def emit_solver(scene: dict, json_name: str) -> str:
             + ("#include \"hb_compile_sincos.h\"\n\n" if e.uses_sincos else "")
             + e.decls() + "\n" + e.meta() + "\n" + rhs
             + "\n#include \"hb_compile_driver.h\"\n")
+
+
+# ---------------------------------------------------------------- thermal scenes
+# A thermal scene (thermal.gas = "heat_transfer") keeps the library's gas field and stepper
+# (src/lib/hb_thermal.c, hb_solver.c); what is specialised is the wall equation km_wall of
+# src/lib/hb_equations.c with p_B and dp_B/dtau as inputs (km_wall_lhs_rhs), plugged into
+# hb_rhs_thermal (hb_cs_wall_fn, hb_specialised.h).  It is built from the Ordered* operations
+# (derive/cprinter.py) in km_wall's own order, so that with the groups folded (the compiler folds
+# 2.0 * S_h as the runtime computes it) and the terms of a group that is exactly 0 dropped (each
+# such term is +-0 where km_wall adds it, and a + (+-0) = a) it rounds as km_wall does, bit for
+# bit: the compiled solver's summary is `hyperbubble run`'s.  The tree is checked against
+# km_wall_lhs_rhs symbolically.
+
+
+def _o_add(a, b):
+    return a if b is None else OrderedAdd(a, b)
+
+
+def _o_sub(a, b):
+    return a if b is None else OrderedSub(a, b)
+
+
+def _o_div(a, b):
+    return None if a is None else OrderedDiv(a, b)
+
+
+def _o_mul(*fs):
+    """a * b * ... left to right; None (a group that is 0) makes it 0, a factor 1.0 is dropped
+    (exact)."""
+    if any(f is None for f in fs):
+        return None
+    fs = [f for f in fs if f != sp.Float(1.0)] or [sp.Float(1.0)]
+    return fs[0] if len(fs) == 1 else OrderedMul(*fs)
+
+
+def emit_thermal_solver(scene: dict, json_name: str) -> str:
+    """A compiled solver of a thermal scene: hbs_wall (hb_cs_wall_fn) + hb_compile_driver.h's
+    thermal path (HBS_THERMAL: the library's solver, hb_cs_solve_thermal)."""
+    e = _Emitter(scene, "hbs_")
+    # E(L) reads the model's parameters at run time (F->model: no constant folding of them, so
+    # E rounds as the runtime's call does); where E = 0 they stay folded (checked at run time)
+    elastic = not scene["elastic_zero"] or bool(e.free_params)
+    if elastic:
+        e.free_params = set(range(len(scene["params"])))
+    tau, x, v, pB, dpB = sp.symbols("tau x v pB dpB", real=True)
+    F, vp, lhs_p, el = sp.symbols("F vp lhs el_")
+    E, dE, pd, dpd, pinf_s, dpinf_s, pa = sp.symbols("E_ dE_ pd_ dpd_ pinf_ dpinf_ pa_", real=True)
+    st: list = [Declaration(Pointer(F, type=Type("hb_cs_params"), value=vp))]
+    val: dict[str, sp.Expr] = {}  # the groups' symbols, for the check against km_wall_lhs_rhs
+
+    def grp(name):
+        g = e.g(name)
+        if g == 0:
+            return None
+        if name in e.free:
+            sym = sp.Symbol(f"f_{name}", real=True)
+            st.append(const_double(sym, Index(Member.make(F, "g", arrow=True), sp.Symbol(ENUM[name]))))
+        else:
+            sym = sp.Symbol(f"hbs_c_{name}", real=True)
+            e.consts[name] = float(scene["groups"][name])  # 1 too: kept as the named constant
+        val[name] = sym
+        return sym
+    ic, mu, S = grp("inv_c"), grp("mu_h"), grp("S_h")
+    p0 = Member.make(F, "p0", arrow=True)
+    Ev, dEv = (E, dE) if elastic else (None, None)
+    if elastic:
+        st += [OutCall("hb_elastic", [el], FunctionCall(f"hb_{scene['model']}_elastic",
+                                                        [x, Member.make(F, "model", arrow=True), AddressOf(el)])),
+               const_double(E, OrderedDiv(Member.make(el, "E"), p0)),
+               const_double(dE, OrderedDiv(Member.make(el, "dE_dL"), p0))]
+    ftype = scene["forcing"]
+    if ftype == "constant":
+        pinf, dpinf = sp.Float(1.0), None
+    elif ftype == "step":
+        pinf, dpinf = grp("pstep_h"), None
+    else:  # the runtime's p_inf(t) (hb_forcing_eval), scaled as km_wall scales it
+        ts = grp("tscale")
+        pinf, dpinf = pinf_s, dpinf_s
+        st += [OutCall("double", [pd, dpd], FunctionCall("hb_forcing_eval", [
+                   Member.make(F, "forcing", arrow=True), OrderedMul(tau, ts), AddressOf(pd), AddressOf(dpd)])),
+               const_double(pinf_s, OrderedDiv(pd, p0)),
+               const_double(dpinf_s, OrderedDiv(OrderedMul(dpd, ts), p0))]
+    f1, f2, f3, f4, f15 = (sp.Float(c) for c in (1.0, 2.0, 3.0, 4.0, 1.5))
+    xx = OrderedMul(x, x)
+    pa_t = _o_sub(_o_sub(_o_sub(pB, _o_div(_o_mul(f2, S), x)), _o_div(_o_mul(f4, mu, v), x)), Ev)  # (2.20)
+    lhs_t = _o_add(_o_mul(_o_sub(f1, _o_mul(v, ic)), x), _o_mul(f4, mu, ic))
+    inner = _o_sub(_o_sub(_o_add(_o_add(dpB, _o_div(_o_mul(f2, S, v), xx)), _o_div(_o_mul(f4, mu, v, v), xx)),
+                          _o_mul(dEv, v)), dpinf)
+    rhs_t = _o_add(_o_sub(_o_mul(_o_add(f1, _o_mul(v, ic)), _o_sub(pa, pinf)),
+                          _o_mul(f15, _o_sub(f1, _o_div(_o_mul(v, ic), f3)), v, v)),
+                   _o_mul(x, ic, inner))
+    # the tree is km_wall_lhs_rhs with the dropped groups 0
+    z = sp.Integer(0)
+    ref = km_wall_lhs_rhs(x, v, val.get("inv_c", z), val.get("mu_h", z), val.get("S_h", z), pB, dpB,
+                          E if elastic else z, dE if elastic else z, ordered_arith(pinf),
+                          dpinf if dpinf is not None else z)
+    mine = [ordered_arith(lhs_t), ordered_arith(rhs_t).subs(pa, ordered_arith(pa_t))]
+    if any(sp.simplify(a - b) != 0 for a, b in zip(mine, ref)):
+        raise SceneError("internal error: the thermal wall equation differs from km_wall_lhs_rhs")
+    st += [const_double(pa, pa_t), Store(Index(lhs_p, 0), lhs_t), ReturnValue(rhs_t)]
+    st = drop_unused(st)
+    used = set().union(*(statement_uses(t) for t in st))
+    st[0:0] = [Unused(a) for a in (tau, dpB, vp) if a not in used and not (a == vp and F in used)]
+    e.consts = {k: c for k, c in e.consts.items() if sp.Symbol(f"hbs_c_{k}", real=True) in used}
+    fn = InlineFunction("double", "hbs_wall", [Variable(tau, type=real), Variable(x, type=real),
+                                               Variable(v, type=real), Variable(pB, type=real),
+                                               Variable(dpB, type=real), Pointer(lhs_p, type=real),
+                                               Pointer(vp, type=Type("void"))], CodeBlock(*st))
+    return (_banner([json_name], "Specialised solver for one thermal scene (wall equation).")
+            + "#define _POSIX_C_SOURCE 200809L\n#include <math.h>\n#include <stddef.h>\n\n"
+            + "#include \"hb_specialised.h\"\n"
+            + f"#include \"hb_model_{scene['model']}.h\"\n\n"
+            + "#define HBS_THERMAL 1\n"
+            + e.decls() + "\n" + e.meta()
+            + "\n/* the wall equation of src/lib/hb_equations.c km_wall, (2.19)-(2.20), for the gas field's\n"
+            " * p_B and dp_B/dtau (hb_cs_wall_fn), in km_wall's order of operations, folded groups,\n"
+            " * terms of the groups that are 0 dropped */\n"
+            + c_statement(fn) + "\n#include \"hb_compile_driver.h\"\n")
 
 
 def emit_check(scenes: list[tuple[str, dict]]) -> str:
@@ -424,6 +546,8 @@ def _load(path: str) -> dict:
     if "method" in s:
         need("method", str, "a string")
     need("elastic_zero", bool, "true or false")
+    if "thermal" in s:
+        need("thermal", bool, "true or false")
     for key in ("free", "sets", "param_names"):
         if key in s or key == "param_names":
             if not isinstance(s.get(key), list) or not all(isinstance(k, str) for k in s[key]):

@@ -38,11 +38,48 @@ static void usage(FILE *fp, const char *argv0, const hb_compiled_solver *S) {
   for (int i = 0; S->free_keys[i] != NULL; i++) {
     fprintf(fp, "%s%s", i ? ", " : "", S->free_keys[i]);
   }
+  fprintf(fp, "%s).\nMethods:", S->free_keys[0] ? "" : "none");
+  for (int i = 0; S->methods[i] != NULL; i++)
+    fprintf(fp, " %s", S->methods[i]);
   fprintf(fp,
-          "%s).\nMethods: dopri5 tsit5 vern65 dop853 (default %s). Output: the summary JSON\n"
-          "of `hyperbubble run`.  --check-rhs N compares this RHS with the runtime's at N\n"
-          "random states (worst error in ulps of the largest term; exit 1 above 16).\n",
-          S->free_keys[0] ? "" : "none", S->default_method);
+          " (default %s).\nOutput: the summary JSON of `hyperbubble run`.  --check-rhs N compares\n"
+          "this RHS (a thermal scene: its wall equation) with the runtime's at N random states\n"
+          "(worst error in ulps of the largest term; exit 1 above 16).\n",
+          S->default_method);
+}
+
+/* A thermal scene's wall equation (S->wall) against the runtime's km_wall at n random states:
+ * x log-uniform in the model's domain within [0.05, 20], v in [-20, 20], p_B log-uniform in
+ * [1e-3, 1e3], dp_B/dtau in [-1e4, 1e4], tau in [0, tau_end]; Rddot's error in ulps of the
+ * largest term (as hb_cs_compare_rhs).  *n_same counts the bit-identical ones. */
+static double compare_wall(const hb_compiled_solver *S, const hb_config *cfg, hb_forcing *forcing,
+                           hb_cs_params *F, int n, int *n_ok, int *n_same) {
+  hb_rhs_ctx c;
+  hb_rhs_setup(&c, cfg, forcing);
+  const double lo = log(fmax(c.L_min * 1.0001, 0.05)), hi = log(fmin(c.L_max / 1.0001, 20.0));
+  const double tau_end = cfg->t_end / c.tscale;
+  unsigned long long seed = 12345u;
+  double worst = 0.0;
+  *n_ok = *n_same = 0;
+  for (int i = 0; i < n; i++) {
+    const double x = exp(lo + (hi - lo) * hb_cs_uniform(&seed));
+    const double v = 40.0 * hb_cs_uniform(&seed) - 20.0;
+    const double pB = exp(log(1e-3) + log(1e6) * hb_cs_uniform(&seed));
+    const double dpB = 2e4 * hb_cs_uniform(&seed) - 1e4;
+    const double tau = tau_end * hb_cs_uniform(&seed);
+    double lg, ls, scale;
+    const double rg = hb_rhs_wall(&c, tau, x, v, pB, dpB, &lg, &scale);
+    const double rs = S->wall(tau, x, v, pB, dpB, &ls, F);
+    if (!isfinite(rg / lg) || !(lg > 0.0))
+      continue;
+    (*n_ok)++;
+    const double dg = rg / lg, ds = rs / ls;
+    *n_same += memcmp(&dg, &ds, sizeof dg) == 0 && memcmp(&lg, &ls, sizeof lg) == 0;
+    const double ulp = scale / lg * 0x1.0p-52;
+    const double e = fabs(ds - dg) / (ulp > 0.0 ? ulp : 0x1.0p-1074);
+    worst = isfinite(ds) && e <= worst ? worst : isfinite(ds) ? e : HUGE_VAL;
+  }
+  return worst;
 }
 
 /* --time-rhs N: ns per evaluation of the generic (hb_rhs, through a pointer) and of this
@@ -87,6 +124,52 @@ static int time_rhs(const hb_compiled_solver *S, const hb_config *cfg, hb_forcin
          n, best_g, best_s, sink);
   free(ys);
   free(ts);
+  return 0;
+}
+
+/* --time-rhs N of a thermal scene: ns per evaluation of the runtime's wall equation (km_wall,
+ * through hb_rhs_wall) and of this specialised one, as time_rhs (p_B in [0.1, 10], dp_B/dtau in
+ * [-10, 10]).  The field's right-hand side around them is the library's either way. */
+static int time_wall(const hb_compiled_solver *S, const hb_config *cfg, hb_forcing *forcing,
+                     hb_cs_params *F, long n) {
+  double(*ys)[5] = malloc(1024 * sizeof *ys);
+  if (ys == NULL)
+    return 2;
+  unsigned long long seed = 99u;
+  hb_rhs_ctx c;
+  hb_rhs_setup(&c, cfg, forcing);
+  const double tau_end = cfg->t_end / c.tscale;
+  for (int i = 0; i < 1024; i++) {
+    ys[i][0] = 0.5 + 1.5 * hb_cs_uniform(&seed);
+    ys[i][1] = 4.0 * hb_cs_uniform(&seed) - 2.0;
+    ys[i][2] = 0.1 + 9.9 * hb_cs_uniform(&seed);
+    ys[i][3] = 20.0 * hb_cs_uniform(&seed) - 10.0;
+    ys[i][4] = tau_end * hb_cs_uniform(&seed);
+  }
+  double (*volatile generic)(const hb_rhs_ctx *, double, double, double, double, double, double *,
+                             double *) = hb_rhs_wall;
+  hb_cs_wall_fn volatile special = S->wall;
+  double best_g = HUGE_VAL, best_s = HUGE_VAL, sink = 0.0;
+  for (int pass = 0; pass < 5; pass++) {
+    double lhs;
+    double t0 = now_s();
+    for (long k = 0; k < n; k++) {
+      const double *y = ys[k & 1023];
+      sink += generic(&c, y[4], y[0], y[1], y[2], y[3], &lhs, NULL) / lhs;
+    }
+    double t1 = now_s();
+    for (long k = 0; k < n; k++) {
+      const double *y = ys[k & 1023];
+      sink += special(y[4], y[0], y[1], y[2], y[3], &lhs, F) / lhs;
+    }
+    double t2 = now_s();
+    best_g = fmin(best_g, (t1 - t0) / (double)n * 1e9);
+    best_s = fmin(best_s, (t2 - t1) / (double)n * 1e9);
+  }
+  printf("{\"evaluations\": %ld, \"ns_generic\": %.4g, \"ns_specialised\": %.4g, \"sink\": %.3g, "
+         "\"equation\": \"wall\"}\n",
+         n, best_g, best_s, sink);
+  free(ys);
   return 0;
 }
 
@@ -288,8 +371,17 @@ static int run_scene(const hb_compiled_solver *S, const char *argv0, hb_scene *s
     int rc = S->check_scene(cfg, F.g, err, sizeof err);
     if (rc != 0) {
       fprintf(stderr, "%s: %s\n", argv0, err);
+    } else if (S->wall != NULL && time_n > 0) {
+      rc = time_wall(S, cfg, forcing, &F, time_n);
     } else if (time_n > 0) {
       rc = time_rhs(S, cfg, forcing, &F, time_n);
+    } else if (S->wall != NULL) {
+      int n_ok = 0, n_same = 0;
+      double worst = compare_wall(S, cfg, forcing, &F, (int)check, &n_ok, &n_same);
+      printf("{\"states\": %ld, \"accepted\": %d, \"bit_identical\": %d, \"worst_ulps\": %.3g, "
+             "\"equation\": \"wall\"}\n",
+             check, n_ok, n_same, worst);
+      rc = (worst <= 16.0 && n_ok > 0) ? 0 : 1;
     } else {
       int n_ok = 0, n_mis = 0;
       double worst = hb_cs_compare_rhs(cfg, forcing, S->rhs, &F, (int)check, 12345u, &n_ok, &n_mis);
@@ -391,7 +483,10 @@ int hb_compiled_main(int argc, char **argv, const hb_compiled_solver *S) {
     }
   }
   if (!known_method(S, method)) {
-    fprintf(stderr, "%s: unknown method %s (dopri5 tsit5 vern65 dop853)\n", argv[0], method);
+    fprintf(stderr, "%s: unknown method %s (", argv[0], method);
+    for (int i = 0; S->methods[i] != NULL; i++)
+      fprintf(stderr, "%s%s", i ? " " : "", S->methods[i]);
+    fprintf(stderr, ")\n");
     return 2;
   }
   char err[1024];

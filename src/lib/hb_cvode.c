@@ -63,6 +63,158 @@ static int rhs_cb(sunrealtype t, N_Vector y, N_Vector ydot, void *data) {
   return st == 0 ? 0 : (st > 0 ? st : 1); /* positive: recoverable, CVODE shrinks the step */
 }
 
+/* CVODE's vector and matrix arithmetic, compiled here: Debian's libsundials 6.4.1 is built
+ * without optimisation, and its N_VLinearSum alone (~25 calls a step: the predictor's Pascal
+ * triangle, the Newton residuals, the corrections) took 21% of a thermal run
+ * (docs/thermal_performance.md).  Each op computes, element by element, exactly what the serial
+ * implementation (nvector_serial.c, sunmatrix_dense.c) computes, so a run is unchanged to the
+ * bit; the reductions keep its order of summation. */
+static void nv_linearsum(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_Vector z) {
+  const sunindextype n = NV_LENGTH_S(x);
+  const sunrealtype *xd = NV_DATA_S(x), *yd = NV_DATA_S(y);
+  sunrealtype *zd = NV_DATA_S(z);
+  /* the serial special cases (axpy, sums and differences with a or b = +-1) all equal
+   * a x + b y exactly; only a = b and a = -b (a != +-1) scale a sum or difference */
+  if (a == b && a != 1.0 && a != -1.0) {
+    for (sunindextype i = 0; i < n; i++) {
+      zd[i] = a * (xd[i] + yd[i]);
+    }
+  } else if (a == -b && a != 1.0 && a != -1.0) {
+    for (sunindextype i = 0; i < n; i++) {
+      zd[i] = a * (xd[i] - yd[i]);
+    }
+  } else {
+    for (sunindextype i = 0; i < n; i++) {
+      zd[i] = a * xd[i] + b * yd[i];
+    }
+  }
+}
+
+static void nv_const(sunrealtype c, N_Vector z) {
+  const sunindextype n = NV_LENGTH_S(z);
+  sunrealtype *zd = NV_DATA_S(z);
+  for (sunindextype i = 0; i < n; i++) {
+    zd[i] = c;
+  }
+}
+
+static void nv_scale(sunrealtype c, N_Vector x, N_Vector z) {
+  const sunindextype n = NV_LENGTH_S(x);
+  const sunrealtype *xd = NV_DATA_S(x);
+  sunrealtype *zd = NV_DATA_S(z);
+  for (sunindextype i = 0; i < n; i++) {
+    zd[i] = c * xd[i]; /* = x, -x for c = 1, -1, as the serial copy and negation */
+  }
+}
+
+static void nv_abs(N_Vector x, N_Vector z) {
+  const sunindextype n = NV_LENGTH_S(x);
+  const sunrealtype *xd = NV_DATA_S(x);
+  sunrealtype *zd = NV_DATA_S(z);
+  for (sunindextype i = 0; i < n; i++) {
+    zd[i] = fabs(xd[i]);
+  }
+}
+
+static void nv_inv(N_Vector x, N_Vector z) {
+  const sunindextype n = NV_LENGTH_S(x);
+  const sunrealtype *xd = NV_DATA_S(x);
+  sunrealtype *zd = NV_DATA_S(z);
+  for (sunindextype i = 0; i < n; i++) {
+    zd[i] = 1.0 / xd[i];
+  }
+}
+
+static void nv_addconst(N_Vector x, sunrealtype b, N_Vector z) {
+  const sunindextype n = NV_LENGTH_S(x);
+  const sunrealtype *xd = NV_DATA_S(x);
+  sunrealtype *zd = NV_DATA_S(z);
+  for (sunindextype i = 0; i < n; i++) {
+    zd[i] = xd[i] + b;
+  }
+}
+
+static void nv_prod(N_Vector x, N_Vector y, N_Vector z) {
+  const sunindextype n = NV_LENGTH_S(x);
+  const sunrealtype *xd = NV_DATA_S(x), *yd = NV_DATA_S(y);
+  sunrealtype *zd = NV_DATA_S(z);
+  for (sunindextype i = 0; i < n; i++) {
+    zd[i] = xd[i] * yd[i];
+  }
+}
+
+static sunrealtype nv_wsqrsum(N_Vector x, N_Vector w) {
+  const sunindextype n = NV_LENGTH_S(x);
+  const sunrealtype *xd = NV_DATA_S(x), *wd = NV_DATA_S(w);
+  sunrealtype sum = 0.0;
+  for (sunindextype i = 0; i < n; i++) {
+    const sunrealtype p = xd[i] * wd[i];
+    sum += p * p;
+  }
+  return sum;
+}
+
+static sunrealtype nv_wrmsnorm(N_Vector x, N_Vector w) {
+  const sunrealtype s = nv_wsqrsum(x, w) / (sunrealtype)NV_LENGTH_S(x);
+  return s <= 0.0 ? 0.0 : sqrt(s); /* SUNRsqrt */
+}
+
+static void fast_vector_ops(N_Vector v) {
+  v->ops->nvlinearsum = nv_linearsum;
+  v->ops->nvconst = nv_const;
+  v->ops->nvscale = nv_scale;
+  v->ops->nvabs = nv_abs;
+  v->ops->nvinv = nv_inv;
+  v->ops->nvaddconst = nv_addconst;
+  v->ops->nvprod = nv_prod;
+  v->ops->nvwrmsnorm = nv_wrmsnorm;
+  v->ops->nvwsqrsumlocal = nv_wsqrsum;
+}
+
+static void fast_matrix_ops(SUNMatrix A);
+
+static SUNMatrix sm_clone(SUNMatrix A) { /* CVODE's saved Jacobian: with these ops too */
+  SUNMatrix B = SUNDenseMatrix(SM_ROWS_D(A), SM_COLUMNS_D(A), A->sunctx);
+  if (B != NULL) {
+    fast_matrix_ops(B);
+  }
+  return B;
+}
+
+static int sm_zero(SUNMatrix A) {
+  memset(SM_DATA_D(A), 0, (size_t)SM_LDATA_D(A) * sizeof(sunrealtype));
+  return SUNMAT_SUCCESS;
+}
+
+static int sm_copy(SUNMatrix A, SUNMatrix B) {
+  if (SM_LDATA_D(A) != SM_LDATA_D(B)) {
+    return SUNMAT_ILL_INPUT;
+  }
+  memcpy(SM_DATA_D(B), SM_DATA_D(A), (size_t)SM_LDATA_D(A) * sizeof(sunrealtype));
+  return SUNMAT_SUCCESS;
+}
+
+static int sm_scaleaddi(sunrealtype c, SUNMatrix A) { /* A = c A + I */
+  const sunindextype m = SM_ROWS_D(A), n = SM_COLUMNS_D(A);
+  for (sunindextype j = 0; j < n; j++) {
+    sunrealtype *col = SM_COLUMN_D(A, j);
+    for (sunindextype i = 0; i < m; i++) {
+      col[i] *= c;
+    }
+    if (j < m) {
+      col[j] += 1.0;
+    }
+  }
+  return SUNMAT_SUCCESS;
+}
+
+static void fast_matrix_ops(SUNMatrix A) {
+  A->ops->clone = sm_clone;
+  A->ops->zero = sm_zero;
+  A->ops->copy = sm_copy;
+  A->ops->scaleaddi = sm_scaleaddi;
+}
+
 /* The caller's row-major dfdy into SUNDIALS' column-major dense matrix. */
 static int jac_cb(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *data, N_Vector t1,
                   N_Vector t2, N_Vector t3) {
@@ -224,6 +376,9 @@ hb_cvode *hb_cvode_alloc(size_t n, hb_cvode_rhs f, hb_cvode_jac jac, void *ctx, 
     hb_cvode_free(cv);
     return NULL;
   }
+  fast_vector_ops(cv->y); /* before CVodeInit, which clones its vectors from y */
+  fast_vector_ops(cv->dky);
+  fast_matrix_ops(cv->A); /* before CVodeSetLinearSolver, which clones the saved Jacobian */
   N_VConst(1.0, cv->y);
   cv->ls = ls_new(cv);
   if (cv->ls == NULL || CVodeInit(cv->mem, rhs_cb, 0.0, cv->y) != CV_SUCCESS ||

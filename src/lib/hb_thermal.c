@@ -51,6 +51,8 @@ void hb_thermal_free(hb_thermal *th) {
   free(th->y);
   free(th->d1);
   free(th->d2);
+  free(th->d1t);
+  free(th->e1t);
   free(th->w);
   free(th->tp);
   free(th->s);
@@ -58,6 +60,15 @@ void hb_thermal_free(hb_thermal *th) {
   free(th->e2);
   free(th->f);
   free(th);
+}
+
+/* a (n x n, row-major) transposed into t */
+static void transpose(int n, const double *a, double *t) {
+  for (int i = 0; i < n; i++) {
+    for (int k = 0; k < n; k++) {
+      t[(size_t)k * n + i] = a[(size_t)i * n + k];
+    }
+  }
 }
 
 /* Full Chebyshev differentiation matrix on M + 1 points (cheb.m, with the negative-sum
@@ -179,6 +190,14 @@ static int medium_grid(hb_thermal *th, int fd2, double L) {
   free(xi);
   free(D);
   free(D2);
+  th->e1t = malloc((size_t)(2 * M * M + 2 * M) * sizeof *th->e1t);
+  if (th->e1t == NULL) {
+    return HB_E_NOMEM;
+  }
+  th->e2t = th->e1t + (size_t)M * M;
+  th->ma = th->e2t + (size_t)M * M;
+  transpose(M, th->e1, th->e1t);
+  transpose(M, th->e2, th->e2t);
   return 0;
 }
 
@@ -250,6 +269,14 @@ int hb_thermal_alloc(const hb_config *cfg, double R0, double U, double p0, hb_th
   if (cfg->thermal_fd2) {
     fd2_grid(th);
   }
+  th->d1t = malloc((size_t)2 * N * N * sizeof *th->d1t);
+  if (th->d1t == NULL) {
+    hb_thermal_free(th);
+    return HB_E_NOMEM;
+  }
+  th->d2t = th->d1t + (size_t)N * N;
+  transpose(N, th->d1, th->d1t);
+  transpose(N, th->d2, th->d2t);
   if (cfg->medium_conduction) {
     th->m = cfg->medium_points;
     th->dim += (size_t)th->m - 2;
@@ -454,13 +481,22 @@ double hb_thermal_wall_vapour(const hb_thermal *th, const double *y) {
 static void medium_rhs(const hb_thermal *th, const double *y, double ew, double *dydt) {
   const int N = th->n, M = th->m;
   const double x = y[0], v = y[1], *psi = y + 2 + N - 1;
+  double *pa = th->ma, *pb = th->ma + M;
+  /* psi_s = E1 psi, psi_ss = E2 psi as sums of columns (each node's terms in the order of
+   * k, as a row's dot product); node M-1, r = infinity, has psi = 0 */
   for (int i = 1; i < M - 1; i++) {
-    const double *r1 = th->e1 + (size_t)i * M, *r2 = th->e2 + (size_t)i * M;
-    double a = r1[0] * ew, b = r2[0] * ew;
-    for (int k = 1; k < M - 1; k++) { /* node M-1, r = infinity, has psi = 0 */
-      a += r1[k] * psi[k];
-      b += r2[k] * psi[k];
+    pa[i] = th->e1t[i] * ew;
+    pb[i] = th->e2t[i] * ew;
+  }
+  for (int k = 1; k < M - 1; k++) {
+    const double *c1 = th->e1t + (size_t)k * M, *c2 = th->e2t + (size_t)k * M, t = psi[k];
+    for (int i = 1; i < M - 1; i++) {
+      pa[i] += c1[i] * t;
+      pb[i] += c2[i] * t;
     }
+  }
+  for (int i = 1; i < M - 1; i++) {
+    const double a = pa[i], b = pb[i];
     const double si = th->s[i], s3 = si * si * si;
     dydt[2 + N - 1 + i] = v / x * (si - 1.0 / (si * si)) * a +
                           th->chim / (x * x) * (b + 2.0 * a / si) +
@@ -498,19 +534,24 @@ static int rhs_vapour(hb_thermal *th, const double *y, double *dp_out, double *d
     const double t = theta_of(th, phi), Kg = th->ka * t + th->kb, Kv = th->kva * t + th->kvb;
     th->f[j] = (k * Kv + (1.0 - k) * Kg) / Kg;
   }
+  /* the five products as sums of columns (hb_thermal_rhs), each node's terms in the order of
+   * k; node 0 holds phi_w and k_w */
+  double *tp = th->tp, *tpp = th->tpp, *cp = th->cp, *cpp = th->cpp, *fp = th->fp;
   for (int i = 0; i < N; i++) {
-    const double *r1 = th->d1 + (size_t)i * N, *r2 = th->d2 + (size_t)i * N;
-    double a = r1[0] * phi_w, b = r2[0] * phi_w, c1 = r1[0] * kw, c2 = r2[0] * kw, fa = 0.0;
-    for (int k = 0; k < N; k++) {
-      fa += r1[k] * th->f[k];
+    const double c1 = th->d1t[i], c2 = th->d2t[i];
+    tp[i] = c1 * phi_w, tpp[i] = c2 * phi_w, cp[i] = c1 * kw, cpp[i] = c2 * kw;
+    fp[i] = 0.0 + c1 * th->f[0];
+  }
+  for (int k = 1; k < N; k++) {
+    const double *c1 = th->d1t + (size_t)k * N, *c2 = th->d2t + (size_t)k * N;
+    const double t = y[2 + k], kt = kk[k], ft = th->f[k];
+    for (int i = 0; i < N; i++) {
+      tp[i] += c1[i] * t;
+      tpp[i] += c2[i] * t;
+      cp[i] += c1[i] * kt;
+      cpp[i] += c2[i] * kt;
+      fp[i] += c1[i] * ft;
     }
-    for (int k = 1; k < N; k++) {
-      a += r1[k] * y[2 + k];
-      b += r2[k] * y[2 + k];
-      c1 += r1[k] * kk[k];
-      c2 += r2[k] * kk[k];
-    }
-    th->tp[i] = a, th->tpp[i] = b, th->cp[i] = c1, th->cpp[i] = c2, th->fp[i] = fa;
   }
   const double mw = 1.0 + kw * (rv - 1.0);
   const double dp = 3.0 / x *
@@ -556,16 +597,20 @@ int hb_thermal_rhs(hb_thermal *th, const double *y, double *dp_out, double *dydt
     }
     phi_w = ew * (1.0 + 0.5 * th->ka * ew); /* (T5) */
   }
+  /* phi' = D1 phi, phi'' = D2 phi as sums of columns: each node's terms added in the order
+   * of k, as a row's dot product would, but the loop over the nodes vectorises (a dot
+   * product's serial sum does not without reassociation); node 0, the wall, has phi_w */
+  double *tp = th->tp, *tpp = th->tpp;
   for (int i = 0; i < N; i++) {
-    const double *r1 = th->d1 + (size_t)i * N, *r2 = th->d2 + (size_t)i * N;
-    double a = M > 0 ? r1[0] * phi_w : 0.0, b = M > 0 ? r2[0] * phi_w : 0.0;
-    for (int k = 1; k < N; k++) { /* node 0, the wall, has phi = phi_w */
-      const double t = y[2 + k];
-      a += r1[k] * t;
-      b += r2[k] * t;
+    tp[i] = M > 0 ? th->d1t[i] * phi_w : 0.0;
+    tpp[i] = M > 0 ? th->d2t[i] * phi_w : 0.0;
+  }
+  for (int k = 1; k < N; k++) {
+    const double *c1 = th->d1t + (size_t)k * N, *c2 = th->d2t + (size_t)k * N, t = y[2 + k];
+    for (int i = 0; i < N; i++) {
+      tp[i] += c1[i] * t;
+      tpp[i] += c2[i] * t;
     }
-    th->tp[i] = a;
-    th->tpp[i] = b;
   }
   const double dp = 3.0 / x * ((g - 1.0) * chi * th->tp[0] / x - g * p * v); /* (T1) */
   *dp_out = dp;

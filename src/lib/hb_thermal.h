@@ -39,6 +39,9 @@ typedef struct hb_thermal {
   double *d2;       /* N x N: d^2/dy^2 on even functions */
   double *w;        /* N weights: int_0^1 y^2 f dy = sum w_j f_j (Clenshaw-Curtis, folded) */
   double *tp, *tpp; /* work: phi', phi'' at the nodes */
+  /* d1, d2 transposed (column k of d1 at d1t + k N): the right-hand side's products as sums
+   * of columns, which vectorise in the same order of summation */
+  double *d1t, *d2t;
   /* medium conduction (m = 0: the cold-liquid wall, T(R) = T_inf) */
   int m;       /* M medium nodes, wall and r = infinity included */
   double km;   /* K_m/K(T_inf): the flux ratio at the wall (M3) */
@@ -47,6 +50,8 @@ typedef struct hb_thermal {
   double *s;   /* M nodes r/R (node M-1: infinity, stored as 0 and never used) */
   double *e1;  /* M x M: d/ds, s = r/R (the map folded in) */
   double *e2;  /* M x M: d^2/ds^2 */
+  /* e1, e2 transposed, and work: psi_s, psi_ss at the nodes (2 M) */
+  double *e1t, *e2t, *ma;
   /* mass transfer (mt = 0: a dry gas); state (x, v, p, phi_1 .. phi_{N-1}, k_1 .. k_{N-1}),
    * the wall's k_0 at saturation from p (docs/thermal.md (V1)-(V6)) */
   int mt;

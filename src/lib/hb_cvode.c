@@ -9,10 +9,12 @@
  * is the weighted RMS norm with w_i = 1/(rtol |y_i| + atol), the same tolerances as the
  * other methods' D_i = atol + rtol |y_i|.
  *
- * The linear solves: CVODE forms M in its dense SUNMatrix; the LU factors and the solves are
- * GSL's (gsl_linalg_LU_decomp/_svx, behind SUNDIALS' interface for a custom direct solver):
- * Debian's libsundials 6.4.1 is built without optimisation, and its dense GETRF/GETRS took 40%
- * of a thermal run (docs/thermal_performance.md), GSL's LU a tenth of that.
+ * The linear solves: CVODE forms M in its dense SUNMatrix; the LU factors (partial pivoting,
+ * in place, column by column as LAPACK's dgetf2) and the solves are this file's, behind
+ * SUNDIALS' interface for a custom direct solver: Debian's libsundials 6.4.1 is built without
+ * optimisation, and its dense GETRF/GETRS took 40% of a thermal run, GSL's LU (row-major, so
+ * a copy of M, and serial dot products in its triangular solves) still 20%
+ * (docs/thermal_performance.md); the column operations here vectorise.
  */
 #include "hb_cvode.h"
 
@@ -20,9 +22,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-
-#include <gsl/gsl_linalg.h>
-#include <gsl/gsl_permutation.h>
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
@@ -52,9 +51,8 @@ struct hb_cvode {
   SUNLinearSolver ls;
   int initialised;
   double *rowmajor, *dfdt; /* the caller's Jacobian before its transposition (n x n, n) */
-  gsl_matrix *lu;          /* M = I - gamma J, row-major, factored in place */
-  gsl_permutation *perm;
-  char msg[200]; /* CVODE's last error message */
+  sunindextype *piv;       /* the LU's row interchanges: row k with piv[k] at step k */
+  char msg[200];           /* CVODE's last error message */
 };
 
 static int rhs_cb(sunrealtype t, N_Vector y, N_Vector ydot, void *data) {
@@ -262,40 +260,89 @@ static void err_cb(int code, const char *module, const char *function, char *msg
   }
 }
 
-/* The direct solver: LU of M with partial pivoting (GSL). */
+/* The direct solver: LU of M with partial pivoting. */
 static SUNLinearSolver_Type ls_type(SUNLinearSolver S) {
   (void)S;
   return SUNLINEARSOLVER_DIRECT;
 }
 
+/* P M = L U in place in A (CVODE forms A anew before each setup, as for SUNDIALS' own dense
+ * solver): at step k the largest |a_ik|, i >= k, is the pivot, the column below it is scaled
+ * to L's, and the trailing columns are updated as axpys on contiguous columns. */
 static int ls_setup(SUNLinearSolver S, SUNMatrix A) {
   hb_cvode *cv = S->content;
-  const size_t n = cv->n;
-  for (size_t j = 0; j < n; j++) {
-    const sunrealtype *col = SUNDenseMatrix_Column(A, (sunindextype)j);
-    for (size_t i = 0; i < n; i++) {
-      gsl_matrix_set(cv->lu, i, j, col[i]);
+  const sunindextype n = (sunindextype)cv->n;
+  sunrealtype **a = SM_COLS_D(A);
+  for (sunindextype k = 0; k < n; k++) {
+    sunrealtype *ck = a[k];
+    sunindextype l = k;
+    for (sunindextype i = k + 1; i < n; i++) {
+      if (fabs(ck[i]) > fabs(ck[l])) {
+        l = i;
+      }
     }
-  }
-  int sign = 0;
-  if (gsl_linalg_LU_decomp(cv->lu, cv->perm, &sign) != GSL_SUCCESS) {
-    return 1;
-  }
-  for (size_t i = 0; i < n; i++) {
-    if (gsl_matrix_get(cv->lu, i, i) == 0.0) {
-      return (int)i + 1; /* singular: recoverable, CVODE shrinks the step and refactors */
+    cv->piv[k] = l;
+    if (ck[l] == 0.0) {
+      return (int)k + 1; /* singular: recoverable, CVODE shrinks the step and refactors */
+    }
+    if (l != k) {
+      for (sunindextype j = 0; j < n; j++) {
+        const sunrealtype t = a[j][l];
+        a[j][l] = a[j][k];
+        a[j][k] = t;
+      }
+    }
+    const sunrealtype r = 1.0 / ck[k];
+    for (sunindextype i = k + 1; i < n; i++) {
+      ck[i] *= r;
+    }
+    for (sunindextype j = k + 1; j < n; j++) {
+      sunrealtype *cj = a[j];
+      const sunrealtype akj = cj[k];
+      if (akj != 0.0) {
+        for (sunindextype i = k + 1; i < n; i++) {
+          cj[i] -= akj * ck[i];
+        }
+      }
     }
   }
   return 0;
 }
 
+/* x = M^-1 b with the factors of ls_setup: the interchanges, L (unit) forwards, U backwards,
+ * each column once. */
 static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, sunrealtype tol) {
-  (void)A;
   (void)tol;
   hb_cvode *cv = S->content;
-  N_VScale(1.0, b, x);
-  gsl_vector_view xv = gsl_vector_view_array(N_VGetArrayPointer(x), cv->n);
-  return gsl_linalg_LU_svx(cv->lu, cv->perm, &xv.vector) == GSL_SUCCESS ? 0 : 1;
+  const sunindextype n = (sunindextype)cv->n;
+  sunrealtype **a = SM_COLS_D(A), *xd = NV_DATA_S(x);
+  if (x != b) {
+    memcpy(xd, NV_DATA_S(b), (size_t)n * sizeof *xd);
+  }
+  for (sunindextype k = 0; k < n; k++) {
+    const sunindextype l = cv->piv[k];
+    if (l != k) {
+      const sunrealtype t = xd[l];
+      xd[l] = xd[k];
+      xd[k] = t;
+    }
+  }
+  for (sunindextype k = 0; k < n - 1; k++) {
+    const sunrealtype *ck = a[k], xk = xd[k];
+    for (sunindextype i = k + 1; i < n; i++) {
+      xd[i] -= ck[i] * xk;
+    }
+  }
+  for (sunindextype k = n - 1; k > 0; k--) {
+    const sunrealtype *ck = a[k];
+    xd[k] /= ck[k];
+    const sunrealtype xk = xd[k];
+    for (sunindextype i = 0; i < k; i++) {
+      xd[i] -= ck[i] * xk;
+    }
+  }
+  xd[0] /= a[0][0];
+  return 0;
 }
 
 static int ls_free(SUNLinearSolver S) {
@@ -339,12 +386,7 @@ void hb_cvode_free(hb_cvode *cv) {
     SUNContext_Free(&cv->sun);
   }
   free(cv->rowmajor);
-  if (cv->lu != NULL) {
-    gsl_matrix_free(cv->lu);
-  }
-  if (cv->perm != NULL) {
-    gsl_permutation_free(cv->perm);
-  }
+  free(cv->piv);
   free(cv);
 }
 
@@ -365,14 +407,13 @@ hb_cvode *hb_cvode_alloc(size_t n, hb_cvode_rhs f, hb_cvode_jac jac, void *ctx, 
   cv->dky = N_VNew_Serial((sunindextype)n, cv->sun);
   cv->A = SUNDenseMatrix((sunindextype)n, (sunindextype)n, cv->sun);
   cv->mem = CVodeCreate(CV_BDF, cv->sun);
-  cv->lu = gsl_matrix_alloc(n, n);
-  cv->perm = gsl_permutation_alloc(n);
+  cv->piv = malloc(n * sizeof *cv->piv);
   if (jac != NULL) {
     cv->rowmajor = malloc((n * n + n) * sizeof *cv->rowmajor);
     cv->dfdt = cv->rowmajor != NULL ? cv->rowmajor + n * n : NULL;
   }
-  if (cv->y == NULL || cv->dky == NULL || cv->A == NULL || cv->mem == NULL || cv->lu == NULL ||
-      cv->perm == NULL || (jac != NULL && cv->rowmajor == NULL)) {
+  if (cv->y == NULL || cv->dky == NULL || cv->A == NULL || cv->mem == NULL || cv->piv == NULL ||
+      (jac != NULL && cv->rowmajor == NULL)) {
     hb_cvode_free(cv);
     return NULL;
   }

@@ -190,6 +190,30 @@ int hb_rhs_thermal(double tau, const double y[], double dydt[], void *vctx) {
   return HB_RHS_OK;
 }
 
+int hb_rhs_thermal_wall(double tau, const double y[], double dydt[3], void *vctx) {
+  hb_rhs_ctx *c = vctx;
+  const double x = y[0], v = y[1];
+  const int bad = state_check(c, x, v);
+  if (bad != HB_RHS_OK) {
+    return bad;
+  }
+  double dp = 0.0;
+  const int trc = hb_thermal_dp(c->th, y, &dp);
+  if (trc != 0) {
+    return reject(c, trc == -2 ? HB_RHS_BOILING : HB_RHS_NONFINITE);
+  }
+  double lhs;
+  km_terms t;
+  const double rhs = km_wall(c, tau, x, v, y[2], dp, &lhs, &t);
+  dydt[0] = v;
+  dydt[1] = rhs / lhs;
+  dydt[2] = dp;
+  if (!isfinite(dydt[1]) || !isfinite(dp) || !(lhs > 0.0)) {
+    return reject(c, HB_RHS_NONFINITE);
+  }
+  return HB_RHS_OK;
+}
+
 double hb_rhs_rounding_scale(const hb_rhs_ctx *c, double tau, const double y[], double *lhs) {
   double scale = 0.0;
   (void)km_rddot(c, tau, y[0], y[1], lhs, &scale);

@@ -80,6 +80,11 @@ int hb_rhs(double tau, const double y[], double dydt[], void *ctx);
 /* Thermal scenes (c->th set): the whole state (x, v, p, theta_1..; hb_thermal.h), p_B = p p0
  * from (T1) in (2.19); the same codes as hb_rhs. */
 int hb_rhs_thermal(double tau, const double y[], double dydt[], void *ctx);
+/* The same for a thermal state's x, v and p only (dydt[0 .. 2], the same values to the bit),
+ * with the same refusals of the state (hb_thermal_dp); the fields' derivatives are not formed
+ * (O(N) instead of O(N^2) for a dry gas): the end of each accepted step, where only Rdot and
+ * Rddot are kept. */
+int hb_rhs_thermal_wall(double tau, const double y[], double dydt[3], void *ctx);
 /* For a state hb_rhs accepts: the largest magnitude among the terms of hb_rhs's sum (the scale
  * of its rounding error) and, in *lhs, the factor Rddot is divided by (hb_equations.c). */
 double hb_rhs_rounding_scale(const hb_rhs_ctx *c, double tau, const double y[], double *lhs);

@@ -356,7 +356,8 @@ static int thermal_setup(hb_solver *s, int implicit, char *err, size_t errlen) {
 
 /* The end of a trial step of the whole thermal state at (t, s->th_b): taken as the step's end
  * (ev.tb, yb, fb; 0) where it moved on from ev.ta, R stayed positive, the state is finite and
- * the right-hand side accepts it; else -1. */
+ * the right-hand side accepts it (hb_rhs_thermal_wall: its refusals, and fb, without the
+ * fields' O(N^2) derivatives, which were one right-hand side per step); else -1. */
 static int thermal_end(hb_solver *s, double t) {
   const size_t n = s->th->dim;
   const double *y = s->th_b;
@@ -364,7 +365,7 @@ static int thermal_end(hb_solver *s, double t) {
   for (size_t i = 0; ok && i < n; i++) {
     ok = isfinite(y[i]);
   }
-  if (!ok || hb_rhs_thermal(t, y, s->th_w, &s->rhs) != 0) {
+  if (!ok || hb_rhs_thermal_wall(t, y, s->th_w, &s->rhs) != 0) {
     return -1;
   }
   s->ev.tb = t;
@@ -718,7 +719,7 @@ static int state_inside(hb_solver *s, double tq, double y[2], double f[2]) {
     }
     memcpy(y, s->th_q, 2 * sizeof *y);
     if (f != NULL) {
-      st = hb_rhs_thermal(tq, s->th_q, s->th_w, &s->rhs);
+      st = hb_rhs_thermal_wall(tq, s->th_q, s->th_w, &s->rhs); /* Rdot, Rddot: O(N) */
       memcpy(f, s->th_w, 2 * sizeof *f);
     }
     return st;

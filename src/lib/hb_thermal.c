@@ -634,6 +634,37 @@ int hb_thermal_rhs(hb_thermal *th, const double *y, double *dp_out, double *dydt
   return 0;
 }
 
+int hb_thermal_dp(hb_thermal *th, const double *y, double *dp_out) {
+  if (th->mt) {
+    double w[HB_THERMAL_MAX_DIM];
+    return rhs_vapour(th, y, dp_out, w);
+  }
+  const int N = th->n, M = th->m;
+  const double x = y[0], v = y[1], p = y[2], g = th->gamma, chi = th->chi;
+  if (!(p > 0.0) || !isfinite(p)) {
+    return -1;
+  }
+  double ew = 0.0, phi_w = 0.0;
+  if (M > 0) {
+    if (wall_solve(th, y, &ew) != 0 || !(ew > -1.0)) {
+      return -1;
+    }
+    phi_w = ew * (1.0 + 0.5 * th->ka * ew); /* (T5) */
+  }
+  double s = M > 0 ? th->d1[0] * phi_w : 0.0; /* phi'(1): hb_thermal_rhs's tp[0], same order */
+  for (int k = 1; k < N; k++) {
+    s += th->d1[k] * y[2 + k];
+  }
+  for (int j = 1; j < N; j++) { /* hb_thermal_rhs's refusals of the nodes */
+    const double phi = y[2 + j];
+    if (!isfinite(phi) || !(1.0 + 2.0 * th->ka * phi > 0.0) || !(theta_of(th, phi) > 0.0)) {
+      return -1;
+    }
+  }
+  *dp_out = 3.0 / x * ((g - 1.0) * chi * s / x - g * p * v); /* (T1) */
+  return 0;
+}
+
 double hb_thermal_centre(const hb_thermal *th, const double *y) {
   return theta_of(th, y[2 + th->n - 1]);
 }

@@ -87,6 +87,10 @@ int hb_thermal_rhs(hb_thermal *th, const double *y, double *dp, double *dydt);
 
 /* theta = T/T_inf at the centre (node N-1), and the gas amount p x^3 int_0^1 y^2/theta dy
  * (T4). */
+/* dp/dtau alone, as hb_thermal_rhs computes it (the same value to the bit), with the same
+ * return codes for the state (p, theta and the wall), without forming the fields' derivatives:
+ * O(N) for a dry gas (with mass transfer it is hb_thermal_rhs). */
+int hb_thermal_dp(hb_thermal *th, const double *y, double *dp);
 double hb_thermal_centre(const hb_thermal *th, const double *y);
 /* the vapour mass fraction at the wall (0 for a dry gas) */
 double hb_thermal_wall_vapour(const hb_thermal *th, const double *y);

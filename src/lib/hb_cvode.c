@@ -50,9 +50,9 @@ struct hb_cvode {
   SUNMatrix A;
   SUNLinearSolver ls;
   int initialised;
-  double *rowmajor, *dfdt; /* the caller's Jacobian before its transposition (n x n, n) */
-  sunindextype *piv;       /* the LU's row interchanges: row k with piv[k] at step k */
-  char msg[200];           /* CVODE's last error message */
+  double *rowmajor;  /* the caller's Jacobian before its transposition (n x n) */
+  sunindextype *piv; /* the LU's row interchanges: row k with piv[k] at step k */
+  char msg[200];     /* CVODE's last error message */
 };
 
 static int rhs_cb(sunrealtype t, N_Vector y, N_Vector ydot, void *data) {
@@ -216,13 +216,13 @@ static void fast_matrix_ops(SUNMatrix A) {
 /* The caller's row-major dfdy into SUNDIALS' column-major dense matrix. */
 static int jac_cb(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *data, N_Vector t1,
                   N_Vector t2, N_Vector t3) {
-  (void)fy;
   (void)t1;
   (void)t2;
   (void)t3;
   hb_cvode *cv = data;
   const size_t n = cv->n;
-  const int st = cv->jac(t, N_VGetArrayPointer(y), cv->rowmajor, cv->dfdt, cv->ctx);
+  const int st =
+      cv->jac(t, N_VGetArrayPointer(y), N_VGetArrayPointer(fy), cv->rowmajor, NULL, cv->ctx);
   if (st != 0) {
     return st > 0 ? st : 1;
   }
@@ -409,8 +409,7 @@ hb_cvode *hb_cvode_alloc(size_t n, hb_cvode_rhs f, hb_cvode_jac jac, void *ctx, 
   cv->mem = CVodeCreate(CV_BDF, cv->sun);
   cv->piv = malloc(n * sizeof *cv->piv);
   if (jac != NULL) {
-    cv->rowmajor = malloc((n * n + n) * sizeof *cv->rowmajor);
-    cv->dfdt = cv->rowmajor != NULL ? cv->rowmajor + n * n : NULL;
+    cv->rowmajor = malloc(n * n * sizeof *cv->rowmajor);
   }
   if (cv->y == NULL || cv->dky == NULL || cv->A == NULL || cv->mem == NULL || cv->piv == NULL ||
       (jac != NULL && cv->rowmajor == NULL)) {

@@ -15,10 +15,13 @@
 
 typedef struct hb_cvode hb_cvode;
 
-/* f(t, y, dydt, ctx) and dfdy(t, y, dfdy row-major n x n, dfdt, ctx), GSL's conventions: 0, or
- * a positive code where the state is refused (CVODE then retries with a smaller step). */
+/* f(t, y, dydt, ctx) and dfdy(t, y, fy, dfdy row-major n x n, dfdt, ctx), GSL's conventions
+ * (fy = f(t, y), which CVODE has already evaluated; dfdt is passed as NULL: CVODE does not use
+ * it): 0, or a positive code where the state is refused (CVODE then retries with a smaller
+ * step). */
 typedef int (*hb_cvode_rhs)(double t, const double y[], double dydt[], void *ctx);
-typedef int (*hb_cvode_jac)(double t, const double y[], double *dfdy, double dfdt[], void *ctx);
+typedef int (*hb_cvode_jac)(double t, const double y[], const double fy[], double *dfdy,
+                            double dfdt[], void *ctx);
 
 /* n unknowns; jac NULL: CVODE's difference-quotient Jacobian; tight: the Newton iteration to
  * 0.003 of the error weights (CVODE's default 0.1) and jac at most 10 steps old

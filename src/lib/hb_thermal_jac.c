@@ -61,7 +61,7 @@ static inline void node_ops(const double *a1, const double *a2, int k, double yj
 /* Row 1 (dv/dtau = Rddot of the wall equation with p_B = p and dp_B/dtau = pd, the row of p
  * already in dfdy): generated partials of km_wall (hb_thermal_pt_km), E(x) chained through the
  * model's dE/dL and d2E/dL2, every field column through pd; the tau column (forcing) by forward
- * differences, one right-hand side. */
+ * differences, one right-hand side (none where dfdt is NULL). */
 static int row_v(double tau, const double y[], const double *f0, double *dfdy, double dfdt[],
                  hb_rhs_ctx *c, double *f1) {
   const size_t n = c->th->dim;
@@ -78,6 +78,9 @@ static int row_v(double tau, const double y[], const double *f0, double *dfdy, d
   r1[2] = q[3] + q[4] * r2[2];
   for (size_t k = 3; k < n; k++) {
     r1[k] = q[4] * r2[k];
+  }
+  if (dfdt == NULL) {
+    return 0;
   }
   const double ht = sqrt(DBL_EPSILON) * fmax(fabs(tau), 1e-3);
   const int st = hb_rhs_thermal(tau + ht, y, f1, c);
@@ -349,17 +352,28 @@ static void rows_vapour_medium(const hb_thermal *th, const double y[], double *d
 }
 
 int hb_thermal_jacobian(double tau, const double y[], double *dfdy, double dfdt[], void *vctx) {
+  return hb_thermal_jacobian_fy(tau, y, NULL, dfdy, dfdt, vctx);
+}
+
+int hb_thermal_jacobian_fy(double tau, const double y[], const double *fy, double *dfdy,
+                           double dfdt[], void *vctx) {
   hb_rhs_ctx *c = vctx;
   const hb_thermal *th = c->th;
   const size_t n = th->dim;
   const int N = th->n;
-  double f0[HB_THERMAL_MAX_DIM], f1[HB_THERMAL_MAX_DIM];
-  int st = hb_rhs_thermal(tau, y, f0, c);
-  if (st != 0) {
-    return st;
+  double fbuf[HB_THERMAL_MAX_DIM], f1[HB_THERMAL_MAX_DIM];
+  const double *f0 = fy;
+  if (f0 == NULL) {
+    const int st = hb_rhs_thermal(tau, y, fbuf, c);
+    if (st != 0) {
+      return st;
+    }
+    f0 = fbuf;
   }
   memset(dfdy, 0, n * n * sizeof *dfdy);
-  memset(dfdt, 0, n * sizeof *dfdt); /* only the row of v depends on tau (forcing) */
+  if (dfdt != NULL) {
+    memset(dfdt, 0, n * sizeof *dfdt); /* only the row of v depends on tau (forcing) */
+  }
   if (th->mt || th->m > 0) {
     dfdy[1] = 1.0; /* row 0: dx/dtau = v */
     if (th->mt && th->m > 0) {

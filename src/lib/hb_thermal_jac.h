@@ -22,5 +22,10 @@ int hb_thermal_jac_covers(const hb_thermal *th);
 /* gsl_odeiv2_system.jacobian for hb_rhs_thermal (ctx: hb_rhs_ctx with th set): dfdy
  * row-major dim x dim, dfdt.  0, or hb_rhs_thermal's code where the state is refused. */
 int hb_thermal_jacobian(double tau, const double y[], double *dfdy, double dfdt[], void *ctx);
+/* The same with fy = hb_rhs_thermal(tau, y) where the caller has it (CVODE passes it; NULL:
+ * evaluated here) and dfdt NULL where the tau column is not wanted (CVODE does not use it):
+ * then no right-hand side is evaluated, against two (dfdy identical to the bit). */
+int hb_thermal_jacobian_fy(double tau, const double y[], const double *fy, double *dfdy,
+                           double dfdt[], void *ctx);
 
 #endif

@@ -52,7 +52,9 @@ struct hb_cvode {
   int initialised;
   double *rowmajor;  /* the caller's Jacobian before its transposition (n x n) */
   sunindextype *piv; /* the LU's row interchanges: row k with piv[k] at step k */
-  char msg[200];     /* CVODE's last error message */
+  /* 1/u_kk: the back substitution multiplies (a division's latency on its critical path) */
+  sunrealtype *rdiag;
+  char msg[200]; /* CVODE's last error message */
 };
 
 static int rhs_cb(sunrealtype t, N_Vector y, N_Vector ydot, void *data) {
@@ -293,6 +295,7 @@ static int ls_setup(SUNLinearSolver S, SUNMatrix A) {
       }
     }
     const sunrealtype r = 1.0 / ck[k];
+    cv->rdiag[k] = r;
     for (sunindextype i = k + 1; i < n; i++) {
       ck[i] *= r;
     }
@@ -335,13 +338,13 @@ static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, sunr
   }
   for (sunindextype k = n - 1; k > 0; k--) {
     const sunrealtype *ck = a[k];
-    xd[k] /= ck[k];
+    xd[k] *= cv->rdiag[k];
     const sunrealtype xk = xd[k];
     for (sunindextype i = 0; i < k; i++) {
       xd[i] -= ck[i] * xk;
     }
   }
-  xd[0] /= a[0][0];
+  xd[0] *= cv->rdiag[0];
   return 0;
 }
 
@@ -387,6 +390,7 @@ void hb_cvode_free(hb_cvode *cv) {
   }
   free(cv->rowmajor);
   free(cv->piv);
+  free(cv->rdiag);
   free(cv);
 }
 
@@ -408,11 +412,12 @@ hb_cvode *hb_cvode_alloc(size_t n, hb_cvode_rhs f, hb_cvode_jac jac, void *ctx, 
   cv->A = SUNDenseMatrix((sunindextype)n, (sunindextype)n, cv->sun);
   cv->mem = CVodeCreate(CV_BDF, cv->sun);
   cv->piv = malloc(n * sizeof *cv->piv);
+  cv->rdiag = malloc(n * sizeof *cv->rdiag);
   if (jac != NULL) {
     cv->rowmajor = malloc(n * n * sizeof *cv->rowmajor);
   }
   if (cv->y == NULL || cv->dky == NULL || cv->A == NULL || cv->mem == NULL || cv->piv == NULL ||
-      (jac != NULL && cv->rowmajor == NULL)) {
+      cv->rdiag == NULL || (jac != NULL && cv->rowmajor == NULL)) {
     hb_cvode_free(cv);
     return NULL;
   }

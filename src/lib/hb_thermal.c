@@ -269,12 +269,16 @@ int hb_thermal_alloc(const hb_config *cfg, double R0, double U, double p0, hb_th
   if (cfg->thermal_fd2) {
     fd2_grid(th);
   }
-  th->d1t = malloc((size_t)2 * N * N * sizeof *th->d1t);
+  th->d1t = malloc(((size_t)2 * N * N + N) * sizeof *th->d1t);
   if (th->d1t == NULL) {
     hb_thermal_free(th);
     return HB_E_NOMEM;
   }
   th->d2t = th->d1t + (size_t)N * N;
+  th->y2 = th->d2t + (size_t)N * N;
+  for (int j = 0; j < N; j++) {
+    th->y2[j] = j == N - 1 ? 0.0 : 2.0 / th->y[j]; /* the centre (y = 0) uses 3 D2 instead */
+  }
   transpose(N, th->d1, th->d1t);
   transpose(N, th->d2, th->d2t);
   if (cfg->medium_conduction) {
@@ -614,6 +618,10 @@ int hb_thermal_rhs(hb_thermal *th, const double *y, double *dp_out, double *dydt
   }
   const double dp = 3.0 / x * ((g - 1.0) * chi * th->tp[0] / x - g * p * v); /* (T1) */
   *dp_out = dp;
+  /* the nodes' common factors, so that a node divides only in theta_of (~6 divisions a node
+   * were as dear as the products above) */
+  const double ix = 1.0 / x, igp = 1.0 / (g * p), cg = (g - 1.0) * chi, xdp3 = x * dp / 3.0;
+  const double cx2 = chi * ix * ix, g1gp = (g - 1.0) * igp;
   for (int j = 1; j < N; j++) {
     const double phi = y[2 + j];
     /* T > 0 needs 1 + 2 ka phi > 0 and phi > -(1 - ka/2) (T5) */
@@ -625,10 +633,9 @@ int hb_thermal_rhs(hb_thermal *th, const double *y, double *dp_out, double *dydt
       return -1;
     }
     const double yj = th->y[j], fp = j == N - 1 ? 0.0 : th->tp[j], K = th->ka * t + th->kb;
-    const double lap = j == N - 1 ? 3.0 * th->tpp[j] : th->tpp[j] + 2.0 * fp / yj;
-    const double u = ((g - 1.0) * chi * fp / x - x * yj * dp / 3.0) / (g * p); /* (T2) */
-    dydt[2 + j] = K * (g - 1.0) * t / (g * p) * (dp + chi * lap / (x * x)) -
-                  (u - yj * v) * fp / x; /* (T3) in phi */
+    const double lap = j == N - 1 ? 3.0 * th->tpp[j] : th->tpp[j] + fp * th->y2[j];
+    const double u = (cg * fp * ix - yj * xdp3) * igp;                      /* (T2) */
+    dydt[2 + j] = K * g1gp * t * (dp + cx2 * lap) - (u - yj * v) * fp * ix; /* (T3) in phi */
   }
   medium_rhs(th, y, ew, dydt);
   return 0;

@@ -42,6 +42,7 @@ typedef struct hb_thermal {
   /* d1, d2 transposed (column k of d1 at d1t + k N): the right-hand side's products as sums
    * of columns, which vectorise in the same order of summation */
   double *d1t, *d2t;
+  double *y2; /* 2/y_j at the nodes (0 at the centre) */
   /* medium conduction (m = 0: the cold-liquid wall, T(R) = T_inf) */
   int m;       /* M medium nodes, wall and r = infinity included */
   double km;   /* K_m/K(T_inf): the flux ratio at the wall (M3) */

@@ -664,7 +664,10 @@ int hb_thermal_dp(hb_thermal *th, const double *y, double *dp_out) {
   }
   for (int j = 1; j < N; j++) { /* hb_thermal_rhs's refusals of the nodes */
     const double phi = y[2 + j];
-    if (!isfinite(phi) || !(1.0 + 2.0 * th->ka * phi > 0.0) || !(theta_of(th, phi) > 0.0)) {
+    /* theta_of >= 1 where phi >= 0 (each operation's rounding is monotone), so only a node
+     * colder than T_inf needs its theta (a square root and a division) */
+    if (!isfinite(phi) || !(1.0 + 2.0 * th->ka * phi > 0.0) ||
+        (phi < 0.0 && !(theta_of(th, phi) > 0.0))) {
       return -1;
     }
   }

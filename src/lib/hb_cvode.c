@@ -268,6 +268,15 @@ static SUNLinearSolver_Type ls_type(SUNLinearSolver S) {
   return SUNLINEARSOLVER_DIRECT;
 }
 
+/* x[i] -= s c[i], i < m: the column operation of the factorisation and the solves (restrict:
+ * the column and x never overlap, so the compiler needs no overlap test per column) */
+static inline void col_sub(sunindextype m, sunrealtype s, const sunrealtype *restrict c,
+                           sunrealtype *restrict x) {
+  for (sunindextype i = 0; i < m; i++) {
+    x[i] -= c[i] * s;
+  }
+}
+
 /* P M = L U in place in A (CVODE forms A anew before each setup, as for SUNDIALS' own dense
  * solver): at step k the largest |a_ik|, i >= k, is the pivot, the column below it is scaled
  * to L's, and the trailing columns are updated as axpys on contiguous columns. */
@@ -303,9 +312,7 @@ static int ls_setup(SUNLinearSolver S, SUNMatrix A) {
       sunrealtype *cj = a[j];
       const sunrealtype akj = cj[k];
       if (akj != 0.0) {
-        for (sunindextype i = k + 1; i < n; i++) {
-          cj[i] -= akj * ck[i];
-        }
+        col_sub(n - k - 1, akj, ck + k + 1, cj + k + 1);
       }
     }
   }
@@ -332,17 +339,13 @@ static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, sunr
   }
   for (sunindextype k = 0; k < n - 1; k++) {
     const sunrealtype *ck = a[k], xk = xd[k];
-    for (sunindextype i = k + 1; i < n; i++) {
-      xd[i] -= ck[i] * xk;
-    }
+    col_sub(n - k - 1, xk, ck + k + 1, xd + k + 1);
   }
   for (sunindextype k = n - 1; k > 0; k--) {
     const sunrealtype *ck = a[k];
     xd[k] *= cv->rdiag[k];
     const sunrealtype xk = xd[k];
-    for (sunindextype i = 0; i < k; i++) {
-      xd[i] -= ck[i] * xk;
-    }
+    col_sub(k, xk, ck, xd);
   }
   xd[0] *= cv->rdiag[0];
   return 0;

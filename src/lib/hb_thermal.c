@@ -269,13 +269,14 @@ int hb_thermal_alloc(const hb_config *cfg, double R0, double U, double p0, hb_th
   if (cfg->thermal_fd2) {
     fd2_grid(th);
   }
-  th->d1t = malloc(((size_t)2 * N * N + N) * sizeof *th->d1t);
+  th->d1t = malloc(((size_t)2 * N * N + 2 * (size_t)N) * sizeof *th->d1t);
   if (th->d1t == NULL) {
     hb_thermal_free(th);
     return HB_E_NOMEM;
   }
   th->d2t = th->d1t + (size_t)N * N;
   th->y2 = th->d2t + (size_t)N * N;
+  th->tn = th->y2 + N;
   for (int j = 0; j < N; j++) {
     th->y2[j] = j == N - 1 ? 0.0 : 2.0 / th->y[j]; /* the centre (y = 0) uses 3 D2 instead */
   }
@@ -622,20 +623,30 @@ int hb_thermal_rhs(hb_thermal *th, const double *y, double *dp_out, double *dydt
    * were as dear as the products above) */
   const double ix = 1.0 / x, igp = 1.0 / (g * p), cg = (g - 1.0) * chi, xdp3 = x * dp / 3.0;
   const double cx2 = chi * ix * ix, g1gp = (g - 1.0) * igp;
+  double *tn = th->tn;
   for (int j = 1; j < N; j++) {
     const double phi = y[2 + j];
     /* T > 0 needs 1 + 2 ka phi > 0 and phi > -(1 - ka/2) (T5) */
     if (!isfinite(phi) || !(1.0 + 2.0 * th->ka * phi > 0.0)) {
       return -1;
     }
-    const double t = theta_of(th, phi);
-    if (!(t > 0.0)) {
+    tn[j] = theta_of(th, phi);
+    if (!(tn[j] > 0.0)) {
       return -1;
     }
-    const double yj = th->y[j], fp = j == N - 1 ? 0.0 : th->tp[j], K = th->ka * t + th->kb;
-    const double lap = j == N - 1 ? 3.0 * th->tpp[j] : th->tpp[j] + fp * th->y2[j];
-    const double u = (cg * fp * ix - yj * xdp3) * igp;                      /* (T2) */
-    dydt[2 + j] = K * g1gp * t * (dp + cx2 * lap) - (u - yj * v) * fp * ix; /* (T3) in phi */
+  }
+  /* (T3) in phi at the inner nodes, without branches (it vectorises), then the centre */
+  const double *yn = th->y, *y2 = th->y2;
+  for (int j = 1; j < N - 1; j++) {
+    const double t = tn[j], fp = tp[j], K = th->ka * t + th->kb;
+    const double lap = tpp[j] + fp * y2[j];
+    const double u = (cg * fp * ix - yn[j] * xdp3) * igp; /* (T2) */
+    dydt[2 + j] = K * g1gp * t * (dp + cx2 * lap) - (u - yn[j] * v) * fp * ix;
+  }
+  {
+    const int j = N - 1; /* y = 0: phi' = 0, lap = 3 phi'' */
+    const double t = tn[j], K = th->ka * t + th->kb, u = (cg * 0.0 * ix - yn[j] * xdp3) * igp;
+    dydt[2 + j] = K * g1gp * t * (dp + cx2 * (3.0 * tpp[j])) - (u - yn[j] * v) * 0.0 * ix;
   }
   medium_rhs(th, y, ew, dydt);
   return 0;

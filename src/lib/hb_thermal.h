@@ -43,6 +43,7 @@ typedef struct hb_thermal {
    * of columns, which vectorise in the same order of summation */
   double *d1t, *d2t;
   double *y2; /* 2/y_j at the nodes (0 at the centre) */
+  double *tn; /* work: theta at the nodes */
   /* medium conduction (m = 0: the cold-liquid wall, T(R) = T_inf) */
   int m;       /* M medium nodes, wall and r = infinity included */
   double km;   /* K_m/K(T_inf): the flux ratio at the wall (M3) */

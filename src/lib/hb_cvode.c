@@ -69,7 +69,17 @@ static int rhs_cb(sunrealtype t, N_Vector y, N_Vector ydot, void *data) {
  * (docs/thermal_performance.md).  Each op computes, element by element, exactly what the serial
  * implementation (nvector_serial.c, sunmatrix_dense.c) computes, so a run is unchanged to the
  * bit; the reductions keep its order of summation. */
-static void nv_linearsum(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_Vector z) {
+/* Where the compiler and the C library can dispatch at run time (GCC, x86-64, glibc's ifunc),
+ * the hot loops are also compiled for AVX2 and the processor picks (hb_thermal.c: the same
+ * arithmetic element by element, no FMA in an ISO C11 build, so the same results). */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define HB_VEC_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define HB_VEC_CLONES
+#endif
+
+HB_VEC_CLONES static void nv_linearsum(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y,
+                                       N_Vector z) {
   const sunindextype n = NV_LENGTH_S(x);
   const sunrealtype *xd = NV_DATA_S(x), *yd = NV_DATA_S(y);
   sunrealtype *zd = NV_DATA_S(z);
@@ -280,7 +290,7 @@ static inline void col_sub(sunindextype m, sunrealtype s, const sunrealtype *res
 /* P M = L U in place in A (CVODE forms A anew before each setup, as for SUNDIALS' own dense
  * solver): at step k the largest |a_ik|, i >= k, is the pivot, the column below it is scaled
  * to L's, and the trailing columns are updated as axpys on contiguous columns. */
-static int ls_setup(SUNLinearSolver S, SUNMatrix A) {
+HB_VEC_CLONES static int ls_setup(SUNLinearSolver S, SUNMatrix A) {
   hb_cvode *cv = S->content;
   const sunindextype n = (sunindextype)cv->n;
   sunrealtype **a = SM_COLS_D(A);
@@ -321,7 +331,8 @@ static int ls_setup(SUNLinearSolver S, SUNMatrix A) {
 
 /* x = M^-1 b with the factors of ls_setup: the interchanges, L (unit) forwards, U backwards,
  * each column once. */
-static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, sunrealtype tol) {
+HB_VEC_CLONES static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b,
+                                  sunrealtype tol) {
   (void)tol;
   hb_cvode *cv = S->content;
   const sunindextype n = (sunindextype)cv->n;

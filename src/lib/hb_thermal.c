@@ -71,6 +71,31 @@ static void transpose(int n, const double *a, double *t) {
   }
 }
 
+/* Where the compiler and the C library can dispatch at run time (GCC, x86-64, glibc's ifunc),
+ * the hot loops are also compiled for AVX2 (four doubles a vector instead of SSE2's two) and
+ * the processor picks; the arithmetic is the same element by element (no FMA: ISO C11
+ * builds do not contract), so the results are the same to the bit on either. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define HB_VEC_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define HB_VEC_CLONES
+#endif
+
+/* o1 += A1 v, o2 += A2 v over the columns k = 1 .. n-1 (A1, A2 transposed: column k at
+ * a + k n): each row's terms in the order of k, as its dot product would add them, but the
+ * loop over the rows vectorises (a dot product's serial sum does not without reassociation). */
+HB_VEC_CLONES static void col_sums(int n, const double *restrict a1, const double *restrict a2,
+                                   const double *restrict v, double *restrict o1,
+                                   double *restrict o2) {
+  for (int k = 1; k < n; k++) {
+    const double *c1 = a1 + (size_t)k * n, *c2 = a2 + (size_t)k * n, t = v[k];
+    for (int i = 0; i < n; i++) {
+      o1[i] += c1[i] * t;
+      o2[i] += c2[i] * t;
+    }
+  }
+}
+
 /* Full Chebyshev differentiation matrix on M + 1 points (cheb.m, with the negative-sum
  * trick for the diagonal). */
 static void cheb_full(int M, const double *x, double *D) {
@@ -610,13 +635,7 @@ int hb_thermal_rhs(hb_thermal *th, const double *y, double *dp_out, double *dydt
     tp[i] = M > 0 ? th->d1t[i] * phi_w : 0.0;
     tpp[i] = M > 0 ? th->d2t[i] * phi_w : 0.0;
   }
-  for (int k = 1; k < N; k++) {
-    const double *c1 = th->d1t + (size_t)k * N, *c2 = th->d2t + (size_t)k * N, t = y[2 + k];
-    for (int i = 0; i < N; i++) {
-      tp[i] += c1[i] * t;
-      tpp[i] += c2[i] * t;
-    }
-  }
+  col_sums(N, th->d1t, th->d2t, y + 2, tp, tpp);
   const double dp = 3.0 / x * ((g - 1.0) * chi * th->tp[0] / x - g * p * v); /* (T1) */
   *dp_out = dp;
   /* the nodes' common factors, so that a node divides only in theta_of (~6 divisions a node

@@ -331,6 +331,20 @@ HB_VEC_CLONES static int ls_setup(SUNLinearSolver S, SUNMatrix A) {
 
 /* x = M^-1 b with the factors of ls_setup: the interchanges, L (unit) forwards, U backwards,
  * each column once. */
+/* x[i] = x[i] - c0[i] s0 - c1[i] s1 - c2[i] s2 - c3[i] s3, i < m: four columns of a solve
+ * at once, each x[i] still reduced by one column after the other in the same order (so the
+ * same value to the bit as four col_sub), but loaded and stored once: a column's stores and the
+ * next column's loads of the same x, one element apart, had cost a store-forwarding stall per
+ * column (a fifth of a run). */
+static inline void col_sub4(sunindextype m, sunrealtype s0, sunrealtype s1, sunrealtype s2,
+                            sunrealtype s3, const sunrealtype *restrict c0,
+                            const sunrealtype *restrict c1, const sunrealtype *restrict c2,
+                            const sunrealtype *restrict c3, sunrealtype *restrict x) {
+  for (sunindextype i = 0; i < m; i++) {
+    x[i] = x[i] - c0[i] * s0 - c1[i] * s1 - c2[i] * s2 - c3[i] * s3;
+  }
+}
+
 HB_VEC_CLONES static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b,
                                   sunrealtype tol) {
   (void)tol;
@@ -348,17 +362,44 @@ HB_VEC_CLONES static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_
       xd[k] = t;
     }
   }
-  for (sunindextype k = 0; k < n - 1; k++) {
-    const sunrealtype *ck = a[k], xk = xd[k];
-    col_sub(n - k - 1, xk, ck + k + 1, xd + k + 1);
+  /* L forwards, columns k .. k+3 at a time: their own rows first, in column order */
+  const sunrealtype *rd = cv->rdiag;
+  sunindextype k = 0;
+  for (; k + 4 <= n - 1; k += 4) {
+    const sunrealtype *c0 = a[k], *c1 = a[k + 1], *c2 = a[k + 2], *c3 = a[k + 3];
+    xd[k + 1] -= c0[k + 1] * xd[k];
+    xd[k + 2] -= c0[k + 2] * xd[k];
+    xd[k + 2] -= c1[k + 2] * xd[k + 1];
+    xd[k + 3] -= c0[k + 3] * xd[k];
+    xd[k + 3] -= c1[k + 3] * xd[k + 1];
+    xd[k + 3] -= c2[k + 3] * xd[k + 2];
+    col_sub4(n - k - 4, xd[k], xd[k + 1], xd[k + 2], xd[k + 3], c0 + k + 4, c1 + k + 4, c2 + k + 4,
+             c3 + k + 4, xd + k + 4);
   }
-  for (sunindextype k = n - 1; k > 0; k--) {
-    const sunrealtype *ck = a[k];
-    xd[k] *= cv->rdiag[k];
-    const sunrealtype xk = xd[k];
-    col_sub(k, xk, ck, xd);
+  for (; k < n - 1; k++) {
+    col_sub(n - k - 1, xd[k], a[k] + k + 1, xd + k + 1);
   }
-  xd[0] *= cv->rdiag[0];
+  /* U backwards, columns k .. k-3 at a time, each x_k scaled by 1/u_kk when it is complete */
+  k = n - 1;
+  for (; k >= 4; k -= 4) {
+    const sunrealtype *c0 = a[k], *c1 = a[k - 1], *c2 = a[k - 2], *c3 = a[k - 3];
+    xd[k] *= rd[k];
+    xd[k - 1] -= c0[k - 1] * xd[k];
+    xd[k - 1] *= rd[k - 1];
+    xd[k - 2] -= c0[k - 2] * xd[k];
+    xd[k - 2] -= c1[k - 2] * xd[k - 1];
+    xd[k - 2] *= rd[k - 2];
+    xd[k - 3] -= c0[k - 3] * xd[k];
+    xd[k - 3] -= c1[k - 3] * xd[k - 1];
+    xd[k - 3] -= c2[k - 3] * xd[k - 2];
+    xd[k - 3] *= rd[k - 3];
+    col_sub4(k - 3, xd[k], xd[k - 1], xd[k - 2], xd[k - 3], c0, c1, c2, c3, xd);
+  }
+  for (; k > 0; k--) {
+    xd[k] *= rd[k];
+    col_sub(k, xd[k], a[k], xd);
+  }
+  xd[0] *= rd[0];
   return 0;
 }
 

@@ -9,10 +9,12 @@
  * is the weighted RMS norm with w_i = 1/(rtol |y_i| + atol), the same tolerances as the
  * other methods' D_i = atol + rtol |y_i|.
  *
- * The linear solves: CVODE forms M in its dense SUNMatrix; the LU factors and the solves are
- * GSL's (gsl_linalg_LU_decomp/_svx, behind SUNDIALS' interface for a custom direct solver):
- * Debian's libsundials 6.4.1 is built without optimisation, and its dense GETRF/GETRS took 40%
- * of a thermal run (docs/thermal_performance.md), GSL's LU a tenth of that.
+ * The linear solves: CVODE forms M in its dense SUNMatrix; the LU factors (partial pivoting,
+ * in place, column by column as LAPACK's dgetf2) and the solves are this file's, behind
+ * SUNDIALS' interface for a custom direct solver: Debian's libsundials 6.4.1 is built without
+ * optimisation, and its dense GETRF/GETRS took 40% of a thermal run, GSL's LU (row-major, so
+ * a copy of M, and serial dot products in its triangular solves) still 20%
+ * (docs/thermal_performance.md); the column operations here vectorise.
  */
 #include "hb_cvode.h"
 
@@ -20,9 +22,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-
-#include <gsl/gsl_linalg.h>
-#include <gsl/gsl_permutation.h>
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
@@ -51,9 +50,10 @@ struct hb_cvode {
   SUNMatrix A;
   SUNLinearSolver ls;
   int initialised;
-  double *rowmajor, *dfdt; /* the caller's Jacobian before its transposition (n x n, n) */
-  gsl_matrix *lu;          /* M = I - gamma J, row-major, factored in place */
-  gsl_permutation *perm;
+  double *rowmajor;  /* the caller's Jacobian before its transposition (n x n) */
+  sunindextype *piv; /* the LU's row interchanges: row k with piv[k] at step k */
+  /* 1/u_kk: the back substitution multiplies (a division's latency on its critical path) */
+  sunrealtype *rdiag;
   char msg[200]; /* CVODE's last error message */
 };
 
@@ -63,16 +63,178 @@ static int rhs_cb(sunrealtype t, N_Vector y, N_Vector ydot, void *data) {
   return st == 0 ? 0 : (st > 0 ? st : 1); /* positive: recoverable, CVODE shrinks the step */
 }
 
+/* CVODE's vector and matrix arithmetic, compiled here: Debian's libsundials 6.4.1 is built
+ * without optimisation, and its N_VLinearSum alone (~25 calls a step: the predictor's Pascal
+ * triangle, the Newton residuals, the corrections) took 21% of a thermal run
+ * (docs/thermal_performance.md).  Each op computes, element by element, exactly what the serial
+ * implementation (nvector_serial.c, sunmatrix_dense.c) computes, so a run is unchanged to the
+ * bit; the reductions keep its order of summation. */
+/* Where the compiler and the C library can dispatch at run time (GCC, x86-64, glibc's ifunc),
+ * the hot loops are also compiled for AVX2 and the processor picks (hb_thermal.c: the same
+ * arithmetic element by element, no FMA in an ISO C11 build, so the same results). */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define HB_VEC_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define HB_VEC_CLONES
+#endif
+
+HB_VEC_CLONES static void nv_linearsum(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y,
+                                       N_Vector z) {
+  const sunindextype n = NV_LENGTH_S(x);
+  const sunrealtype *xd = NV_DATA_S(x), *yd = NV_DATA_S(y);
+  sunrealtype *zd = NV_DATA_S(z);
+  /* the serial special cases (axpy, sums and differences with a or b = +-1) all equal
+   * a x + b y exactly; only a = b and a = -b (a != +-1) scale a sum or difference */
+  if (a == b && a != 1.0 && a != -1.0) {
+    for (sunindextype i = 0; i < n; i++) {
+      zd[i] = a * (xd[i] + yd[i]);
+    }
+  } else if (a == -b && a != 1.0 && a != -1.0) {
+    for (sunindextype i = 0; i < n; i++) {
+      zd[i] = a * (xd[i] - yd[i]);
+    }
+  } else {
+    for (sunindextype i = 0; i < n; i++) {
+      zd[i] = a * xd[i] + b * yd[i];
+    }
+  }
+}
+
+static void nv_const(sunrealtype c, N_Vector z) {
+  const sunindextype n = NV_LENGTH_S(z);
+  sunrealtype *zd = NV_DATA_S(z);
+  for (sunindextype i = 0; i < n; i++) {
+    zd[i] = c;
+  }
+}
+
+static void nv_scale(sunrealtype c, N_Vector x, N_Vector z) {
+  const sunindextype n = NV_LENGTH_S(x);
+  const sunrealtype *xd = NV_DATA_S(x);
+  sunrealtype *zd = NV_DATA_S(z);
+  for (sunindextype i = 0; i < n; i++) {
+    zd[i] = c * xd[i]; /* = x, -x for c = 1, -1, as the serial copy and negation */
+  }
+}
+
+static void nv_abs(N_Vector x, N_Vector z) {
+  const sunindextype n = NV_LENGTH_S(x);
+  const sunrealtype *xd = NV_DATA_S(x);
+  sunrealtype *zd = NV_DATA_S(z);
+  for (sunindextype i = 0; i < n; i++) {
+    zd[i] = fabs(xd[i]);
+  }
+}
+
+static void nv_inv(N_Vector x, N_Vector z) {
+  const sunindextype n = NV_LENGTH_S(x);
+  const sunrealtype *xd = NV_DATA_S(x);
+  sunrealtype *zd = NV_DATA_S(z);
+  for (sunindextype i = 0; i < n; i++) {
+    zd[i] = 1.0 / xd[i];
+  }
+}
+
+static void nv_addconst(N_Vector x, sunrealtype b, N_Vector z) {
+  const sunindextype n = NV_LENGTH_S(x);
+  const sunrealtype *xd = NV_DATA_S(x);
+  sunrealtype *zd = NV_DATA_S(z);
+  for (sunindextype i = 0; i < n; i++) {
+    zd[i] = xd[i] + b;
+  }
+}
+
+static void nv_prod(N_Vector x, N_Vector y, N_Vector z) {
+  const sunindextype n = NV_LENGTH_S(x);
+  const sunrealtype *xd = NV_DATA_S(x), *yd = NV_DATA_S(y);
+  sunrealtype *zd = NV_DATA_S(z);
+  for (sunindextype i = 0; i < n; i++) {
+    zd[i] = xd[i] * yd[i];
+  }
+}
+
+static sunrealtype nv_wsqrsum(N_Vector x, N_Vector w) {
+  const sunindextype n = NV_LENGTH_S(x);
+  const sunrealtype *xd = NV_DATA_S(x), *wd = NV_DATA_S(w);
+  sunrealtype sum = 0.0;
+  for (sunindextype i = 0; i < n; i++) {
+    const sunrealtype p = xd[i] * wd[i];
+    sum += p * p;
+  }
+  return sum;
+}
+
+static sunrealtype nv_wrmsnorm(N_Vector x, N_Vector w) {
+  const sunrealtype s = nv_wsqrsum(x, w) / (sunrealtype)NV_LENGTH_S(x);
+  return s <= 0.0 ? 0.0 : sqrt(s); /* SUNRsqrt */
+}
+
+static void fast_vector_ops(N_Vector v) {
+  v->ops->nvlinearsum = nv_linearsum;
+  v->ops->nvconst = nv_const;
+  v->ops->nvscale = nv_scale;
+  v->ops->nvabs = nv_abs;
+  v->ops->nvinv = nv_inv;
+  v->ops->nvaddconst = nv_addconst;
+  v->ops->nvprod = nv_prod;
+  v->ops->nvwrmsnorm = nv_wrmsnorm;
+  v->ops->nvwsqrsumlocal = nv_wsqrsum;
+}
+
+static void fast_matrix_ops(SUNMatrix A);
+
+static SUNMatrix sm_clone(SUNMatrix A) { /* CVODE's saved Jacobian: with these ops too */
+  SUNMatrix B = SUNDenseMatrix(SM_ROWS_D(A), SM_COLUMNS_D(A), A->sunctx);
+  if (B != NULL) {
+    fast_matrix_ops(B);
+  }
+  return B;
+}
+
+static int sm_zero(SUNMatrix A) {
+  memset(SM_DATA_D(A), 0, (size_t)SM_LDATA_D(A) * sizeof(sunrealtype));
+  return SUNMAT_SUCCESS;
+}
+
+static int sm_copy(SUNMatrix A, SUNMatrix B) {
+  if (SM_LDATA_D(A) != SM_LDATA_D(B)) {
+    return SUNMAT_ILL_INPUT;
+  }
+  memcpy(SM_DATA_D(B), SM_DATA_D(A), (size_t)SM_LDATA_D(A) * sizeof(sunrealtype));
+  return SUNMAT_SUCCESS;
+}
+
+static int sm_scaleaddi(sunrealtype c, SUNMatrix A) { /* A = c A + I */
+  const sunindextype m = SM_ROWS_D(A), n = SM_COLUMNS_D(A);
+  for (sunindextype j = 0; j < n; j++) {
+    sunrealtype *col = SM_COLUMN_D(A, j);
+    for (sunindextype i = 0; i < m; i++) {
+      col[i] *= c;
+    }
+    if (j < m) {
+      col[j] += 1.0;
+    }
+  }
+  return SUNMAT_SUCCESS;
+}
+
+static void fast_matrix_ops(SUNMatrix A) {
+  A->ops->clone = sm_clone;
+  A->ops->zero = sm_zero;
+  A->ops->copy = sm_copy;
+  A->ops->scaleaddi = sm_scaleaddi;
+}
+
 /* The caller's row-major dfdy into SUNDIALS' column-major dense matrix. */
 static int jac_cb(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *data, N_Vector t1,
                   N_Vector t2, N_Vector t3) {
-  (void)fy;
   (void)t1;
   (void)t2;
   (void)t3;
   hb_cvode *cv = data;
   const size_t n = cv->n;
-  const int st = cv->jac(t, N_VGetArrayPointer(y), cv->rowmajor, cv->dfdt, cv->ctx);
+  const int st =
+      cv->jac(t, N_VGetArrayPointer(y), N_VGetArrayPointer(fy), cv->rowmajor, NULL, cv->ctx);
   if (st != 0) {
     return st > 0 ? st : 1;
   }
@@ -110,40 +272,135 @@ static void err_cb(int code, const char *module, const char *function, char *msg
   }
 }
 
-/* The direct solver: LU of M with partial pivoting (GSL). */
+/* The direct solver: LU of M with partial pivoting. */
 static SUNLinearSolver_Type ls_type(SUNLinearSolver S) {
   (void)S;
   return SUNLINEARSOLVER_DIRECT;
 }
 
-static int ls_setup(SUNLinearSolver S, SUNMatrix A) {
+/* x[i] -= s c[i], i < m: the column operation of the factorisation and the solves (restrict:
+ * the column and x never overlap, so the compiler needs no overlap test per column) */
+static inline void col_sub(sunindextype m, sunrealtype s, const sunrealtype *restrict c,
+                           sunrealtype *restrict x) {
+  for (sunindextype i = 0; i < m; i++) {
+    x[i] -= c[i] * s;
+  }
+}
+
+/* P M = L U in place in A (CVODE forms A anew before each setup, as for SUNDIALS' own dense
+ * solver): at step k the largest |a_ik|, i >= k, is the pivot, the column below it is scaled
+ * to L's, and the trailing columns are updated as axpys on contiguous columns. */
+HB_VEC_CLONES static int ls_setup(SUNLinearSolver S, SUNMatrix A) {
   hb_cvode *cv = S->content;
-  const size_t n = cv->n;
-  for (size_t j = 0; j < n; j++) {
-    const sunrealtype *col = SUNDenseMatrix_Column(A, (sunindextype)j);
-    for (size_t i = 0; i < n; i++) {
-      gsl_matrix_set(cv->lu, i, j, col[i]);
+  const sunindextype n = (sunindextype)cv->n;
+  sunrealtype **a = SM_COLS_D(A);
+  for (sunindextype k = 0; k < n; k++) {
+    sunrealtype *ck = a[k];
+    sunindextype l = k;
+    for (sunindextype i = k + 1; i < n; i++) {
+      if (fabs(ck[i]) > fabs(ck[l])) {
+        l = i;
+      }
     }
-  }
-  int sign = 0;
-  if (gsl_linalg_LU_decomp(cv->lu, cv->perm, &sign) != GSL_SUCCESS) {
-    return 1;
-  }
-  for (size_t i = 0; i < n; i++) {
-    if (gsl_matrix_get(cv->lu, i, i) == 0.0) {
-      return (int)i + 1; /* singular: recoverable, CVODE shrinks the step and refactors */
+    cv->piv[k] = l;
+    if (ck[l] == 0.0) {
+      return (int)k + 1; /* singular: recoverable, CVODE shrinks the step and refactors */
+    }
+    if (l != k) {
+      for (sunindextype j = 0; j < n; j++) {
+        const sunrealtype t = a[j][l];
+        a[j][l] = a[j][k];
+        a[j][k] = t;
+      }
+    }
+    const sunrealtype r = 1.0 / ck[k];
+    cv->rdiag[k] = r;
+    for (sunindextype i = k + 1; i < n; i++) {
+      ck[i] *= r;
+    }
+    for (sunindextype j = k + 1; j < n; j++) {
+      sunrealtype *cj = a[j];
+      const sunrealtype akj = cj[k];
+      if (akj != 0.0) {
+        col_sub(n - k - 1, akj, ck + k + 1, cj + k + 1);
+      }
     }
   }
   return 0;
 }
 
-static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, sunrealtype tol) {
-  (void)A;
+/* x = M^-1 b with the factors of ls_setup: the interchanges, L (unit) forwards, U backwards,
+ * each column once. */
+/* x[i] = x[i] - c0[i] s0 - c1[i] s1 - c2[i] s2 - c3[i] s3, i < m: four columns of a solve
+ * at once, each x[i] still reduced by one column after the other in the same order (so the
+ * same value to the bit as four col_sub), but loaded and stored once: a column's stores and the
+ * next column's loads of the same x, one element apart, had cost a store-forwarding stall per
+ * column (a fifth of a run). */
+static inline void col_sub4(sunindextype m, sunrealtype s0, sunrealtype s1, sunrealtype s2,
+                            sunrealtype s3, const sunrealtype *restrict c0,
+                            const sunrealtype *restrict c1, const sunrealtype *restrict c2,
+                            const sunrealtype *restrict c3, sunrealtype *restrict x) {
+  for (sunindextype i = 0; i < m; i++) {
+    x[i] = x[i] - c0[i] * s0 - c1[i] * s1 - c2[i] * s2 - c3[i] * s3;
+  }
+}
+
+HB_VEC_CLONES static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b,
+                                  sunrealtype tol) {
   (void)tol;
   hb_cvode *cv = S->content;
-  N_VScale(1.0, b, x);
-  gsl_vector_view xv = gsl_vector_view_array(N_VGetArrayPointer(x), cv->n);
-  return gsl_linalg_LU_svx(cv->lu, cv->perm, &xv.vector) == GSL_SUCCESS ? 0 : 1;
+  const sunindextype n = (sunindextype)cv->n;
+  sunrealtype **a = SM_COLS_D(A), *xd = NV_DATA_S(x);
+  if (x != b) {
+    memcpy(xd, NV_DATA_S(b), (size_t)n * sizeof *xd);
+  }
+  for (sunindextype k = 0; k < n; k++) {
+    const sunindextype l = cv->piv[k];
+    if (l != k) {
+      const sunrealtype t = xd[l];
+      xd[l] = xd[k];
+      xd[k] = t;
+    }
+  }
+  /* L forwards, columns k .. k+3 at a time: their own rows first, in column order */
+  const sunrealtype *rd = cv->rdiag;
+  sunindextype k = 0;
+  for (; k + 4 <= n - 1; k += 4) {
+    const sunrealtype *c0 = a[k], *c1 = a[k + 1], *c2 = a[k + 2], *c3 = a[k + 3];
+    xd[k + 1] -= c0[k + 1] * xd[k];
+    xd[k + 2] -= c0[k + 2] * xd[k];
+    xd[k + 2] -= c1[k + 2] * xd[k + 1];
+    xd[k + 3] -= c0[k + 3] * xd[k];
+    xd[k + 3] -= c1[k + 3] * xd[k + 1];
+    xd[k + 3] -= c2[k + 3] * xd[k + 2];
+    col_sub4(n - k - 4, xd[k], xd[k + 1], xd[k + 2], xd[k + 3], c0 + k + 4, c1 + k + 4, c2 + k + 4,
+             c3 + k + 4, xd + k + 4);
+  }
+  for (; k < n - 1; k++) {
+    col_sub(n - k - 1, xd[k], a[k] + k + 1, xd + k + 1);
+  }
+  /* U backwards, columns k .. k-3 at a time, each x_k scaled by 1/u_kk when it is complete */
+  k = n - 1;
+  for (; k >= 4; k -= 4) {
+    const sunrealtype *c0 = a[k], *c1 = a[k - 1], *c2 = a[k - 2], *c3 = a[k - 3];
+    xd[k] *= rd[k];
+    xd[k - 1] -= c0[k - 1] * xd[k];
+    xd[k - 1] *= rd[k - 1];
+    xd[k - 2] -= c0[k - 2] * xd[k];
+    xd[k - 2] -= c1[k - 2] * xd[k - 1];
+    xd[k - 2] *= rd[k - 2];
+    xd[k - 3] -= c0[k - 3] * xd[k];
+    xd[k - 3] -= c1[k - 3] * xd[k - 1];
+    xd[k - 3] -= c2[k - 3] * xd[k - 2];
+    xd[k - 3] *= rd[k - 3];
+    col_sub4(k - 3, xd[k], xd[k - 1], xd[k - 2], xd[k - 3], c0, c1, c2, c3, xd);
+  }
+  for (; k > 0; k--) {
+    xd[k] *= rd[k];
+    col_sub(k, xd[k], a[k], xd);
+  }
+  xd[0] *= rd[0];
+  return 0;
 }
 
 static int ls_free(SUNLinearSolver S) {
@@ -187,12 +444,8 @@ void hb_cvode_free(hb_cvode *cv) {
     SUNContext_Free(&cv->sun);
   }
   free(cv->rowmajor);
-  if (cv->lu != NULL) {
-    gsl_matrix_free(cv->lu);
-  }
-  if (cv->perm != NULL) {
-    gsl_permutation_free(cv->perm);
-  }
+  free(cv->piv);
+  free(cv->rdiag);
   free(cv);
 }
 
@@ -213,17 +466,19 @@ hb_cvode *hb_cvode_alloc(size_t n, hb_cvode_rhs f, hb_cvode_jac jac, void *ctx, 
   cv->dky = N_VNew_Serial((sunindextype)n, cv->sun);
   cv->A = SUNDenseMatrix((sunindextype)n, (sunindextype)n, cv->sun);
   cv->mem = CVodeCreate(CV_BDF, cv->sun);
-  cv->lu = gsl_matrix_alloc(n, n);
-  cv->perm = gsl_permutation_alloc(n);
+  cv->piv = malloc(n * sizeof *cv->piv);
+  cv->rdiag = malloc(n * sizeof *cv->rdiag);
   if (jac != NULL) {
-    cv->rowmajor = malloc((n * n + n) * sizeof *cv->rowmajor);
-    cv->dfdt = cv->rowmajor != NULL ? cv->rowmajor + n * n : NULL;
+    cv->rowmajor = malloc(n * n * sizeof *cv->rowmajor);
   }
-  if (cv->y == NULL || cv->dky == NULL || cv->A == NULL || cv->mem == NULL || cv->lu == NULL ||
-      cv->perm == NULL || (jac != NULL && cv->rowmajor == NULL)) {
+  if (cv->y == NULL || cv->dky == NULL || cv->A == NULL || cv->mem == NULL || cv->piv == NULL ||
+      cv->rdiag == NULL || (jac != NULL && cv->rowmajor == NULL)) {
     hb_cvode_free(cv);
     return NULL;
   }
+  fast_vector_ops(cv->y); /* before CVodeInit, which clones its vectors from y */
+  fast_vector_ops(cv->dky);
+  fast_matrix_ops(cv->A); /* before CVodeSetLinearSolver, which clones the saved Jacobian */
   N_VConst(1.0, cv->y);
   cv->ls = ls_new(cv);
   if (cv->ls == NULL || CVodeInit(cv->mem, rhs_cb, 0.0, cv->y) != CV_SUCCESS ||

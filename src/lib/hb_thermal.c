@@ -51,6 +51,8 @@ void hb_thermal_free(hb_thermal *th) {
   free(th->y);
   free(th->d1);
   free(th->d2);
+  free(th->d1t);
+  free(th->e1t);
   free(th->w);
   free(th->tp);
   free(th->s);
@@ -58,6 +60,40 @@ void hb_thermal_free(hb_thermal *th) {
   free(th->e2);
   free(th->f);
   free(th);
+}
+
+/* a (n x n, row-major) transposed into t */
+static void transpose(int n, const double *a, double *t) {
+  for (int i = 0; i < n; i++) {
+    for (int k = 0; k < n; k++) {
+      t[(size_t)k * n + i] = a[(size_t)i * n + k];
+    }
+  }
+}
+
+/* Where the compiler and the C library can dispatch at run time (GCC, x86-64, glibc's ifunc),
+ * the hot loops are also compiled for AVX2 (four doubles a vector instead of SSE2's two) and
+ * the processor picks; the arithmetic is the same element by element (no FMA: ISO C11
+ * builds do not contract), so the results are the same to the bit on either. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define HB_VEC_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define HB_VEC_CLONES
+#endif
+
+/* o1 += A1 v, o2 += A2 v over the columns k = 1 .. n-1 (A1, A2 transposed: column k at
+ * a + k n): each row's terms in the order of k, as its dot product would add them, but the
+ * loop over the rows vectorises (a dot product's serial sum does not without reassociation). */
+HB_VEC_CLONES static void col_sums(int n, const double *restrict a1, const double *restrict a2,
+                                   const double *restrict v, double *restrict o1,
+                                   double *restrict o2) {
+  for (int k = 1; k < n; k++) {
+    const double *c1 = a1 + (size_t)k * n, *c2 = a2 + (size_t)k * n, t = v[k];
+    for (int i = 0; i < n; i++) {
+      o1[i] += c1[i] * t;
+      o2[i] += c2[i] * t;
+    }
+  }
 }
 
 /* Full Chebyshev differentiation matrix on M + 1 points (cheb.m, with the negative-sum
@@ -179,6 +215,14 @@ static int medium_grid(hb_thermal *th, int fd2, double L) {
   free(xi);
   free(D);
   free(D2);
+  th->e1t = malloc((size_t)(2 * M * M + 2 * M) * sizeof *th->e1t);
+  if (th->e1t == NULL) {
+    return HB_E_NOMEM;
+  }
+  th->e2t = th->e1t + (size_t)M * M;
+  th->ma = th->e2t + (size_t)M * M;
+  transpose(M, th->e1, th->e1t);
+  transpose(M, th->e2, th->e2t);
   return 0;
 }
 
@@ -250,6 +294,19 @@ int hb_thermal_alloc(const hb_config *cfg, double R0, double U, double p0, hb_th
   if (cfg->thermal_fd2) {
     fd2_grid(th);
   }
+  th->d1t = malloc(((size_t)2 * N * N + 2 * (size_t)N) * sizeof *th->d1t);
+  if (th->d1t == NULL) {
+    hb_thermal_free(th);
+    return HB_E_NOMEM;
+  }
+  th->d2t = th->d1t + (size_t)N * N;
+  th->y2 = th->d2t + (size_t)N * N;
+  th->tn = th->y2 + N;
+  for (int j = 0; j < N; j++) {
+    th->y2[j] = j == N - 1 ? 0.0 : 2.0 / th->y[j]; /* the centre (y = 0) uses 3 D2 instead */
+  }
+  transpose(N, th->d1, th->d1t);
+  transpose(N, th->d2, th->d2t);
   if (cfg->medium_conduction) {
     th->m = cfg->medium_points;
     th->dim += (size_t)th->m - 2;
@@ -454,13 +511,22 @@ double hb_thermal_wall_vapour(const hb_thermal *th, const double *y) {
 static void medium_rhs(const hb_thermal *th, const double *y, double ew, double *dydt) {
   const int N = th->n, M = th->m;
   const double x = y[0], v = y[1], *psi = y + 2 + N - 1;
+  double *pa = th->ma, *pb = th->ma + M;
+  /* psi_s = E1 psi, psi_ss = E2 psi as sums of columns (each node's terms in the order of
+   * k, as a row's dot product); node M-1, r = infinity, has psi = 0 */
   for (int i = 1; i < M - 1; i++) {
-    const double *r1 = th->e1 + (size_t)i * M, *r2 = th->e2 + (size_t)i * M;
-    double a = r1[0] * ew, b = r2[0] * ew;
-    for (int k = 1; k < M - 1; k++) { /* node M-1, r = infinity, has psi = 0 */
-      a += r1[k] * psi[k];
-      b += r2[k] * psi[k];
+    pa[i] = th->e1t[i] * ew;
+    pb[i] = th->e2t[i] * ew;
+  }
+  for (int k = 1; k < M - 1; k++) {
+    const double *c1 = th->e1t + (size_t)k * M, *c2 = th->e2t + (size_t)k * M, t = psi[k];
+    for (int i = 1; i < M - 1; i++) {
+      pa[i] += c1[i] * t;
+      pb[i] += c2[i] * t;
     }
+  }
+  for (int i = 1; i < M - 1; i++) {
+    const double a = pa[i], b = pb[i];
     const double si = th->s[i], s3 = si * si * si;
     dydt[2 + N - 1 + i] = v / x * (si - 1.0 / (si * si)) * a +
                           th->chim / (x * x) * (b + 2.0 * a / si) +
@@ -498,19 +564,24 @@ static int rhs_vapour(hb_thermal *th, const double *y, double *dp_out, double *d
     const double t = theta_of(th, phi), Kg = th->ka * t + th->kb, Kv = th->kva * t + th->kvb;
     th->f[j] = (k * Kv + (1.0 - k) * Kg) / Kg;
   }
+  /* the five products as sums of columns (hb_thermal_rhs), each node's terms in the order of
+   * k; node 0 holds phi_w and k_w */
+  double *tp = th->tp, *tpp = th->tpp, *cp = th->cp, *cpp = th->cpp, *fp = th->fp;
   for (int i = 0; i < N; i++) {
-    const double *r1 = th->d1 + (size_t)i * N, *r2 = th->d2 + (size_t)i * N;
-    double a = r1[0] * phi_w, b = r2[0] * phi_w, c1 = r1[0] * kw, c2 = r2[0] * kw, fa = 0.0;
-    for (int k = 0; k < N; k++) {
-      fa += r1[k] * th->f[k];
+    const double c1 = th->d1t[i], c2 = th->d2t[i];
+    tp[i] = c1 * phi_w, tpp[i] = c2 * phi_w, cp[i] = c1 * kw, cpp[i] = c2 * kw;
+    fp[i] = 0.0 + c1 * th->f[0];
+  }
+  for (int k = 1; k < N; k++) {
+    const double *c1 = th->d1t + (size_t)k * N, *c2 = th->d2t + (size_t)k * N;
+    const double t = y[2 + k], kt = kk[k], ft = th->f[k];
+    for (int i = 0; i < N; i++) {
+      tp[i] += c1[i] * t;
+      tpp[i] += c2[i] * t;
+      cp[i] += c1[i] * kt;
+      cpp[i] += c2[i] * kt;
+      fp[i] += c1[i] * ft;
     }
-    for (int k = 1; k < N; k++) {
-      a += r1[k] * y[2 + k];
-      b += r2[k] * y[2 + k];
-      c1 += r1[k] * kk[k];
-      c2 += r2[k] * kk[k];
-    }
-    th->tp[i] = a, th->tpp[i] = b, th->cp[i] = c1, th->cpp[i] = c2, th->fp[i] = fa;
   }
   const double mw = 1.0 + kw * (rv - 1.0);
   const double dp = 3.0 / x *
@@ -556,36 +627,81 @@ int hb_thermal_rhs(hb_thermal *th, const double *y, double *dp_out, double *dydt
     }
     phi_w = ew * (1.0 + 0.5 * th->ka * ew); /* (T5) */
   }
+  /* phi' = D1 phi, phi'' = D2 phi as sums of columns: each node's terms added in the order
+   * of k, as a row's dot product would, but the loop over the nodes vectorises (a dot
+   * product's serial sum does not without reassociation); node 0, the wall, has phi_w */
+  double *tp = th->tp, *tpp = th->tpp;
   for (int i = 0; i < N; i++) {
-    const double *r1 = th->d1 + (size_t)i * N, *r2 = th->d2 + (size_t)i * N;
-    double a = M > 0 ? r1[0] * phi_w : 0.0, b = M > 0 ? r2[0] * phi_w : 0.0;
-    for (int k = 1; k < N; k++) { /* node 0, the wall, has phi = phi_w */
-      const double t = y[2 + k];
-      a += r1[k] * t;
-      b += r2[k] * t;
-    }
-    th->tp[i] = a;
-    th->tpp[i] = b;
+    tp[i] = M > 0 ? th->d1t[i] * phi_w : 0.0;
+    tpp[i] = M > 0 ? th->d2t[i] * phi_w : 0.0;
   }
+  col_sums(N, th->d1t, th->d2t, y + 2, tp, tpp);
   const double dp = 3.0 / x * ((g - 1.0) * chi * th->tp[0] / x - g * p * v); /* (T1) */
   *dp_out = dp;
+  /* the nodes' common factors, so that a node divides only in theta_of (~6 divisions a node
+   * were as dear as the products above) */
+  const double ix = 1.0 / x, igp = 1.0 / (g * p), cg = (g - 1.0) * chi, xdp3 = x * dp / 3.0;
+  const double cx2 = chi * ix * ix, g1gp = (g - 1.0) * igp;
+  double *tn = th->tn;
   for (int j = 1; j < N; j++) {
     const double phi = y[2 + j];
     /* T > 0 needs 1 + 2 ka phi > 0 and phi > -(1 - ka/2) (T5) */
     if (!isfinite(phi) || !(1.0 + 2.0 * th->ka * phi > 0.0)) {
       return -1;
     }
-    const double t = theta_of(th, phi);
-    if (!(t > 0.0)) {
+    tn[j] = theta_of(th, phi);
+    if (!(tn[j] > 0.0)) {
       return -1;
     }
-    const double yj = th->y[j], fp = j == N - 1 ? 0.0 : th->tp[j], K = th->ka * t + th->kb;
-    const double lap = j == N - 1 ? 3.0 * th->tpp[j] : th->tpp[j] + 2.0 * fp / yj;
-    const double u = ((g - 1.0) * chi * fp / x - x * yj * dp / 3.0) / (g * p); /* (T2) */
-    dydt[2 + j] = K * (g - 1.0) * t / (g * p) * (dp + chi * lap / (x * x)) -
-                  (u - yj * v) * fp / x; /* (T3) in phi */
+  }
+  /* (T3) in phi at the inner nodes, without branches (it vectorises), then the centre */
+  const double *yn = th->y, *y2 = th->y2;
+  for (int j = 1; j < N - 1; j++) {
+    const double t = tn[j], fp = tp[j], K = th->ka * t + th->kb;
+    const double lap = tpp[j] + fp * y2[j];
+    const double u = (cg * fp * ix - yn[j] * xdp3) * igp; /* (T2) */
+    dydt[2 + j] = K * g1gp * t * (dp + cx2 * lap) - (u - yn[j] * v) * fp * ix;
+  }
+  {
+    const int j = N - 1; /* y = 0: phi' = 0, lap = 3 phi'' */
+    const double t = tn[j], K = th->ka * t + th->kb, u = (cg * 0.0 * ix - yn[j] * xdp3) * igp;
+    dydt[2 + j] = K * g1gp * t * (dp + cx2 * (3.0 * tpp[j])) - (u - yn[j] * v) * 0.0 * ix;
   }
   medium_rhs(th, y, ew, dydt);
+  return 0;
+}
+
+int hb_thermal_dp(hb_thermal *th, const double *y, double *dp_out) {
+  if (th->mt) {
+    double w[HB_THERMAL_MAX_DIM];
+    return rhs_vapour(th, y, dp_out, w);
+  }
+  const int N = th->n, M = th->m;
+  const double x = y[0], v = y[1], p = y[2], g = th->gamma, chi = th->chi;
+  if (!(p > 0.0) || !isfinite(p)) {
+    return -1;
+  }
+  double ew = 0.0, phi_w = 0.0;
+  if (M > 0) {
+    if (wall_solve(th, y, &ew) != 0 || !(ew > -1.0)) {
+      return -1;
+    }
+    phi_w = ew * (1.0 + 0.5 * th->ka * ew); /* (T5) */
+  }
+  double s = M > 0 ? th->d1[0] * phi_w : 0.0; /* phi'(1): hb_thermal_rhs's tp[0], same order */
+  for (int k = 1; k < N; k++) {
+    s += th->d1[k] * y[2 + k];
+  }
+  for (int j = 1; j < N; j++) { /* hb_thermal_rhs's refusals of the nodes */
+    const double phi = y[2 + j];
+    /* theta_of >= 1 where phi >= 0 (each operation's rounding is monotone), so only a node
+     * colder than T_inf needs its theta (a square root and a division) */
+    if (!isfinite(phi) || !(1.0 + 2.0 * th->ka * phi > 0.0) ||
+        (phi < 0.0 && !(theta_of(th, phi) > 0.0))) {
+      return -1;
+    }
+  }
+  *dp_out = 3.0 / x * ((g - 1.0) * chi * s / x - g * p * v); /* (T1) */
   return 0;
 }
 

@@ -7,9 +7,9 @@ k = 1.4).  Error = max over 200 fixed times (output.interval = 0.6 us) of |R - R
 each model against its OWN tight reference (the same model and grid at rtol = atol = 1e-12 with
 the same method family), so it measures the time integration, not the model or grid error.
 Time = minimum per solve of `hyperbubble run --repeat` with the series at those 200 times
-(written with -o), and of a summary-only run.  Thermal methods: cvode (SUNDIALS CVODE's BDF, the
-default for thermal scenes), cvode_tight (the same, its Newton iteration to 0.003 of the error
-weights and the Jacobian at most 10 steps old) and GSL's msbdf, rk4imp, bsimp, rk2imp; the
+(written with -o), and of a summary-only run.  Thermal methods: cvode (SUNDIALS CVODE's BDF with its own
+settings), cvode_tight (the same, its Newton iteration to 0.003 of the error
+weights and the Jacobian at most 10 steps old: the default for thermal scenes) and GSL's msbdf, rk4imp, bsimp, rk2imp; the
 thermal reference is msbdf's for all of them.  The cost at a target error is the cheapest
 tolerance on the grid whose error is at most the target; the ratio thermal/polytropic at equal
 error is the issue's speed criterion (at most 10).
@@ -89,8 +89,8 @@ def main() -> int:
     ap.add_argument("--cli", help="hyperbubble to use (default: build-bench/, built Release)")
     ap.add_argument("--no-build", action="store_true")
     ap.add_argument("--methods", default="cvode,cvode_tight,msbdf,rk4imp,bsimp,rk2imp",
-                    help="methods for the thermal runs (cvode: SUNDIALS CVODE, the default "
-                    "for thermal scenes, cvode_tight: its tight Newton variant; the others "
+                    help="methods for the thermal runs (cvode: SUNDIALS CVODE, "
+                    "cvode_tight: its tight Newton variant, the default for thermal scenes; the others "
                     "GSL's)")
     ap.add_argument("--points", default="25,32", help="thermal.bubble_points values")
     ap.add_argument("--baseline-cli", help="another hyperbubble (e.g. an older build) whose "

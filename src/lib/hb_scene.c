@@ -882,10 +882,11 @@ static int resolve_thermal(ctx *c) {
                    "(vapour needs thermal.mass_transfer); set 0 or leave it out");
   }
   if (!has(c, S_METHOD)) {
-    /* the field is stiff: BDF, CVODE's where it is built (docs/thermal_performance.md: as
-     * accurate as msbdf at a tolerance, for a half to a third of the work) */
+    /* the field is stiff: BDF, CVODE's where it is built, with its Newton iteration tight
+     * (docs/thermal_performance.md: the least work at every error from 1e-3 to 1e-6, half of
+     * plain cvode's; its error at a given tolerance is up to 2x cvode's) */
 #ifdef HB_HAVE_CVODE
-    snprintf(s->method, sizeof s->method, "%s", "cvode");
+    snprintf(s->method, sizeof s->method, "%s", "cvode_tight");
 #else
     snprintf(s->method, sizeof s->method, "%s", "msbdf");
 #endif

@@ -149,8 +149,9 @@ static void test_large_peclet_adiabatic(void **state) {
  * error is below it, measured 6.05e-11, 1.02e-12, 1.5e-13 at N = 16, 20, 24 (a factor 59 from
  * 16 to 20; asserted 10: an algebraic order q would give (20/16)^q, 10 needs q > 10).  The time
  * integration's is ~10^3 rtol for the BDF methods (4.4e-10 at rtol 1e-12, N = 16).  So the
- * issue's 1e-10 holds at N = 24 and rtol 1e-14 for the default method (measured 6.7e-12 with
- * cvode, 1.7e-11 with msbdf, the default of a build without SUNDIALS). */
+ * issue's 1e-10 holds at N = 24 and rtol 1e-14 for the default method (measured 1.0e-11 with
+ * cvode_tight, 6.7e-12 with cvode, 1.7e-11 with msbdf, the default of a build without
+ * SUNDIALS). */
 static double drift_of(int n, const char *method) {
   char extra[128], m[64];
   snprintf(extra, sizeof extra, "[thermal]\ngas = \"heat_transfer\"\nbubble_points = %d\n", n);
@@ -232,14 +233,14 @@ static void test_composes(void **state) {
 }
 
 /* Mass transfer (docs/thermal.md (V1)-(V6)): the non-condensable gas amount (V6) is conserved
- * to 1e-10 at rtol 1e-13 (measured 8.3e-11; 6.9e-10 at rtol 1e-12 for N = 16 ... 32, the
- * time integration's floor), the fill is p_B(0) = p_g + p_v,sat(T_inf), and vapour damps the
- * rebound: the first minimum is deeper without it. */
+ * to 1e-10 at rtol 1e-14 (measured 3.9e-11; 9e-11 at rtol 1e-13 with cvode_tight, 6.9e-10 at rtol
+ * 1e-12 for N = 16 ... 32, the time integration's floor), the fill is p_B(0) = p_g +
+ * p_v,sat(T_inf), and vapour damps the rebound: the first minimum is deeper without it. */
 static void test_vapour(void **state) {
   (void)state;
   static const char *vap = "[thermal]\ngas = \"heat_transfer\"\nbubble_points = 16\n"
                            "mass_transfer = true\nsaturation_a = 1.17e11\nsaturation_b = 5200.0\n";
-  const char *fine[] = {"solve.rtol=1e-13", "solve.atol=1e-16", NULL};
+  const char *fine[] = {"solve.rtol=1e-14", "solve.atol=1e-16", NULL};
   double R[NT], Rd[NT];
   hb_summary u, ud;
   hb_scene *s = scene(vap, fine);
@@ -251,7 +252,7 @@ static void test_vapour(void **state) {
                 u.gas_mass_drift, u.T_max, ud.T_max);
   assert_true(u.gas_mass_drift < 1e-10);
   assert_true(u.T_max > 300.0 && u.T_max < ud.T_max);
-  /* and with conduction in the medium and latent heat at the wall (M3'): measured 7.7e-11 */
+  /* and with conduction in the medium and latent heat at the wall (M3'): measured 3.8e-11 */
   {
     char both[1024];
     snprintf(both, sizeof both, "%smedium_conduction = true\nlatent_heat = 2264.76e3\n", vap);

@@ -934,8 +934,8 @@ class Thermal(unittest.TestCase):
             d = json.loads(r.stdout)
             self.assertEqual(d["status"], "ok")
             self.assertEqual(d["jacobian"], "fd")
-            # the thermal scenes' default: cvode, or msbdf in a build without SUNDIALS
-            self.assertIn(d["method"], ("cvode", "msbdf"))
+            # the thermal scenes' default: cvode_tight, or msbdf in a build without SUNDIALS
+            self.assertIn(d["method"], ("cvode_tight", "msbdf"))
             print("thermal fit:", {k: (v["value"], v["ci95"]) for k, v in d["parameters"].items()},
                   d["iterations"], "iterations", d["wall_s"], "s", file=sys.stderr)
             for key, true in TRUTH.items():

@@ -162,6 +162,23 @@ int hb_rhs(double tau, const double y[], double dydt[], void *vctx) {
   return HB_RHS_OK;
 }
 
+/* The wall rows of a thermal state (x, v, p = y[0..2], dp/dtau = dp): dydt[0..2], the left-hand
+ * side returned.  The wall equation is a compiled solver's (hb_cs_wall_fn: km_wall with the
+ * scene's constants folded) where one is set, else km_wall; hb_rhs_thermal and
+ * hb_rhs_thermal_wall share it, so a step's end sees the equation its stages saw. */
+static double thermal_wall(const hb_rhs_ctx *c, double tau, const double y[], double dp,
+                           double dydt[]) {
+  const double x = y[0], v = y[1];
+  double lhs;
+  km_terms t;
+  const double rhs = c->wall != NULL ? c->wall(tau, x, v, y[2], dp, &lhs, c->wall_params)
+                                     : km_wall(c, tau, x, v, y[2], dp, &lhs, &t);
+  dydt[0] = v;
+  dydt[1] = rhs / lhs;
+  dydt[2] = dp;
+  return lhs;
+}
+
 int hb_rhs_thermal(double tau, const double y[], double dydt[], void *vctx) {
   hb_rhs_ctx *c = vctx;
   c->nrhs++;
@@ -175,14 +192,7 @@ int hb_rhs_thermal(double tau, const double y[], double dydt[], void *vctx) {
   if (trc != 0) {
     return reject(c, trc == -2 ? HB_RHS_BOILING : HB_RHS_NONFINITE);
   }
-  double lhs;
-  km_terms t;
-  /* a compiled solver's wall (hb_cs_wall_fn): km_wall with the scene's constants folded */
-  const double rhs = c->wall != NULL ? c->wall(tau, x, v, y[2], dp, &lhs, c->wall_params)
-                                     : km_wall(c, tau, x, v, y[2], dp, &lhs, &t);
-  dydt[0] = v;
-  dydt[1] = rhs / lhs;
-  dydt[2] = dp;
+  const double lhs = thermal_wall(c, tau, y, dp, dydt);
   for (size_t i = 0; i < c->th->dim; i++) {
     if (!isfinite(dydt[i])) {
       return reject(c, HB_RHS_NONFINITE);
@@ -231,14 +241,7 @@ int hb_rhs_thermal_wall(double tau, const double y[], double dydt[3], void *vctx
   if (trc != 0) {
     return reject(c, trc == -2 ? HB_RHS_BOILING : HB_RHS_NONFINITE);
   }
-  double lhs;
-  km_terms t;
-  /* the same wall equation as hb_rhs_thermal's (a compiled solver's, or km_wall) */
-  const double rhs = c->wall != NULL ? c->wall(tau, x, v, y[2], dp, &lhs, c->wall_params)
-                                     : km_wall(c, tau, x, v, y[2], dp, &lhs, &t);
-  dydt[0] = v;
-  dydt[1] = rhs / lhs;
-  dydt[2] = dp;
+  const double lhs = thermal_wall(c, tau, y, dp, dydt);
   if (!isfinite(dydt[1]) || !isfinite(dp) || !(lhs > 0.0)) {
     return reject(c, HB_RHS_NONFINITE);
   }

@@ -611,21 +611,40 @@ static int rhs_vapour(hb_thermal *th, const double *y, double *dp_out, double *d
   return 0;
 }
 
+/* A dry gas's pressure and wall (hb_thermal_rhs, hb_thermal_dp): -1 where p is not positive
+ * and finite or the medium's wall has no solution; else 0 with theta_w - 1 in *ew and phi_w in
+ * *phi_w (both 0 on the cold-liquid wall). */
+static int dry_wall(const hb_thermal *th, const double *y, double *ew, double *phi_w) {
+  const double p = y[2];
+  *ew = 0.0;
+  *phi_w = 0.0;
+  if (!(p > 0.0) || !isfinite(p)) {
+    return -1;
+  }
+  if (th->m > 0) {
+    if (wall_solve(th, y, ew) != 0 || !(*ew > -1.0)) {
+      return -1;
+    }
+    *phi_w = *ew * (1.0 + 0.5 * th->ka * *ew); /* (T5) */
+  }
+  return 0;
+}
+
+/* (T1) of a dry gas, with s = dphi/dy at the wall */
+static inline double dry_dp(const hb_thermal *th, const double *y, double s) {
+  const double x = y[0], v = y[1], p = y[2], g = th->gamma, chi = th->chi;
+  return 3.0 / x * ((g - 1.0) * chi * s / x - g * p * v); /* (T1) */
+}
+
 int hb_thermal_rhs(hb_thermal *th, const double *y, double *dp_out, double *dydt) {
   if (th->mt) {
     return rhs_vapour(th, y, dp_out, dydt);
   }
   const int N = th->n, M = th->m;
   const double x = y[0], v = y[1], p = y[2], g = th->gamma, chi = th->chi;
-  if (!(p > 0.0) || !isfinite(p)) {
+  double ew, phi_w;
+  if (dry_wall(th, y, &ew, &phi_w) != 0) {
     return -1;
-  }
-  double ew = 0.0, phi_w = 0.0; /* the wall: theta_w - 1 and phi_w, 0 on the cold wall */
-  if (M > 0) {
-    if (wall_solve(th, y, &ew) != 0 || !(ew > -1.0)) {
-      return -1;
-    }
-    phi_w = ew * (1.0 + 0.5 * th->ka * ew); /* (T5) */
   }
   /* phi' = D1 phi, phi'' = D2 phi as sums of columns: each node's terms added in the order
    * of k, as a row's dot product would, but the loop over the nodes vectorises (a dot
@@ -636,7 +655,7 @@ int hb_thermal_rhs(hb_thermal *th, const double *y, double *dp_out, double *dydt
     tpp[i] = M > 0 ? th->d2t[i] * phi_w : 0.0;
   }
   col_sums(N, th->d1t, th->d2t, y + 2, tp, tpp);
-  const double dp = 3.0 / x * ((g - 1.0) * chi * th->tp[0] / x - g * p * v); /* (T1) */
+  const double dp = dry_dp(th, y, th->tp[0]);
   *dp_out = dp;
   /* the nodes' common factors, so that a node divides only in theta_of (~6 divisions a node
    * were as dear as the products above) */
@@ -677,16 +696,9 @@ int hb_thermal_dp(hb_thermal *th, const double *y, double *dp_out) {
     return rhs_vapour(th, y, dp_out, w);
   }
   const int N = th->n, M = th->m;
-  const double x = y[0], v = y[1], p = y[2], g = th->gamma, chi = th->chi;
-  if (!(p > 0.0) || !isfinite(p)) {
+  double ew, phi_w;
+  if (dry_wall(th, y, &ew, &phi_w) != 0) {
     return -1;
-  }
-  double ew = 0.0, phi_w = 0.0;
-  if (M > 0) {
-    if (wall_solve(th, y, &ew) != 0 || !(ew > -1.0)) {
-      return -1;
-    }
-    phi_w = ew * (1.0 + 0.5 * th->ka * ew); /* (T5) */
   }
   double s = M > 0 ? th->d1[0] * phi_w : 0.0; /* phi'(1): hb_thermal_rhs's tp[0], same order */
   for (int k = 1; k < N; k++) {
@@ -701,7 +713,7 @@ int hb_thermal_dp(hb_thermal *th, const double *y, double *dp_out) {
       return -1;
     }
   }
-  *dp_out = 3.0 / x * ((g - 1.0) * chi * s / x - g * p * v); /* (T1) */
+  *dp_out = dry_dp(th, y, s);
   return 0;
 }
 

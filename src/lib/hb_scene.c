@@ -87,6 +87,7 @@ enum {
   T_POINTS,
   T_GRID,
   T_MCOND,
+  T_CONSERVE,
   T_MK,
   T_MD,
   T_MPOINTS,
@@ -151,6 +152,7 @@ static const key_spec KEYS[NKEYS] = {
     [T_POINTS] = {"thermal.bubble_points", K_INT, NULL},
     [T_GRID] = {"thermal.grid", K_STR, NULL},
     [T_MCOND] = {"thermal.medium_conduction", K_BOOL, NULL},
+    [T_CONSERVE] = {"thermal.conserve_gas", K_BOOL, NULL},
     [T_MK] = {"thermal.medium_conductivity", K_NUM, NULL},
     [T_MD] = {"thermal.medium_diffusivity", K_NUM, NULL},
     [T_MPOINTS] = {"thermal.medium_points", K_INT, NULL},
@@ -801,9 +803,9 @@ static int polytropic_method(ctx *c) {
 static int resolve_thermal(ctx *c) {
   hb_scene *s = c->s;
   hb_config *cfg = &s->cfg;
-  static const int keys[] = {T_TINF, T_KA, T_KB,      T_GAMMA, T_POINTS, T_GRID, T_MCOND,
-                             T_MK,   T_MD, T_MPOINTS, T_MLEN,  T_MT,     T_VD,   T_PSA,
-                             T_PSB,  T_MV, T_MG,      T_KVA,   T_KVB,    T_LH};
+  static const int keys[] = {T_TINF,     T_KA,  T_KB, T_GAMMA,   T_POINTS, T_GRID, T_MCOND,
+                             T_CONSERVE, T_MK,  T_MD, T_MPOINTS, T_MLEN,   T_MT,   T_VD,
+                             T_PSA,      T_PSB, T_MV, T_MG,      T_KVA,    T_KVB,  T_LH};
   int any = 0, rc;
   for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++) {
     any |= has(c, keys[i]);
@@ -867,6 +869,11 @@ static int resolve_thermal(ctx *c) {
     } else if (strcmp(gr, "chebyshev") != 0) {
       return fail_at(c, c->slot[T_GRID], "unknown grid \"%s\" (chebyshev, fd2)", gr);
     }
+  }
+  /* IMRv2's grid is there to reproduce IMRv2, which does not hold the gas amount */
+  cfg->thermal_conserve = !cfg->thermal_fd2;
+  if (has(c, T_CONSERVE)) {
+    cfg->thermal_conserve = c->slot[T_CONSERVE]->ival != 0;
   }
   if ((rc = resolve_medium_conduction(c)) != 0 || (rc = resolve_mass_transfer(c)) != 0) {
     return rc;

@@ -252,6 +252,7 @@ int hb_thermal_alloc(const hb_config *cfg, double R0, double U, double p0, hb_th
   th->n = N;
   th->dim = (size_t)N + 2;
   th->gamma = cfg->gamma;
+  th->conserve = cfg->thermal_conserve;
   const double Tinf = cfg->ambient_temperature;
   const double Kinf = cfg->conductivity_a * Tinf + cfg->conductivity_b;
   th->chi = Kinf * Tinf / (R0 * U * p0);
@@ -372,11 +373,6 @@ static double wall_vapour(const hb_thermal *th, double p, double theta_w) {
   return 1.0 / (1.0 + th->rv * (p / ps - 1.0));
 }
 
-/* phi at node j (node 0: the wall, phi_w: 0 on the cold-liquid wall) */
-static inline double node(const double *y, int j, double phi_w) {
-  return j == 0 ? phi_w : y[2 + j];
-}
-
 /* The wall (docs/thermal.md (M3)): K(T_w) dT/dr|gas = K_m dT_m/dr at r = R with T continuous.
  * With e = theta_w - 1, phi_w = e (1 + ka e/2) (T5) and psi_0 = e, the discrete condition
  * d1[0].phi = km e1[0].psi is the quadratic a2 e^2 + a1 e + a0 = 0 (a1 > 0: the wall row's
@@ -403,7 +399,7 @@ static int wall_solve(const hb_thermal *th, const double *y, double *e_out) {
 
 /* theta from phi (T5) */
 static inline double theta_of(const hb_thermal *th, double phi) {
-  return 1.0 + 2.0 * phi / (1.0 + sqrt(1.0 + 2.0 * th->ka * phi));
+  return hb_thermal_theta(th->ka, phi);
 }
 
 /* With vapour and medium conduction, the wall energy balance (M3'):
@@ -501,6 +497,10 @@ static int wall_state(const hb_thermal *th, const double *y, double *e_out, doub
   return 0;
 }
 
+int hb_thermal_wall_state(const hb_thermal *th, const double *y, double *e, double *kw) {
+  return wall_state(th, y, e, kw);
+}
+
 double hb_thermal_wall_vapour(const hb_thermal *th, const double *y) {
   double e, kw;
   return wall_state(th, y, &e, &kw) == 0 ? kw : NAN;
@@ -542,7 +542,8 @@ static void medium_rhs(const hb_thermal *th, const double *y, double ew, double 
  *                 + delta (r_v - 1)/m k' theta'/x^2 - (u~ - y v) theta'/x                  (V4)
  *   dk/dtau = delta/x^2 [lap k - ((r_v - 1)/m k' + theta'/theta) k'] - (u~ - y v) k'/x   (V4)
  * phi stays the gas's Kirchhoff variable (T5): dphi = K~_gas(theta) dtheta. */
-static int rhs_vapour(hb_thermal *th, const double *y, double *dp_out, double *dydt) {
+static int rhs_vapour(hb_thermal *th, const double *y, double *dp_out, double *dydt, double *ew_out,
+                      double *kw_out) {
   const int N = th->n;
   const double x = y[0], v = y[1], p = y[2], g = th->gamma, chi = th->chi, dl = th->delta;
   const double rv = th->rv;
@@ -555,6 +556,7 @@ static int rhs_vapour(hb_thermal *th, const double *y, double *dp_out, double *d
   if (ws != 0) {
     return ws;
   }
+  *ew_out = ew, *kw_out = kw;
   const double phi_w = ew * (1.0 + 0.5 * th->ka * ew);
   for (int j = 0; j < N; j++) {
     const double phi = j == 0 ? phi_w : y[2 + j], k = j == 0 ? kw : kk[j];
@@ -636,14 +638,18 @@ static inline double dry_dp(const hb_thermal *th, const double *y, double s) {
   return 3.0 / x * ((g - 1.0) * chi * s / x - g * p * v); /* (T1) */
 }
 
-int hb_thermal_rhs(hb_thermal *th, const double *y, double *dp_out, double *dydt) {
+/* The fields' rates (T1)-(T3) or (V1)-(V4), (M1)-(M3'), without the gas amount's correction;
+ * the wall's e and k_w in *ew, *kw. */
+static int rhs_fields(hb_thermal *th, const double *y, double *dp_out, double *dydt, double *ew,
+                      double *kw) {
   if (th->mt) {
-    return rhs_vapour(th, y, dp_out, dydt);
+    return rhs_vapour(th, y, dp_out, dydt, ew, kw);
   }
   const int N = th->n, M = th->m;
   const double x = y[0], v = y[1], p = y[2], g = th->gamma, chi = th->chi;
-  double ew, phi_w;
-  if (dry_wall(th, y, &ew, &phi_w) != 0) {
+  double phi_w;
+  *kw = 0.0;
+  if (dry_wall(th, y, ew, &phi_w) != 0) {
     return -1;
   }
   /* phi' = D1 phi, phi'' = D2 phi as sums of columns: each node's terms added in the order
@@ -686,14 +692,28 @@ int hb_thermal_rhs(hb_thermal *th, const double *y, double *dp_out, double *dydt
     const double t = tn[j], K = th->ka * t + th->kb, u = (cg * 0.0 * ix - yn[j] * xdp3) * igp;
     dydt[2 + j] = K * g1gp * t * (dp + cx2 * (3.0 * tpp[j])) - (u - yn[j] * v) * 0.0 * ix;
   }
-  medium_rhs(th, y, ew, dydt);
+  medium_rhs(th, y, *ew, dydt);
   return 0;
+}
+
+int hb_thermal_rhs_raw(hb_thermal *th, const double *y, double *dp, double *dydt) {
+  double ew, kw;
+  return rhs_fields(th, y, dp, dydt, &ew, &kw);
+}
+
+int hb_thermal_rhs(hb_thermal *th, const double *y, double *dp, double *dydt) {
+  double ew, kw;
+  const int rc = rhs_fields(th, y, dp, dydt, &ew, &kw);
+  if (rc != 0 || !th->conserve) {
+    return rc;
+  }
+  return hb_thermal_conserve(th, y, ew, kw, *dp, dydt);
 }
 
 int hb_thermal_dp(hb_thermal *th, const double *y, double *dp_out) {
   if (th->mt) {
-    double w[HB_THERMAL_MAX_DIM];
-    return rhs_vapour(th, y, dp_out, w);
+    double w[HB_THERMAL_MAX_DIM], ew, kw;
+    return rhs_vapour(th, y, dp_out, w, &ew, &kw);
   }
   const int N = th->n, M = th->m;
   double ew, phi_w;
@@ -727,23 +747,4 @@ double hb_thermal_wall(const hb_thermal *th, const double *y) {
     return NAN;
   }
   return 1.0 + e;
-}
-
-double hb_thermal_mass(const hb_thermal *th, const double *y) {
-  double s = 0.0, e = 0.0, kw = 0.0;
-  if ((th->m > 0 || th->mt) && wall_state(th, y, &e, &kw) != 0) {
-    return NAN;
-  }
-  const double phi_w = e * (1.0 + 0.5 * th->ka * e);
-  if (th->mt) { /* (V6): the non-condensable gas, p x^3 int y^2 (1 - k)/(m theta) dy */
-    for (int j = 0; j < th->n; j++) {
-      const double k = j == 0 ? kw : y[th->koff + j - 1];
-      s += th->w[j] * (1.0 - k) / ((1.0 + k * (th->rv - 1.0)) * theta_of(th, node(y, j, phi_w)));
-    }
-    return y[2] * y[0] * y[0] * y[0] * s;
-  }
-  for (int j = 0; j < th->n; j++) {
-    s += th->w[j] / theta_of(th, node(y, j, phi_w));
-  }
-  return y[2] * y[0] * y[0] * y[0] * s; /* (T4) */
 }

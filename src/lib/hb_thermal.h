@@ -20,6 +20,7 @@
 #ifndef HB_THERMAL_H
 #define HB_THERMAL_H
 
+#include <math.h>
 #include <stddef.h>
 
 #include "hyperbubble.h"
@@ -65,7 +66,16 @@ typedef struct hb_thermal {
   double kva, kvb;  /* K_v/K(T_inf) = kva theta + kvb */
   double *f, *fp;   /* work: K_mix/K_gas and its y-derivative */
   double *cp, *cpp; /* work: k', k'' */
+  /* thermal.conserve_gas: the fields' rates carry the correction that holds the gas amount
+   * (T4)/(V6) of the discrete state constant (hb_thermal_mass.c, docs/thermal.md) */
+  int conserve;
 } hb_thermal;
+
+/* theta = T/T_inf from the Kirchhoff variable phi (T5), ka = A T_inf/K(T_inf), in the form
+ * without cancellation */
+static inline double hb_thermal_theta(double ka, double phi) {
+  return 1.0 + 2.0 * phi / (1.0 + sqrt(1.0 + 2.0 * ka * phi));
+}
 
 /* For a thermal scene (cfg->thermal): the grid and constants, with R0 (m), U (m/s) and p0
  * (Pa) of hb_rhs_setup.  0, or HB_E_NOMEM. */
@@ -99,5 +109,28 @@ double hb_thermal_wall_vapour(const hb_thermal *th, const double *y);
 /* theta = T/T_inf at the wall: 1 on the cold-liquid wall, else from the flux condition (M3) */
 double hb_thermal_wall(const hb_thermal *th, const double *y);
 double hb_thermal_mass(const hb_thermal *th, const double *y);
+
+/* The wall's e = theta_w - 1 and vapour fraction k_w (0 and 0 on a dry cold-liquid wall):
+ * 0, -1 where the state is refused, -2 where the wall boils (hb_thermal_rhs's codes). */
+int hb_thermal_wall_state(const hb_thermal *th, const double *y, double *e, double *kw);
+
+/* hb_thermal_mass.c.  The gas amount m(y) of (T4)/(V6) and its gradient dm/dy (dim entries;
+ * the wall's e and k_w as hb_thermal_wall_state gives them): m, or NAN where the wall is
+ * refused. */
+double hb_thermal_mass_grad(const hb_thermal *th, const double *y, double e, double kw, double *gm);
+/* hb_thermal_rhs's last step where th->conserve: with the uncorrected rates (dp, dydt[3 ..])
+ * at y, add c g_j to d phi_j/dtau (j >= 1, g_j = K~_j theta_j: a uniform relative change of
+ * theta), c such that dm/dtau = grad m . f = 0 (docs/thermal.md, "The gas amount").  0, or -1
+ * where c is not finite. */
+int hb_thermal_conserve(const hb_thermal *th, const double *y, double e, double kw, double dp,
+                        double *dydt);
+/* The fields' rates without that correction (hb_thermal_rhs otherwise) */
+int hb_thermal_rhs_raw(hb_thermal *th, const double *y, double *dp, double *dydt);
+/* The correction's part of the Jacobian, added to dfdy (row-major dim x dim, holding the
+ * uncorrected system's): d(c g)/dy = g grad c + c dg/dy, grad c from grad A = H_m f + J^T grad m
+ * and grad B = H_m g + (dg/dy)^T grad m (c = -A/B), the two Hessian-vector products H_m f,
+ * H_m g of the gas amount by central differences of hb_thermal_mass_grad along f and g.  0, or
+ * the right-hand side's code. */
+int hb_thermal_conserve_jac(hb_thermal *th, const double *y, double *dfdy);
 
 #endif

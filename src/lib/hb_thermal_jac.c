@@ -383,7 +383,8 @@ int hb_thermal_jacobian_fy(double tau, const double y[], const double *fy, doubl
     } else {
       rows_medium(th, y, dfdy);
     }
-    return row_v(tau, y, f0, dfdy, dfdt, c, f1);
+    const int rc = th->conserve ? hb_thermal_conserve_jac(c->th, y, dfdy) : 0;
+    return rc != 0 ? rc : row_v(tau, y, f0, dfdy, dfdt, c, f1);
   }
   const double x = y[0], v = y[1], p = y[2], g = th->gamma, chi = th->chi;
   const double *d1 = th->d1, *d2 = th->d2;
@@ -422,5 +423,6 @@ int hb_thermal_jacobian_fy(double tau, const double y[], const double *fy, doubl
     }
     r[2 + j] += q[4];
   }
-  return row_v(tau, y, f0, dfdy, dfdt, c, f1);
+  const int rc = th->conserve ? hb_thermal_conserve_jac(c->th, y, dfdy) : 0;
+  return rc != 0 ? rc : row_v(tau, y, f0, dfdy, dfdt, c, f1);
 }

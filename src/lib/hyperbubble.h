@@ -145,17 +145,18 @@ typedef struct hb_config {
   double gamma;               /* ratio of specific heats */
   int bubble_points;          /* Chebyshev nodes in [0, R], wall and centre included */
   int thermal_fd2;            /* thermal.grid = "fd2": IMRv2's uniform second-order grid instead */
-  int medium_conduction;      /* 1: heat equation in the medium, T and flux continuous at R */
-  double medium_conductivity; /* K_m, W/(m K) */
-  double medium_diffusivity;  /* D_m = K_m/(rho c_p,m), m^2/s */
-  int medium_points;          /* nodes in xi, wall and r = infinity included */
-  double medium_length;       /* L of the map r/R = 1 + L (2/(1 + xi) - 1) */
-  int mass_transfer;          /* 1: vapour mass fraction field, saturation at the wall */
-  double vapour_diffusivity;  /* D, m^2/s, binary vapour-gas */
-  double saturation_a;        /* p_v,sat(T) = a exp(-b/T): a in Pa */
-  double saturation_b;        /* b in K */
-  double vapour_molar_mass;   /* kg/mol */
-  double gas_molar_mass;      /* kg/mol, the non-condensable gas */
+  int thermal_conserve;  /* thermal.conserve_gas: the discrete gas amount held (docs/thermal.md) */
+  int medium_conduction; /* 1: heat equation in the medium, T and flux continuous at R */
+  double medium_conductivity;   /* K_m, W/(m K) */
+  double medium_diffusivity;    /* D_m = K_m/(rho c_p,m), m^2/s */
+  int medium_points;            /* nodes in xi, wall and r = infinity included */
+  double medium_length;         /* L of the map r/R = 1 + L (2/(1 + xi) - 1) */
+  int mass_transfer;            /* 1: vapour mass fraction field, saturation at the wall */
+  double vapour_diffusivity;    /* D, m^2/s, binary vapour-gas */
+  double saturation_a;          /* p_v,sat(T) = a exp(-b/T): a in Pa */
+  double saturation_b;          /* b in K */
+  double vapour_molar_mass;     /* kg/mol */
+  double gas_molar_mass;        /* kg/mol, the non-condensable gas */
   double vapour_conductivity_a; /* K_v(T) = a T + b, W/(m K^2) */
   double vapour_conductivity_b; /* W/(m K) */
   double latent_heat;           /* L, J/kg (with medium_conduction) */

@@ -14,6 +14,7 @@ set(HB_RUNTIME_SOURCES
   ${_hb_rt_dir}/hb_file.c ${_hb_rt_dir}/hb_elastic_eval.c ${_hb_rt_dir}/hb_sens.c
   ${_hb_rt_dir}/hb_thermal.c
   ${_hb_rt_dir}/hb_thermal_jac.c
+  ${_hb_rt_dir}/hb_thermal_mass.c
   ${_hb_rt_dir}/hb_toml.cpp
   # the library side of specialised solvers and kernels (hb_specialised.h, hb_compiled.h)
   ${_hb_sp_dir}/compiled_main.c ${_hb_sp_dir}/hb_specialised.c

@@ -95,7 +95,8 @@ static int rhs(double tau, const double y[], double dydt[], void *vctx) {
 
 /* The residual of the balance over [0, t_end], relative to ∫|p dV|, and the peak centre
  * temperature (K) in *tmax; *hrel = |H|/∫|p dV| (how much the vapour term weighs). */
-static double balance(const char *extra, const char *equation, double *tmax, double *hrel) {
+static double balance(const char *extra, const char *equation, double *tmax, double *hrel,
+                      double *drift) {
   char text[4096], err[512];
   snprintf(text, sizeof text, SCENE, extra, equation);
   hb_scene *sc = NULL;
@@ -117,6 +118,8 @@ static double balance(const char *extra, const char *equation, double *tmax, dou
   y[1] = cfg->initial_velocity / c.U;
   hb_thermal_initial(th, cfg, y);
   const double g = th->gamma, u0 = y[2] * pow(y[0], 3) / (g - 1.0);
+  const double m0 = hb_thermal_mass(th, y);
+  *drift = 0.0;
 
   gsl_odeiv2_system sys = {rhs, NULL, dim, &e};
   gsl_odeiv2_driver *d =
@@ -134,16 +137,19 @@ static double balance(const char *extra, const char *equation, double *tmax, dou
     gross += fabs(y[th->dim] - wprev);
     wprev = y[th->dim];
     *tmax = fmax(*tmax, hb_thermal_centre(th, y) * cfg->ambient_temperature);
+    *drift = fmax(*drift, fabs(hb_thermal_mass(th, y) / m0 - 1.0));
   }
   const double u1 = y[2] * pow(y[0], 3) / (g - 1.0);
   const double W = y[th->dim], Q = y[th->dim + 1], H = y[th->dim + 2];
   const double res = (u1 - u0) - (-W + Q + H);
-  printf("  %-40s %-17s dU %+.6e  -W %+.6e  Q %+.6e  H %+.6e  |res|/gross %.2e  T_max %.0f K\n",
-         extra[0] ? (strstr(extra, "mass") && strstr(extra, "medium") ? "vapour + medium"
-                     : strstr(extra, "mass")                          ? "vapour, cold wall"
-                                                                      : "dry, medium conduction")
-                  : "dry, cold wall",
-         equation, u1 - u0, -W, Q, H, fabs(res) / gross, *tmax);
+  printf("  %-40s %-17s dU %+.6e  -W %+.6e  Q %+.6e  H %+.6e  |res|/gross %.2e  T_max %.0f K  "
+         "gas drift %.1e\n",
+         strstr(extra, "conserve_gas") ? "dry, cold wall, not conserved"
+         : strstr(extra, "mass") && strstr(extra, "medium_conduction") ? "vapour + medium"
+         : strstr(extra, "mass")                                       ? "vapour, cold wall"
+         : strstr(extra, "medium_conduction")                          ? "dry, medium conduction"
+                                                                       : "dry, cold wall",
+         equation, u1 - u0, -W, Q, H, fabs(res) / gross, *tmax, *drift);
   *hrel = fabs(H) / gross;
   gsl_odeiv2_driver_free(d);
   hb_thermal_free(th);
@@ -152,30 +158,42 @@ static double balance(const char *extra, const char *equation, double *tmax, dou
   return fabs(res) / gross;
 }
 
+/* The gas amount over the same collapse (docs/thermal.md, "The gas amount"): with
+ * thermal.conserve_gas (the default) the semi-discrete system holds it exactly, so what is
+ * left is rk8pd's error at rtol 1e-12 (measured 3e-13 to 2e-12; asserted 1e-10, the issue's
+ * bar); without it, N = 12 loses ~10 % of the gas at the collapse (the cold wall layer is
+ * not resolved), which the last case checks the test can see. */
 static void test_dry(void **state) {
   (void)state;
-  double tmax, hrel;
-  assert_true(balance("", "rayleigh_plesset", &tmax, &hrel) < 1e-8);
+  double tmax, hrel, drift;
+  assert_true(balance("", "rayleigh_plesset", &tmax, &hrel, &drift) < 1e-8);
   assert_true(tmax > 5e3); /* a violent collapse */
-  assert_true(balance("", "keller_miksis", &tmax, &hrel) < 1e-8);
+  assert_true(drift < 1e-10);
+  assert_true(balance("", "keller_miksis", &tmax, &hrel, &drift) < 1e-8);
+  assert_true(drift < 1e-10);
+  assert_true(balance("conserve_gas = false\n", "rayleigh_plesset", &tmax, &hrel, &drift) < 1e-8);
+  assert_true(drift > 1e-3);
 }
 
 static void test_medium(void **state) {
   (void)state;
-  double tmax, hrel;
-  assert_true(balance(MEDIUM, "rayleigh_plesset", &tmax, &hrel) < 1e-8);
+  double tmax, hrel, drift;
+  assert_true(balance(MEDIUM, "rayleigh_plesset", &tmax, &hrel, &drift) < 1e-8);
   assert_true(tmax > 5e3);
+  assert_true(drift < 1e-10);
 }
 
 static void test_vapour(void **state) {
   (void)state;
-  double tmax, hrel;
-  assert_true(balance(VAPOUR, "rayleigh_plesset", &tmax, &hrel) < 1e-8);
+  double tmax, hrel, drift;
+  assert_true(balance(VAPOUR, "rayleigh_plesset", &tmax, &hrel, &drift) < 1e-8);
   assert_true(hrel > 1e-4); /* the vapour term weighs: a wrong factor in it would show */
+  assert_true(drift < 1e-10);
   char both[1024];
   snprintf(both, sizeof both, "%s%s", VAPOUR, MEDIUM);
-  assert_true(balance(both, "keller_miksis", &tmax, &hrel) < 1e-8);
+  assert_true(balance(both, "keller_miksis", &tmax, &hrel, &drift) < 1e-8);
   assert_true(hrel > 1e-4);
+  assert_true(drift < 1e-10);
 }
 
 int main(void) {

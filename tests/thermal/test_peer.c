@@ -105,7 +105,8 @@ int main(int argc, char **argv) {
     printf("ref_km_nhkv: max |dR/R_max| = %.3e, median %.3e\n", mx, md);
     fail |= !(mx < 2e-5);
 
-    /* heat transfer: ours at N = 32 and 64 (converged to < 5e-4), and against IMRv2 */
+    /* heat transfer: ours at N = 32 and 64 (6.7e-4 apart at the shipped rtol 1e-8; against
+     * N = 128 at rtol 1e-10 3.6e-4 and 1.0e-4, docs/thermal.md), and against IMRv2 */
     const char *n64[] = {"thermal.bubble_points=64", NULL};
     if (run("imrv2_bubtherm.toml", NULL, t, R, &u) != 0 ||
         run("imrv2_bubtherm.toml", n64, t, R64, &u64) != 0) {
@@ -113,7 +114,7 @@ int main(int argc, char **argv) {
     }
     dev(R, R64, &mx, &md);
     printf("bubtherm: N = 32 against N = 64: max %.3e, median %.3e\n", mx, md);
-    fail |= !(mx < 5e-4);
+    fail |= !(mx < 1e-3);
     dev(R64, bt, &mx, &md);
     printf("ref_bubtherm: max |dR/R_max| = %.3e, median %.3e (N = 64)\n", mx, md);
     fail |= !(mx < 5e-2 && md < 3e-3);
@@ -128,12 +129,13 @@ int main(int argc, char **argv) {
     dev(Rfd, bt, &mx, &md);
     printf("ref_bubtherm against fd2, N = 25: max %.3e, median %.3e\n", mx, md);
     fail |= !(mx < 5e-4 && md < 2e-5);
-    /* the gas amount: at rest at T_inf the bubble returns to R_eq = R_max/6 exactly; ours does
-     * to its mass drift, IMRv2's settles 1.2% lower (3.7% of the gas lost by its grid) */
+    /* the gas amount: at rest at T_inf the bubble returns to R_eq = R_max/6; ours holds its gas
+     * (drift 2.4e-5, the time integration's) and ends 3e-5 above R_eq (the gas still a little
+     * warm), IMRv2's settles 1.2% lower (3.7% of the gas lost by its grid) */
     double ours = R64[NREF - 1] * 6.0 - 1.0, theirs = bt[NREF - 1] * 6.0 - 1.0;
     printf("R(120 us)/R_eq - 1: ours %.2e (N = 64, gas drift %.1e), IMRv2 %.2e\n", ours,
            u64.gas_mass_drift, theirs);
-    fail |= !(fabs(ours) < 1e-3 && theirs < -1e-2);
+    fail |= !(fabs(ours) < 1e-4 && u64.gas_mass_drift < 1e-4 && theirs < -1e-2);
   }
   double Rm[NREF];
   hb_summary um;

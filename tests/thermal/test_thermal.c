@@ -144,17 +144,21 @@ static void test_large_peclet_adiabatic(void **state) {
   assert_true(dn < 0.2 * d5);
 }
 
-/* (b) The gas amount p R^3 int y^2/T dy is conserved by (T1)-(T3), and its discrete drift
- * has two parts.  The spatial one falls spectrally with N: with rk8pd at rtol 1e-14, whose own
- * error is below it, measured 6.05e-11, 1.02e-12, 1.5e-13 at N = 16, 20, 24 (a factor 59 from
- * 16 to 20; asserted 10: an algebraic order q would give (20/16)^q, 10 needs q > 10).  The time
- * integration's is ~10^3 rtol for the BDF methods (4.4e-10 at rtol 1e-12, N = 16).  So the
- * issue's 1e-10 holds at N = 24 and rtol 1e-14 for the default method (measured 1.0e-11 with
- * cvode_tight, 6.7e-12 with cvode, 1.7e-11 with msbdf, the default of a build without
- * SUNDIALS). */
-static double drift_of(int n, const char *method) {
-  char extra[128], m[64];
-  snprintf(extra, sizeof extra, "[thermal]\ngas = \"heat_transfer\"\nbubble_points = %d\n", n);
+/* (b) The gas amount p R^3 int y^2/T dy is conserved by (T1)-(T3); their collocation
+ * conserves it to the discretisation's error, the spatial part of the drift, which falls
+ * spectrally with N: with thermal.conserve_gas = false and rk8pd at rtol 1e-14, whose own error
+ * is below it, measured 6.05e-11, 1.02e-12, 1.5e-13 at N = 16, 20, 24 (a factor 59 from 16 to
+ * 20; asserted 10: an algebraic order q would give (20/16)^q, 10 needs q > 10).  With the
+ * correction (the default, hb_thermal_mass.c) the semi-discrete system holds it exactly: rk8pd
+ * at N = 16 then drifts by 4.7e-14 (asserted < 1e-12 and < 1 % of the uncorrected drift), the
+ * rounding and rk8pd's own error.  The BDF methods' time integration drifts by ~10^3 rtol, so
+ * the issue's 1e-10 holds at rtol 1e-14 for the default method (measured 7.5e-12 with
+ * cvode_tight at N = 24; msbdf is the default of a build without SUNDIALS). */
+static double drift_of(int n, const char *method, int conserve) {
+  char extra[160], m[64];
+  snprintf(extra, sizeof extra,
+           "[thermal]\ngas = \"heat_transfer\"\nbubble_points = %d\nconserve_gas = %s\n", n,
+           conserve ? "true" : "false");
   snprintf(m, sizeof m, "solve.method=%s", method != NULL ? method : "");
   const char *sets[] = {"solve.rtol=1e-14", "solve.atol=1e-16", method != NULL ? m : NULL, NULL};
   hb_scene *s = scene(extra, sets);
@@ -169,13 +173,15 @@ static double drift_of(int n, const char *method) {
 
 static void test_gas_mass_conserved(void **state) {
   (void)state;
-  const double d24 = drift_of(24, NULL);
-  const double s16 = drift_of(16, "rk8pd"), s20 = drift_of(20, "rk8pd");
+  const double d24 = drift_of(24, NULL, 1);
+  const double s16 = drift_of(16, "rk8pd", 0), s20 = drift_of(20, "rk8pd", 0);
+  const double c16 = drift_of(16, "rk8pd", 1);
   print_message("gas amount drift %.2e at N = 24 (default method); spatial, rk8pd: %.2e, %.2e "
-                "at N = 16, 20\n",
-                d24, s16, s20);
+                "at N = 16, 20; conserved, N = 16: %.2e\n",
+                d24, s16, s20, c16);
   assert_true(d24 < 1e-10);
   assert_true(s20 < 0.1 * s16);
+  assert_true(c16 < 1e-12 && c16 < 0.01 * s16);
 }
 
 /* (c) Spectral convergence in thermal.bubble_points: a collapse from R(0) = 2.5 R0 (T_max

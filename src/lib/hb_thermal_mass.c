@@ -1,0 +1,246 @@
+/*
+ * hb_thermal_mass.c — the gas amount of a thermal scene's discrete state, and the correction
+ * of the fields' rates that holds it constant (hb_thermal.h, docs/thermal.md "The gas amount").
+ *
+ * The gas amount (T4), or with vapour the non-condensable gas's (V6), is the quadrature
+ *
+ *   m(y) = p x^3 sum_j w_j q(theta_j, k_j),   q = (1 - k)/(mr theta),  mr = 1 + k (r_v - 1)
+ *
+ * (q = 1/theta for a dry gas; node 0 is the wall, theta_w = 1 + e and k_w there from the
+ * wall's condition).  (T1)-(T3) conserve the continuous amount, their collocation only to
+ * its error, which on a violent collapse is large (the thin cold layer at the wall is not
+ * resolved at the collapse: 4 % of the gas at N = 25).  With thermal.conserve_gas the rates
+ * of phi at the inner nodes get c g_j, g_j = K~_j theta_j (d phi = K~ d theta: every node's
+ * theta changes by the same relative amount), with c the one number for which
+ *
+ *   dm/dtau = grad m . (f + c g) = 0:   c = -A/B,  A = grad m . f,  B = grad m . g < 0,
+ *
+ * so that the semi-discrete system conserves m exactly.  (T1)/(V1) is untouched, so the
+ * energy identity of docs/thermal.md "Energy" still holds exactly; c vanishes as the
+ * collocation converges (A is its error).
+ */
+#include <math.h>
+#include <string.h>
+
+#include "hb_thermal.h"
+#include "hb_thermal_jac_pt.h" /* generated: the wall's partials (derive/scene_thermal_jac.py) */
+
+/* q and its partials q_theta, q_k at one node */
+static inline void q_node(const hb_thermal *th, double theta, double k, double *q, double *qt,
+                          double *qk) {
+  if (!th->mt) {
+    *q = 1.0 / theta;
+    *qt = -*q / theta;
+    *qk = 0.0;
+    return;
+  }
+  const double mr = 1.0 + k * (th->rv - 1.0);
+  *q = (1.0 - k) / (mr * theta);
+  *qt = -*q / theta;
+  *qk = -th->rv / (mr * mr * theta);
+}
+
+double hb_thermal_mass_grad(const hb_thermal *th, const double *y, double e, double kw,
+                            double *gm) {
+  const int N = th->n, M = th->m, po = 2 + N - 1, ko = th->koff - 1;
+  const double x = y[0], p = y[2], x3 = x * x * x, P = p * x3;
+  double Q = 0.0, q, qt, qk;
+  const double tw = 1.0 + e;
+  q_node(th, tw, kw, &q, &qt, &qk);
+  Q += th->w[0] * q;
+  const double qt0 = qt, qk0 = qk;
+  for (int j = 1; j < N; j++) {
+    const double t = hb_thermal_theta(th->ka, y[2 + j]);
+    q_node(th, t, th->mt ? y[ko + j] : 0.0, &q, &qt, &qk);
+    Q += th->w[j] * q;
+    if (gm != NULL) {
+      gm[2 + j] = P * th->w[j] * qt / (th->ka * t + th->kb); /* d theta/d phi = 1/K~ (T5) */
+      if (th->mt) {
+        gm[ko + j] = P * th->w[j] * qk;
+      }
+    }
+  }
+  if (gm == NULL) {
+    return P * Q;
+  }
+  gm[0] = 3.0 * p * x * x * Q;
+  gm[1] = 0.0;
+  gm[2] = x3 * Q;
+  for (int k = 1; k < M - 1; k++) {
+    gm[po + k] = 0.0;
+  }
+  const double P0 = P * th->w[0];
+  if (M == 0 && th->mt) { /* k_w(p) at T_inf (V3) */
+    const double ps = th->psa * exp(-th->psb);
+    gm[2] += P0 * qk0 * (-kw * kw * th->rv / ps);
+  } else if (M > 0) {
+    /* e of the wall's condition, a function of G = D1_0 . phi, H = E1_0 . psi (inner nodes)
+     * and, with vapour, Gk = D1_0 . k and p (M3), (M3') */
+    double G = 0.0, H = 0.0, Gk = 0.0;
+    for (int k = 1; k < N; k++) {
+      G += th->d1[k] * y[2 + k];
+      Gk += th->mt ? th->d1[k] * y[ko + k] : 0.0;
+    }
+    for (int k = 1; k < M - 1; k++) {
+      H += th->e1[k] * y[po + k];
+    }
+    double eG, eH, eGk = 0.0, ep = 0.0, de = qt0, dp = 0.0;
+    if (!th->mt) {
+      double mw[3];
+      hb_thermal_pt_mwall(G, H, th->d1[0], th->e1[0], th->ka, th->km, mw);
+      eG = mw[1], eH = mw[2];
+    } else {
+      double W[15];
+      hb_thermal_pt_vmwall(e, p, G, H, Gk, th->d1[0], th->e1[0], th->ka, th->kb, th->kva, th->kvb,
+                           th->km, th->lam, th->rv, th->psa, th->psb, W);
+      eG = -W[2] / W[1], eH = -W[3] / W[1], eGk = -W[4] / W[1], ep = -W[5] / W[1];
+      de = qt0 + qk0 * W[10]; /* k_w = k_w(e, p) */
+      dp = qk0 * W[11];
+    }
+    for (int k = 1; k < N; k++) {
+      gm[2 + k] += P0 * de * eG * th->d1[k];
+      if (th->mt) {
+        gm[ko + k] += P0 * de * eGk * th->d1[k];
+      }
+    }
+    for (int k = 1; k < M - 1; k++) {
+      gm[po + k] += P0 * de * eH * th->e1[k];
+    }
+    gm[2] += P0 * (de * ep + dp);
+  }
+  return P * Q;
+}
+
+double hb_thermal_mass(const hb_thermal *th, const double *y) {
+  double e = 0.0, kw = 0.0;
+  if ((th->m > 0 || th->mt) && hb_thermal_wall_state(th, y, &e, &kw) != 0) {
+    return NAN;
+  }
+  return hb_thermal_mass_grad(th, y, e, kw, NULL);
+}
+
+/* g_j = K~_j theta_j at the inner nodes (0 elsewhere) and, where dg is not NULL, its
+ * derivative d g_j/d phi_j = (2 ka theta_j + kb)/K~_j */
+static void direction(const hb_thermal *th, const double *y, double *g, double *dg) {
+  memset(g, 0, th->dim * sizeof *g);
+  for (int j = 1; j < th->n; j++) {
+    const double t = hb_thermal_theta(th->ka, y[2 + j]), K = th->ka * t + th->kb;
+    g[2 + j] = K * t;
+    if (dg != NULL) {
+      dg[j] = (2.0 * th->ka * t + th->kb) / K;
+    }
+  }
+}
+
+/* A = grad m . f and B = grad m . g with f = (v, ., dp, dydt[3 ..]) (dm/dv = 0) */
+static void a_b(const hb_thermal *th, const double *y, const double *gm, double dp,
+                const double *dydt, const double *g, double *A, double *B) {
+  double a = gm[0] * y[1] + gm[2] * dp, b = 0.0;
+  for (size_t i = 3; i < th->dim; i++) {
+    a += gm[i] * dydt[i];
+    b += gm[i] * g[i];
+  }
+  *A = a, *B = b;
+}
+
+int hb_thermal_conserve(const hb_thermal *th, const double *y, double e, double kw, double dp,
+                        double *dydt) {
+  double gm[HB_THERMAL_MAX_DIM + 2], g[HB_THERMAL_MAX_DIM + 2], A, B;
+  hb_thermal_mass_grad(th, y, e, kw, gm);
+  direction(th, y, g, NULL);
+  a_b(th, y, gm, dp, dydt, g, &A, &B);
+  const double c = -A / B;
+  if (!isfinite(c)) {
+    return -1;
+  }
+  for (int j = 1; j < th->n; j++) {
+    dydt[2 + j] += c * g[2 + j];
+  }
+  return 0;
+}
+
+/* grad m at y + h d (the wall re-solved there): 0, or -1 where it is refused */
+static int grad_at(const hb_thermal *th, const double *y, const double *d, double h, double *gm) {
+  double z[HB_THERMAL_MAX_DIM + 2], e = 0.0, kw = 0.0;
+  for (size_t i = 0; i < th->dim; i++) {
+    z[i] = y[i] + h * d[i];
+  }
+  if ((th->m > 0 || th->mt) && hb_thermal_wall_state(th, z, &e, &kw) != 0) {
+    return -1;
+  }
+  return isfinite(hb_thermal_mass_grad(th, z, e, kw, gm)) ? 0 : -1;
+}
+
+/* H_m d = d/dh grad m(y + h d) at h = 0, by the fourth-order central difference
+ * [8 (g(h) - g(-h)) - (g(2h) - g(-2h))]/(12 h) with a step that moves no component by more
+ * than 1e-3 of itself (1e-6 absolutely near 0): truncation ~1e-12 and rounding ~1e-13 of
+ * grad m's scale (the second-order stencil's best, at 1e-5, was ~1e-9 either way: measured in
+ * thermal.test_thermal_jac).  0 in hd where a shifted state is refused (the Jacobian is then
+ * the uncorrected system's there, a Newton matrix still). */
+static void hess_dir(const hb_thermal *th, const double *y, const double *d, double *hd) {
+  double r = 0.0;
+  for (size_t i = 0; i < th->dim; i++) {
+    r = fmax(r, fabs(d[i]) / fmax(fabs(y[i]), 1e-3));
+  }
+  memset(hd, 0, th->dim * sizeof *hd);
+  if (!(r > 0.0) || !isfinite(r)) {
+    return;
+  }
+  const double h = 1e-3 / r;
+  double g1[HB_THERMAL_MAX_DIM + 2], g2[HB_THERMAL_MAX_DIM + 2];
+  double g3[HB_THERMAL_MAX_DIM + 2], g4[HB_THERMAL_MAX_DIM + 2];
+  if (grad_at(th, y, d, h, g1) != 0 || grad_at(th, y, d, -h, g2) != 0 ||
+      grad_at(th, y, d, 2.0 * h, g3) != 0 || grad_at(th, y, d, -2.0 * h, g4) != 0) {
+    return;
+  }
+  for (size_t i = 0; i < th->dim; i++) {
+    hd[i] = (8.0 * (g1[i] - g2[i]) - (g3[i] - g4[i])) / (12.0 * h);
+  }
+}
+
+int hb_thermal_conserve_jac(hb_thermal *th, const double *y, double *dfdy) {
+  const size_t n = th->dim;
+  const int N = th->n;
+  double f[HB_THERMAL_MAX_DIM + 2], gm[HB_THERMAL_MAX_DIM + 2], g[HB_THERMAL_MAX_DIM + 2];
+  double dg[HB_THERMAL_MAX_POINTS], hf[HB_THERMAL_MAX_DIM + 2], hg[HB_THERMAL_MAX_DIM + 2];
+  double e = 0.0, kw = 0.0, dp, A, B;
+  const int rc = hb_thermal_rhs_raw(th, y, &dp, f);
+  if (rc != 0) {
+    return rc;
+  }
+  if ((th->m > 0 || th->mt) && hb_thermal_wall_state(th, y, &e, &kw) != 0) {
+    return -1;
+  }
+  hb_thermal_mass_grad(th, y, e, kw, gm);
+  direction(th, y, g, dg);
+  a_b(th, y, gm, dp, f, g, &A, &B);
+  const double c = -A / B;
+  if (!isfinite(c)) {
+    return -1;
+  }
+  f[0] = y[1], f[1] = 0.0, f[2] = dp; /* dm/dv = 0: f[1] is never used */
+  hess_dir(th, y, f, hf);
+  hess_dir(th, y, g, hg);
+  /* grad c = -(grad A)/B + A (grad B)/B^2, grad A = H_m f + J^T grad m (J: the uncorrected
+   * rows in dfdy; its row of v is not used, dm/dv = 0), grad B = H_m g + (dg/dy)^T grad m */
+  double gc[HB_THERMAL_MAX_DIM + 2];
+  for (size_t col = 0; col < n; col++) {
+    double jt = 0.0;
+    for (size_t r = 0; r < n; r++) {
+      jt += r == 1 ? 0.0 : gm[r] * dfdy[r * n + col];
+    }
+    double gb = hg[col];
+    if (col >= 3 && col < (size_t)N + 2) {
+      gb += dg[col - 2] * gm[col];
+    }
+    gc[col] = -(hf[col] + jt) / B + A * gb / (B * B);
+  }
+  for (int j = 1; j < N; j++) {
+    double *row = dfdy + (size_t)(2 + j) * n;
+    for (size_t col = 0; col < n; col++) {
+      row[col] += g[2 + j] * gc[col];
+    }
+    row[2 + j] += c * dg[j];
+  }
+  return 0;
+}

@@ -874,6 +874,14 @@ static int resolve_thermal(ctx *c) {
   cfg->thermal_conserve = !cfg->thermal_fd2;
   if (has(c, T_CONSERVE)) {
     cfg->thermal_conserve = c->slot[T_CONSERVE]->ival != 0;
+    if (cfg->thermal_conserve && cfg->thermal_fd2) {
+      /* its quadrature of 1/T over the unresolved wall layer is so poor (a drift of 250 % on
+       * imrv2_bubtherm) that the correction swamps the field: 0.44 of R_max off */
+      return fail_at(c, c->slot[T_CONSERVE],
+                     "is not available on grid = \"fd2\" (IMRv2's grid, kept to reproduce "
+                     "IMRv2, which does not hold the gas amount; its drift there is the grid's "
+                     "error): use grid = \"chebyshev\" or conserve_gas = false");
+    }
   }
   if ((rc = resolve_medium_conduction(c)) != 0 || (rc = resolve_mass_transfer(c)) != 0) {
     return rc;

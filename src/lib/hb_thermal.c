@@ -29,7 +29,9 @@
  *   dphi/dtau = K~ (gamma - 1) theta/(gamma p) [dp/dtau + chi/x^2 (phi'' + 2 phi'/y)]
  *               - (u~ - y v) phi'/x,   u~ = [(gamma - 1) chi phi'/x - x y dp/dtau/3]/(gamma p).
  *
- * The gas amount m ~ p R^3 int_0^1 y^2/T dy (T4) is conserved by (T1)-(T3).
+ * The gas amount m ~ p R^3 int_0^1 y^2/T dy (T4) is conserved by (T1)-(T3), and by their
+ * collocation only to its error; with thermal.conserve_gas hb_thermal_rhs adds the correction
+ * of hb_thermal_mass.c that holds the discrete amount exactly.
  *
  * Discretisation: theta is even in y, so it is collocated at the Chebyshev points
  * cos(pi j/M), M = 2(N - 1), of [-1, 1] with the values at -y_j equal to those at y_j: the

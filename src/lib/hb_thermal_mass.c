@@ -10,8 +10,9 @@
  * wall's condition).  (T1)-(T3) conserve the continuous amount, their collocation only to
  * its error, which on a violent collapse is large (the thin cold layer at the wall is not
  * resolved at the collapse: 4 % of the gas at N = 25).  With thermal.conserve_gas the rates
- * of phi at the inner nodes get c g_j, g_j = K~_j theta_j (d phi = K~ d theta: every node's
- * theta changes by the same relative amount), with c the one number for which
+ * of phi at the inner nodes get c g_j, g_j = K~_j (d phi = K~ d theta: every inner node's
+ * theta changes by the same amount; direction() says why this one), with c the one number for
+ * which
  *
  *   dm/dtau = grad m . (f + c g) = 0:   c = -A/B,  A = grad m . f,  B = grad m . g < 0,
  *
@@ -119,15 +120,20 @@ double hb_thermal_mass(const hb_thermal *th, const double *y) {
   return hb_thermal_mass_grad(th, y, e, kw, NULL);
 }
 
-/* g_j = K~_j theta_j at the inner nodes (0 elsewhere) and, where dg is not NULL, its
- * derivative d g_j/d phi_j = (2 ka theta_j + kb)/K~_j */
+/* g_j = K~_j at the inner nodes (0 elsewhere: d phi = K~ d theta, so every inner node's
+ * theta moves by the same amount) and, where dg is not NULL, d g_j/d phi_j = ka/K~_j.  Of the
+ * directions K~ theta^a tried on imrv2_bubtherm (rtol 1e-10, max |dR|/R_max against N = 128),
+ * a = 0 is the most accurate at the resolutions in use: 3.1e-4, 1.1e-4, 4.5e-5 at N = 25, 32,
+ * 48, against 7.6e-4, 3.6e-4, 1.1e-5 for a = 1 (a uniform relative change) and 5.7e-4, 3.7e-4,
+ * 2.6e-4 without the correction; at N <= 16 all are 1e-3 or worse, and at N = 6 a = 1 ran on
+ * to a centre at 4e5 K where a = 0 stops (nonfinite). */
 static void direction(const hb_thermal *th, const double *y, double *g, double *dg) {
   memset(g, 0, th->dim * sizeof *g);
   for (int j = 1; j < th->n; j++) {
     const double t = hb_thermal_theta(th->ka, y[2 + j]), K = th->ka * t + th->kb;
-    g[2 + j] = K * t;
+    g[2 + j] = K;
     if (dg != NULL) {
-      dg[j] = (2.0 * th->ka * t + th->kb) / K;
+      dg[j] = th->ka / K;
     }
   }
 }

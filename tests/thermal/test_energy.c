@@ -160,7 +160,7 @@ static double balance(const char *extra, const char *equation, double *tmax, dou
 
 /* The gas amount over the same collapse (docs/thermal.md, "The gas amount"): with
  * thermal.conserve_gas (the default) the semi-discrete system holds it exactly, so what is
- * left is rk8pd's error at rtol 1e-12 (measured 3e-13 to 2e-12; asserted 1e-10, the issue's
+ * left is rk8pd's error at rtol 1e-12 (measured 1e-14 to 2.4e-13; asserted 1e-10, the issue's
  * bar); without it, N = 12 loses ~10 % of the gas at the collapse (the cold wall layer is
  * not resolved), which the last case checks the test can see. */
 static void test_dry(void **state) {

@@ -105,8 +105,8 @@ int main(int argc, char **argv) {
     printf("ref_km_nhkv: max |dR/R_max| = %.3e, median %.3e\n", mx, md);
     fail |= !(mx < 2e-5);
 
-    /* heat transfer: ours at N = 32 and 64 (6.7e-4 apart at the shipped rtol 1e-8; against
-     * N = 128 at rtol 1e-10 3.6e-4 and 1.0e-4, docs/thermal.md), and against IMRv2 */
+    /* heat transfer: ours at N = 32 and 64 (converged to < 5e-4: against N = 128 at rtol 1e-10
+     * 2.3e-4 and 1.1e-4, docs/thermal.md), and against IMRv2 */
     const char *n64[] = {"thermal.bubble_points=64", NULL};
     if (run("imrv2_bubtherm.toml", NULL, t, R, &u) != 0 ||
         run("imrv2_bubtherm.toml", n64, t, R64, &u64) != 0) {
@@ -114,7 +114,7 @@ int main(int argc, char **argv) {
     }
     dev(R, R64, &mx, &md);
     printf("bubtherm: N = 32 against N = 64: max %.3e, median %.3e\n", mx, md);
-    fail |= !(mx < 1e-3);
+    fail |= !(mx < 5e-4);
     dev(R64, bt, &mx, &md);
     printf("ref_bubtherm: max |dR/R_max| = %.3e, median %.3e (N = 64)\n", mx, md);
     fail |= !(mx < 5e-2 && md < 3e-3);

@@ -150,9 +150,9 @@ static void test_large_peclet_adiabatic(void **state) {
  * is below it, measured 6.05e-11, 1.02e-12, 1.5e-13 at N = 16, 20, 24 (a factor 59 from 16 to
  * 20; asserted 10: an algebraic order q would give (20/16)^q, 10 needs q > 10).  With the
  * correction (the default, hb_thermal_mass.c) the semi-discrete system holds it exactly: rk8pd
- * at N = 16 then drifts by 4.7e-14 (asserted < 1e-12 and < 1 % of the uncorrected drift), the
+ * at N = 16 then drifts by 5.4e-14 (asserted < 1e-12 and < 1 % of the uncorrected drift), the
  * rounding and rk8pd's own error.  The BDF methods' time integration drifts by ~10^3 rtol, so
- * the issue's 1e-10 holds at rtol 1e-14 for the default method (measured 7.5e-12 with
+ * the issue's 1e-10 holds at rtol 1e-14 for the default method (measured 7.6e-12 with
  * cvode_tight at N = 24; msbdf is the default of a build without SUNDIALS). */
 static double drift_of(int n, const char *method, int conserve) {
   char extra[160], m[64];

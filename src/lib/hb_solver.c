@@ -320,9 +320,9 @@ static int thermal_setup(hb_solver *s, int implicit, char *err, size_t errlen) {
      * natural-period limit as for the implicit GSL methods (its steps are as long) */
     s->path = PATH_CVODE;
     /* the generated Jacobian where it holds, else CVODE's difference quotients (jac NULL) */
-    s->cv = hb_cvode_alloc(n, hb_rhs_thermal,
-                           hb_thermal_jac_covers(s->th) ? hb_thermal_jacobian_fy : NULL, &s->rhs,
-                           tight);
+    s->cv =
+        hb_cvode_alloc(n, hb_rhs_thermal,
+                       hb_thermal_jac_covers(s->th) ? hb_thermal_newton_fy : NULL, &s->rhs, tight);
     if (s->cv == NULL) {
       return HB_E_NOMEM;
     }

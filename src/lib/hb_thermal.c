@@ -567,6 +567,7 @@ static int rhs_vapour(hb_thermal *th, const double *y, double *dp_out, double *d
     }
     const double t = theta_of(th, phi), Kg = th->ka * t + th->kb, Kv = th->kva * t + th->kvb;
     th->f[j] = (k * Kv + (1.0 - k) * Kg) / Kg;
+    th->tn[j] = t; /* for hb_thermal_conserve */
   }
   /* the five products as sums of columns (hb_thermal_rhs), each node's terms in the order of
    * k; node 0 holds phi_w and k_w */

@@ -119,9 +119,9 @@ int hb_thermal_wall_state(const hb_thermal *th, const double *y, double *e, doub
  * refused. */
 double hb_thermal_mass_grad(const hb_thermal *th, const double *y, double e, double kw, double *gm);
 /* hb_thermal_rhs's last step where th->conserve: with the uncorrected rates (dp, dydt[3 ..])
- * at y, add c g_j to d phi_j/dtau (j >= 1, g_j = K~_j: the same change of theta at every inner
- * node), c such that dm/dtau = grad m . f = 0 (docs/thermal.md, "The gas amount").  0, or -1
- * where c is not finite. */
+ * at y and theta at its inner nodes in th->tn[1 ..] (as the right-hand side leaves them), add c g_j
+ * to d phi_j/dtau (j >= 1, g_j = K~_j: the same change of theta at every inner node), c such that
+ * dm/dtau = grad m . f = 0 (docs/thermal.md, "The gas amount").  0, or -1 where c is not finite. */
 int hb_thermal_conserve(const hb_thermal *th, const double *y, double e, double kw, double dp,
                         double *dydt);
 /* The fields' rates without that correction (hb_thermal_rhs otherwise) */

@@ -355,8 +355,23 @@ int hb_thermal_jacobian(double tau, const double y[], double *dfdy, double dfdt[
   return hb_thermal_jacobian_fy(tau, y, NULL, dfdy, dfdt, vctx);
 }
 
+/* hb_thermal_jacobian_fy, with the gas amount's correction (hb_thermal_mass.c) where
+ * conserve is set (and th->conserve) */
+static int jacobian(double tau, const double y[], const double *fy, double *dfdy, double dfdt[],
+                    void *vctx, int conserve);
+
 int hb_thermal_jacobian_fy(double tau, const double y[], const double *fy, double *dfdy,
                            double dfdt[], void *vctx) {
+  return jacobian(tau, y, fy, dfdy, dfdt, vctx, 1);
+}
+
+int hb_thermal_newton_fy(double tau, const double y[], const double *fy, double *dfdy,
+                         double dfdt[], void *vctx) {
+  return jacobian(tau, y, fy, dfdy, dfdt, vctx, 0);
+}
+
+static int jacobian(double tau, const double y[], const double *fy, double *dfdy, double dfdt[],
+                    void *vctx, int conserve) {
   hb_rhs_ctx *c = vctx;
   const hb_thermal *th = c->th;
   const size_t n = th->dim;
@@ -383,7 +398,7 @@ int hb_thermal_jacobian_fy(double tau, const double y[], const double *fy, doubl
     } else {
       rows_medium(th, y, dfdy);
     }
-    const int rc = th->conserve ? hb_thermal_conserve_jac(c->th, y, dfdy) : 0;
+    const int rc = conserve && th->conserve ? hb_thermal_conserve_jac(c->th, y, dfdy) : 0;
     return rc != 0 ? rc : row_v(tau, y, f0, dfdy, dfdt, c, f1);
   }
   const double x = y[0], v = y[1], p = y[2], g = th->gamma, chi = th->chi;
@@ -423,6 +438,6 @@ int hb_thermal_jacobian_fy(double tau, const double y[], const double *fy, doubl
     }
     r[2 + j] += q[4];
   }
-  const int rc = th->conserve ? hb_thermal_conserve_jac(c->th, y, dfdy) : 0;
+  const int rc = conserve && th->conserve ? hb_thermal_conserve_jac(c->th, y, dfdy) : 0;
   return rc != 0 ? rc : row_v(tau, y, f0, dfdy, dfdt, c, f1);
 }

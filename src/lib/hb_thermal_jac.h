@@ -28,4 +28,14 @@ int hb_thermal_jacobian(double tau, const double y[], double *dfdy, double dfdt[
 int hb_thermal_jacobian_fy(double tau, const double y[], const double *fy, double *dfdy,
                            double dfdt[], void *ctx);
 
+/* CVODE's Newton matrix: hb_thermal_jacobian_fy without the gas amount's correction
+ * (thermal.conserve_gas, hb_thermal_mass.c), i.e. the uncorrected system's Jacobian, an
+ * approximation of the corrected one that CVODE's modified Newton iteration converges with.
+ * Measured on imrv2_bubtherm, N = 25, cvode_tight (bench/thermal_bench.py, one run): at
+ * max |dR|/R_max <= 1e-4 4.03 ms against 4.32 ms with the correction's part (whose dense
+ * g grad c^T, from one more right-hand side and eight gradients of m, is 7 % of a run), and
+ * at <= 1e-6 8.9 ms against 13.1 ms (1 867 steps against 1 893 at rtol 3.2e-8). */
+int hb_thermal_newton_fy(double tau, const double y[], const double *fy, double *dfdy,
+                         double dfdt[], void *ctx);
+
 #endif

@@ -31,7 +31,7 @@ static inline void q_node(const hb_thermal *th, double theta, double k, double *
                           double *qk) {
   if (!th->mt) {
     *q = 1.0 / theta;
-    *qt = -*q / theta;
+    *qt = -*q * *q;
     *qk = 0.0;
     return;
   }
@@ -41,8 +41,9 @@ static inline void q_node(const hb_thermal *th, double theta, double k, double *
   *qk = -th->rv / (mr * mr * theta);
 }
 
-double hb_thermal_mass_grad(const hb_thermal *th, const double *y, double e, double kw,
-                            double *gm) {
+/* hb_thermal_mass_grad with theta at the inner nodes in tn[1 ..] where tn is not NULL */
+static double mass_grad(const hb_thermal *th, const double *y, double e, double kw,
+                        const double *tn, double *gm) {
   const int N = th->n, M = th->m, po = 2 + N - 1, ko = th->koff - 1;
   const double x = y[0], p = y[2], x3 = x * x * x, P = p * x3;
   double Q = 0.0, q, qt, qk;
@@ -51,7 +52,7 @@ double hb_thermal_mass_grad(const hb_thermal *th, const double *y, double e, dou
   Q += th->w[0] * q;
   const double qt0 = qt, qk0 = qk;
   for (int j = 1; j < N; j++) {
-    const double t = hb_thermal_theta(th->ka, y[2 + j]);
+    const double t = tn != NULL ? tn[j] : hb_thermal_theta(th->ka, y[2 + j]);
     q_node(th, t, th->mt ? y[ko + j] : 0.0, &q, &qt, &qk);
     Q += th->w[j] * q;
     if (gm != NULL) {
@@ -112,6 +113,11 @@ double hb_thermal_mass_grad(const hb_thermal *th, const double *y, double e, dou
   return P * Q;
 }
 
+double hb_thermal_mass_grad(const hb_thermal *th, const double *y, double e, double kw,
+                            double *gm) {
+  return mass_grad(th, y, e, kw, NULL, gm);
+}
+
 double hb_thermal_mass(const hb_thermal *th, const double *y) {
   double e = 0.0, kw = 0.0;
   if ((th->m > 0 || th->mt) && hb_thermal_wall_state(th, y, &e, &kw) != 0) {
@@ -149,18 +155,53 @@ static void a_b(const hb_thermal *th, const double *y, const double *gm, double 
   *A = a, *B = b;
 }
 
+/* hb_thermal_conserve on a dry gas at the cold-liquid wall, in one pass: with r_j = 1/theta_j,
+ * m = P Q, Q = w_0 + sum w_j r_j, grad m . g = -P sum w_j r_j^2 and grad m . F = P [Q (3 v/x +
+ * dp/p) - sum w_j r_j^2 F_j/K~_j], so c = [Q (3 v/x + dp/p) - sum w_j r_j^2 F_j/K~_j]/sum w_j r_j^2
+ * (P cancels).  The general path (mass_grad) costs twice as much here, where it is most used. */
+static int conserve_dry(const hb_thermal *th, const double *y, double dp, double *dydt) {
+  const double *tn = th->tn, *w = th->w;
+  double Q = w[0], S = 0.0, F = 0.0;
+  for (int j = 1; j < th->n; j++) {
+    const double r = 1.0 / tn[j], K = th->ka * tn[j] + th->kb, wr2 = w[j] * r * r;
+    Q += w[j] * r;
+    S += wr2;
+    F += wr2 * dydt[2 + j] / K;
+  }
+  const double c = (Q * (3.0 * y[1] / y[0] + dp / y[2]) - F) / S;
+  if (!isfinite(c)) {
+    return -1;
+  }
+  for (int j = 1; j < th->n; j++) {
+    dydt[2 + j] += c * (th->ka * tn[j] + th->kb);
+  }
+  return 0;
+}
+
 int hb_thermal_conserve(const hb_thermal *th, const double *y, double e, double kw, double dp,
                         double *dydt) {
-  double gm[HB_THERMAL_MAX_DIM + 2], g[HB_THERMAL_MAX_DIM + 2], A, B;
-  hb_thermal_mass_grad(th, y, e, kw, gm);
-  direction(th, y, g, NULL);
-  a_b(th, y, gm, dp, dydt, g, &A, &B);
+  if (th->m == 0 && !th->mt) {
+    return conserve_dry(th, y, dp, dydt);
+  }
+  /* theta at the inner nodes from the right-hand side just evaluated (th->tn), and g = K~
+   * (direction()) from it: the same values direction() computes, without a second square root
+   * and division per node (the correction was 7 % of a run's instructions with them) */
+  double gm[HB_THERMAL_MAX_DIM + 2];
+  const double *tn = th->tn;
+  mass_grad(th, y, e, kw, tn, gm);
+  double A = gm[0] * y[1] + gm[2] * dp, B = 0.0;
+  for (size_t i = 3; i < th->dim; i++) {
+    A += gm[i] * dydt[i];
+  }
+  for (int j = 1; j < th->n; j++) {
+    B += gm[2 + j] * (th->ka * tn[j] + th->kb);
+  }
   const double c = -A / B;
   if (!isfinite(c)) {
     return -1;
   }
   for (int j = 1; j < th->n; j++) {
-    dydt[2 + j] += c * g[2 + j];
+    dydt[2 + j] += c * (th->ka * tn[j] + th->kb);
   }
   return 0;
 }

@@ -179,6 +179,20 @@ static double thermal_wall(const hb_rhs_ctx *c, double tau, const double y[], do
   return lhs;
 }
 
+/* hb_thermal_rhs's or hb_thermal_dp's refusal as an HB_RHS_* code: -2 the wall boils; else a
+ * field's domain (HB_RHS_FIELD) where the state itself is finite with p > 0, or non-finite */
+static int thermal_refusal(const hb_rhs_ctx *c, const double y[], int trc) {
+  if (trc == -2) {
+    return HB_RHS_BOILING;
+  }
+  for (size_t i = 0; i < c->th->dim; i++) {
+    if (!isfinite(y[i])) {
+      return HB_RHS_NONFINITE;
+    }
+  }
+  return y[2] > 0.0 ? HB_RHS_FIELD : HB_RHS_NONFINITE;
+}
+
 int hb_rhs_thermal(double tau, const double y[], double dydt[], void *vctx) {
   hb_rhs_ctx *c = vctx;
   c->nrhs++;
@@ -190,7 +204,7 @@ int hb_rhs_thermal(double tau, const double y[], double dydt[], void *vctx) {
   double dp = 0.0;
   const int trc = hb_thermal_rhs(c->th, y, &dp, dydt);
   if (trc != 0) {
-    return reject(c, trc == -2 ? HB_RHS_BOILING : HB_RHS_NONFINITE);
+    return reject(c, thermal_refusal(c, y, trc));
   }
   const double lhs = thermal_wall(c, tau, y, dp, dydt);
   for (size_t i = 0; i < c->th->dim; i++) {
@@ -239,7 +253,7 @@ int hb_rhs_thermal_wall(double tau, const double y[], double dydt[3], void *vctx
   double dp = 0.0;
   const int trc = hb_thermal_dp(c->th, y, &dp);
   if (trc != 0) {
-    return reject(c, trc == -2 ? HB_RHS_BOILING : HB_RHS_NONFINITE);
+    return reject(c, thermal_refusal(c, y, trc));
   }
   const double lhs = thermal_wall(c, tau, y, dp, dydt);
   if (!isfinite(dydt[1]) || !isfinite(dp) || !(lhs > 0.0)) {

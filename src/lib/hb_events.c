@@ -16,6 +16,8 @@ hb_status hb_ev_fail_status(int why) {
     return HB_STATUS_NONFINITE;
   case HB_RHS_BOILING:
     return HB_STATUS_WALL_BOILING;
+  case HB_RHS_FIELD:
+    return HB_STATUS_NONFINITE;
   default:
     return HB_STATUS_STEP_SIZE_UNDERFLOW;
   }
@@ -33,6 +35,9 @@ const char *hb_ev_fail_reason(int why) {
     return "the wall boils: p_B fell to the vapour's saturation pressure at the wall "
            "temperature (non-condensable gas fraction at the wall below 1e-6), which the "
            "saturated-wall model of thermal.mass_transfer cannot follow";
+  case HB_RHS_FIELD:
+    return "a gas field left its domain (T <= 0 K at a node, k outside [0, 1) or no wall "
+           "temperature): too few thermal.bubble_points here, or rtol too loose";
   default:
     return "the error test kept failing";
   }

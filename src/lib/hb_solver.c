@@ -83,6 +83,7 @@ struct hb_solver {
   /* thermal scenes (PATH_THERMAL): the whole state at the step's ends (ev holds its first
    * two components) and at the last re-step, tq_th */
   hb_thermal *th;
+  int th_explicit; /* a thermal scene stepped by an explicit GSL method (finish's hint) */
   double *th_a, *th_b, *th_q, *th_w, tq_th;
   double mass0;
   /* the states re-stepped inside the current step (thermal_state_at starts from the latest
@@ -290,6 +291,7 @@ static int jacobian_thermal(double tau, const double y[], double *dfdy, double d
 static int thermal_setup(hb_solver *s, int implicit, char *err, size_t errlen) {
   const int tight = strcmp(s->cfg->method, "cvode_tight") == 0;
   const int cvode = tight || strcmp(s->cfg->method, "cvode") == 0;
+  s->th_explicit = !implicit && !cvode;
   if (s->gsl_type == NULL && !cvode) {
     if (err != NULL && errlen > 0) {
       snprintf(err, errlen, "method \"%s\" is not supported for thermal scenes yet",
@@ -492,7 +494,7 @@ static int thermal_state_at(hb_solver *s, double tq, double *yq) {
     }
     if (st != GSL_SUCCESS) {
       s->tq_th = NAN;
-      return st > 0 && st <= HB_RHS_BOILING ? st : HB_RHS_NONFINITE;
+      return st > 0 && st <= HB_RHS_FIELD ? st : HB_RHS_NONFINITE;
     }
     const int slot = s->th_cn < HB_TH_CACHE ? s->th_cn++ : (s->th_ci++ % HB_TH_CACHE);
     s->th_ct[slot] = tq;
@@ -743,7 +745,7 @@ static int state_inside(hb_solver *s, double tq, double y[2], double f[2]) {
     gsl_odeiv2_driver_reset_hstart(s->restep_drv, (tq - t) / 16.0);
     st = gsl_odeiv2_driver_apply(s->restep_drv, &t, tq, y);
     if (st != GSL_SUCCESS || !isfinite(y[0]) || !isfinite(y[1])) {
-      return st > 0 && st <= HB_RHS_BOILING ? st : HB_RHS_NONFINITE;
+      return st > 0 && st <= HB_RHS_FIELD ? st : HB_RHS_NONFINITE;
     }
     return f != NULL ? hb_rhs(tq, y, f, &s->rhs) : 0;
   }
@@ -1121,6 +1123,17 @@ static void finish(hb_solver *s) {
     s->rejected = hb_rk_nrejected(s->rk);
   }
 #endif
+  hb_summary *u = &s->ev.sum;
+  if (s->th_explicit && u->status == HB_STATUS_MAX_STEPS) {
+    /* the field's conduction is stiff (eigenvalues ~ chi N^4/x^2): an explicit method's
+     * steps shrink to its time scale (a random thermal scene with rk8pd spent 5000 steps on
+     * its first 6 ns) */
+    const size_t k = strlen(u->message);
+    snprintf(u->message + k, sizeof u->message - k,
+             "; the thermal field is stiff: an explicit method (\"%s\") steps at its "
+             "conduction time scale, use solve.method = \"cvode_tight\" (the default)",
+             s->cfg->method);
+  }
   hb_ev_finish(&s->ev, s->cfg, s->steps, s->rejected, s->rhs.nrhs);
 }
 

@@ -13,16 +13,20 @@
 #include "hyperbubble.h"
 
 /* Raised with any change of this header that specialised code compiled against it sees. */
-#define HB_SPECIALISED_ABI 2 /* 2: hb_cs_wall_fn, hb_cs_solve_thermal */
+#define HB_SPECIALISED_ABI                                                                         \
+  3 /* 2: hb_cs_wall_fn, hb_cs_solve_thermal; 3: hb_config.thermal_conserve */
 
 /* Why an RHS refuses a state (its return value; 0: accepted). */
-/* HB_RHS_BOILING: a thermal scene's wall boils (hb_thermal.h); never from specialised code */
+/* HB_RHS_BOILING: a thermal scene's wall boils (hb_thermal.h); HB_RHS_FIELD: a thermal field
+ * left its domain with the state finite (T <= 0 at a node, k outside [0, 1), no wall
+ * temperature); never from specialised code */
 enum {
   HB_RHS_OK = 0,
   HB_RHS_NONPOSITIVE = 1,
   HB_RHS_DOMAIN = 2,
   HB_RHS_NONFINITE = 3,
-  HB_RHS_BOILING = 4
+  HB_RHS_BOILING = 4,
+  HB_RHS_FIELD = 5
 };
 
 /* Groups of the dimensionless RHS (docs/design.md, "Specialised solvers").  The order is

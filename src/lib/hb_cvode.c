@@ -85,7 +85,19 @@ HB_VEC_CLONES static void nv_linearsum(sunrealtype a, N_Vector x, sunrealtype b,
   sunrealtype *zd = NV_DATA_S(z);
   /* the serial special cases (axpy, sums and differences with a or b = +-1) all equal
    * a x + b y exactly; only a = b and a = -b (a != +-1) scale a sum or difference */
-  if (a == b && a != 1.0 && a != -1.0) {
+  if (a == 1.0 && (b == 1.0 || b == -1.0)) {
+    /* x + y, x - y: the predictor's Pascal triangle (q(q + 1)/2 sums a step), its undoing
+     * after a failed step, the Newton updates; 1 x and -1 y are exact */
+    if (b == 1.0) {
+      for (sunindextype i = 0; i < n; i++) {
+        zd[i] = xd[i] + yd[i];
+      }
+    } else {
+      for (sunindextype i = 0; i < n; i++) {
+        zd[i] = xd[i] - yd[i];
+      }
+    }
+  } else if (a == b && a != 1.0 && a != -1.0) {
     for (sunindextype i = 0; i < n; i++) {
       zd[i] = a * (xd[i] + yd[i]);
     }
@@ -100,7 +112,7 @@ HB_VEC_CLONES static void nv_linearsum(sunrealtype a, N_Vector x, sunrealtype b,
   }
 }
 
-static void nv_const(sunrealtype c, N_Vector z) {
+HB_VEC_CLONES static void nv_const(sunrealtype c, N_Vector z) {
   const sunindextype n = NV_LENGTH_S(z);
   sunrealtype *zd = NV_DATA_S(z);
   for (sunindextype i = 0; i < n; i++) {
@@ -108,7 +120,7 @@ static void nv_const(sunrealtype c, N_Vector z) {
   }
 }
 
-static void nv_scale(sunrealtype c, N_Vector x, N_Vector z) {
+HB_VEC_CLONES static void nv_scale(sunrealtype c, N_Vector x, N_Vector z) {
   const sunindextype n = NV_LENGTH_S(x);
   const sunrealtype *xd = NV_DATA_S(x);
   sunrealtype *zd = NV_DATA_S(z);
@@ -169,6 +181,52 @@ static sunrealtype nv_wrmsnorm(N_Vector x, N_Vector w) {
   return s <= 0.0 ? 0.0 : sqrt(s); /* SUNRsqrt */
 }
 
+/* The fused operations, which CVODE calls once a step (N_VScaleAddMulti: the step's
+ * correction into its q + 1 history vectors; N_VScaleVectorArray: their rescaling after a change
+ * of step; N_VLinearCombination: the interpolant, CVodeGetDky).  Without them SUNDIALS falls back
+ * to one N_VLinearSum or N_VScale per vector, each a library call and a dispatch: these compute
+ * vector after vector exactly what that fallback computes (sundials_nvector.c), so even an
+ * aliased argument gives the same result. */
+HB_VEC_CLONES static int nv_scaleaddmulti(int nvec, sunrealtype *a, N_Vector x, N_Vector *Y,
+                                          N_Vector *Z) {
+  const sunindextype n = NV_LENGTH_S(x);
+  const sunrealtype *xd = NV_DATA_S(x);
+  for (int k = 0; k < nvec; k++) { /* Z_k = a_k x + Y_k, as nv_linearsum(a_k, x, 1, Y_k, Z_k) */
+    const sunrealtype *yd = NV_DATA_S(Y[k]);
+    sunrealtype *zd = NV_DATA_S(Z[k]);
+    const sunrealtype ak = a[k];
+    for (sunindextype i = 0; i < n; i++) {
+      zd[i] = ak * xd[i] + yd[i];
+    }
+  }
+  return 0;
+}
+
+HB_VEC_CLONES static int nv_linearcombination(int nvec, sunrealtype *c, N_Vector *X, N_Vector z) {
+  const sunindextype n = NV_LENGTH_S(z);
+  sunrealtype *zd = NV_DATA_S(z);
+  const sunrealtype *xd = NV_DATA_S(X[0]);
+  const sunrealtype c0 = c[0];
+  for (sunindextype i = 0; i < n; i++) { /* z = c_0 X_0, as nv_scale */
+    zd[i] = c0 * xd[i];
+  }
+  for (int k = 1; k < nvec; k++) { /* z = c_k X_k + z, as nv_linearsum(c_k, X_k, 1, z, z) */
+    const sunrealtype *kd = NV_DATA_S(X[k]);
+    const sunrealtype ck = c[k];
+    for (sunindextype i = 0; i < n; i++) {
+      zd[i] = ck * kd[i] + zd[i];
+    }
+  }
+  return 0;
+}
+
+static int nv_scalevectorarray(int nvec, sunrealtype *c, N_Vector *X, N_Vector *Z) {
+  for (int k = 0; k < nvec; k++) {
+    nv_scale(c[k], X[k], Z[k]);
+  }
+  return 0;
+}
+
 static void fast_vector_ops(N_Vector v) {
   v->ops->nvlinearsum = nv_linearsum;
   v->ops->nvconst = nv_const;
@@ -179,6 +237,9 @@ static void fast_vector_ops(N_Vector v) {
   v->ops->nvprod = nv_prod;
   v->ops->nvwrmsnorm = nv_wrmsnorm;
   v->ops->nvwsqrsumlocal = nv_wsqrsum;
+  v->ops->nvscaleaddmulti = nv_scaleaddmulti;
+  v->ops->nvlinearcombination = nv_linearcombination;
+  v->ops->nvscalevectorarray = nv_scalevectorarray;
 }
 
 static void fast_matrix_ops(SUNMatrix A);

@@ -14,7 +14,7 @@ thermal reference is msbdf's for all of them.  The cost at a target error is the
 tolerance on the grid whose error is at most the target; the ratio thermal/polytropic at equal
 error is the issue's speed criterion (at most 10).
 
-    python3 bench/thermal_bench.py [--doc] [--cli PATH] [--no-build] [--methods m1,m2]
+    python3 bench/thermal_bench.py [--doc] [--cli PATH] [--no-build] [--methods m1,m2] [--rounds K]
 (also bench/run --thermal ...).  Builds build-bench/ (Release) like bench/run unless --cli or
 --no-build; --doc writes docs/thermal_performance.md.
 """
@@ -95,6 +95,10 @@ def main() -> int:
     ap.add_argument("--points", default="25,32", help="thermal.bubble_points values")
     ap.add_argument("--baseline-cli", help="another hyperbubble (e.g. an older build) whose "
                     "thermal msbdf runs join the table, labelled 'baseline'")
+    ap.add_argument("--rounds", type=int, default=1, help="time every point this many times, "
+                    "round after round over all configurations, and keep each minimum (on a "
+                    "shared machine the load drifts over minutes: a single pass can time one "
+                    "configuration in a busy minute and its comparison in a quiet one)")
     ap.add_argument("--doc", action="store_true", help="write docs/thermal_performance.md")
     a = ap.parse_args()
     cli = a.cli or bench.CLI
@@ -146,6 +150,15 @@ def main() -> int:
             if dt > SLOW:
                 break
 
+    for rnd in range(2, a.rounds + 1):
+        for lab, (scene, sets, exe) in confs.items():
+            for k, (t, err, dt, dt0, nf) in enumerate(rows[lab]):
+                ts = sets + [f"solve.rtol={t!r}", f"solve.atol={t!r}"]
+                dt = min(dt, timed(exe, scene, ts, ser)[0])
+                dt0 = min(dt0, timed(exe, scene, ts, None)[0])
+                rows[lab][k] = (t, err, dt, dt0, nf)
+        print(f"round {rnd} of {a.rounds} done", flush=True)
+
     out: list[str] = []
 
     def say(line: str = "") -> None:
@@ -154,7 +167,8 @@ def main() -> int:
 
     say(f"hyperbubble: `{os.path.relpath(cli, bench.ROOT) if a.cli is None else 'given by --cli'}`"
         + (" with a baseline build (`--baseline-cli`)" if a.baseline_cli else "")
-        + f". Machine load {os.getloadavg()[0]:.1f} (2 shared cores); times are minima per solve.")
+        + f". Machine load {os.getloadavg()[0]:.1f} (2 shared cores); times are minima per solve"
+        + (f", over {a.rounds} rounds of every point." if a.rounds > 1 else "."))
     say()
     say("**Cost at equal error** (the cheapest tolerance whose error meets the target; time "
         "with the 200-point series, and in brackets summary only; ratio = thermal / "

@@ -34,7 +34,10 @@ int hb_thermal_jacobian_fy(double tau, const double y[], const double *fy, doubl
  * Measured on imrv2_bubtherm, N = 25, cvode_tight (bench/thermal_bench.py, one run): at
  * max |dR|/R_max <= 1e-4 4.03 ms against 4.32 ms with the correction's part (whose dense
  * g grad c^T, from one more right-hand side and eight gradients of m, is 7 % of a run), and
- * at <= 1e-6 8.9 ms against 13.1 ms (1 867 steps against 1 893 at rtol 3.2e-8). */
+ * at <= 1e-6 8.9 ms against 13.1 ms (1 867 steps against 1 893 at rtol 3.2e-8).  The
+ * correction's part without its Hessian terms, g (-J^T grad m/B)^T, is worse than none (3 825
+ * right-hand sides against 2 935): grad A = H_m F + J^T grad m nearly cancels, A being the
+ * collocation's error, so the Newton matrix takes both parts or neither. */
 int hb_thermal_newton_fy(double tau, const double y[], const double *fy, double *dfdy,
                          double dfdt[], void *ctx);
 

@@ -163,10 +163,12 @@ static int conserve_dry(const hb_thermal *th, const double *y, double dp, double
   const double *tn = th->tn, *w = th->w;
   double Q = w[0], S = 0.0, F = 0.0;
   for (int j = 1; j < th->n; j++) {
-    const double r = 1.0 / tn[j], K = th->ka * tn[j] + th->kb, wr2 = w[j] * r * r;
+    /* one division a node: 1/(theta K~) gives both r = K~/(theta K~) and 1/K~ */
+    const double K = th->ka * tn[j] + th->kb, inv = 1.0 / (tn[j] * K), r = K * inv;
+    const double wr2 = w[j] * r * r;
     Q += w[j] * r;
     S += wr2;
-    F += wr2 * dydt[2 + j] / K;
+    F += wr2 * dydt[2 + j] * (tn[j] * inv);
   }
   const double c = (Q * (3.0 * y[1] / y[0] + dp / y[2]) - F) / S;
   if (!isfinite(c)) {

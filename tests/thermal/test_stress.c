@@ -131,7 +131,13 @@ static void test_random_scenes(void **state) {
     snprintf(name, sizeof name, "stress-%d", i);
     hb_scene *s = NULL;
     hb_solver *v = NULL;
-    if (hb_scene_load_string(text, name, &s, err, sizeof err) != 0) {
+    int rc = hb_scene_load_string(text, name, &s, err, sizeof err);
+    char *cv = strstr(text, "method = \"cvode");
+    if (rc != 0 && strstr(err, "needs SUNDIALS CVODE") != NULL && cv != NULL) {
+      *cv = '\0'; /* a build without CVODE: the scene with the build's default method */
+      rc = hb_scene_load_string(text, name, &s, err, sizeof err);
+    }
+    if (rc != 0) {
       fail_msg("scene %d refused: %s\n%s", i, err, text);
     }
     assert_int_equal(hb_solver_alloc(s, 0, &v, err, sizeof err), 0);

@@ -10,11 +10,11 @@
  * wall's condition).  (T1)-(T3) conserve the continuous amount, their collocation only to
  * its error, which on a violent collapse is large (the thin cold layer at the wall is not
  * resolved at the collapse: 4 % of the gas at N = 25).  With thermal.conserve_gas the rates
- * of phi at the inner nodes get c g_j, g_j = K~_j (d phi = K~ d theta: every inner node's
+ * of phi at the inner nodes get c g_j (C1), g_j = K~_j (d phi = K~ d theta: every inner node's
  * theta changes by the same amount; direction() says why this one), with c the one number for
  * which
  *
- *   dm/dtau = grad m . (f + c g) = 0:   c = -A/B,  A = grad m . f,  B = grad m . g < 0,
+ *   dm/dtau = grad m . (f + c g) = 0:   c = -A/B,  A = grad m . f,  B = grad m . g < 0,   (C2)
  *
  * so that the semi-discrete system conserves m exactly.  (T1)/(V1) is untouched, so the
  * energy identity of docs/thermal.md "Energy" still holds exactly; c vanishes as the

@@ -17,6 +17,7 @@
  * (docs/thermal_performance.md); the column operations here vectorise.
  */
 #include "hb_cvode.h"
+#include "hb_vec.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -69,14 +70,6 @@ static int rhs_cb(sunrealtype t, N_Vector y, N_Vector ydot, void *data) {
  * (docs/thermal_performance.md).  Each op computes, element by element, exactly what the serial
  * implementation (nvector_serial.c, sunmatrix_dense.c) computes, so a run is unchanged to the
  * bit; the reductions keep its order of summation. */
-/* Where the compiler and the C library can dispatch at run time (GCC, x86-64, glibc's ifunc),
- * the hot loops are also compiled for AVX2 and the processor picks (hb_thermal.c: the same
- * arithmetic element by element, no FMA in an ISO C11 build, so the same results). */
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
-#define HB_VEC_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define HB_VEC_CLONES
-#endif
 
 HB_VEC_CLONES static void nv_linearsum(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y,
                                        N_Vector z) {

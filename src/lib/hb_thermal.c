@@ -46,6 +46,8 @@
 
 #include <gsl/gsl_math.h>
 
+#include "hb_vec.h"
+
 void hb_thermal_free(hb_thermal *th) {
   if (th == NULL) {
     return;
@@ -72,16 +74,6 @@ static void transpose(int n, const double *a, double *t) {
     }
   }
 }
-
-/* Where the compiler and the C library can dispatch at run time (GCC, x86-64, glibc's ifunc),
- * the hot loops are also compiled for AVX2 (four doubles a vector instead of SSE2's two) and
- * the processor picks; the arithmetic is the same element by element (no FMA: ISO C11
- * builds do not contract), so the results are the same to the bit on either. */
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
-#define HB_VEC_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define HB_VEC_CLONES
-#endif
 
 /* o1 += A1 v, o2 += A2 v over the columns k = 1 .. n-1 (A1, A2 transposed: column k at
  * a + k n): each row's terms in the order of k, as its dot product would add them, but the

@@ -118,7 +118,24 @@ double hb_thermal_mass_grad(const hb_thermal *th, const double *y, double e, dou
   return mass_grad(th, y, e, kw, NULL, gm);
 }
 
+/* (T4) of a dry gas at the cold-liquid wall (theta_w = 1): Q = w_0 + sum w_j/theta_j with
+ * 1/theta = (1 + s)/(1 + s + 2 phi), s = sqrt(1 + 2 ka phi) (T5), one square root and one
+ * division a node where theta and then 1/theta took two divisions: the per-step diagnostic
+ * was 5.6 % of an imrv2_bubtherm run (perf, N = 25) */
+static double mass_dry(const hb_thermal *th, const double *y) {
+  const double *w = th->w, ka = th->ka;
+  double Q = w[0];
+  for (int j = 1; j < th->n; j++) {
+    const double f = y[2 + j], s = sqrt(1.0 + 2.0 * ka * f);
+    Q += w[j] * ((1.0 + s) / (1.0 + s + 2.0 * f));
+  }
+  return y[2] * y[0] * y[0] * y[0] * Q;
+}
+
 double hb_thermal_mass(const hb_thermal *th, const double *y) {
+  if (th->m == 0 && !th->mt) {
+    return mass_dry(th, y);
+  }
   double e = 0.0, kw = 0.0;
   if ((th->m > 0 || th->mt) && hb_thermal_wall_state(th, y, &e, &kw) != 0) {
     return NAN;

@@ -82,24 +82,38 @@ static double compare_wall(const hb_compiled_solver *S, const hb_config *cfg, hb
   return worst;
 }
 
+/* The timing loops' states (--time-rhs): 1024 rows of x in [0.5, 2], v in [-2, 2], with `wall`
+ * p_B in [0.1, 10] and dp_B/dtau in [-10, 10], and tau in [0, tau(t_end)] in column 4, drawn
+ * in that order; the runtime's context into *c.  NULL where out of memory. */
+static double (*timing_states(hb_rhs_ctx *c, const hb_config *cfg, hb_forcing *forcing,
+                              int wall))[5] {
+  double(*ys)[5] = malloc(1024 * sizeof *ys);
+  if (ys == NULL) {
+    return NULL;
+  }
+  unsigned long long seed = 99u;
+  hb_rhs_setup(c, cfg, forcing);
+  const double tau_end = cfg->t_end / c->tscale;
+  for (int i = 0; i < 1024; i++) {
+    ys[i][0] = 0.5 + 1.5 * hb_cs_uniform(&seed);
+    ys[i][1] = 4.0 * hb_cs_uniform(&seed) - 2.0;
+    if (wall) {
+      ys[i][2] = 0.1 + 9.9 * hb_cs_uniform(&seed);
+      ys[i][3] = 20.0 * hb_cs_uniform(&seed) - 10.0;
+    }
+    ys[i][4] = tau_end * hb_cs_uniform(&seed);
+  }
+  return ys;
+}
+
 /* --time-rhs N: ns per evaluation of the generic (hb_rhs, through a pointer) and of this
  * specialised RHS, over 1024 states along x in [0.5, 2], v in [-2, 2] (min of 5 passes). */
 static int time_rhs(const hb_compiled_solver *S, const hb_config *cfg, hb_forcing *forcing,
                     hb_cs_params *F, long n) {
-  double(*ys)[2] = malloc(1024 * sizeof *ys), *ts = malloc(1024 * sizeof *ts);
-  if (ys == NULL || ts == NULL) {
-    free(ys);
-    free(ts);
-    return 2;
-  }
-  unsigned long long seed = 99u;
   hb_rhs_ctx c;
-  hb_rhs_setup(&c, cfg, forcing);
-  const double tau_end = cfg->t_end / c.tscale;
-  for (int i = 0; i < 1024; i++) {
-    ys[i][0] = 0.5 + 1.5 * hb_cs_uniform(&seed);
-    ys[i][1] = 4.0 * hb_cs_uniform(&seed) - 2.0;
-    ts[i] = tau_end * hb_cs_uniform(&seed);
+  double(*ys)[5] = timing_states(&c, cfg, forcing, 0);
+  if (ys == NULL) {
+    return 2;
   }
   int (*volatile generic)(double, const double *, double *, void *) = hb_rhs;
   int (*volatile special)(double, const double *, double *, void *) = S->rhs;
@@ -108,12 +122,12 @@ static int time_rhs(const hb_compiled_solver *S, const hb_config *cfg, hb_forcin
     double dy[2];
     double t0 = now_s();
     for (long k = 0; k < n; k++) {
-      generic(ts[k & 1023], ys[k & 1023], dy, &c);
+      generic(ys[k & 1023][4], ys[k & 1023], dy, &c);
       sink += dy[1];
     }
     double t1 = now_s();
     for (long k = 0; k < n; k++) {
-      special(ts[k & 1023], ys[k & 1023], dy, F);
+      special(ys[k & 1023][4], ys[k & 1023], dy, F);
       sink += dy[1];
     }
     double t2 = now_s();
@@ -123,7 +137,6 @@ static int time_rhs(const hb_compiled_solver *S, const hb_config *cfg, hb_forcin
   printf("{\"evaluations\": %ld, \"ns_generic\": %.4g, \"ns_specialised\": %.4g, \"sink\": %.3g}\n",
          n, best_g, best_s, sink);
   free(ys);
-  free(ts);
   return 0;
 }
 
@@ -132,19 +145,10 @@ static int time_rhs(const hb_compiled_solver *S, const hb_config *cfg, hb_forcin
  * [-10, 10]).  The field's right-hand side around them is the library's either way. */
 static int time_wall(const hb_compiled_solver *S, const hb_config *cfg, hb_forcing *forcing,
                      hb_cs_params *F, long n) {
-  double(*ys)[5] = malloc(1024 * sizeof *ys);
-  if (ys == NULL)
-    return 2;
-  unsigned long long seed = 99u;
   hb_rhs_ctx c;
-  hb_rhs_setup(&c, cfg, forcing);
-  const double tau_end = cfg->t_end / c.tscale;
-  for (int i = 0; i < 1024; i++) {
-    ys[i][0] = 0.5 + 1.5 * hb_cs_uniform(&seed);
-    ys[i][1] = 4.0 * hb_cs_uniform(&seed) - 2.0;
-    ys[i][2] = 0.1 + 9.9 * hb_cs_uniform(&seed);
-    ys[i][3] = 20.0 * hb_cs_uniform(&seed) - 10.0;
-    ys[i][4] = tau_end * hb_cs_uniform(&seed);
+  double(*ys)[5] = timing_states(&c, cfg, forcing, 1);
+  if (ys == NULL) {
+    return 2;
   }
   double (*volatile generic)(const hb_rhs_ctx *, double, double, double, double, double, double *,
                              double *) = hb_rhs_wall;

@@ -188,22 +188,7 @@ int hb_poly_roots01(const double *c, int deg, double *roots) {
 
 int hb_quad_roots01(const double c[3], double *roots) {
   double r[2];
-  int n = 0;
-  if (c[2] == 0.0) {
-    if (c[1] != 0.0) {
-      r[n++] = -c[0] / c[1];
-    }
-  } else {
-    const double disc = c[1] * c[1] - 4.0 * c[2] * c[0];
-    if (disc >= 0.0) {
-      /* no cancellation: q = -(c1 + sign(c1) sqrt(disc))/2, roots q/c2 and c0/q */
-      const double q = -0.5 * (c[1] + copysign(sqrt(disc), c[1]));
-      r[n++] = q / c[2];
-      if (q != 0.0) {
-        r[n++] = c[0] / q;
-      }
-    }
-  }
+  const int n = hb_quad_roots(c, r);
   if (n == 2 && r[1] < r[0]) {
     const double t = r[0];
     r[0] = r[1];

@@ -9,6 +9,7 @@
 #ifndef HB_EVENTS_H
 #define HB_EVENTS_H
 
+#include <math.h>
 #include <stddef.h>
 
 #include "hyperbubble.h"
@@ -80,6 +81,63 @@ int hb_poly_roots01(const double *c, int deg, double *roots);
 
 /* The roots in (0, 1) of c0 + c1 x + c2 x^2, ascending (closed form: on every step). */
 int hb_quad_roots01(const double c[3], double *roots);
+
+/* The real roots of c0 + c1 x + c2 x^2, unordered (0, 1 or 2 of them): q = -(c1 + sign(c1)
+ * sqrt(disc))/2, the roots q/c2 and c0/q, without cancellation.  Inline: the screen below runs
+ * on every accepted step of the runtime and of the compiled solvers' lanes. */
+static inline int hb_quad_roots(const double c[3], double r[2]) {
+  int n = 0;
+  if (c[2] == 0.0) {
+    if (c[1] != 0.0) {
+      r[n++] = -c[0] / c[1];
+    }
+  } else {
+    const double disc = c[1] * c[1] - 4.0 * c[2] * c[0];
+    if (disc >= 0.0) {
+      const double q = -0.5 * (c[1] + copysign(sqrt(disc), c[1]));
+      r[n++] = q / c[2];
+      if (q != 0.0) {
+        r[n++] = c[0] / q;
+      }
+    }
+  }
+  return n;
+}
+
+/* Rdot on the accepted step as the cubic Hermite interpolant of its ends' Rdot and R-ddot,
+ * sum_k herm[k] theta^k with theta = (t - ta)/(tb - ta). */
+static inline void hb_ev_rdot_hermite(const hb_ev *e, double herm[4]) {
+  const double va = e->ya[1], vb = e->yb[1], h = e->tb - e->ta;
+  const double ha = h * e->fa[1], hb = h * e->fb[1];
+  herm[0] = va;
+  herm[1] = ha;
+  herm[2] = 3.0 * (vb - va) - 2.0 * ha - hb;
+  herm[3] = 2.0 * (va - vb) + ha + hb;
+}
+
+/* An extremum vh of Rdot inside the step near 0 (below half the ends' larger |Rdot|), or beyond
+ * it (of the other sign than both ends): a pair of extrema of R may hide there. */
+static inline int hb_ev_near0(double vh, double va, double vb, double vmax) {
+  return fabs(vh) < 0.5 * vmax || ((vh > 0.0) != (va > 0.0) && (vh > 0.0) != (vb > 0.0));
+}
+
+/* 1 where a critical point in (0, 1) of the Hermite cubic herm (hb_ev_rdot_hermite) of Rdot,
+ * whose ends are va and vb, is near 0 (hb_ev_near0): the screen of the event layer's
+ * split_points (hb_loop_inline.h) and of the compiled lanes' quiet steps. */
+static inline int hb_ev_hermite_near0(const double herm[4], double va, double vb) {
+  const double c[3] = {herm[1], 2.0 * herm[2], 3.0 * herm[3]};
+  double r[2];
+  const int n = hb_quad_roots(c, r);
+  const double vmax = fmax(fabs(va), fabs(vb));
+  for (int i = 0; i < n; i++) {
+    const double th = r[i];
+    if (th > 0.0 && th < 1.0 &&
+        hb_ev_near0(herm[0] + th * (herm[1] + th * (herm[2] + th * herm[3])), va, vb, vmax)) {
+      return 1;
+    }
+  }
+  return 0;
+}
 
 /* Monomial coefficients c[0..n-1] of the polynomial through (x[k], v[k]), k < n <= 13. */
 void hb_poly_fit(const double *x, const double *v, int n, double *c);

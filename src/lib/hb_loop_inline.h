@@ -38,9 +38,6 @@
 #define HB_LOOP__CAT2(a, b) a##b
 #define HB_LOOP__CAT(a, b) HB_LOOP__CAT2(a, b)
 #define HB_LOOP__F(name) HB_LOOP__CAT(HB_LOOP_PREFIX, name)
-/* an extremum vh of Rdot inside the step near 0, or beyond it, against the ends va, vb */
-#define HB_LOOP__NEAR0(vh, va, vb, vmax)                                                           \
-  (fabs(vh) < 0.5 * (vmax) || (((vh) > 0.0) != ((va) > 0.0) && ((vh) > 0.0) != ((vb) > 0.0)))
 
 /* y (and f if f != NULL) on the continuous solution inside the accepted step; the ends are
  * the step's own (no evaluation). */
@@ -173,27 +170,22 @@ static int HB_LOOP__F(r_extrema)(HB_LOOP_CTX *c, double ta, const double ya[2], 
 static int HB_LOOP__F(split_points)(HB_LOOP_CTX *c, double *cut) {
   const hb_ev *e = HB_LOOP_EV(c);
   const double va = e->ya[1], vb = e->yb[1], h = e->tb - e->ta;
-  const double ha = h * e->fa[1], hb = h * e->fb[1];
-  const double herm[4] = {va, ha, 3.0 * (vb - va) - 2.0 * ha - hb, 2.0 * (va - vb) + ha + hb};
-  const double dherm[3] = {herm[1], 2.0 * herm[2], 3.0 * herm[3]};
-  double crit[12], root[12];
-  int nc = hb_quad_roots01(dherm, crit), near = 0;
-  const double vmax = fmax(fabs(va), fabs(vb));
-  for (int i = 0; i < nc; i++) {
-    const double th = crit[i];
-    const double vh = herm[0] + th * (herm[1] + th * (herm[2] + th * herm[3]));
-    near |= HB_LOOP__NEAR0(vh, va, vb, vmax);
-  }
+  double herm[4];
+  hb_ev_rdot_hermite(e, herm);
   const int deg = HB_LOOP_DENSE_DEGREE(c);
-  if (!near && !(e->isolate_all && deg > 0)) {
+  if (!hb_ev_hermite_near0(herm, va, vb) && !(e->isolate_all && deg > 0)) {
     return 0;
   }
+  double crit[12], root[12];
   if (deg <= 0 || deg > 12) {
+    const double dherm[3] = {herm[1], 2.0 * herm[2], 3.0 * herm[3]};
+    const int nc = hb_quad_roots01(dherm, crit);
+    const double vmax = fmax(fabs(va), fabs(vb));
     int n = 0;
     for (int i = 0; i < nc; i++) {
       const double th = crit[i];
       const double vh = herm[0] + th * (herm[1] + th * (herm[2] + th * herm[3]));
-      if (HB_LOOP__NEAR0(vh, va, vb, vmax)) {
+      if (hb_ev_near0(vh, va, vb, vmax)) {
         cut[n++] = th;
       }
     }
@@ -222,7 +214,7 @@ static int HB_LOOP__F(split_points)(HB_LOOP_CTX *c, double *cut) {
   for (int k = 1; k <= deg; k++) {
     dp[k - 1] = k * p[k];
   }
-  nc = hb_poly_roots01(dp, deg - 1, crit);
+  const int nc = hb_poly_roots01(dp, deg - 1, crit);
   int n = 0;
   for (int i = 0; i + 1 < nr; i++) {
     for (int j = 0; j < nc; j++) {
@@ -313,7 +305,6 @@ static int HB_LOOP__F(advance)(HB_LOOP_CTX *c, double tau_target, long max_steps
 }
 
 #undef HB_LOOP__F
-#undef HB_LOOP__NEAR0
 #undef HB_LOOP__CAT
 #undef HB_LOOP__CAT2
 #undef HB_LOOP_PREFIX

@@ -294,40 +294,16 @@ static int hbl_decide(hbl_lane *c, int rc, double err, double hlam, const double
 /* 1 where events() would find nothing in the accepted step, decided as it decides (the same
  * operations, inlined: most steps have no extremum, and the calls were 12 % of a lane sweep's
  * time): no sign change of Rdot or R-ddot, no pending extremum, and split_points()'s screen of
- * the Hermite cubic of Rdot (hb_quad_roots01's roots of its derivative) sees no critical point
- * near 0.  0 sends the step to events(). */
+ * the Hermite cubic of Rdot (hb_ev_hermite_near0, hb_events.h: the same function) sees no
+ * critical point near 0.  0 sends the step to events(). */
 static int hbl_quiet(const hb_ev *e) {
   const double va = e->ya[1], vb = e->yb[1], aa = e->fa[1], ab = e->fb[1];
   if (e->has_pending || (va < 0.0 && vb >= 0.0) || (va > 0.0 && vb <= 0.0) ||
       (aa < 0.0 && ab > 0.0) || (aa > 0.0 && ab < 0.0))
     return 0;
-  const double h = e->tb - e->ta, ha = h * aa, hb = h * ab;
-  const double herm[4] = {va, ha, 3.0 * (vb - va) - 2.0 * ha - hb, 2.0 * (va - vb) + ha + hb};
-  const double c[3] = {herm[1], 2.0 * herm[2], 3.0 * herm[3]};
-  double r[2];
-  int n = 0;
-  if (c[2] == 0.0) {
-    if (c[1] != 0.0)
-      r[n++] = -c[0] / c[1];
-  } else {
-    const double disc = c[1] * c[1] - 4.0 * c[2] * c[0];
-    if (disc >= 0.0) {
-      const double q = -0.5 * (c[1] + copysign(sqrt(disc), c[1]));
-      r[n++] = q / c[2];
-      if (q != 0.0)
-        r[n++] = c[0] / q;
-    }
-  }
-  const double vmax = fmax(fabs(va), fabs(vb));
-  for (int i = 0; i < n; i++) {
-    const double th = r[i];
-    if (!(th > 0.0 && th < 1.0))
-      continue;
-    const double vh = herm[0] + th * (herm[1] + th * (herm[2] + th * herm[3]));
-    if (fabs(vh) < 0.5 * vmax || ((vh > 0.0) != (va > 0.0) && (vh > 0.0) != (vb > 0.0)))
-      return 0;
-  }
-  return 1;
+  double herm[4];
+  hb_ev_rdot_hermite(e, herm);
+  return !hb_ev_hermite_near0(herm, va, vb);
 }
 
 /* The accepted step's records (advance() after HB_LOOP_STEP): 0, or 1 (the point ended). */

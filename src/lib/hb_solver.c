@@ -92,6 +92,11 @@ struct hb_solver {
   int th_cn, th_ci;
 #ifdef HB_HAVE_CVODE
   hb_cvode *cv; /* PATH_CVODE: the whole thermal state, one CVODE step per accepted step */
+  /* thermal.conserve_gas: CVODE steps z, the state without p, and p follows from the gas
+   * amount (held_expand): work of dim (held_y, held_f: the last right-hand side's state and
+   * rates; held_jy, held_z) and dim x dim (held_j); held_p the last p (vapour's first guess) */
+  double *held_y, *held_f, *held_jy, *held_z, *held_j, held_p;
+  int held_ok;
 #endif
 };
 
@@ -285,6 +290,83 @@ static int jacobian_thermal(double tau, const double y[], double *dfdy, double d
   return 0;
 }
 
+#ifdef HB_HAVE_CVODE
+/* The gas amount as an invariant of the time integration (thermal.conserve_gas with CVODE;
+ * docs/thermal.md, "The gas amount"): CVODE steps z = (x, v, phi_1 .., psi .., k ..), the
+ * state without p, and p is the value for which the discrete amount m(y) of (T4)/(V6) is the
+ * initial m0 (hb_thermal_p_of_mass).  The right-hand side is the whole system's (its
+ * correction (C1)-(C2) included, so that the energy identity holds as in the whole state)
+ * without the row of p: on m = m0 it is the same system, and no integrator's error can move
+ * m, which a BDF's did by ~1e3 rtol over a violent collapse. */
+static int held_expand(hb_solver *s, const double *z, double *y) {
+  const size_t n = s->th->dim;
+  y[0] = z[0];
+  y[1] = z[1];
+  y[2] = s->held_p;
+  memcpy(y + 3, z + 2, (n - 3) * sizeof *y);
+  if (hb_thermal_p_of_mass(s->th, s->mass0, y) != 0) {
+    s->rhs.last_fail = HB_RHS_FIELD;
+    return HB_RHS_FIELD;
+  }
+  s->held_p = y[2];
+  return 0;
+}
+
+static void held_reduce(const hb_solver *s, const double *y, double *z) {
+  z[0] = y[0];
+  z[1] = y[1];
+  memcpy(z + 2, y + 3, (s->th->dim - 3) * sizeof *z);
+}
+
+static int held_rhs(double tau, const double z[], double dzdt[], void *ctx) {
+  hb_solver *s = ctx;
+  s->held_ok = 0;
+  int st = held_expand(s, z, s->held_y);
+  if (st == 0) {
+    st = hb_rhs_thermal(tau, s->held_y, s->held_f, &s->rhs);
+  }
+  if (st != 0) {
+    return st;
+  }
+  s->held_ok = 1;
+  held_reduce(s, s->held_f, dzdt);
+  return 0;
+}
+
+/* CVODE's Newton matrix for z: the whole state's (hb_thermal_newton_fy) by the chain rule
+ * through p(z), dp/dz_j = -(dm/dy_j)/(dm/dp) (hb_thermal_mass_grad) */
+static int held_jac(double tau, const double z[], const double fz[], double *dfdz, double dfdt[],
+                    void *ctx) {
+  (void)fz;
+  (void)dfdt;
+  hb_solver *s = ctx;
+  const hb_thermal *th = s->th;
+  const size_t n = th->dim, m = n - 1;
+  double *y = s->held_jy, gm[HB_THERMAL_MAX_DIM + 2], e = 0.0, kw = 0.0;
+  int st = held_expand(s, z, y);
+  if (st != 0) {
+    return st;
+  }
+  const int same = s->held_ok && memcmp(y, s->held_y, n * sizeof *y) == 0;
+  st = hb_thermal_newton_fy(tau, y, same ? s->held_f : NULL, s->held_j, NULL, &s->rhs);
+  if (st != 0) {
+    return st;
+  }
+  if ((th->m > 0 || th->mt) && hb_thermal_wall_state(th, y, &e, &kw) != 0) {
+    return HB_RHS_FIELD;
+  }
+  hb_thermal_mass_grad(th, y, e, kw, gm);
+  for (size_t i = 0; i < m; i++) {
+    const double *row = s->held_j + (i < 2 ? i : i + 1) * n;
+    for (size_t j = 0; j < m; j++) {
+      const size_t cj = j < 2 ? j : j + 1;
+      dfdz[i * m + j] = row[cj] - row[2] * (gm[cj] / gm[2]);
+    }
+  }
+  return 0;
+}
+#endif
+
 /* The thermal stepper: the scene's GSL method on the whole state through
  * gsl_odeiv2_evolve_apply (checked afterwards, as step_gsl_evolve), re-steps inside a step by
  * an error-controlled driver (rk4imp for the implicit methods, else the method itself). */
@@ -322,9 +404,20 @@ static int thermal_setup(hb_solver *s, int implicit, char *err, size_t errlen) {
      * natural-period limit as for the implicit GSL methods (its steps are as long) */
     s->path = PATH_CVODE;
     /* the generated Jacobian where it holds, else CVODE's difference quotients (jac NULL) */
-    s->cv =
-        hb_cvode_alloc(n, hb_rhs_thermal,
-                       hb_thermal_jac_covers(s->th) ? hb_thermal_newton_fy : NULL, &s->rhs, tight);
+    const int jac = hb_thermal_jac_covers(s->th);
+    if (s->th->conserve) {
+      s->held_y = calloc(4 * n + n * n, sizeof *s->held_y);
+      if (s->held_y == NULL) {
+        return HB_E_NOMEM;
+      }
+      s->held_f = s->held_y + n;
+      s->held_jy = s->held_y + 2 * n;
+      s->held_z = s->held_y + 3 * n;
+      s->held_j = s->held_y + 4 * n;
+      s->cv = hb_cvode_alloc(n - 1, held_rhs, jac ? held_jac : NULL, s, tight);
+    } else {
+      s->cv = hb_cvode_alloc(n, hb_rhs_thermal, jac ? hb_thermal_newton_fy : NULL, &s->rhs, tight);
+    }
     if (s->cv == NULL) {
       return HB_E_NOMEM;
     }
@@ -428,9 +521,11 @@ static int step_cvode(hb_solver *s, double tau_stop) {
   }
   double t = s->ev.ta, *y = s->th_b;
   char msg[200] = "";
-  int rc = hb_cvode_step(s->cv, tau_stop, &t, y, msg, sizeof msg);
+  int rc = hb_cvode_step(s->cv, tau_stop, &t, s->held_y != NULL ? s->held_z : y, msg, sizeof msg);
+  /* no p holding the amount at CVODE's accepted state: the refusal below */
+  const int lost = rc == 0 && s->held_y != NULL && held_expand(s, s->held_z, y) != 0;
   s->rejected = hb_cvode_rejected(s->cv);
-  if (rc == 0 && thermal_end(s, t) == 0) {
+  if (rc == 0 && !lost && thermal_end(s, t) == 0) {
     return 0;
   }
   memcpy(y, s->th_a, n * sizeof *y); /* the last accepted state stays the run's */
@@ -462,7 +557,9 @@ static int thermal_state_at(hb_solver *s, double tq, double *yq) {
 #ifdef HB_HAVE_CVODE
   if (s->cv != NULL) {
     /* CVODE's interpolant on its last step, which is [ta, tb] (CVodeGetDky) */
-    if (hb_cvode_dense(s->cv, tq, yq) != 0) {
+    if (s->held_y != NULL
+            ? hb_cvode_dense(s->cv, tq, s->held_z) != 0 || held_expand(s, s->held_z, yq) != 0
+            : hb_cvode_dense(s->cv, tq, yq) != 0) {
       s->tq_th = NAN;
       return HB_RHS_NONFINITE;
     }
@@ -680,6 +777,7 @@ void hb_solver_free(hb_solver *s) {
   free(s->th_a);
 #ifdef HB_HAVE_CVODE
   hb_cvode_free(s->cv);
+  free(s->held_y);
 #endif
   free(s->own_times);
   if (s->drv != NULL) {
@@ -1189,7 +1287,14 @@ static void begin(hb_solver *s) {
   if (s->path == PATH_CVODE) {
     /* h_init = 0: CVODE's own estimate of the first step */
     char msg[200] = "";
-    if (hb_cvode_init(s->cv, 0.0, s->th_b, cfg->rtol, cfg->atol,
+    const double *y0 = s->th_b;
+    if (s->held_y != NULL) {
+      s->held_p = s->th_b[2];
+      s->held_ok = 0;
+      held_reduce(s, s->th_b, s->held_z);
+      y0 = s->held_z;
+    }
+    if (hb_cvode_init(s->cv, 0.0, y0, cfg->rtol, cfg->atol,
                       cfg->h_init > 0.0 ? cfg->h_init / c->tscale : 0.0, s->hmin_user, msg,
                       sizeof msg) != 0) {
       u->status = HB_STATUS_STEPPER_FAILURE;

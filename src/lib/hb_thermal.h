@@ -118,6 +118,11 @@ int hb_thermal_wall_state(const hb_thermal *th, const double *y, double *e, doub
  * the wall's e and k_w as hb_thermal_wall_state gives them): m, or NAN where the wall is
  * refused. */
 double hb_thermal_mass_grad(const hb_thermal *th, const double *y, double e, double kw, double *gm);
+/* p (y[2]) such that m(y) = m0, the rest of y given; y[2] on entry: a first guess (used with
+ * vapour, where m is not linear in p).  The time integration's state without p
+ * (thermal.conserve_gas with CVODE, hb_solver.c) holds the gas amount to rounding through it.
+ * 0, or -1 where no positive p is found (the wall refused). */
+int hb_thermal_p_of_mass(const hb_thermal *th, double m0, double *y);
 /* hb_thermal_rhs's last step where th->conserve: with the uncorrected rates (dp, dydt[3 ..])
  * at y and theta at its inner nodes in th->tn[1 ..] (as the right-hand side leaves them), add c g_j
  * to d phi_j/dtau (j >= 1, g_j = K~_j: the same change of theta at every inner node), c such that

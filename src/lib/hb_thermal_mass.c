@@ -20,10 +20,12 @@
  * energy identity of docs/thermal.md "Energy" still holds exactly; c vanishes as the
  * collocation converges (A is its error).
  */
+#include <float.h>
 #include <math.h>
 #include <string.h>
 
 #include "hb_thermal.h"
+#include "hb_vec.h"
 #include "hb_thermal_jac_pt.h" /* generated: the wall's partials (derive/scene_thermal_jac.py) */
 
 /* q and its partials q_theta, q_k at one node */
@@ -122,12 +124,20 @@ double hb_thermal_mass_grad(const hb_thermal *th, const double *y, double e, dou
  * 1/theta = (1 + s)/(1 + s + 2 phi), s = sqrt(1 + 2 ka phi) (T5), one square root and one
  * division a node where theta and then 1/theta took two divisions: the per-step diagnostic
  * was 5.6 % of an imrv2_bubtherm run (perf, N = 25) */
-static double mass_dry(const hb_thermal *th, const double *y) {
-  const double *w = th->w, ka = th->ka;
+HB_VEC_CLONES static double mass_dry(const hb_thermal *th, const double *y) {
+  const double *w = th->w, ka = th->ka, *phi = y + 2;
+  const int N = th->n;
+  /* the nodes' terms first (the square roots and divisions vectorise), then their sum in the
+   * order of j: with the gas held by CVODE (hb_solver.c) this runs at every right-hand side,
+   * and the serial loop was 14 % of a run (perf, imrv2_bubtherm N = 25) */
+  double t[HB_THERMAL_MAX_POINTS];
+  for (int j = 1; j < N; j++) {
+    const double f = phi[j], s = sqrt(1.0 + 2.0 * ka * f);
+    t[j] = w[j] * ((1.0 + s) / (1.0 + s + 2.0 * f));
+  }
   double Q = w[0];
-  for (int j = 1; j < th->n; j++) {
-    const double f = y[2 + j], s = sqrt(1.0 + 2.0 * ka * f);
-    Q += w[j] * ((1.0 + s) / (1.0 + s + 2.0 * f));
+  for (int j = 1; j < N; j++) {
+    Q += t[j];
   }
   return y[2] * y[0] * y[0] * y[0] * Q;
 }
@@ -141,6 +151,36 @@ double hb_thermal_mass(const hb_thermal *th, const double *y) {
     return NAN;
   }
   return hb_thermal_mass_grad(th, y, e, kw, NULL);
+}
+
+int hb_thermal_p_of_mass(const hb_thermal *th, double m0, double *y) {
+  if (!th->mt) {
+    /* a dry gas: m = p S(x, phi, psi), S independent of p (the wall's e of (M3) is p's only
+     * through the vapour) */
+    y[2] = 1.0;
+    y[2] = m0 / hb_thermal_mass(th, y);
+    return isfinite(y[2]) && y[2] > 0.0 ? 0 : -1;
+  }
+  /* with vapour the wall's k_w (V3) (and, with the medium, its e (M3')) depend on p: Newton
+   * on m(p) = m0 from the caller's p, dm/dp from the exact gradient (hb_thermal_mass_grad);
+   * m is nearly linear in p (only the wall node's term is not), so two or three iterations */
+  double gm[HB_THERMAL_MAX_DIM + 2], d = INFINITY;
+  for (int it = 0; it < 40; it++) {
+    double e = 0.0, kw = 0.0;
+    if (!(y[2] > 0.0) || hb_thermal_wall_state(th, y, &e, &kw) != 0) {
+      return -1;
+    }
+    const double m = hb_thermal_mass_grad(th, y, e, kw, gm);
+    d = (m - m0) / gm[2];
+    if (!isfinite(d)) {
+      return -1;
+    }
+    y[2] = y[2] - d > 0.0 ? y[2] - d : 0.5 * y[2];
+    if (fabs(d) <= 4.0 * DBL_EPSILON * y[2]) {
+      return 0;
+    }
+  }
+  return fabs(d) <= 1e-13 * y[2] ? 0 : -1; /* rounding's limit cycle */
 }
 
 /* g_j = K~_j at the inner nodes (0 elsewhere: d phi = K~ d theta, so every inner node's

@@ -27,6 +27,13 @@ target_include_directories(hb_runtime_obj PUBLIC $<BUILD_INTERFACE:${_hb_rt_dir}
                                                  $<BUILD_INTERFACE:${_hb_sp_dir}>)
 target_link_libraries(hb_runtime_obj PUBLIC GSL::gsl tomlplusplus::tomlplusplus)
 target_compile_options(hb_runtime_obj PRIVATE ${HB_WARNINGS})
+# The gas amount's node loops (hb_thermal_mass.c) run at every right-hand side of a thermal
+# scene held by CVODE: without errno for sqrt of a negative number (which nothing reads; the
+# loops refuse such states before), GCC vectorises their square roots (the same results)
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(${_hb_rt_dir}/hb_thermal_mass.c PROPERTIES COMPILE_OPTIONS
+                              -fno-math-errno)
+endif()
 target_compile_definitions(hb_runtime_obj PRIVATE HB_VERSION_STRING="${PROJECT_VERSION}")
 set_target_properties(hb_runtime_obj PROPERTIES POSITION_INDEPENDENT_CODE ON)
 if(TARGET hb_rk)

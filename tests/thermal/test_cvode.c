@@ -106,9 +106,10 @@ static int setup(void **state) {
   return REF.st == HB_STATUS_OK && CV8.st == HB_STATUS_OK && CV10.st == HB_STATUS_OK ? 0 : -1;
 }
 
-/* R(t) against the reference.  A BDF method's global error on this collapse is about 1e3 times
- * its tolerance (the rebound times carry the error of the collapse; msbdf alike): measured
- * 1.3e-5 at 1e-8 and 3e-7 at 1e-10.  Bounds 1e-4 and 3e-6 (8x and 10x margins) fail for a wrong
+/* R(t) against the reference.  A BDF method's global error on this collapse is a few hundred
+ * times its tolerance (the rebound times carry the error of the collapse; msbdf alike):
+ * measured 4.1e-6 at 1e-8 and 9.4e-8 at 1e-10 with the gas amount held (1.3e-5 and 3e-7 when
+ * CVODE stepped p, whose drift moved the rebounds).  Bounds 1e-4 and 3e-6 fail for a wrong
  * state inside a step (the interpolant taken off the step: 1e-2 and more) or a lost step; and
  * the error must fall with the tolerance (tenfold at least, measured 40x). */
 static void test_against_reference(void **state) {
@@ -176,6 +177,42 @@ static void test_tight(void **state) {
   assert_true(fabs(o.u.R_min_first / REF.u.R_min_first - 1.0) < 1e-4);
 }
 
+/* The gas amount with CVODE (thermal.conserve_gas, the default): CVODE steps the state
+ * without p, and p is the value that holds the discrete amount (hb_thermal_p_of_mass,
+ * hb_solver.c), so the amount at every accepted state is m(0) to rounding whatever the
+ * tolerance, in each of the four configurations (the shipped examples: dry gas on the
+ * cold-liquid wall, with conduction in the medium, with vapour, with both).  Measured 3e-16 to
+ * 4e-16 at rtol 1e-6 (with p as CVODE's state: 2.5e-3 on imrv2_bubtherm at N = 25, 2e-5 at
+ * the shipped 1e-8).  Bound 1e-13 (~500 ulps: the amount is a sum over N <= 40 nodes
+ * recomputed at each state) and 1e-10, the issue's bar, far above it. */
+static void test_gas_held(void **state) {
+  (void)state;
+  const char *const scenes[] = {"imrv2_bubtherm", "imrv2_medtherm", "imrv2_masstrans",
+                                "imrv2_masstrans_medtherm"};
+  const char *const methods[] = {"solve.method=cvode_tight", "solve.method=cvode"};
+  for (int i = 0; i < 4; i++) {
+    for (int k = 0; k < 2; k++) {
+      char err[1024], path[1024];
+      snprintf(path, sizeof path, "%s/examples/%s.toml", HB_SOURCE_DIR, scenes[i]);
+      hb_scene *s = NULL;
+      assert_int_equal(hb_scene_load(path, &s, err, sizeof err), 0);
+      assert_int_equal(hb_scene_set(s, methods[k], err, sizeof err), 0);
+      assert_int_equal(hb_scene_set(s, "solve.rtol=1e-6", err, sizeof err), 0);
+      assert_int_equal(hb_scene_set(s, "solve.atol=1e-6", err, sizeof err), 0);
+      hb_solver *v = NULL;
+      assert_int_equal(hb_solver_alloc(s, 0, &v, err, sizeof err), 0);
+      hb_status st = hb_solver_run(v);
+      const hb_summary *u = hb_solver_summary(v);
+      print_message("%-26s %-26s rtol 1e-6: gas_mass_drift %.1e, %ld steps\n", scenes[i],
+                    methods[k], u->gas_mass_drift, u->steps);
+      assert_int_equal(st, HB_STATUS_OK);
+      assert_true(u->gas_mass_drift < 1e-13);
+      hb_solver_free(v);
+      hb_scene_free(s);
+    }
+  }
+}
+
 /* solve.max_steps bounds CVODE's accepted steps as every method's, with the named status. */
 static void test_max_steps(void **state) {
   (void)state;
@@ -220,6 +257,7 @@ int main(void) {
       cmocka_unit_test(test_against_reference),
       cmocka_unit_test(test_extrema),
       cmocka_unit_test(test_tight),
+      cmocka_unit_test(test_gas_held),
       cmocka_unit_test(test_max_steps),
       cmocka_unit_test(test_refusal),
   };

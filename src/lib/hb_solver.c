@@ -92,12 +92,15 @@ struct hb_solver {
   int th_cn, th_ci;
 #ifdef HB_HAVE_CVODE
   hb_cvode *cv; /* PATH_CVODE: the whole thermal state, one CVODE step per accepted step */
-  /* thermal.conserve_gas: CVODE steps z, the state without p, and p follows from the gas
-   * amount (held_expand): work of dim (held_y, held_f: the last right-hand side's state and
-   * rates; held_jy, held_z) and dim x dim (held_j); held_p the last p (vapour's first guess) */
+#endif
+  /* thermal.conserve_gas: p follows from the gas amount (held_expand, held_rhs_gsl): CVODE
+   * steps z, the state without p; the GSL methods the whole state with p's rate 0 and p
+   * ignored.  Work of dim (held_y, held_f: the last right-hand side's state and rates;
+   * held_jy, held_z) and dim x dim (held_j); held_p the last p (vapour's first guess);
+   * held_jac_gsl the whole system's Jacobian for the GSL methods */
   double *held_y, *held_f, *held_jy, *held_z, *held_j, held_p;
   int held_ok;
-#endif
+  int (*held_jac_full)(double, const double *, double *, double *, void *);
 };
 
 /* ------------------------------------------------------------- helpers */
@@ -290,26 +293,90 @@ static int jacobian_thermal(double tau, const double y[], double *dfdy, double d
   return 0;
 }
 
-#ifdef HB_HAVE_CVODE
-/* The gas amount as an invariant of the time integration (thermal.conserve_gas with CVODE;
+/* The gas amount as an invariant of the time integration (thermal.conserve_gas;
  * docs/thermal.md, "The gas amount"): CVODE steps z = (x, v, phi_1 .., psi .., k ..), the
- * state without p, and p is the value for which the discrete amount m(y) of (T4)/(V6) is the
- * initial m0 (hb_thermal_p_of_mass).  The right-hand side is the whole system's (its
+ * state without p (the GSL methods: the whole state, p's rate 0 and its value ignored), and p
+ * is the value for which the discrete amount m(y) of (T4)/(V6) is the initial m0
+ * (hb_thermal_p_of_mass).  The right-hand side is the whole system's (its
  * correction (C1)-(C2) included, so that the energy identity holds as in the whole state)
  * without the row of p: on m = m0 it is the same system, and no integrator's error can move
  * m, which a BDF's did by ~1e3 rtol over a violent collapse. */
-static int held_expand(hb_solver *s, const double *z, double *y) {
-  const size_t n = s->th->dim;
-  y[0] = z[0];
-  y[1] = z[1];
+
+/* p (y[2]) from the gas amount, the rest of y given */
+static int held_fix(hb_solver *s, double *y) {
   y[2] = s->held_p;
-  memcpy(y + 3, z + 2, (n - 3) * sizeof *y);
   if (hb_thermal_p_of_mass(s->th, s->mass0, y) != 0) {
     s->rhs.last_fail = HB_RHS_FIELD;
     return HB_RHS_FIELD;
   }
   s->held_p = y[2];
   return 0;
+}
+
+/* The GSL methods' system: the whole state, y[2] ignored (p from the amount) and its rate 0,
+ * so that component carries no error and couples to nothing; each state the solver records
+ * gets its p by held_fix. */
+static int held_rhs_gsl(double tau, const double y[], double dydt[], void *ctx) {
+  hb_solver *s = ctx;
+  double *yy = s->held_y;
+  memcpy(yy, y, s->th->dim * sizeof *yy);
+  int st = held_fix(s, yy);
+  if (st == 0) {
+    st = hb_rhs_thermal(tau, yy, dydt, &s->rhs);
+  }
+  if (st != 0) {
+    return st;
+  }
+  dydt[2] = 0.0;
+  return 0;
+}
+
+/* dp/dy_j = -(dm/dy_j)/(dm/dp) at y (p already the amount's) into gm (dim; gm[2] = 0): 0, or
+ * HB_RHS_FIELD where the wall is refused */
+static int held_dp(const hb_thermal *th, const double *y, double *gm) {
+  double e = 0.0, kw = 0.0;
+  if ((th->m > 0 || th->mt) && hb_thermal_wall_state(th, y, &e, &kw) != 0) {
+    return HB_RHS_FIELD;
+  }
+  hb_thermal_mass_grad(th, y, e, kw, gm);
+  const double mp = gm[2];
+  for (size_t j = 0; j < th->dim; j++) {
+    gm[j] = j == 2 ? 0.0 : -gm[j] / mp;
+  }
+  return 0;
+}
+
+/* Its Jacobian: the whole system's at the state with p from the amount, through the chain rule
+ * (column j gains column p times dp/dy_j; p's row and column 0); dfdt as the whole system's */
+static int held_jac_gsl(double tau, const double y[], double *dfdy, double dfdt[], void *ctx) {
+  hb_solver *s = ctx;
+  const size_t n = s->th->dim;
+  double *yy = s->held_jy, dp[HB_THERMAL_MAX_DIM + 2];
+  memcpy(yy, y, n * sizeof *yy);
+  int st = held_fix(s, yy);
+  st = st != 0 ? st : s->held_jac_full(tau, yy, dfdy, dfdt, &s->rhs);
+  st = st != 0 ? st : held_dp(s->th, yy, dp);
+  if (st != 0) {
+    return st;
+  }
+  for (size_t i = 0; i < n; i++) {
+    double *row = dfdy + i * n;
+    const double a = i == 2 ? 0.0 : row[2];
+    for (size_t j = 0; j < n; j++) {
+      row[j] = i == 2 ? 0.0 : row[j] + a * dp[j];
+    }
+  }
+  dfdt[2] = 0.0;
+  return 0;
+}
+
+#ifdef HB_HAVE_CVODE
+/* y from CVODE's z, p from the amount */
+static int held_expand(hb_solver *s, const double *z, double *y) {
+  y[0] = z[0];
+  y[1] = z[1];
+  memcpy(y + 3, z + 2, (s->th->dim - 3) * sizeof *y);
+  return held_fix(s, y);
 }
 
 static void held_reduce(const hb_solver *s, const double *y, double *z) {
@@ -398,6 +465,21 @@ static int thermal_setup(hb_solver *s, int implicit, char *err, size_t errlen) {
   /* the generated Jacobian (hb_thermal_jac.c) where it holds for the model, else differences */
   s->sys.jacobian = hb_thermal_jac_covers(s->th) ? hb_thermal_jacobian : jacobian_thermal;
   s->sys.dimension = n;
+  if (s->th->conserve) {
+    /* p from the gas amount (held_expand, held_rhs_gsl) */
+    s->held_y = calloc(4 * n + n * n, sizeof *s->held_y);
+    if (s->held_y == NULL) {
+      return HB_E_NOMEM;
+    }
+    s->held_f = s->held_y + n;
+    s->held_jy = s->held_y + 2 * n;
+    s->held_z = s->held_y + 3 * n;
+    s->held_j = s->held_y + 4 * n;
+    s->held_jac_full = s->sys.jacobian;
+    s->sys.function = held_rhs_gsl;
+    s->sys.jacobian = held_jac_gsl;
+    s->sys.params = s;
+  }
   if (cvode) {
 #ifdef HB_HAVE_CVODE
     /* CVODE's BDF on the whole state, its interpolant for every state inside a step; the
@@ -406,14 +488,6 @@ static int thermal_setup(hb_solver *s, int implicit, char *err, size_t errlen) {
     /* the generated Jacobian where it holds, else CVODE's difference quotients (jac NULL) */
     const int jac = hb_thermal_jac_covers(s->th);
     if (s->th->conserve) {
-      s->held_y = calloc(4 * n + n * n, sizeof *s->held_y);
-      if (s->held_y == NULL) {
-        return HB_E_NOMEM;
-      }
-      s->held_f = s->held_y + n;
-      s->held_jy = s->held_y + 2 * n;
-      s->held_z = s->held_y + 3 * n;
-      s->held_j = s->held_y + 4 * n;
       s->cv = hb_cvode_alloc(n - 1, held_rhs, jac ? held_jac : NULL, s, tight);
     } else {
       s->cv = hb_cvode_alloc(n, hb_rhs_thermal, jac ? hb_thermal_newton_fy : NULL, &s->rhs, tight);
@@ -495,6 +569,9 @@ static int step_thermal(hb_solver *s, double tau_stop, double tau_end, double *h
     size_t failed0 = s->drv->e->failed_steps;
     int rc = gsl_odeiv2_evolve_apply(s->drv->e, s->drv->c, s->drv->s, &s->sys, &t, tau_stop, h, y);
     s->rejected += (long)(s->drv->e->failed_steps - failed0);
+    if (rc == GSL_SUCCESS && s->held_y != NULL && held_fix(s, y) != 0) {
+      rc = GSL_EBADFUNC; /* no p holds the amount there: a shorter step */
+    }
     if (rc == GSL_SUCCESS && thermal_end(s, t) == 0) {
       return 0;
     }
@@ -584,6 +661,9 @@ static int thermal_state_at(hb_solver *s, double tq, double *yq) {
      * (from the step's start with 1/16 of it, a 200-point series cost 1.7x the run's time) */
     gsl_odeiv2_driver_reset_hstart(s->restep_drv, tq - t);
     int st = gsl_odeiv2_driver_apply(s->restep_drv, &t, tq, yq);
+    if (st == GSL_SUCCESS && s->held_y != NULL) {
+      st = held_fix(s, yq);
+    }
     for (size_t i = 0; st == GSL_SUCCESS && i < n; i++) {
       if (!isfinite(yq[i])) {
         st = HB_RHS_NONFINITE;
@@ -777,8 +857,8 @@ void hb_solver_free(hb_solver *s) {
   free(s->th_a);
 #ifdef HB_HAVE_CVODE
   hb_cvode_free(s->cv);
-  free(s->held_y);
 #endif
+  free(s->held_y);
   free(s->own_times);
   if (s->drv != NULL) {
     gsl_odeiv2_driver_free(s->drv);
@@ -1283,14 +1363,16 @@ static void begin(hb_solver *s) {
   if (s->path == PATH_GSL || s->path == PATH_GSL_EVOLVE || s->path == PATH_THERMAL) {
     gsl_odeiv2_driver_reset(s->drv);
   }
+  if (s->held_y != NULL) {
+    s->held_p = s->th_b[2];
+    s->held_ok = 0;
+  }
 #ifdef HB_HAVE_CVODE
   if (s->path == PATH_CVODE) {
     /* h_init = 0: CVODE's own estimate of the first step */
     char msg[200] = "";
     const double *y0 = s->th_b;
     if (s->held_y != NULL) {
-      s->held_p = s->th_b[2];
-      s->held_ok = 0;
       held_reduce(s, s->th_b, s->held_z);
       y0 = s->held_z;
     }

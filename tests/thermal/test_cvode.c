@@ -177,21 +177,22 @@ static void test_tight(void **state) {
   assert_true(fabs(o.u.R_min_first / REF.u.R_min_first - 1.0) < 1e-4);
 }
 
-/* The gas amount with CVODE (thermal.conserve_gas, the default): CVODE steps the state
- * without p, and p is the value that holds the discrete amount (hb_thermal_p_of_mass,
- * hb_solver.c), so the amount at every accepted state is m(0) to rounding whatever the
- * tolerance, in each of the four configurations (the shipped examples: dry gas on the
- * cold-liquid wall, with conduction in the medium, with vapour, with both).  Measured 3e-16 to
- * 4e-16 at rtol 1e-6 (with p as CVODE's state: 2.5e-3 on imrv2_bubtherm at N = 25, 2e-5 at
- * the shipped 1e-8).  Bound 1e-13 (~500 ulps: the amount is a sum over N <= 40 nodes
+/* The gas amount (thermal.conserve_gas, the default): CVODE steps the state without p (msbdf:
+ * p's rate 0, its value ignored), and p is the value that holds the discrete amount
+ * (hb_thermal_p_of_mass, hb_solver.c), so the amount at every accepted state is m(0) to
+ * rounding whatever the tolerance, in each of the four configurations (the shipped examples:
+ * dry gas on the cold-liquid wall, with conduction in the medium, with vapour, with both).
+ * Measured 2e-16 to 7e-16 at rtol 1e-6 (with p as CVODE's state: 2.4e-3 on imrv2_bubtherm,
+ * 2e-5 at the shipped 1e-8).  Bound 1e-13 (~500 ulps: the amount is a sum over N <= 40 nodes
  * recomputed at each state) and 1e-10, the issue's bar, far above it. */
 static void test_gas_held(void **state) {
   (void)state;
   const char *const scenes[] = {"imrv2_bubtherm", "imrv2_medtherm", "imrv2_masstrans",
                                 "imrv2_masstrans_medtherm"};
-  const char *const methods[] = {"solve.method=cvode_tight", "solve.method=cvode"};
+  const char *const methods[] = {"solve.method=cvode_tight", "solve.method=cvode",
+                                 "solve.method=msbdf"};
   for (int i = 0; i < 4; i++) {
-    for (int k = 0; k < 2; k++) {
+    for (int k = 0; k < 3; k++) {
       char err[1024], path[1024];
       snprintf(path, sizeof path, "%s/examples/%s.toml", HB_SOURCE_DIR, scenes[i]);
       hb_scene *s = NULL;

@@ -11,10 +11,12 @@
  * nonfinite, left_model_domain, stepper_failure, wall_boiling), within the step budget, with a
  * message where it is not ok; an ok run's summary must be finite (R_final, R_min, T_max > T_inf
  * or the bubble never compressed, gas_mass_drift); and where the gas amount is held, its drift
- * is the time integration's, which for the BDF methods adds up over the steps: below
- * 20 steps rtol + 1e-9 (a ringing bubble at large Peclet number, 19 279 cvode_tight steps at
- * rtol 2.1e-10, drifts by 5.2e-6 = 1.3 steps rtol; rk8pd there 3.6e-11; the plain scheme's
- * drift on a coarse grid is the grid's, 1e-2 to 2).  The draw is a
+ * is rounding, whatever the method and tolerance: p follows from the amount (hb_solver.c,
+ * held_expand / held_fix), so the amount at every recorded state is m(0) to a few ulps of its
+ * sum over the nodes; below 1e-13 (when the methods stepped p it was their error, adding up
+ * over the steps for the BDF methods: a ringing bubble at large Peclet number, 19 279
+ * cvode_tight steps at rtol 2.1e-10, drifted by 5.2e-6; the plain scheme's drift on a coarse
+ * grid is the grid's, 1e-2 to 2).  The draw is a
  * fixed sequence (seed below), so a failure is reproducible from the printed scene.
  */
 #include <setjmp.h>
@@ -122,7 +124,7 @@ static void test_random_scenes(void **state) {
   (void)state;
   rng r = {20261218u};
   int counts[16] = {0}, held_ok = 0;
-  double worst = 0.0; /* the held drift over steps rtol */
+  double worst = 0.0; /* the largest drift with the gas held */
   for (int i = 0; i < NSCENES; i++) {
     char text[4096], err[1024], name[32];
     int held;
@@ -172,8 +174,8 @@ static void test_random_scenes(void **state) {
       }
       if (held) {
         held_ok++;
-        worst = fmax(worst, u->gas_mass_drift / (rtol * (double)u->steps));
-        if (!(u->gas_mass_drift < 20.0 * rtol * (double)u->steps + 1e-9)) {
+        worst = fmax(worst, u->gas_mass_drift);
+        if (!(u->gas_mass_drift < 1e-13)) {
           fail_msg("scene %d: gas drift %.3g at rtol %.3g with the gas held\n%s", i,
                    u->gas_mass_drift, rtol, text);
         }
@@ -184,7 +186,7 @@ static void test_random_scenes(void **state) {
   }
   print_message("%d scenes: ok %d, max_steps %d, step_size_underflow %d, nonfinite %d, "
                 "left_model_domain %d, stepper_failure %d, wall_boiling %d; held and ok %d, "
-                "worst drift/(steps rtol) %.3g\n",
+                "worst drift %.3g\n",
                 NSCENES, counts[HB_STATUS_OK], counts[HB_STATUS_MAX_STEPS],
                 counts[HB_STATUS_STEP_SIZE_UNDERFLOW], counts[HB_STATUS_NONFINITE],
                 counts[HB_STATUS_LEFT_MODEL_DOMAIN], counts[HB_STATUS_STEPPER_FAILURE],

@@ -304,6 +304,32 @@ static void hess_dir(const hb_thermal *th, const double *y, const double *d, dou
   }
 }
 
+/* H_m d in closed form for a dry gas on the cold-liquid wall, where m = p x^3 Q,
+ * Q = w_0 + sum_j w_j r_j, r = 1/theta(phi): with K~ = ka theta + kb (d theta/d phi = 1/K~, (T5)),
+ * r' = -r^2/K~ and r'' = 2 r^3/K~^2 + ka r^2/K~^3, the only second partials are
+ * m_xx = 6 p x Q, m_xp = 3 x^2 Q, m_x phi_j = 3 p x^2 w_j r'_j, m_p phi_j = x^3 w_j r'_j and
+ * m_phi_j phi_j = p x^3 w_j r''_j (m_pp = 0, no phi_j phi_k with j != k): O(N), where
+ * hess_dir's differences cost four gradients (a Jacobian of a Rosenbrock step, which needs the
+ * exact one, spent a third of its time there).  thermal.test_thermal_jac checks the Jacobian
+ * built on it against differences of the corrected right-hand side. */
+static void hess_dry(const hb_thermal *th, const double *y, const double *d, double *hd) {
+  const int N = th->n;
+  const double x = y[0], p = y[2], x2 = x * x, x3 = x2 * x;
+  double Q = th->w[0], Qd = 0.0;
+  memset(hd, 0, th->dim * sizeof *hd);
+  for (int j = 1; j < N; j++) {
+    const double t = hb_thermal_theta(th->ka, y[2 + j]), r = 1.0 / t;
+    const double ik = 1.0 / (th->ka * t + th->kb), r1 = -r * r * ik;
+    const double r2 = 2.0 * r * r * r * ik * ik + th->ka * r * r * ik * ik * ik;
+    const double wr1 = th->w[j] * r1;
+    Q += th->w[j] * r;
+    Qd += wr1 * d[2 + j];
+    hd[2 + j] = 3.0 * p * x2 * wr1 * d[0] + x3 * wr1 * d[2] + p * x3 * th->w[j] * r2 * d[2 + j];
+  }
+  hd[0] = 6.0 * p * x * Q * d[0] + 3.0 * x2 * Q * d[2] + 3.0 * p * x2 * Qd;
+  hd[2] = 3.0 * x2 * Q * d[0] + x3 * Qd;
+}
+
 int hb_thermal_conserve_jac(hb_thermal *th, const double *y, double *dfdy) {
   const size_t n = th->dim;
   const int N = th->n;
@@ -325,8 +351,13 @@ int hb_thermal_conserve_jac(hb_thermal *th, const double *y, double *dfdy) {
     return -1;
   }
   f[0] = y[1], f[1] = 0.0, f[2] = dp; /* dm/dv = 0: f[1] is never used */
-  hess_dir(th, y, f, hf);
-  hess_dir(th, y, g, hg);
+  if (th->m == 0 && !th->mt) {
+    hess_dry(th, y, f, hf);
+    hess_dry(th, y, g, hg);
+  } else {
+    hess_dir(th, y, f, hf);
+    hess_dir(th, y, g, hg);
+  }
   /* grad c = -(grad A)/B + A (grad B)/B^2, grad A = H_m f + J^T grad m (J: the uncorrected
    * rows in dfdy; its row of v is not used, dm/dv = 0), grad B = H_m g + (dg/dy)^T grad m */
   double gc[HB_THERMAL_MAX_DIM + 2];

@@ -423,11 +423,18 @@ static int held_jac(double tau, const double z[], const double fz[], double *dfd
     return HB_RHS_FIELD;
   }
   hb_thermal_mass_grad(th, y, e, kw, gm);
+  double dp[HB_THERMAL_MAX_DIM]; /* dp/dz_j */
+  for (size_t j = 0; j < m; j++) {
+    dp[j] = -gm[j < 2 ? j : j + 1] / gm[2];
+  }
   for (size_t i = 0; i < m; i++) {
     const double *row = s->held_j + (i < 2 ? i : i + 1) * n;
-    for (size_t j = 0; j < m; j++) {
-      const size_t cj = j < 2 ? j : j + 1;
-      dfdz[i * m + j] = row[cj] - row[2] * (gm[cj] / gm[2]);
+    double *out = dfdz + i * m;
+    const double a = row[2];
+    out[0] = row[0] + a * dp[0];
+    out[1] = row[1] + a * dp[1];
+    for (size_t j = 2; j < m; j++) {
+      out[j] = row[j + 1] + a * dp[j];
     }
   }
   return 0;

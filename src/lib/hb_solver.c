@@ -363,7 +363,7 @@ static int held_jac_gsl(double tau, const double y[], double *dfdy, double dfdt[
     double *row = dfdy + i * n;
     const double a = i == 2 ? 0.0 : row[2];
     for (size_t j = 0; j < n; j++) {
-      row[j] = i == 2 ? 0.0 : row[j] + a * dp[j];
+      row[j] = i == 2 || j == 2 ? 0.0 : row[j] + a * dp[j];
     }
   }
   dfdt[2] = 0.0;
@@ -409,7 +409,7 @@ static int held_jac(double tau, const double z[], const double fz[], double *dfd
   hb_solver *s = ctx;
   const hb_thermal *th = s->th;
   const size_t n = th->dim, m = n - 1;
-  double *y = s->held_jy, gm[HB_THERMAL_MAX_DIM + 2], e = 0.0, kw = 0.0;
+  double *y = s->held_jy, dp[HB_THERMAL_MAX_DIM + 2];
   int st = held_expand(s, z, y);
   if (st != 0) {
     return st;
@@ -419,13 +419,9 @@ static int held_jac(double tau, const double z[], const double fz[], double *dfd
   if (st != 0) {
     return st;
   }
-  if ((th->m > 0 || th->mt) && hb_thermal_wall_state(th, y, &e, &kw) != 0) {
-    return HB_RHS_FIELD;
-  }
-  hb_thermal_mass_grad(th, y, e, kw, gm);
-  double dp[HB_THERMAL_MAX_DIM]; /* dp/dz_j */
-  for (size_t j = 0; j < m; j++) {
-    dp[j] = -gm[j < 2 ? j : j + 1] / gm[2];
+  st = held_dp(th, y, dp); /* over y's components */
+  if (st != 0) {
+    return st;
   }
   for (size_t i = 0; i < m; i++) {
     const double *row = s->held_j + (i < 2 ? i : i + 1) * n;
@@ -434,7 +430,7 @@ static int held_jac(double tau, const double z[], const double fz[], double *dfd
     out[0] = row[0] + a * dp[0];
     out[1] = row[1] + a * dp[1];
     for (size_t j = 2; j < m; j++) {
-      out[j] = row[j + 1] + a * dp[j];
+      out[j] = row[j + 1] + a * dp[j + 1];
     }
   }
   return 0;

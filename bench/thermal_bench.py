@@ -90,8 +90,8 @@ def main() -> int:
     ap.add_argument("--no-build", action="store_true")
     ap.add_argument("--methods", default="cvode,cvode_tight,msbdf,rk4imp,bsimp,rk2imp",
                     help="methods for the thermal runs (cvode: SUNDIALS CVODE, "
-                    "cvode_tight: its tight Newton variant, the default for thermal scenes; the others "
-                    "GSL's)")
+                    "cvode_tight: its tight Newton variant, the default for thermal scenes; "
+                    "rodas5p, rodas4: the Rosenbrock stepper of hb_ros.c; the others GSL's)")
     ap.add_argument("--points", default="25,32", help="thermal.bubble_points values")
     ap.add_argument("--baseline-cli", help="another hyperbubble (e.g. an older build) whose "
                     "thermal msbdf runs join the table, labelled 'baseline'")

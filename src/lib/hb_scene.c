@@ -189,6 +189,11 @@ static int is_cvode_method(const char *m) {
   return strcmp(m, "cvode") == 0 || strcmp(m, "cvode_tight") == 0;
 }
 
+/* The Rosenbrock methods (hb_ros.c): thermal scenes only. */
+static int is_ros_method(const char *m) {
+  return strcmp(m, "rodas5p") == 0 || strcmp(m, "rodas4") == 0;
+}
+
 /* Solver methods: GSL odeiv2 steppers, then the hand-written RK pairs (src/rk). */
 static const char *const METHODS[] = {"rk2",
                                       "rk4",
@@ -202,6 +207,8 @@ static const char *const METHODS[] = {"rk2",
                                       "msbdf",
                                       "cvode",       /* thermal scenes; refused without CVODE */
                                       "cvode_tight", /* the same, Newton to 0.003 (hb_cvode.c) */
+                                      "rodas5p",     /* thermal scenes: Rosenbrock (hb_ros.c) */
+                                      "rodas4",
 #ifdef HB_HAVE_RK
                                       HB_RK_METHOD_NAMES,
 #endif
@@ -789,7 +796,7 @@ static int resolve_mass_transfer(ctx *c) {
 
 /* CVODE steps the thermal field only (a polytropic scene's two unknowns have rk8pd). */
 static int polytropic_method(ctx *c) {
-  if (is_cvode_method(c->s->method)) {
+  if (is_cvode_method(c->s->method) || is_ros_method(c->s->method)) {
     return fail_at(c, c->slot[S_METHOD],
                    "method \"%s\" is for thermal scenes (thermal.gas = \"heat_transfer\"); "
                    "use rk8pd or another method for a polytropic gas",
@@ -905,7 +912,8 @@ static int resolve_thermal(ctx *c) {
 #else
     snprintf(s->method, sizeof s->method, "%s", "msbdf");
 #endif
-  } else if (!is_gsl_method(s->method) && !is_cvode_method(s->method)) {
+  } else if (!is_gsl_method(s->method) && !is_cvode_method(s->method) &&
+             !is_ros_method(s->method)) {
     return fail_at(c, c->slot[S_METHOD],
                    "method \"%s\" is not supported for thermal scenes yet (use cvode or a GSL "
                    "method: msbdf, rk4imp, rk2imp, bsimp, or an explicit rk8pd ...)",

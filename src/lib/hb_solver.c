@@ -40,8 +40,9 @@
 #ifdef HB_HAVE_CVODE
 #include "hb_cvode.h"
 #endif
+#include "hb_ros.h"
 
-typedef enum { PATH_GSL, PATH_GSL_EVOLVE, PATH_RK, PATH_THERMAL, PATH_CVODE } step_path;
+typedef enum { PATH_GSL, PATH_GSL_EVOLVE, PATH_RK, PATH_THERMAL, PATH_CVODE, PATH_ROS } step_path;
 
 /* re-stepped states kept per accepted thermal step (root finding revisits the step ~10 times) */
 #define HB_TH_CACHE 8
@@ -93,14 +94,17 @@ struct hb_solver {
 #ifdef HB_HAVE_CVODE
   hb_cvode *cv; /* PATH_CVODE: the whole thermal state, one CVODE step per accepted step */
 #endif
+  hb_ros *ros; /* PATH_ROS: the whole thermal state, one Rosenbrock step per accepted step */
   /* thermal.conserve_gas: p follows from the gas amount (held_expand, held_rhs_gsl): CVODE
-   * steps z, the state without p; the GSL methods the whole state with p's rate 0 and p
-   * ignored.  Work of dim (held_y, held_f: the last right-hand side's state and rates;
-   * held_jy, held_z) and dim x dim (held_j); held_p the last p (vapour's first guess);
-   * held_jac_gsl the whole system's Jacobian for the GSL methods */
+   * and the Rosenbrock methods step z, the state without p; the GSL methods the whole state
+   * with p's rate 0 and p ignored.  Work of dim (held_y, held_f: the last right-hand side's
+   * state and rates; held_jy, held_z) and dim x dim (held_j); held_p the last p (vapour's
+   * first guess); held_jac_full the whole system's Jacobian for the GSL methods, held_jac_fy
+   * (CVODE's and the Rosenbrock methods' signature) for z's */
   double *held_y, *held_f, *held_jy, *held_z, *held_j, held_p;
   int held_ok;
   int (*held_jac_full)(double, const double *, double *, double *, void *);
+  int (*held_jac_fy)(double, const double *, const double *, double *, double *, void *);
 };
 
 /* ------------------------------------------------------------- helpers */
@@ -370,8 +374,7 @@ static int held_jac_gsl(double tau, const double y[], double *dfdy, double dfdt[
   return 0;
 }
 
-#ifdef HB_HAVE_CVODE
-/* y from CVODE's z, p from the amount */
+/* y from z (CVODE's, the Rosenbrock methods'), p from the amount */
 static int held_expand(hb_solver *s, const double *z, double *y) {
   y[0] = z[0];
   y[1] = z[1];
@@ -400,12 +403,12 @@ static int held_rhs(double tau, const double z[], double dzdt[], void *ctx) {
   return 0;
 }
 
-/* CVODE's Newton matrix for z: the whole state's (hb_thermal_newton_fy) by the chain rule
- * through p(z), dp/dz_j = -(dm/dy_j)/(dm/dp) (hb_thermal_mass_grad) */
+/* The Jacobian for z: the whole state's (held_jac_fy: CVODE's Newton matrix
+ * hb_thermal_newton_fy, the Rosenbrock methods' exact hb_thermal_jacobian_fy) by the chain rule
+ * through p(z), dp/dz_j = -(dm/dy_j)/(dm/dp) (hb_thermal_mass_grad); df/dt without p's row */
 static int held_jac(double tau, const double z[], const double fz[], double *dfdz, double dfdt[],
                     void *ctx) {
   (void)fz;
-  (void)dfdt;
   hb_solver *s = ctx;
   const hb_thermal *th = s->th;
   const size_t n = th->dim, m = n - 1;
@@ -415,7 +418,9 @@ static int held_jac(double tau, const double z[], const double fz[], double *dfd
     return st;
   }
   const int same = s->held_ok && memcmp(y, s->held_y, n * sizeof *y) == 0;
-  st = hb_thermal_newton_fy(tau, y, same ? s->held_f : NULL, s->held_j, NULL, &s->rhs);
+  double ft[HB_THERMAL_MAX_DIM];
+  st =
+      s->held_jac_fy(tau, y, same ? s->held_f : NULL, s->held_j, dfdt != NULL ? ft : NULL, &s->rhs);
   if (st != 0) {
     return st;
   }
@@ -423,16 +428,25 @@ static int held_jac(double tau, const double z[], const double fz[], double *dfd
     return HB_RHS_FIELD;
   }
   hb_thermal_mass_grad(th, y, e, kw, gm);
+  double dp[HB_THERMAL_MAX_DIM]; /* dp/dz_j */
+  for (size_t j = 0; j < m; j++) {
+    dp[j] = -gm[j < 2 ? j : j + 1] / gm[2];
+  }
   for (size_t i = 0; i < m; i++) {
     const double *row = s->held_j + (i < 2 ? i : i + 1) * n;
-    for (size_t j = 0; j < m; j++) {
-      const size_t cj = j < 2 ? j : j + 1;
-      dfdz[i * m + j] = row[cj] - row[2] * (gm[cj] / gm[2]);
+    double *out = dfdz + i * m;
+    const double a = row[2];
+    out[0] = row[0] + a * dp[0];
+    out[1] = row[1] + a * dp[1];
+    for (size_t j = 2; j < m; j++) {
+      out[j] = row[j + 1] + a * dp[j];
+    }
+    if (dfdt != NULL) {
+      dfdt[i] = ft[i < 2 ? i : i + 1]; /* p(z) does not depend on t */
     }
   }
   return 0;
 }
-#endif
 
 /* The thermal stepper: the scene's GSL method on the whole state through
  * gsl_odeiv2_evolve_apply (checked afterwards, as step_gsl_evolve), re-steps inside a step by
@@ -440,8 +454,9 @@ static int held_jac(double tau, const double z[], const double fz[], double *dfd
 static int thermal_setup(hb_solver *s, int implicit, char *err, size_t errlen) {
   const int tight = strcmp(s->cfg->method, "cvode_tight") == 0;
   const int cvode = tight || strcmp(s->cfg->method, "cvode") == 0;
-  s->th_explicit = !implicit && !cvode;
-  if (s->gsl_type == NULL && !cvode) {
+  const int ros = strcmp(s->cfg->method, "rodas5p") == 0 || strcmp(s->cfg->method, "rodas4") == 0;
+  s->th_explicit = !implicit && !cvode && !ros;
+  if (s->gsl_type == NULL && !cvode && !ros) {
     if (err != NULL && errlen > 0) {
       snprintf(err, errlen, "method \"%s\" is not supported for thermal scenes yet",
                s->cfg->method);
@@ -480,6 +495,30 @@ static int thermal_setup(hb_solver *s, int implicit, char *err, size_t errlen) {
     s->sys.jacobian = held_jac_gsl;
     s->sys.params = s;
   }
+  if (ros) {
+    /* a Rosenbrock method needs the exact Jacobian of what it integrates: the generated one
+     * with the gas amount's correction (hb_thermal_jacobian_fy), where it holds */
+    if (!hb_thermal_jac_covers(s->th)) {
+      if (err != NULL && errlen > 0) {
+        snprintf(err, errlen, "method \"%s\" needs the generated Jacobian of this model",
+                 s->cfg->method);
+      }
+      return HB_E_ARG;
+    }
+    s->path = PATH_ROS;
+    const hb_ros_method m = strcmp(s->cfg->method, "rodas4") == 0 ? HB_ROS_RODAS4 : HB_ROS_RODAS5P;
+    if (s->held_y != NULL) {
+      s->held_jac_fy = hb_thermal_jacobian_fy;
+      s->ros = hb_ros_alloc(n - 1, m, held_rhs, held_jac, s);
+    } else {
+      s->ros = hb_ros_alloc(n, m, hb_rhs_thermal, hb_thermal_jacobian_fy, &s->rhs);
+    }
+    if (s->ros == NULL) {
+      return HB_E_NOMEM;
+    }
+    natural_setup(s);
+    return 0;
+  }
   if (cvode) {
 #ifdef HB_HAVE_CVODE
     /* CVODE's BDF on the whole state, its interpolant for every state inside a step; the
@@ -488,6 +527,7 @@ static int thermal_setup(hb_solver *s, int implicit, char *err, size_t errlen) {
     /* the generated Jacobian where it holds, else CVODE's difference quotients (jac NULL) */
     const int jac = hb_thermal_jac_covers(s->th);
     if (s->th->conserve) {
+      s->held_jac_fy = hb_thermal_newton_fy;
       s->cv = hb_cvode_alloc(n - 1, held_rhs, jac ? held_jac : NULL, s, tight);
     } else {
       s->cv = hb_cvode_alloc(n, hb_rhs_thermal, jac ? hb_thermal_newton_fy : NULL, &s->rhs, tight);
@@ -615,6 +655,36 @@ static int step_cvode(hb_solver *s, double tau_stop) {
 }
 #endif
 
+/* One accepted step of the whole state with the Rosenbrock stepper (hb_ros.c), not past
+ * tau_stop: its own control rejects and retries trial steps; it fails at its minimum step. */
+static int step_ros(hb_solver *s, double tau_stop) {
+  const size_t n = s->th->dim;
+  memcpy(s->th_a, s->th_b, n * sizeof *s->th_a);
+  s->tq_th = NAN;
+  s->th_cn = 0;
+  if (s->steps + s->rejected >= 20 * s->cfg->max_steps) {
+    s->ev.sum.status = HB_STATUS_MAX_STEPS;
+    snprintf(s->ev.sum.message, sizeof s->ev.sum.message, "too many trial steps");
+    return 1;
+  }
+  double t = s->ev.ta, *y = s->th_b;
+  char msg[200] = "";
+  int rc = hb_ros_step(s->ros, tau_stop, &t, s->held_y != NULL ? s->held_z : y, msg, sizeof msg);
+  /* no p holding the amount at the accepted state: the refusal below */
+  const int lost = rc == 0 && s->held_y != NULL && held_expand(s, s->held_z, y) != 0;
+  s->rejected = hb_ros_rejected(s->ros);
+  if (rc == 0 && !lost && thermal_end(s, t) == 0) {
+    return 0;
+  }
+  memcpy(y, s->th_a, n * sizeof *y); /* the last accepted state stays the run's */
+  const int why = rc == 0 && s->rhs.last_fail == HB_RHS_OK ? HB_RHS_NONFINITE : s->rhs.last_fail;
+  s->ev.sum.status = hb_ev_fail_status(why);
+  snprintf(s->ev.sum.message, sizeof s->ev.sum.message, "%s at t = %.9g s, R/R0 = %.9g: %s",
+           rc != 0 ? msg : "the Rosenbrock step accepted a state the right-hand side refuses",
+           s->ev.ta * s->rhs.tscale, s->ev.ya[0], hb_ev_fail_reason(why));
+  return 1;
+}
+
 /* The whole thermal state at tq in [ev.ta, ev.tb] into yq (re-stepped, and kept in th_q for
  * the series); 0 or an HB_RHS_* code.  The re-step starts from the latest state already
  * re-stepped inside this step before tq (th_c), else from th_a: locating an event evaluates
@@ -629,6 +699,20 @@ static int thermal_state_at(hb_solver *s, double tq, double *yq) {
   }
   if (yq != s->th_q && tq == s->tq_th) {
     memcpy(yq, s->th_q, n * sizeof *yq);
+    return 0;
+  }
+  if (s->ros != NULL) {
+    /* the Rosenbrock step's interpolant on its last step, [ta, tb] */
+    if (s->held_y != NULL
+            ? hb_ros_dense(s->ros, tq, s->held_z) != 0 || held_expand(s, s->held_z, yq) != 0
+            : hb_ros_dense(s->ros, tq, yq) != 0) {
+      s->tq_th = NAN;
+      return HB_RHS_NONFINITE;
+    }
+    if (yq != s->th_q) {
+      memcpy(s->th_q, yq, n * sizeof *yq);
+    }
+    s->tq_th = tq;
     return 0;
   }
 #ifdef HB_HAVE_CVODE
@@ -859,6 +943,7 @@ void hb_solver_free(hb_solver *s) {
   hb_cvode_free(s->cv);
 #endif
   free(s->held_y);
+  hb_ros_free(s->ros);
   free(s->own_times);
   if (s->drv != NULL) {
     gsl_odeiv2_driver_free(s->drv);
@@ -892,7 +977,7 @@ void hb_solver_free(hb_solver *s) {
  * step, for hb_loop_inline.h.  Returns 0 or an HB_RHS_* code. */
 static int state_inside(hb_solver *s, double tq, double y[2], double f[2]) {
   int st;
-  if (s->path == PATH_THERMAL || s->path == PATH_CVODE) {
+  if (s->path == PATH_THERMAL || s->path == PATH_CVODE || s->path == PATH_ROS) {
     st = thermal_state_at(s, tq, s->th_q);
     if (st != 0) {
       return st;
@@ -939,6 +1024,9 @@ static int state_inside(hb_solver *s, double tq, double y[2], double f[2]) {
 }
 
 static int dense_degree(const hb_solver *s) {
+  if (s->path == PATH_ROS) {
+    return hb_ros_degree(s->ros);
+  }
 #ifdef HB_HAVE_CVODE
   if (s->path == PATH_CVODE) {
     return hb_cvode_order(s->cv); /* the interpolant of a BDF step of order q has degree q */
@@ -1253,6 +1341,8 @@ static int step_any(hb_solver *s, double tau_stop) {
   case PATH_CVODE:
     return step_cvode(s, tau_stop);
 #endif
+  case PATH_ROS:
+    return step_ros(s, tau_stop);
   default:
 #ifdef HB_HAVE_RK
     return step_rk(s, tau_stop);
@@ -1386,6 +1476,24 @@ static void begin(hb_solver *s) {
     }
   }
 #endif
+  if (s->path == PATH_ROS) {
+    /* h_init = 0: the stepper's own first step; a constant p_inf without a host's: df/dt = 0 */
+    char msg[200] = "";
+    hb_ros_set_autonomous(s->ros, cfg->forcing == HB_FORCING_CONSTANT && s->forcing.fn == NULL);
+    const double *y0 = s->th_b;
+    if (s->held_y != NULL) {
+      held_reduce(s, s->th_b, s->held_z);
+      y0 = s->held_z;
+    }
+    if (hb_ros_init(s->ros, 0.0, y0, cfg->rtol, cfg->atol,
+                    cfg->h_init > 0.0 ? cfg->h_init / c->tscale : 0.0, s->hmin_user, msg,
+                    sizeof msg) != 0) {
+      u->status = HB_STATUS_STEPPER_FAILURE;
+      snprintf(u->message, sizeof u->message, "%s", msg);
+      s->stopped = 1;
+      return;
+    }
+  }
 #ifdef HB_HAVE_RK
   if (s->path == PATH_RK) {
     /* a minimum step so that a stalling run ends (the GSL path uses a few ulps of t) */

@@ -189,11 +189,14 @@ int hb_thermal_p_of_mass(const hb_thermal *th, double m0, double *y) {
  * a = 0 is the most accurate at the resolutions in use: 3.1e-4, 1.1e-4, 4.5e-5 at N = 25, 32,
  * 48, against 7.6e-4, 3.6e-4, 1.1e-5 for a = 1 (a uniform relative change) and 5.7e-4, 3.7e-4,
  * 2.6e-4 without the correction; at N <= 16 all are 1e-3 or worse, and at N = 6 a = 1 ran on
- * to a centre at 4e5 K where a = 0 stops (nonfinite). */
-static void direction(const hb_thermal *th, const double *y, double *g, double *dg) {
+ * to a centre at 4e5 K where a = 0 stops (nonfinite).  theta from tn[1 ..] where tn is not
+ * NULL. */
+static void direction(const hb_thermal *th, const double *y, const double *tn, double *g,
+                      double *dg) {
   memset(g, 0, th->dim * sizeof *g);
   for (int j = 1; j < th->n; j++) {
-    const double t = hb_thermal_theta(th->ka, y[2 + j]), K = th->ka * t + th->kb;
+    const double t = tn != NULL ? tn[j] : hb_thermal_theta(th->ka, y[2 + j]);
+    const double K = th->ka * t + th->kb;
     g[2 + j] = K;
     if (dg != NULL) {
       dg[j] = th->ka / K;
@@ -311,23 +314,30 @@ static void hess_dir(const hb_thermal *th, const double *y, const double *d, dou
  * m_phi_j phi_j = p x^3 w_j r''_j (m_pp = 0, no phi_j phi_k with j != k): O(N), where
  * hess_dir's differences cost four gradients (a Jacobian of a Rosenbrock step, which needs the
  * exact one, spent a third of its time there).  thermal.test_thermal_jac checks the Jacobian
- * built on it against differences of the corrected right-hand side. */
-static void hess_dry(const hb_thermal *th, const double *y, const double *d, double *hd) {
+ * built on it against differences of the corrected right-hand side.  Both products at once,
+ * H_m d into hd and H_m d2 into hd2, from theta at the inner nodes in tn[1 ..]. */
+static void hess_dry(const hb_thermal *th, const double *y, const double *tn, const double *d,
+                     const double *d2, double *hd, double *hd2) {
   const int N = th->n;
   const double x = y[0], p = y[2], x2 = x * x, x3 = x2 * x;
-  double Q = th->w[0], Qd = 0.0;
+  double Q = th->w[0], Qd = 0.0, Qd2 = 0.0;
   memset(hd, 0, th->dim * sizeof *hd);
+  memset(hd2, 0, th->dim * sizeof *hd2);
   for (int j = 1; j < N; j++) {
-    const double t = hb_thermal_theta(th->ka, y[2 + j]), r = 1.0 / t;
+    const double t = tn[j], r = 1.0 / t;
     const double ik = 1.0 / (th->ka * t + th->kb), r1 = -r * r * ik;
     const double r2 = 2.0 * r * r * r * ik * ik + th->ka * r * r * ik * ik * ik;
     const double wr1 = th->w[j] * r1;
     Q += th->w[j] * r;
     Qd += wr1 * d[2 + j];
+    Qd2 += wr1 * d2[2 + j];
     hd[2 + j] = 3.0 * p * x2 * wr1 * d[0] + x3 * wr1 * d[2] + p * x3 * th->w[j] * r2 * d[2 + j];
+    hd2[2 + j] = 3.0 * p * x2 * wr1 * d2[0] + x3 * wr1 * d2[2] + p * x3 * th->w[j] * r2 * d2[2 + j];
   }
   hd[0] = 6.0 * p * x * Q * d[0] + 3.0 * x2 * Q * d[2] + 3.0 * p * x2 * Qd;
   hd[2] = 3.0 * x2 * Q * d[0] + x3 * Qd;
+  hd2[0] = 6.0 * p * x * Q * d2[0] + 3.0 * x2 * Q * d2[2] + 3.0 * p * x2 * Qd2;
+  hd2[2] = 3.0 * x2 * Q * d2[0] + x3 * Qd2;
 }
 
 int hb_thermal_conserve_jac(hb_thermal *th, const double *y, double *dfdy) {
@@ -343,17 +353,20 @@ int hb_thermal_conserve_jac(hb_thermal *th, const double *y, double *dfdy) {
   if ((th->m > 0 || th->mt) && hb_thermal_wall_state(th, y, &e, &kw) != 0) {
     return -1;
   }
-  hb_thermal_mass_grad(th, y, e, kw, gm);
-  direction(th, y, g, dg);
+  /* a dry gas: theta at the inner nodes as hb_thermal_rhs_raw just left them in th->tn (the
+   * same values to the bit), for the gradient, the direction and H_m f, H_m g, where each had
+   * taken a square root and two divisions a node again (a fifth of this function, perf) */
+  const int dry = th->m == 0 && !th->mt;
+  mass_grad(th, y, e, kw, dry ? th->tn : NULL, gm);
+  direction(th, y, dry ? th->tn : NULL, g, dg);
   a_b(th, y, gm, dp, f, g, &A, &B);
   const double c = -A / B;
   if (!isfinite(c)) {
     return -1;
   }
   f[0] = y[1], f[1] = 0.0, f[2] = dp; /* dm/dv = 0: f[1] is never used */
-  if (th->m == 0 && !th->mt) {
-    hess_dry(th, y, f, hf);
-    hess_dry(th, y, g, hg);
+  if (dry) {
+    hess_dry(th, y, th->tn, f, g, hf, hg);
   } else {
     hess_dir(th, y, f, hf);
     hess_dir(th, y, g, hg);

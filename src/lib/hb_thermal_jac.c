@@ -21,6 +21,7 @@
 #include <string.h>
 
 #include "hb_internal.h"
+#include "hb_vec.h"
 #include "hb_thermal_jac_pt.h" /* generated: derive/scene_thermal_jac.py */
 
 int hb_thermal_jac_covers(const hb_thermal *th) {
@@ -370,8 +371,9 @@ int hb_thermal_newton_fy(double tau, const double y[], const double *fy, double 
   return jacobian(tau, y, fy, dfdy, dfdt, vctx, 0);
 }
 
-static int jacobian(double tau, const double y[], const double *fy, double *dfdy, double dfdt[],
-                    void *vctx, int conserve) {
+/* HB_VEC_CLONES: the rows' operator loops at four doubles a vector (the divisions of L) */
+HB_VEC_CLONES static int jacobian(double tau, const double y[], const double *fy, double *dfdy,
+                                  double dfdt[], void *vctx, int conserve) {
   hb_rhs_ctx *c = vctx;
   const hb_thermal *th = c->th;
   const size_t n = th->dim;
@@ -417,24 +419,25 @@ static int jacobian(double tau, const double y[], const double *fy, double *dfdy
   for (int k = 1; k < N; k++) {
     r2[2 + k] = w[4] * d1[k];
   }
-  /* rows 2 + j, j = 1 .. N - 1: (T3) */
+  /* rows 2 + j, j = 1 .. N - 1: (T3); the row's operators D, L once (node_ops' values: a
+   * division an entry, taken twice, was a third of this function, perf at N = 25) */
   for (int j = 1; j < N; j++) {
     const int centre = j == N - 1;
     const double yj = th->y[j], *a1 = d1 + (size_t)j * N, *a2 = d2 + (size_t)j * N;
+    double Dr[HB_THERMAL_MAX_POINTS], Lr[HB_THERMAL_MAX_POINTS];
+    for (int k = 1; k < N; k++) {
+      node_ops(a1, a2, k, yj, centre, &Dr[k], &Lr[k]);
+    }
     double fp = 0.0, lap = 0.0;
     for (int k = 1; k < N; k++) {
-      double Dk, Lk;
-      node_ops(a1, a2, k, yj, centre, &Dk, &Lk);
-      fp += Dk * y[2 + k];
-      lap += Lk * y[2 + k];
+      fp += Dr[k] * y[2 + k];
+      lap += Lr[k] * y[2 + k];
     }
     hb_thermal_pt_node(x, v, p, y[2 + j], fp, lap, s, yj, g, chi, th->ka, th->kb, q);
     double *r = dfdy + (size_t)(2 + j) * n;
     r[0] = q[1], r[1] = q[2], r[2] = q[3];
     for (int k = 1; k < N; k++) {
-      double Dk, Lk;
-      node_ops(a1, a2, k, yj, centre, &Dk, &Lk);
-      r[2 + k] = q[5] * Dk + q[6] * Lk + q[7] * d1[k];
+      r[2 + k] = q[5] * Dr[k] + q[6] * Lr[k] + q[7] * d1[k];
     }
     r[2 + j] += q[4];
   }

@@ -340,7 +340,8 @@ static void hess_dry(const hb_thermal *th, const double *y, const double *tn, co
   hd2[2] = 3.0 * x2 * Q * d2[0] + x3 * Qd2;
 }
 
-int hb_thermal_conserve_jac(hb_thermal *th, const double *y, double *dfdy) {
+/* HB_VEC_CLONES: the row sums of J^T grad m and the correction's rows at four doubles a vector */
+HB_VEC_CLONES int hb_thermal_conserve_jac(hb_thermal *th, const double *y, double *dfdy) {
   const size_t n = th->dim;
   const int N = th->n;
   double f[HB_THERMAL_MAX_DIM + 2], gm[HB_THERMAL_MAX_DIM + 2], g[HB_THERMAL_MAX_DIM + 2];
@@ -373,17 +374,31 @@ int hb_thermal_conserve_jac(hb_thermal *th, const double *y, double *dfdy) {
   }
   /* grad c = -(grad A)/B + A (grad B)/B^2, grad A = H_m f + J^T grad m (J: the uncorrected
    * rows in dfdy; its row of v is not used, dm/dv = 0), grad B = H_m g + (dg/dy)^T grad m */
-  double gc[HB_THERMAL_MAX_DIM + 2];
+  double gc[HB_THERMAL_MAX_DIM + 2], jt[HB_THERMAL_MAX_DIM + 2];
+  /* J^T grad m as a sum of J's rows (each column's terms in the order of r, as a column's dot
+   * product would, but along rows, contiguous: the strided serial sums were most of this
+   * function, perf at N = 25) */
   for (size_t col = 0; col < n; col++) {
-    double jt = 0.0;
-    for (size_t r = 0; r < n; r++) {
-      jt += r == 1 ? 0.0 : gm[r] * dfdy[r * n + col];
+    jt[col] = 0.0;
+  }
+  for (size_t r = 0; r < n; r++) {
+    const double *row = dfdy + r * n, gr = gm[r];
+    if (r == 1) {
+      for (size_t col = 0; col < n; col++) {
+        jt[col] += 0.0;
+      }
+      continue;
     }
+    for (size_t col = 0; col < n; col++) {
+      jt[col] += gr * row[col];
+    }
+  }
+  for (size_t col = 0; col < n; col++) {
     double gb = hg[col];
     if (col >= 3 && col < (size_t)N + 2) {
       gb += dg[col - 2] * gm[col];
     }
-    gc[col] = -(hf[col] + jt) / B + A * gb / (B * B);
+    gc[col] = -(hf[col] + jt[col]) / B + A * gb / (B * B);
   }
   for (int j = 1; j < N; j++) {
     double *row = dfdy + (size_t)(2 + j) * n;

@@ -352,6 +352,27 @@ static void rows_vapour_medium(const hb_thermal *th, const double y[], double *d
   }
 }
 
+/* fp_i = sum_k D[i][k] phi_k and lap_i = sum_k L[i][k] phi_k, k = 1 .. N - 1, for four rows at
+ * once, each sum in the order of k (a row's own dot products, to the bit): eight independent
+ * chains of additions where one row's two were bound by the adder's latency */
+static inline void row_sums4(int N, const double *const D[4], const double *const L[4],
+                             const double *phi, double *fp, double *lap) {
+  double f0 = 0.0, f1 = 0.0, f2 = 0.0, f3 = 0.0, l0 = 0.0, l1 = 0.0, l2 = 0.0, l3 = 0.0;
+  for (int k = 1; k < N; k++) {
+    const double t = phi[k];
+    f0 += D[0][k] * t;
+    l0 += L[0][k] * t;
+    f1 += D[1][k] * t;
+    l1 += L[1][k] * t;
+    f2 += D[2][k] * t;
+    l2 += L[2][k] * t;
+    f3 += D[3][k] * t;
+    l3 += L[3][k] * t;
+  }
+  fp[0] = f0, fp[1] = f1, fp[2] = f2, fp[3] = f3;
+  lap[0] = l0, lap[1] = l1, lap[2] = l2, lap[3] = l3;
+}
+
 int hb_thermal_jacobian(double tau, const double y[], double *dfdy, double dfdt[], void *vctx) {
   return hb_thermal_jacobian_fy(tau, y, NULL, dfdy, dfdt, vctx);
 }
@@ -419,28 +440,51 @@ HB_VEC_CLONES static int jacobian(double tau, const double y[], const double *fy
   for (int k = 1; k < N; k++) {
     r2[2 + k] = w[4] * d1[k];
   }
-  /* rows 2 + j, j = 1 .. N - 1: (T3); the row's operators D, L once (node_ops' values: a
-   * division an entry, taken twice, was a third of this function, perf at N = 25) */
+  /* rows 2 + j, j = 1 .. N - 1: (T3).  Each row's L (node_ops' values, a division an entry)
+   * first into the row's own columns of phi, then fp and lap of four rows at once (row_sums4),
+   * then the rows in place: a row's two serial sums alone were latency-bound, and L taken
+   * twice a row was a third of this function (perf at N = 25) */
+  double fpv[HB_THERMAL_MAX_POINTS], lapv[HB_THERMAL_MAX_POINTS], zero[HB_THERMAL_MAX_POINTS];
   for (int j = 1; j < N; j++) {
     const int centre = j == N - 1;
     const double yj = th->y[j], *a1 = d1 + (size_t)j * N, *a2 = d2 + (size_t)j * N;
-    double Dr[HB_THERMAL_MAX_POINTS], Lr[HB_THERMAL_MAX_POINTS];
+    double *Lr = dfdy + (size_t)(2 + j) * n + 2, Dk;
     for (int k = 1; k < N; k++) {
-      node_ops(a1, a2, k, yj, centre, &Dr[k], &Lr[k]);
+      node_ops(a1, a2, k, yj, centre, &Dk, &Lr[k]);
     }
+    zero[j] = 0.0;
+  }
+  zero[0] = 0.0;
+  /* D of row j: d1's row, at the centre 0 (node_ops) */
+#define DROW(j) ((j) == N - 1 ? zero : d1 + (size_t)(j)*N)
+#define LROW(j) (dfdy + (size_t)(2 + (j)) * n + 2)
+  int j = 1;
+  for (; j + 4 <= N; j += 4) {
+    const double *D[4] = {DROW(j), DROW(j + 1), DROW(j + 2), DROW(j + 3)};
+    const double *L[4] = {LROW(j), LROW(j + 1), LROW(j + 2), LROW(j + 3)};
+    row_sums4(N, D, L, y + 2, fpv + j, lapv + j);
+  }
+  for (; j < N; j++) {
+    const double *Dj = DROW(j), *Lj = LROW(j);
     double fp = 0.0, lap = 0.0;
     for (int k = 1; k < N; k++) {
-      fp += Dr[k] * y[2 + k];
-      lap += Lr[k] * y[2 + k];
+      fp += Dj[k] * y[2 + k];
+      lap += Lj[k] * y[2 + k];
     }
-    hb_thermal_pt_node(x, v, p, y[2 + j], fp, lap, s, yj, g, chi, th->ka, th->kb, q);
+    fpv[j] = fp, lapv[j] = lap;
+  }
+  for (j = 1; j < N; j++) {
+    const double *Dj = DROW(j);
+    hb_thermal_pt_node(x, v, p, y[2 + j], fpv[j], lapv[j], s, th->y[j], g, chi, th->ka, th->kb, q);
     double *r = dfdy + (size_t)(2 + j) * n;
     r[0] = q[1], r[1] = q[2], r[2] = q[3];
     for (int k = 1; k < N; k++) {
-      r[2 + k] = q[5] * Dr[k] + q[6] * Lr[k] + q[7] * d1[k];
+      r[2 + k] = q[5] * Dj[k] + q[6] * r[2 + k] + q[7] * d1[k];
     }
     r[2 + j] += q[4];
   }
+#undef DROW
+#undef LROW
   const int rc = conserve && th->conserve ? hb_thermal_conserve_jac(c->th, y, dfdy) : 0;
   return rc != 0 ? rc : row_v(tau, y, f0, dfdy, dfdt, c, f1);
 }

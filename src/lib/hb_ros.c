@@ -147,9 +147,12 @@ static inline void col_sub(size_t m, double s, const double *restrict c, double 
 HB_VEC_CLONES static int lu_factor(size_t n, double *a, size_t *piv, double *rdiag) {
   for (size_t k = 0; k < n; k++) {
     double *ck = a + k * n;
-    size_t l = k;
+    size_t l = k; /* the first largest |a_ik|, its value kept (not reloaded through l) */
+    double amax = fabs(ck[k]);
     for (size_t i = k + 1; i < n; i++) {
-      if (fabs(ck[i]) > fabs(ck[l])) {
+      const double ai = fabs(ck[i]);
+      if (ai > amax) {
+        amax = ai;
         l = i;
       }
     }
@@ -353,12 +356,28 @@ HB_VEC_CLONES static int trial(hb_ros *r, double h, double *errn) {
   const size_t n = r->n;
   const tableau *tb = r->tab;
   const double g = 1.0 / (h * tb->gamma);
-  for (size_t i = 0; i < n; i++) { /* row i of dfdy into column-major row i of the matrix */
-    const double *ji = r->jrow + i * n;
+  /* dfdy's rows into the column-major matrix, four rows at a time (four adjacent entries of a
+   * column a store: the transposition's strided stores one by one were half of this
+   * function, perf) */
+  size_t row = 0;
+  for (; row + 4 <= n; row += 4) {
+    const double *j0 = r->jrow + row * n, *j1 = j0 + n, *j2 = j1 + n, *j3 = j2 + n;
     for (size_t j = 0; j < n; j++) {
-      r->lu[j * n + i] = -ji[j];
+      double *c = r->lu + j * n + row;
+      c[0] = -j0[j];
+      c[1] = -j1[j];
+      c[2] = -j2[j];
+      c[3] = -j3[j];
     }
-    r->lu[i * n + i] += g;
+  }
+  for (; row < n; row++) {
+    const double *ji = r->jrow + row * n;
+    for (size_t j = 0; j < n; j++) {
+      r->lu[j * n + row] = -ji[j];
+    }
+  }
+  for (row = 0; row < n; row++) {
+    r->lu[row * n + row] += g;
   }
   if (lu_factor(n, r->lu, r->piv, r->rdiag) != 0) {
     return -1;

@@ -128,6 +128,7 @@ struct hb_ros {
   int naccept, last_rejected;
   long nsteps, nrejected;
   double *lu, *rdiag; /* I/(h gamma) - J, column-major, factored in place; 1/u_kk */
+  double *bf, *bb;    /* lu_blocks' diagonal blocks of L and of U */
   size_t *piv;
   double *k;       /* the stages U_1 .. U_s (s x n) */
   double *u, *rhs; /* a stage's argument and right-hand side */
@@ -196,9 +197,41 @@ static inline void col_sub4(size_t m, double s0, double s1, double s2, double s3
   }
 }
 
-/* x = A^-1 x with lu_factor's factors: the interchanges, L (unit) forwards, U backwards. */
+/* The diagonal blocks of four of lu_factor's factors as the solves below take them (lu_solve):
+ * forwards, rows k .. k + 3 of L (unit), k = 0, 4, .. while k + 5 <= n, as x_t = y_t +
+ * sum_{u<t} m_tu y_u (six m a block); backwards, columns k, k - 1, k - 2, k - 3 of U, k = n - 1,
+ * n - 5, .. while k >= 4, as x_a = sum_{b<=a} T_ab y_b, a, b the offsets below k (ten T a
+ * block, the 1/u_kk included).  Each block's four unknowns then follow from its four
+ * right-hand sides at once, where the substitution inside a block was a chain of six
+ * dependent products and differences (lu_solve was latency-bound). */
+static void lu_blocks(size_t n, const double *a, const double *rdiag, double *bf, double *bb) {
+  for (size_t k = 0; k + 5 <= n; k += 4, bf += 6) {
+    const double *c0 = a + k * n, *c1 = c0 + n, *c2 = c1 + n;
+    const double l10 = c0[k + 1], l20 = c0[k + 2], l21 = c1[k + 2];
+    const double l30 = c0[k + 3], l31 = c1[k + 3], l32 = c2[k + 3];
+    const double m10 = -l10, m21 = -l21, m20 = -l20 - l21 * m10;
+    const double m32 = -l32, m31 = -l31 - l32 * m21, m30 = -l30 - l31 * m10 - l32 * m20;
+    bf[0] = m10, bf[1] = m20, bf[2] = m21, bf[3] = m30, bf[4] = m31, bf[5] = m32;
+  }
+  for (size_t k = n - 1; k >= 4; k -= 4, bb += 10) {
+    const double *c0 = a + k * n, *c1 = c0 - n, *c2 = c1 - n;
+    const double d0 = rdiag[k], d1 = rdiag[k - 1], d2 = rdiag[k - 2], d3 = rdiag[k - 3];
+    const double T00 = d0, T11 = d1, T10 = -d1 * c0[k - 1] * T00;
+    const double T22 = d2, T21 = -d2 * c1[k - 2] * T11;
+    const double T20 = -d2 * (c0[k - 2] * T00 + c1[k - 2] * T10);
+    const double u30 = c0[k - 3], u31 = c1[k - 3], u32 = c2[k - 3];
+    const double T33 = d3, T32 = -d3 * u32 * T22, T31 = -d3 * (u31 * T11 + u32 * T21);
+    const double T30 = -d3 * (u30 * T00 + u31 * T10 + u32 * T20);
+    bb[0] = T00, bb[1] = T10, bb[2] = T11, bb[3] = T20, bb[4] = T21;
+    bb[5] = T22, bb[6] = T30, bb[7] = T31, bb[8] = T32, bb[9] = T33;
+  }
+}
+
+/* x = A^-1 x with lu_factor's factors and lu_blocks' blocks: the interchanges, L (unit)
+ * forwards, U backwards, four columns at a time (col_sub4) after their block. */
 HB_VEC_CLONES static void lu_solve(size_t n, const double *a, const size_t *piv,
-                                   const double *rdiag, double *x) {
+                                   const double *rdiag, const double *bf, const double *bb,
+                                   double *x) {
   for (size_t k = 0; k < n; k++) {
     const size_t l = piv[k];
     if (l != k) {
@@ -208,34 +241,26 @@ HB_VEC_CLONES static void lu_solve(size_t n, const double *a, const size_t *piv,
     }
   }
   size_t k = 0;
-  for (; k + 5 <= n; k += 4) { /* columns k .. k + 3: their own rows first */
+  for (; k + 5 <= n; k += 4, bf += 6) { /* columns k .. k + 3: their own rows first */
     const double *c0 = a + k * n, *c1 = c0 + n, *c2 = c1 + n, *c3 = c2 + n;
-    x[k + 1] -= c0[k + 1] * x[k];
-    x[k + 2] -= c0[k + 2] * x[k];
-    x[k + 2] -= c1[k + 2] * x[k + 1];
-    x[k + 3] -= c0[k + 3] * x[k];
-    x[k + 3] -= c1[k + 3] * x[k + 1];
-    x[k + 3] -= c2[k + 3] * x[k + 2];
-    col_sub4(n - k - 4, x[k], x[k + 1], x[k + 2], x[k + 3], c0 + k + 4, c1 + k + 4, c2 + k + 4,
-             c3 + k + 4, x + k + 4);
+    const double y0 = x[k], y1 = x[k + 1], y2 = x[k + 2], y3 = x[k + 3];
+    const double x1 = y1 + bf[0] * y0, x2 = y2 + bf[1] * y0 + bf[2] * y1;
+    const double x3 = y3 + bf[3] * y0 + bf[4] * y1 + bf[5] * y2;
+    x[k + 1] = x1, x[k + 2] = x2, x[k + 3] = x3;
+    col_sub4(n - k - 4, y0, x1, x2, x3, c0 + k + 4, c1 + k + 4, c2 + k + 4, c3 + k + 4, x + k + 4);
   }
   for (; k + 1 < n; k++) {
     col_sub(n - k - 1, x[k], a + k * n + k + 1, x + k + 1);
   }
   k = n - 1;
-  for (; k >= 4; k -= 4) { /* columns k .. k - 3, each x_k scaled by 1/u_kk once complete */
+  for (; k >= 4; k -= 4, bb += 10) { /* columns k .. k - 3 */
     const double *c0 = a + k * n, *c1 = c0 - n, *c2 = c1 - n, *c3 = c2 - n;
-    x[k] *= rdiag[k];
-    x[k - 1] -= c0[k - 1] * x[k];
-    x[k - 1] *= rdiag[k - 1];
-    x[k - 2] -= c0[k - 2] * x[k];
-    x[k - 2] -= c1[k - 2] * x[k - 1];
-    x[k - 2] *= rdiag[k - 2];
-    x[k - 3] -= c0[k - 3] * x[k];
-    x[k - 3] -= c1[k - 3] * x[k - 1];
-    x[k - 3] -= c2[k - 3] * x[k - 2];
-    x[k - 3] *= rdiag[k - 3];
-    col_sub4(k - 3, x[k], x[k - 1], x[k - 2], x[k - 3], c0, c1, c2, c3, x);
+    const double y0 = x[k], y1 = x[k - 1], y2 = x[k - 2], y3 = x[k - 3];
+    const double x0 = bb[0] * y0, x1 = bb[1] * y0 + bb[2] * y1;
+    const double x2 = bb[3] * y0 + bb[4] * y1 + bb[5] * y2;
+    const double x3 = bb[6] * y0 + bb[7] * y1 + bb[8] * y2 + bb[9] * y3;
+    x[k] = x0, x[k - 1] = x1, x[k - 2] = x2, x[k - 3] = x3;
+    col_sub4(k - 3, x0, x1, x2, x3, c0, c1, c2, c3, x);
   }
   for (; k > 0; k--) {
     x[k] *= rdiag[k];
@@ -266,8 +291,9 @@ hb_ros *hb_ros_alloc(size_t n, hb_ros_method m, hb_ros_rhs f, hb_ros_jac jac, vo
   r->f = f;
   r->jac = jac;
   r->ctx = ctx;
-  /* one block: y f0 dfdt u rhs y1 ya yb rdiag (9 n), jt jrow lu (3 n^2), k (s n), kd (MAXH n) */
-  const size_t len = (9 + MAXS + MAXH) * n + 3 * n * n;
+  /* one block: y f0 dfdt u rhs y1 ya yb rdiag (9 n), jt jrow lu (3 n^2), k (s n), kd (MAXH n),
+   * bf bb (16 a block of four: 4 n + 16) */
+  const size_t len = (9 + MAXS + MAXH) * n + 3 * n * n + 4 * n + 16;
   r->y = calloc(len, sizeof *r->y);
   r->piv = calloc(n, sizeof *r->piv);
   if (r->y == NULL || r->piv == NULL) {
@@ -287,7 +313,9 @@ hb_ros *hb_ros_alloc(size_t n, hb_ros_method m, hb_ros_rhs f, hb_ros_jac jac, vo
   r->jrow = p, p += n * n;
   r->lu = p, p += n * n;
   r->k = p, p += MAXS * n;
-  r->kd = p;
+  r->kd = p, p += MAXH * n;
+  r->bf = p;
+  r->bb = p + 6 * (n / 4 + 1);
   return r;
 }
 
@@ -382,6 +410,7 @@ HB_VEC_CLONES static int trial(hb_ros *r, double h, double *errn) {
   if (lu_factor(n, r->lu, r->piv, r->rdiag) != 0) {
     return -1;
   }
+  lu_blocks(n, r->lu, r->rdiag, r->bf, r->bb);
   const double rh = 1.0 / h;
   for (int i = 0; i < tb->s; i++) {
     double *ki = r->k + (size_t)i * n;
@@ -415,7 +444,7 @@ HB_VEC_CLONES static int trial(hb_ros *r, double h, double *errn) {
         ki[m] += hd * r->dfdt[m];
       }
     }
-    lu_solve(n, r->lu, r->piv, r->rdiag, ki);
+    lu_solve(n, r->lu, r->piv, r->rdiag, r->bf, r->bb, ki);
   }
   memcpy(r->y1, r->y, n * sizeof *r->y1);
   for (int j = 0; j < tb->s; j++) {

@@ -219,7 +219,8 @@ static void a_b(const hb_thermal *th, const double *y, const double *gm, double 
  * m = P Q, Q = w_0 + sum w_j r_j, grad m . g = -P sum w_j r_j^2 and grad m . F = P [Q (3 v/x +
  * dp/p) - sum w_j r_j^2 F_j/K~_j], so c = [Q (3 v/x + dp/p) - sum w_j r_j^2 F_j/K~_j]/sum w_j r_j^2
  * (P cancels).  The general path (mass_grad) costs twice as much here, where it is most used. */
-static int conserve_dry(const hb_thermal *th, const double *y, double dp, double *dydt) {
+HB_VEC_CLONES static int conserve_dry(const hb_thermal *th, const double *y, double dp,
+                                      double *dydt) {
   const double *tn = th->tn, *w = th->w;
   double Q = w[0], S = 0.0, F = 0.0;
   for (int j = 1; j < th->n; j++) {

@@ -3,7 +3,7 @@
 set(_hb_th_tests ${CMAKE_CURRENT_LIST_DIR})
 set(_hb_th_root ${CMAKE_CURRENT_LIST_DIR}/../..)
 if(TARGET hb_models)
-  foreach(_t test_thermal test_peer test_thermal_jac test_medium test_energy test_stress)
+  foreach(_t test_thermal test_peer test_thermal_jac test_medium test_energy test_stress test_ros)
     add_executable(${_t} ${_hb_th_tests}/${_t}.c)
     target_link_libraries(${_t} PRIVATE hb_runtime_obj hb_models ${CMOCKA_LIBRARIES} m)
     target_include_directories(${_t} PRIVATE ${CMOCKA_INCLUDE_DIR} ${_hb_th_root}/src/lib)

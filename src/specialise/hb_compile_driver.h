@@ -22,9 +22,9 @@
 /* A thermal scene (derive/scene_rhs.py emit_thermal_solver defined hbs_wall): the library's
  * solver, field and stepper (hb_cs_solve_thermal) with hbs_wall in place of km_wall; the
  * methods are the library's for thermal scenes (it refuses those this build lacks). */
-static const char *const hbs_method_names[] = {"cvode",  "cvode_tight", "msbdf", "bsimp", "rk4imp",
-                                               "rk2imp", "rk1imp",      "rk8pd", "rkck",  "rkf45",
-                                               "rk4",    "rk2",         NULL};
+static const char *const hbs_method_names[] = {"cvode", "cvode_tight", "rodas4", "rodas5p", "msbdf",
+                                               "bsimp", "rk4imp",      "rk2imp", "rk1imp",  "rk8pd",
+                                               "rkck",  "rkf45",       "rk4",    "rk2",     NULL};
 #define HBS_IS_THERMAL 1
 #else
 #define HBS_IS_THERMAL 0

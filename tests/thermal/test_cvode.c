@@ -214,6 +214,32 @@ static void test_gas_held(void **state) {
   }
 }
 
+/* The Rosenbrock methods (hb_ros.c, on the held state) against the same reference at rtol 1e-6:
+ * one-step methods whose error tracks the tolerance (measured max |dR|/R_max 1.0e-6 for rodas4,
+ * 1.1e-5 for rodas5p, against cvode_tight's 5.2e-4 at that tolerance).  Bounds 1e-4 (10x and
+ * 100x margins: a wrong interpolant or a lost step is 1e-2), the reference's extrema, R_min_first
+ * within 1e-4, and the gas amount held to rounding. */
+static void test_rodas(void **state) {
+  (void)state;
+  const char *const methods[] = {"solve.method=rodas4", "solve.method=rodas5p"};
+  for (int k = 0; k < 2; k++) {
+    const char *sets[] = {"thermal.bubble_points=25", methods[k], "solve.rtol=1e-6",
+                          "solve.atol=1e-6", NULL};
+    run_out o;
+    assert_int_equal(run(sets, &o), 0);
+    assert_int_equal(o.st, HB_STATUS_OK);
+    const double e = maxdiff(o.R, REF.R);
+    print_message("%s at 1e-6: %ld steps, %ld rejected, max |dR|/R_max %.3e, drift %.1e\n",
+                  methods[k], o.u.steps, o.u.rejected_steps, e, o.u.gas_mass_drift);
+    assert_true(e < 1e-4);
+    assert_int_equal(o.u.n_minima, REF.u.n_minima);
+    assert_int_equal(o.u.n_maxima, REF.u.n_maxima);
+    assert_int_equal(o.nev, REF.nev);
+    assert_true(fabs(o.u.R_min_first / REF.u.R_min_first - 1.0) < 1e-4);
+    assert_true(o.u.gas_mass_drift < 1e-13);
+  }
+}
+
 /* solve.max_steps bounds CVODE's accepted steps as every method's, with the named status. */
 static void test_max_steps(void **state) {
   (void)state;
@@ -259,6 +285,7 @@ int main(void) {
       cmocka_unit_test(test_extrema),
       cmocka_unit_test(test_tight),
       cmocka_unit_test(test_gas_held),
+      cmocka_unit_test(test_rodas),
       cmocka_unit_test(test_max_steps),
       cmocka_unit_test(test_refusal),
   };

@@ -58,8 +58,8 @@ static int chance(rng *r, double p) {
   return uni(r, 0.0, 1.0) < p;
 }
 
-static const char *const METHODS[] = {"default", "cvode", "cvode_tight", "msbdf",
-                                      "rk4imp",  "bsimp", "rk8pd"};
+static const char *const METHODS[] = {"default", "cvode", "cvode_tight", "msbdf",  "rk4imp",
+                                      "bsimp",   "rk8pd", "rodas4",      "rodas5p"};
 
 /* Scene i as TOML; *held: the gas amount held; *rtol: the tolerance drawn */
 static void draw(rng *r, char *t, size_t n, int *held, double *rtol) {

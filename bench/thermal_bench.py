@@ -9,7 +9,8 @@ the same method family), so it measures the time integration, not the model or g
 Time = minimum per solve of `hyperbubble run --repeat` with the series at those 200 times
 (written with -o), and of a summary-only run.  Thermal methods: cvode (SUNDIALS CVODE's BDF with its own
 settings), cvode_tight (the same, its Newton iteration to 0.003 of the error
-weights and the Jacobian at most 10 steps old: the default for thermal scenes) and GSL's msbdf, rk4imp, bsimp, rk2imp; the
+weights and the Jacobian at most 10 steps old: the default for thermal scenes), the Rosenbrock
+methods rodas4 and rodas5p (hb_ros.c) and GSL's msbdf, rk4imp, bsimp, rk2imp; the
 thermal reference is msbdf's for all of them.  The cost at a target error is the cheapest
 tolerance on the grid whose error is at most the target; the ratio thermal/polytropic at equal
 error is the issue's speed criterion (at most 10).

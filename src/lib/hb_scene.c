@@ -915,8 +915,9 @@ static int resolve_thermal(ctx *c) {
   } else if (!is_gsl_method(s->method) && !is_cvode_method(s->method) &&
              !is_ros_method(s->method)) {
     return fail_at(c, c->slot[S_METHOD],
-                   "method \"%s\" is not supported for thermal scenes yet (use cvode or a GSL "
-                   "method: msbdf, rk4imp, rk2imp, bsimp, or an explicit rk8pd ...)",
+                   "method \"%s\" is not supported for thermal scenes yet (use cvode_tight, "
+                   "cvode, rodas4, rodas5p or a GSL method: msbdf, rk4imp, rk2imp, bsimp, or an "
+                   "explicit rk8pd ...)",
                    s->method);
   }
   return 0;

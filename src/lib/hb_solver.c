@@ -618,65 +618,45 @@ static int step_thermal(hb_solver *s, double tau_stop, double tau_end, double *h
   }
 }
 
+/* One accepted step of the whole state with a stepper that retries its own trial steps, not
+ * past tau_stop: CVODE (CV_ONE_STEP: error test, Newton convergence, states the right-hand
+ * side refuses) or the Rosenbrock stepper (hb_ros.c); either fails only at its minimum step or
+ * after repeated failures.  With the gas held they step z and y = th_b is its expansion. */
+static int step_own(hb_solver *s, double tau_stop) {
+  const size_t n = s->th->dim;
+  memcpy(s->th_a, s->th_b, n * sizeof *s->th_a);
+  s->tq_th = NAN;
+  s->th_cn = 0;
+  if (s->steps + s->rejected >= 20 * s->cfg->max_steps) {
+    s->ev.sum.status = HB_STATUS_MAX_STEPS;
+    snprintf(s->ev.sum.message, sizeof s->ev.sum.message, "too many trial steps");
+    return 1;
+  }
+  double t = s->ev.ta, *y = s->th_b, *out = s->held_y != NULL ? s->held_z : y;
+  char msg[200] = "";
+  int rc;
+  const char *who = "the Rosenbrock step accepted";
 #ifdef HB_HAVE_CVODE
-/* One accepted step of the whole state with CVODE (CV_ONE_STEP, not past tau_stop): CVODE's
- * own control rejects and retries trial steps (error test, Newton convergence, states the
- * right-hand side refuses); it fails only at its minimum step or after repeated failures. */
-static int step_cvode(hb_solver *s, double tau_stop) {
-  const size_t n = s->th->dim;
-  memcpy(s->th_a, s->th_b, n * sizeof *s->th_a);
-  s->tq_th = NAN;
-  s->th_cn = 0;
-  if (s->steps + s->rejected >= 20 * s->cfg->max_steps) {
-    s->ev.sum.status = HB_STATUS_MAX_STEPS;
-    snprintf(s->ev.sum.message, sizeof s->ev.sum.message, "too many trial steps");
-    return 1;
-  }
-  double t = s->ev.ta, *y = s->th_b;
-  char msg[200] = "";
-  int rc = hb_cvode_step(s->cv, tau_stop, &t, s->held_y != NULL ? s->held_z : y, msg, sizeof msg);
-  /* no p holding the amount at CVODE's accepted state: the refusal below */
-  const int lost = rc == 0 && s->held_y != NULL && held_expand(s, s->held_z, y) != 0;
-  s->rejected = hb_cvode_rejected(s->cv);
-  if (rc == 0 && !lost && thermal_end(s, t) == 0) {
-    return 0;
-  }
-  memcpy(y, s->th_a, n * sizeof *y); /* the last accepted state stays the run's */
-  const int why = rc == 0 && s->rhs.last_fail == HB_RHS_OK ? HB_RHS_NONFINITE : s->rhs.last_fail;
-  s->ev.sum.status = hb_ev_fail_status(why);
-  snprintf(s->ev.sum.message, sizeof s->ev.sum.message, "%s at t = %.9g s, R/R0 = %.9g: %s",
-           rc != 0 ? msg : "CVODE accepted a state the right-hand side refuses",
-           s->ev.ta * s->rhs.tscale, s->ev.ya[0], hb_ev_fail_reason(why));
-  return 1;
-}
+  if (s->cv != NULL) {
+    rc = hb_cvode_step(s->cv, tau_stop, &t, out, msg, sizeof msg);
+    s->rejected = hb_cvode_rejected(s->cv);
+    who = "CVODE accepted";
+  } else
 #endif
-
-/* One accepted step of the whole state with the Rosenbrock stepper (hb_ros.c), not past
- * tau_stop: its own control rejects and retries trial steps; it fails at its minimum step. */
-static int step_ros(hb_solver *s, double tau_stop) {
-  const size_t n = s->th->dim;
-  memcpy(s->th_a, s->th_b, n * sizeof *s->th_a);
-  s->tq_th = NAN;
-  s->th_cn = 0;
-  if (s->steps + s->rejected >= 20 * s->cfg->max_steps) {
-    s->ev.sum.status = HB_STATUS_MAX_STEPS;
-    snprintf(s->ev.sum.message, sizeof s->ev.sum.message, "too many trial steps");
-    return 1;
+  {
+    rc = hb_ros_step(s->ros, tau_stop, &t, out, msg, sizeof msg);
+    s->rejected = hb_ros_rejected(s->ros);
   }
-  double t = s->ev.ta, *y = s->th_b;
-  char msg[200] = "";
-  int rc = hb_ros_step(s->ros, tau_stop, &t, s->held_y != NULL ? s->held_z : y, msg, sizeof msg);
   /* no p holding the amount at the accepted state: the refusal below */
   const int lost = rc == 0 && s->held_y != NULL && held_expand(s, s->held_z, y) != 0;
-  s->rejected = hb_ros_rejected(s->ros);
   if (rc == 0 && !lost && thermal_end(s, t) == 0) {
     return 0;
   }
   memcpy(y, s->th_a, n * sizeof *y); /* the last accepted state stays the run's */
   const int why = rc == 0 && s->rhs.last_fail == HB_RHS_OK ? HB_RHS_NONFINITE : s->rhs.last_fail;
   s->ev.sum.status = hb_ev_fail_status(why);
-  snprintf(s->ev.sum.message, sizeof s->ev.sum.message, "%s at t = %.9g s, R/R0 = %.9g: %s",
-           rc != 0 ? msg : "the Rosenbrock step accepted a state the right-hand side refuses",
+  snprintf(s->ev.sum.message, sizeof s->ev.sum.message, "%s%s at t = %.9g s, R/R0 = %.9g: %s",
+           rc != 0 ? msg : who, rc != 0 ? "" : " a state the right-hand side refuses",
            s->ev.ta * s->rhs.tscale, s->ev.ya[0], hb_ev_fail_reason(why));
   return 1;
 }
@@ -697,26 +677,20 @@ static int thermal_state_at(hb_solver *s, double tq, double *yq) {
     memcpy(yq, s->th_q, n * sizeof *yq);
     return 0;
   }
-  if (s->ros != NULL) {
-    /* the Rosenbrock step's interpolant on its last step, [ta, tb] */
-    if (s->held_y != NULL
-            ? hb_ros_dense(s->ros, tq, s->held_z) != 0 || held_expand(s, s->held_z, yq) != 0
-            : hb_ros_dense(s->ros, tq, yq) != 0) {
-      s->tq_th = NAN;
-      return HB_RHS_NONFINITE;
-    }
-    if (yq != s->th_q) {
-      memcpy(s->th_q, yq, n * sizeof *yq);
-    }
-    s->tq_th = tq;
-    return 0;
-  }
+  if (s->path == PATH_CVODE || s->path == PATH_ROS) {
+    /* the stepper's interpolant on its last step, which is [ta, tb] (CVodeGetDky, the
+     * Rosenbrock pair's dense output); with the gas held, of z, expanded */
+    double *out = s->held_y != NULL ? s->held_z : yq;
+    int rc;
 #ifdef HB_HAVE_CVODE
-  if (s->cv != NULL) {
-    /* CVODE's interpolant on its last step, which is [ta, tb] (CVodeGetDky) */
-    if (s->held_y != NULL
-            ? hb_cvode_dense(s->cv, tq, s->held_z) != 0 || held_expand(s, s->held_z, yq) != 0
-            : hb_cvode_dense(s->cv, tq, yq) != 0) {
+    if (s->cv != NULL) {
+      rc = hb_cvode_dense(s->cv, tq, out);
+    } else
+#endif
+    {
+      rc = hb_ros_dense(s->ros, tq, out);
+    }
+    if (rc != 0 || (s->held_y != NULL && held_expand(s, s->held_z, yq) != 0)) {
       s->tq_th = NAN;
       return HB_RHS_NONFINITE;
     }
@@ -726,7 +700,6 @@ static int thermal_state_at(hb_solver *s, double tq, double *yq) {
     s->tq_th = tq;
     return 0;
   }
-#endif
   double t = s->ev.ta;
   const double *from = s->th_a;
   for (int i = 0; i < s->th_cn; i++) {
@@ -1333,12 +1306,9 @@ static int step_any(hb_solver *s, double tau_stop) {
     return step_gsl_evolve(s, tau_stop, s->tau_end, &s->h, s->hmin_user);
   case PATH_THERMAL:
     return step_thermal(s, tau_stop, s->tau_end, &s->h, s->hmin_user);
-#ifdef HB_HAVE_CVODE
-  case PATH_CVODE:
-    return step_cvode(s, tau_stop);
-#endif
+  case PATH_CVODE: /* only where CVODE is built (thermal_setup) */
   case PATH_ROS:
-    return step_ros(s, tau_stop);
+    return step_own(s, tau_stop);
   default:
 #ifdef HB_HAVE_RK
     return step_rk(s, tau_stop);
@@ -1453,37 +1423,27 @@ static void begin(hb_solver *s) {
     s->held_p = s->th_b[2];
     s->held_ok = 0;
   }
+  if (s->path == PATH_CVODE || s->path == PATH_ROS) {
+    /* h_init = 0: the stepper's own estimate of the first step; the Rosenbrock stepper skips
+     * df/dt for a constant p_inf without a host's */
+    char msg[200] = "";
+    const double *y0 = s->th_b;
+    if (s->held_y != NULL) {
+      held_reduce(s, s->th_b, s->held_z);
+      y0 = s->held_z;
+    }
+    const double h0 = cfg->h_init > 0.0 ? cfg->h_init / c->tscale : 0.0;
+    int rc;
 #ifdef HB_HAVE_CVODE
-  if (s->path == PATH_CVODE) {
-    /* h_init = 0: CVODE's own estimate of the first step */
-    char msg[200] = "";
-    const double *y0 = s->th_b;
-    if (s->held_y != NULL) {
-      held_reduce(s, s->th_b, s->held_z);
-      y0 = s->held_z;
-    }
-    if (hb_cvode_init(s->cv, 0.0, y0, cfg->rtol, cfg->atol,
-                      cfg->h_init > 0.0 ? cfg->h_init / c->tscale : 0.0, s->hmin_user, msg,
-                      sizeof msg) != 0) {
-      u->status = HB_STATUS_STEPPER_FAILURE;
-      snprintf(u->message, sizeof u->message, "%s", msg);
-      s->stopped = 1;
-      return;
-    }
-  }
+    if (s->cv != NULL) {
+      rc = hb_cvode_init(s->cv, 0.0, y0, cfg->rtol, cfg->atol, h0, s->hmin_user, msg, sizeof msg);
+    } else
 #endif
-  if (s->path == PATH_ROS) {
-    /* h_init = 0: the stepper's own first step; a constant p_inf without a host's: df/dt = 0 */
-    char msg[200] = "";
-    hb_ros_set_autonomous(s->ros, cfg->forcing == HB_FORCING_CONSTANT && s->forcing.fn == NULL);
-    const double *y0 = s->th_b;
-    if (s->held_y != NULL) {
-      held_reduce(s, s->th_b, s->held_z);
-      y0 = s->held_z;
+    {
+      hb_ros_set_autonomous(s->ros, cfg->forcing == HB_FORCING_CONSTANT && s->forcing.fn == NULL);
+      rc = hb_ros_init(s->ros, 0.0, y0, cfg->rtol, cfg->atol, h0, s->hmin_user, msg, sizeof msg);
     }
-    if (hb_ros_init(s->ros, 0.0, y0, cfg->rtol, cfg->atol,
-                    cfg->h_init > 0.0 ? cfg->h_init / c->tscale : 0.0, s->hmin_user, msg,
-                    sizeof msg) != 0) {
+    if (rc != 0) {
       u->status = HB_STATUS_STEPPER_FAILURE;
       snprintf(u->message, sizeof u->message, "%s", msg);
       s->stopped = 1;

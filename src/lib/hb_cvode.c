@@ -17,6 +17,7 @@
  * (docs/thermal_performance.md); the column operations here vectorise.
  */
 #include "hb_cvode.h"
+#include "hb_lu.h"
 #include "hb_vec.h"
 
 #include <math.h>
@@ -51,8 +52,8 @@ struct hb_cvode {
   SUNMatrix A;
   SUNLinearSolver ls;
   int initialised;
-  double *rowmajor;  /* the caller's Jacobian before its transposition (n x n) */
-  sunindextype *piv; /* the LU's row interchanges: row k with piv[k] at step k */
+  double *rowmajor; /* the caller's Jacobian before its transposition (n x n) */
+  size_t *piv;      /* the LU's row interchanges: row k with piv[k] at step k (hb_lu.h) */
   /* 1/u_kk: the back substitution multiplies (a division's latency on its critical path) */
   sunrealtype *rdiag;
   char msg[200]; /* CVODE's last error message */
@@ -332,73 +333,16 @@ static SUNLinearSolver_Type ls_type(SUNLinearSolver S) {
   return SUNLINEARSOLVER_DIRECT;
 }
 
-/* x[i] -= s c[i], i < m: the column operation of the factorisation and the solves (restrict:
- * the column and x never overlap, so the compiler needs no overlap test per column) */
-static inline void col_sub(sunindextype m, sunrealtype s, const sunrealtype *restrict c,
-                           sunrealtype *restrict x) {
-  for (sunindextype i = 0; i < m; i++) {
-    x[i] -= c[i] * s;
-  }
-}
-
 /* P M = L U in place in A (CVODE forms A anew before each setup, as for SUNDIALS' own dense
- * solver): at step k the largest |a_ik|, i >= k, is the pivot, the column below it is scaled
- * to L's, and the trailing columns are updated as axpys on contiguous columns. */
+ * solver): hb_lu_factor on its column-major data.  A zero or non-finite pivot: recoverable,
+ * CVODE shrinks the step and refactors. */
 HB_VEC_CLONES static int ls_setup(SUNLinearSolver S, SUNMatrix A) {
   hb_cvode *cv = S->content;
-  const sunindextype n = (sunindextype)cv->n;
-  sunrealtype **a = SM_COLS_D(A);
-  for (sunindextype k = 0; k < n; k++) {
-    sunrealtype *ck = a[k];
-    sunindextype l = k;
-    for (sunindextype i = k + 1; i < n; i++) {
-      if (fabs(ck[i]) > fabs(ck[l])) {
-        l = i;
-      }
-    }
-    cv->piv[k] = l;
-    if (ck[l] == 0.0) {
-      return (int)k + 1; /* singular: recoverable, CVODE shrinks the step and refactors */
-    }
-    if (l != k) {
-      for (sunindextype j = 0; j < n; j++) {
-        const sunrealtype t = a[j][l];
-        a[j][l] = a[j][k];
-        a[j][k] = t;
-      }
-    }
-    const sunrealtype r = 1.0 / ck[k];
-    cv->rdiag[k] = r;
-    for (sunindextype i = k + 1; i < n; i++) {
-      ck[i] *= r;
-    }
-    for (sunindextype j = k + 1; j < n; j++) {
-      sunrealtype *cj = a[j];
-      const sunrealtype akj = cj[k];
-      if (akj != 0.0) {
-        col_sub(n - k - 1, akj, ck + k + 1, cj + k + 1);
-      }
-    }
-  }
-  return 0;
+  return hb_lu_factor(cv->n, SM_DATA_D(A), cv->piv, cv->rdiag);
 }
 
 /* x = M^-1 b with the factors of ls_setup: the interchanges, L (unit) forwards, U backwards,
  * each column once. */
-/* x[i] = x[i] - c0[i] s0 - c1[i] s1 - c2[i] s2 - c3[i] s3, i < m: four columns of a solve
- * at once, each x[i] still reduced by one column after the other in the same order (so the
- * same value to the bit as four col_sub), but loaded and stored once: a column's stores and the
- * next column's loads of the same x, one element apart, had cost a store-forwarding stall per
- * column (a fifth of a run). */
-static inline void col_sub4(sunindextype m, sunrealtype s0, sunrealtype s1, sunrealtype s2,
-                            sunrealtype s3, const sunrealtype *restrict c0,
-                            const sunrealtype *restrict c1, const sunrealtype *restrict c2,
-                            const sunrealtype *restrict c3, sunrealtype *restrict x) {
-  for (sunindextype i = 0; i < m; i++) {
-    x[i] = x[i] - c0[i] * s0 - c1[i] * s1 - c2[i] * s2 - c3[i] * s3;
-  }
-}
-
 HB_VEC_CLONES static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b,
                                   sunrealtype tol) {
   (void)tol;
@@ -409,7 +353,7 @@ HB_VEC_CLONES static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_
     memcpy(xd, NV_DATA_S(b), (size_t)n * sizeof *xd);
   }
   for (sunindextype k = 0; k < n; k++) {
-    const sunindextype l = cv->piv[k];
+    const sunindextype l = (sunindextype)cv->piv[k];
     if (l != k) {
       const sunrealtype t = xd[l];
       xd[l] = xd[k];
@@ -427,11 +371,11 @@ HB_VEC_CLONES static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_
     xd[k + 3] -= c0[k + 3] * xd[k];
     xd[k + 3] -= c1[k + 3] * xd[k + 1];
     xd[k + 3] -= c2[k + 3] * xd[k + 2];
-    col_sub4(n - k - 4, xd[k], xd[k + 1], xd[k + 2], xd[k + 3], c0 + k + 4, c1 + k + 4, c2 + k + 4,
-             c3 + k + 4, xd + k + 4);
+    hb_lu_col_sub4(n - k - 4, xd[k], xd[k + 1], xd[k + 2], xd[k + 3], c0 + k + 4, c1 + k + 4,
+                   c2 + k + 4, c3 + k + 4, xd + k + 4);
   }
   for (; k < n - 1; k++) {
-    col_sub(n - k - 1, xd[k], a[k] + k + 1, xd + k + 1);
+    hb_lu_col_sub(n - k - 1, xd[k], a[k] + k + 1, xd + k + 1);
   }
   /* U backwards, columns k .. k-3 at a time, each x_k scaled by 1/u_kk when it is complete */
   k = n - 1;
@@ -447,11 +391,11 @@ HB_VEC_CLONES static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_
     xd[k - 3] -= c1[k - 3] * xd[k - 1];
     xd[k - 3] -= c2[k - 3] * xd[k - 2];
     xd[k - 3] *= rd[k - 3];
-    col_sub4(k - 3, xd[k], xd[k - 1], xd[k - 2], xd[k - 3], c0, c1, c2, c3, xd);
+    hb_lu_col_sub4(k - 3, xd[k], xd[k - 1], xd[k - 2], xd[k - 3], c0, c1, c2, c3, xd);
   }
   for (; k > 0; k--) {
     xd[k] *= rd[k];
-    col_sub(k, xd[k], a[k], xd);
+    hb_lu_col_sub(k, xd[k], a[k], xd);
   }
   xd[0] *= rd[0];
   return 0;

@@ -22,6 +22,7 @@
  * column operations (contiguous, they vectorise), as in hb_cvode.c.
  */
 #include "hb_ros.h"
+#include "hb_lu.h"
 #include "hb_vec.h"
 
 #include <float.h>
@@ -138,66 +139,7 @@ struct hb_ros {
   int have_step, have_kd;
 };
 
-static inline void col_sub(size_t m, double s, const double *restrict c, double *restrict x) {
-  for (size_t i = 0; i < m; i++) {
-    x[i] -= c[i] * s;
-  }
-}
-
-/* P A = L U in place (column-major a, n x n): 0, or -1 where a pivot is zero. */
-HB_VEC_CLONES static int lu_factor(size_t n, double *a, size_t *piv, double *rdiag) {
-  for (size_t k = 0; k < n; k++) {
-    double *ck = a + k * n;
-    size_t l = k; /* the first largest |a_ik|, its value kept (not reloaded through l) */
-    double amax = fabs(ck[k]);
-    for (size_t i = k + 1; i < n; i++) {
-      const double ai = fabs(ck[i]);
-      if (ai > amax) {
-        amax = ai;
-        l = i;
-      }
-    }
-    piv[k] = l;
-    if (ck[l] == 0.0 || !isfinite(ck[l])) {
-      return -1;
-    }
-    if (l != k) {
-      for (size_t j = 0; j < n; j++) {
-        double *cj = a + j * n;
-        const double t = cj[l];
-        cj[l] = cj[k];
-        cj[k] = t;
-      }
-    }
-    const double r = 1.0 / ck[k];
-    rdiag[k] = r;
-    for (size_t i = k + 1; i < n; i++) {
-      ck[i] *= r;
-    }
-    for (size_t j = k + 1; j < n; j++) {
-      double *cj = a + j * n;
-      const double akj = cj[k];
-      if (akj != 0.0) {
-        col_sub(n - k - 1, akj, ck + k + 1, cj + k + 1);
-      }
-    }
-  }
-  return 0;
-}
-
-/* x[i] -= c0[i] s0 + ... + c3[i] s3, i < m, column after column: four columns of a solve at
- * once, x loaded and stored once (one column at a time, a column's stores and the next one's
- * loads of the same x cost a store-forwarding stall each, as measured in hb_cvode.c). */
-static inline void col_sub4(size_t m, double s0, double s1, double s2, double s3,
-                            const double *restrict c0, const double *restrict c1,
-                            const double *restrict c2, const double *restrict c3,
-                            double *restrict x) {
-  for (size_t i = 0; i < m; i++) {
-    x[i] = x[i] - c0[i] * s0 - c1[i] * s1 - c2[i] * s2 - c3[i] * s3;
-  }
-}
-
-/* The diagonal blocks of four of lu_factor's factors as the solves below take them (lu_solve):
+/* The diagonal blocks of four of hb_lu_factor's factors as the solves below take them (lu_solve):
  * forwards, rows k .. k + 3 of L (unit), k = 0, 4, .. while k + 5 <= n, as x_t = y_t +
  * sum_{u<t} m_tu y_u (six m a block); backwards, columns k, k - 1, k - 2, k - 3 of U, k = n - 1,
  * n - 5, .. while k >= 4, as x_a = sum_{b<=a} T_ab y_b, a, b the offsets below k (ten T a
@@ -227,7 +169,7 @@ static void lu_blocks(size_t n, const double *a, const double *rdiag, double *bf
   }
 }
 
-/* x = A^-1 x with lu_factor's factors and lu_blocks' blocks: the interchanges, L (unit)
+/* x = A^-1 x with hb_lu_factor's factors and lu_blocks' blocks: the interchanges, L (unit)
  * forwards, U backwards, four columns at a time (col_sub4) after their block. */
 HB_VEC_CLONES static void lu_solve(size_t n, const double *a, const size_t *piv,
                                    const double *rdiag, const double *bf, const double *bb,
@@ -247,10 +189,11 @@ HB_VEC_CLONES static void lu_solve(size_t n, const double *a, const size_t *piv,
     const double x1 = y1 + bf[0] * y0, x2 = y2 + bf[1] * y0 + bf[2] * y1;
     const double x3 = y3 + bf[3] * y0 + bf[4] * y1 + bf[5] * y2;
     x[k + 1] = x1, x[k + 2] = x2, x[k + 3] = x3;
-    col_sub4(n - k - 4, y0, x1, x2, x3, c0 + k + 4, c1 + k + 4, c2 + k + 4, c3 + k + 4, x + k + 4);
+    hb_lu_col_sub4(n - k - 4, y0, x1, x2, x3, c0 + k + 4, c1 + k + 4, c2 + k + 4, c3 + k + 4,
+                   x + k + 4);
   }
   for (; k + 1 < n; k++) {
-    col_sub(n - k - 1, x[k], a + k * n + k + 1, x + k + 1);
+    hb_lu_col_sub(n - k - 1, x[k], a + k * n + k + 1, x + k + 1);
   }
   k = n - 1;
   for (; k >= 4; k -= 4, bb += 10) { /* columns k .. k - 3 */
@@ -260,11 +203,11 @@ HB_VEC_CLONES static void lu_solve(size_t n, const double *a, const size_t *piv,
     const double x2 = bb[3] * y0 + bb[4] * y1 + bb[5] * y2;
     const double x3 = bb[6] * y0 + bb[7] * y1 + bb[8] * y2 + bb[9] * y3;
     x[k] = x0, x[k - 1] = x1, x[k - 2] = x2, x[k - 3] = x3;
-    col_sub4(k - 3, x0, x1, x2, x3, c0, c1, c2, c3, x);
+    hb_lu_col_sub4(k - 3, x0, x1, x2, x3, c0, c1, c2, c3, x);
   }
   for (; k > 0; k--) {
     x[k] *= rdiag[k];
-    col_sub(k, x[k], a + k * n, x);
+    hb_lu_col_sub(k, x[k], a + k * n, x);
   }
   x[0] *= rdiag[0];
 }
@@ -407,7 +350,7 @@ HB_VEC_CLONES static int trial(hb_ros *r, double h, double *errn) {
   for (row = 0; row < n; row++) {
     r->lu[row * n + row] += g;
   }
-  if (lu_factor(n, r->lu, r->piv, r->rdiag) != 0) {
+  if (hb_lu_factor(n, r->lu, r->piv, r->rdiag) != 0) {
     return -1;
   }
   lu_blocks(n, r->lu, r->rdiag, r->bf, r->bb);

@@ -9,7 +9,7 @@ get_filename_component(_hb_sp_dir ${_hb_rt_dir}/../specialise ABSOLUTE)
 get_filename_component(_hb_root ${_hb_rt_dir}/../.. ABSOLUTE)
 set(HB_RUNTIME_SOURCES
   ${_hb_rt_dir}/hb_scene.c ${_hb_rt_dir}/hb_forcing.c ${_hb_rt_dir}/hb_equations.c
-  ${_hb_rt_dir}/hb_solver.c ${_hb_rt_dir}/hb_ros.c ${_hb_rt_dir}/hb_events.c ${_hb_rt_dir}/hb_output.c
+  ${_hb_rt_dir}/hb_solver.c ${_hb_rt_dir}/hb_ros.c ${_hb_rt_dir}/hb_lu.c ${_hb_rt_dir}/hb_events.c ${_hb_rt_dir}/hb_output.c
   ${_hb_rt_dir}/hb_analyze.c ${_hb_rt_dir}/hb_sha256.c ${_hb_rt_dir}/hb_json.c
   ${_hb_rt_dir}/hb_file.c ${_hb_rt_dir}/hb_elastic_eval.c ${_hb_rt_dir}/hb_sens.c
   ${_hb_rt_dir}/hb_thermal.c
